@@ -1,0 +1,211 @@
+"""The kernels emitted for one system structure: their CasADi functions, argument names and docs.
+
+Conventions of every kernel: inputs and outputs are dense double vectors; matrices are flattened
+row-major. Full coordinates q = (theta_11, theta_12, ..., theta_n1, theta_n2, x, y, phi).
+Minimal state y = (z, zdot) with z = (x, y, phi, joints of the flexible arms in arm order).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import casadi as ca
+
+from . import model as M
+
+
+@dataclass(frozen=True)
+class Kernel:
+    name: str            # C symbol, prefixed with the system (and mode) name
+    fn: ca.Function
+    doc: str
+
+
+def _finish(name, ins, outs, in_names, out_names):
+    outs = [ca.densify(o) for o in outs]
+    try:
+        outs = ca.cse(outs)
+    except AttributeError:  # CasADi < 3.6 has no cse(); the SX graph is still shared
+        pass
+    return ca.Function(name, ins, outs, in_names, out_names)
+
+
+def flex_arms(mode):
+    return [i for i, m in enumerate(mode) if m == "F"]
+
+
+def nz_of(mode):
+    return 3 + 2 * len(flex_arms(mode))
+
+
+def _wrap_near(angle, ref):
+    return ref + (angle - ref) - 2 * math.pi * ca.floor((angle - ref + math.pi) / (2 * math.pi))
+
+
+def _full_state(P, q, qd):
+    """Object and arm states from full coordinates (trig of the given angles)."""
+    n = P.n
+    obj = M.Object(P, q[2 * n:2 * n + 3], qd[2 * n:2 * n + 3])
+    arms = [M.ArmState(M.trig_of_angles(q[2 * i], q[2 * i + 1]), qd[2 * i:2 * i + 2]).evaluate(P, i)
+            for i in range(n)]
+    return obj, arms
+
+
+def _minimal_state(P, mode, y):
+    """Object and arm states from the minimal state; rigid arms by closed-form IK.
+
+    Also returns, per arm, (c2, s2) of the elbow and the joint angles (rigid arms: from atan2,
+    in (-pi, pi]; flexible arms: from the state).
+    """
+    n, nz = P.n, nz_of(mode)
+    z, zd = y[:nz], y[nz:]
+    obj = M.Object(P, z[0:3], zd[0:3])
+    arms, elbow, angles = [], [], []
+    fl = {i: k for k, i in enumerate(flex_arms(mode))}
+    for i in range(n):
+        if mode[i] == "R":
+            trig, c2, s2 = M.ik_trig(P, i, obj.s_pt[i])
+            J0 = M.ArmState(trig, ca.SX.zeros(2)).evaluate(P, i).J
+            Jinv, _ = M.inv2(J0)
+            a = M.ArmState(trig, Jinv @ obj.s_vel[i]).evaluate(P, i)
+            th = ca.vertcat(ca.atan2(trig[1], trig[0]), ca.atan2(s2, c2))
+        else:
+            k = fl[i]
+            th = z[3 + 2 * k:5 + 2 * k]
+            a = M.ArmState(M.trig_of_angles(th[0], th[1]), zd[3 + 2 * k:5 + 2 * k]).evaluate(P, i)
+            c2, s2 = ca.cos(th[1]), ca.sin(th[1])
+        arms.append(a)
+        elbow.append((c2, s2))
+        angles.append(th)
+    return obj, arms, elbow, angles
+
+
+def _zdd(mode, dyn):
+    return ca.vertcat(dyn["zdd_o"], *[dyn["qdd"][i] for i in flex_arms(mode)])
+
+
+def common_kernels(sys_name, n, links):
+    P = M.Params(n)
+    nq = 2 * n + 3
+    q, qd = ca.SX.sym("q", nq), ca.SX.sym("qd", nq)
+    ks = []
+
+    th, thd = ca.SX.sym("th", 2), ca.SX.sym("thd", 2)
+    ap, g = ca.SX.sym("ap", M._N_DYN), ca.SX.sym("g", 2)
+    ee, J, Jdq, H, C, _, _ = M.arm_terms()(M.trig_of_angles(th[0], th[1]), thd, ap, g)
+    ks.append(Kernel(f"{sys_name}_arm", _finish(
+        f"{sys_name}_arm", [th, thd, ap, g], [ee, M.row_major(J), Jdq, M.row_major(H), C],
+        ["th", "thd", "arm_params", "gravity"], ["ee", "J", "Jdq", "H", "C"]),
+        "One arm: end-effector (2), Jacobian J (2x2), Jdot*qdot (2), mass matrix H (2x2), "
+        "velocity+gravity terms C (2) with H qdd + C = tau - J^T f. arm_params = the first 12 "
+        "ARM_PARAMS of that arm."))
+
+    obj, arms = _full_state(P, q, qd)
+    gap = M.stack([arms[i].ee - obj.s_pt[i] for i in range(n)])
+    A = ca.jacobian(gap, q)
+    Adq = ca.jtimes(A @ qd, q, qd)
+    ks.append(Kernel(f"{sys_name}_constraints", _finish(
+        f"{sys_name}_constraints", [q, qd, P.p], [gap, M.row_major(A), Adq],
+        ["q", "qd", "p"], ["phi", "A", "Adot_qd"]),
+        f"Grasp constraints of all arms as if rigid: phi = p_i - s_i ({2 * n}), A = dphi/dq "
+        f"({2 * n}x{nq}), Adot*qdot ({2 * n}); arm i owns rows 2i, 2i+1."))
+
+    Mfull = ca.SX.zeros(nq, nq)
+    cfull = []
+    for i, a in enumerate(arms):
+        Mfull[2 * i:2 * i + 2, 2 * i:2 * i + 2] = a.H
+        cfull.append(a.C)
+    m_o, I_o = P.g("m_obj"), P.g("I_obj")
+    Mfull[2 * n:, 2 * n:] = ca.diag(ca.vertcat(m_o, m_o, I_o))
+    cfull.append(ca.vertcat(-m_o * P.gravity, 0))
+    ks.append(Kernel(f"{sys_name}_mass", _finish(
+        f"{sys_name}_mass", [q, qd, P.p], [M.row_major(Mfull), M.stack(cfull)], ["q", "qd", "p"], ["M", "c"]),
+        f"Unconstrained full-coordinate dynamics M qdd + c = (tau, w): M ({nq}x{nq}), c ({nq})."))
+
+    phi = ca.SX.sym("phi")
+    o2 = M.Object(P, ca.vertcat(0, 0, phi), ca.SX.zeros(3))
+    G, E, Eb = M.internal_map(P, o2, links)
+    ks.append(Kernel(f"{sys_name}_grasp_map", _finish(
+        f"{sys_name}_grasp_map", [phi, P.p], [M.row_major(G), M.row_major(E), M.row_major(Eb),
+                                            M.row_major(ca.vertcat(G, Eb))],
+        ["phi", "p"], ["G", "E", "E_bar", "W"]),
+        f"Grasp matrix G (3x{2 * n}), virtual-linkage map E ({2 * n}x{len(links)}), "
+        f"E_bar = (E^T E)^-1 E^T, W = [G; E_bar] ({2 * n}x{2 * n})."))
+    return ks
+
+
+def mode_kernels(sys_name, n, links, mode):
+    P = M.Params(n)
+    nq, nz = 2 * n + 3, nz_of(mode)
+    pre = f"{sys_name}_{mode}"
+    q, qd = ca.SX.sym("q", nq), ca.SX.sym("qd", nq)
+    tau, w = ca.SX.sym("tau", 2 * n), ca.SX.sym("w", 3)
+    ks = []
+
+    obj, arms = _full_state(P, q, qd)
+    dyn = M.dynamics(P, mode, obj, arms, tau, w)
+    qdd = M.stack(dyn["qdd"] + [dyn["zdd_o"]])
+    f = M.stack(dyn["f"])
+    _, _, Eb = M.internal_map(P, obj, links)
+    E, pw = M.energy_power(P, mode, obj, arms, tau, w)
+    ks.append(Kernel(f"{pre}_fd", _finish(
+        f"{pre}_fd", [q, qd, tau, w, P.p],
+        [qdd, f, Eb @ f, M.row_major(dyn["K"]), dyn["V"], E, pw],
+        ["q", "qd", "tau", "w", "p"], ["qdd", "f", "t", "K", "V", "energy", "power"]),
+        f"Forward dynamics from full coordinates (grasps {mode}): qdd ({nq}), grasp forces f ({2 * n}, "
+        f"end-effector on object), internal forces t ({len(links)}, tension > 0), reduced K ({nz}x{nz}) "
+        f"and V ({nz}) with K zdd = V, energy, power."))
+
+    y = ca.SX.sym("y", 2 * nz)
+    obj, arms, elbow, angles = _minimal_state(P, mode, y)
+    dyn = M.dynamics(P, mode, obj, arms, tau, w)
+    ydot = ca.vertcat(y[nz:], _zdd(mode, dyn))
+    rhs = _finish(f"{pre}_rhs", [y, tau, w, P.p], [ydot], ["y", "tau", "w", "p"], ["ydot"])
+    ks.append(Kernel(f"{pre}_rhs", rhs, f"Minimal-state right-hand side ydot ({2 * nz}) for y ({2 * nz})."))
+
+    dt = ca.SX.sym("dt")
+    k1 = rhs(y, tau, w, P.p)
+    k2 = rhs(y + dt / 2 * k1, tau, w, P.p)
+    k3 = rhs(y + dt / 2 * k2, tau, w, P.p)
+    k4 = rhs(y + dt * k3, tau, w, P.p)
+    y_next = y + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    ks.append(Kernel(f"{pre}_step", _finish(f"{pre}_step", [y, tau, w, P.p, dt], [y_next],
+                                            ["y", "tau", "w", "p", "dt"], ["y_next"]),
+                     "One classical RK4 step of the minimal state, tau and w held constant."))
+
+    qref = ca.SX.sym("qref", 2 * n)
+    ang = M.stack([_wrap_near(angles[i][j], qref[2 * i + j]) if mode[i] == "R" else angles[i][j]
+                   for i in range(n) for j in range(2)])
+    q_full = ca.vertcat(ang, y[0:3])
+    qd_full = ca.vertcat(*[a.qd for a in arms], y[nz:nz + 3])
+    sing = M.stack([elbow[i][1] for i in range(n)])
+    ks.append(Kernel(f"{pre}_state", _finish(
+        f"{pre}_state", [y, qref, P.p], [q_full, qd_full, sing], ["y", "qref", "p"], ["q", "qd", "s2"]),
+        f"Full coordinates q, qd ({nq}) from the minimal state; rigid-arm angles by IK, shifted by "
+        f"multiples of 2 pi to lie within pi of qref ({2 * n}); s2 = sin(theta_i2) per arm ({n}): "
+        f"0 at an elbow singularity, NaN when a grasp point is out of reach."))
+
+    Eb = M.internal_map(P, obj, links)[2]
+    f = M.stack(dyn["f"])
+    qdd_full = ca.vertcat(*dyn["qdd"], dyn["zdd_o"])
+    res = ca.SX(0)
+    stretch = []
+    for i in range(n):
+        tr = M.trig_of_angles(ang[2 * i], ang[2 * i + 1])
+        ee = ca.vertcat(P.arm(i, "base_x") + P.arm(i, "l1") * tr[0] + P.arm(i, "l2") * tr[2],
+                        P.arm(i, "base_y") + P.arm(i, "l1") * tr[1] + P.arm(i, "l2") * tr[3])
+        gap = ee - obj.s_pt[i]
+        dist = ca.sqrt(ca.dot(gap, gap))
+        stretch.append(dist)
+        if mode[i] == "R":
+            res = ca.fmax(res, dist)
+    E, pw = M.energy_power(P, mode, obj, arms, tau, w)
+    ks.append(Kernel(f"{pre}_outputs", _finish(
+        f"{pre}_outputs", [y, qref, tau, w, P.p],
+        [q_full, qd_full, qdd_full, f, Eb @ f, res, E, pw, M.stack(stretch)],
+        ["y", "qref", "tau", "w", "p"],
+        ["q", "qd", "qdd", "f", "t", "residual", "energy", "power", "gap"]),
+        f"Everything recorded per sample: q, qd, qdd ({nq}), grasp forces ({2 * n}), internal forces "
+        f"({len(links)}), rigid-grasp residual (max over rigid arms of |FK(q_i) - s_i|, m), energy (J), "
+        f"power of torques, wrench and dampers (W), |p_i - s_i| per arm ({n})."))
+    return ks

@@ -1,0 +1,32 @@
+"""Exceptions raised by coopdyn. Every message says what was expected, what was found and how to fix it."""
+
+
+class CoopdynError(Exception):
+    """Base class of every error coopdyn raises on purpose (a user error, not a bug)."""
+
+
+class SpecError(CoopdynError):
+    """A system file is invalid. `problems` lists every problem found, one string each."""
+
+    def __init__(self, source, problems):
+        self.source = str(source)
+        self.problems = list(problems)
+        lines = "\n".join(f"  - {p}" for p in self.problems)
+        n = len(self.problems)
+        super().__init__(f"{self.source}: {n} problem{'s' if n != 1 else ''} in the system file:\n{lines}")
+
+
+class KernelError(CoopdynError):
+    """Generated kernels are missing, stale or fail to build."""
+
+
+class StateError(CoopdynError):
+    """A state handed to the model violates the grasp constraints or has the wrong shape."""
+
+
+class SimulationError(CoopdynError):
+    """A simulation stopped early. `result` holds everything computed up to the stop."""
+
+    def __init__(self, message, result=None):
+        super().__init__(message)
+        self.result = result
