@@ -96,22 +96,32 @@ def assemble(spec, pose=None):
                 f"initial.assembly_tolerance = {spec.assembly_tolerance} m. Check the joint angles "
                 f"(and their signs) against the grasp points.")
         pose = (float(centre[0]), float(centre[1]), phi)
+    arms = [(a.base, a.link_lengths, a.grasp.point, 1.0 if math.sin(a.initial_joints[1]) >= 0 else -1.0,
+             a.initial_joints) for a in spec.arms]
+    return np.asarray(pose, dtype=float), ik_all(arms, pose)
+
+
+def ik_all(arms, pose):
+    """Joint angles (2n,) putting every end-effector on its grasp point at object `pose`.
+
+    arms: per arm (base, lengths, grasp point, elbow sign, reference angles); each angle is
+    shifted by 2 pi multiples to lie within pi of its reference. Raises ValueError naming the arm.
+    """
     x, y, phi = (float(v) for v in pose)
     R = rot(phi)
-    q = np.zeros(2 * n)
+    q = np.zeros(2 * len(arms))
     problems = []
-    for i, a in enumerate(spec.arms):
-        s = np.array([x, y]) + R @ np.asarray(a.grasp.point)
-        elbow = 1.0 if math.sin(a.initial_joints[1]) >= 0 else -1.0
+    for i, (base, lengths, gp, elbow, ref) in enumerate(arms):
+        s = np.array([x, y]) + R @ np.asarray(gp)
         try:
-            th1, th2 = arm_ik(a.base, a.link_lengths, s, elbow)
+            th1, th2 = arm_ik(base, lengths, s, elbow)
         except ValueError as e:
             problems.append(f"field 'arms[{i}].grasp.point': arm {i + 1} cannot reach its grasp point "
                             f"({s[0]:.4f}, {s[1]:.4f}) at object pose ({x:.4f}, {y:.4f}, "
                             f"{math.degrees(phi):.2f} deg): {e}")
             continue
-        q[2 * i] = wrap_near(th1, a.initial_joints[0])
-        q[2 * i + 1] = wrap_near(th2, a.initial_joints[1])
+        q[2 * i] = wrap_near(th1, ref[0])
+        q[2 * i + 1] = wrap_near(th2, ref[1])
     if problems:
         raise ValueError("; ".join(problems))
-    return np.array([x, y, phi]), q
+    return q

@@ -1,0 +1,127 @@
+"""Emit the C kernels of a system into generated/<name>/, with a manifest and an input stamp.
+
+Layout written for a system `S` with grasp modes m (one letter per arm, R rigid / F flexible):
+    generated/S/S.c          common kernels (arm terms, constraints, mass matrix, grasp map)
+    generated/S/S_<m>.c      per-mode kernels (fd, rhs, step, state, outputs) and the time loop
+    generated/S/manifest.json
+Every file carries the inputs hash: structure of the spec, the sources of derive/ and the tool
+versions (never an absolute path), so a stale file is detectable.
+"""
+from __future__ import annotations
+
+import json
+import shutil
+import tempfile
+from pathlib import Path
+
+import casadi as ca
+
+from coopdyn import stamp
+from coopdyn.spec import SystemSpec, param_names
+
+from . import kernels as K
+
+DERIVE_DIR = Path(__file__).resolve().parent
+
+
+def modes_for(spec: SystemSpec) -> list[str]:
+    own = "".join("R" if g == "rigid" else "F" for g in spec.grasps)
+    return stamp.modes_for(spec.n_arms, own)
+
+
+def inputs_hash(spec: SystemSpec) -> str:
+    return stamp.inputs_hash(spec.name, spec.structure(), modes_for(spec), DERIVE_DIR, stamp.tool_versions())
+
+
+def _stamp(h: str, what: str) -> str:
+    return (f"/* coopdyn generated file: DO NOT EDIT. {what}\n"
+            f" * inputs hash {h}; `make generate` rebuilds it from derive/ and the system file. */\n")
+
+
+def _codegen(kernels: list[K.Kernel], c_name: str) -> str:
+    cg = ca.CodeGenerator(c_name, {"with_header": False, "casadi_real": "double",
+                                    "casadi_int": "long long int"})
+    for k in kernels:
+        cg.add(k.fn)
+    with tempfile.TemporaryDirectory() as d:
+        cg.generate(d + "/")
+        return (Path(d) / c_name).read_text()
+
+
+def _io(fn: ca.Function):
+    ins = [{"name": fn.name_in(i), "size": int(fn.nnz_in(i))} for i in range(fn.n_in())]
+    outs = [{"name": fn.name_out(i), "size": int(fn.nnz_out(i))} for i in range(fn.n_out())]
+    return ins, outs
+
+
+def _kernel_entry(k: K.Kernel, file: str) -> dict:
+    ins, outs = _io(k.fn)
+    return {"name": k.name, "file": file, "inputs": ins, "outputs": outs, "doc": k.doc,
+            "n_instructions": int(k.fn.n_instructions()), "n_nodes": int(k.fn.n_nodes()),
+            "work": {"arg": int(k.fn.sz_arg()), "res": int(k.fn.sz_res()),
+                     "iw": int(k.fn.sz_iw()), "w": int(k.fn.sz_w())}}
+
+
+def generate(spec: SystemSpec, out_root: Path) -> Path:
+    """Write generated/<spec.name>/ and return that directory. Deterministic."""
+    n, links = spec.n_arms, spec.links
+    h = inputs_hash(spec)
+    out = Path(out_root) / spec.name
+    tmp = Path(out_root) / f".{spec.name}.tmp"
+    shutil.rmtree(tmp, ignore_errors=True)
+    tmp.mkdir(parents=True)
+    entries = []
+
+    common = K.common_kernels(spec.name, n, links)
+    fname = f"{spec.name}.c"
+    (tmp / fname).write_text(_stamp(h, f"Common kernels of system '{spec.name}'.") + _codegen(common, fname))
+    entries += [_kernel_entry(k, fname) for k in common]
+
+    template = (DERIVE_DIR / "templates" / "loop.c").read_text()
+    modes = {}
+    for mode in modes_for(spec):
+        ks = K.mode_kernels(spec.name, n, links, mode)
+        pre = f"{spec.name}_{mode}"
+        fname = f"{pre}.c"
+        work = {key: max(getattr(k.fn, f"sz_{key}")() for k in ks) for key in ("arg", "res", "iw", "w")}
+        loop = template
+        for key, val in {"@PRE@": pre, "@NA@": n, "@NQ@": 2 * n + 3, "@NZ@": K.nz_of(mode),
+                         "@NL@": len(links), "@NP@": len(param_names(n)),
+                         "@RIGID@": ", ".join("1" if m == "R" else "0" for m in mode),
+                         "@WORK_W@": max(work["w"], 1), "@WORK_IW@": work["iw"],
+                         "@WORK_ARG@": max(work["arg"], 5), "@WORK_RES@": max(work["res"], 9)}.items():
+            loop = loop.replace(key, str(val))
+        (tmp / fname).write_text(_stamp(h, f"Kernels of system '{spec.name}', grasps {mode}.")
+                                 + _codegen(ks, fname) + "\n" + loop)
+        entries += [_kernel_entry(k, fname) for k in ks]
+        modes[mode] = {"file": fname, "nz": K.nz_of(mode), "flexible_arms": K.flex_arms(mode),
+                       "simulate": f"{pre}_simulate"}
+
+    manifest = {
+        "manifest_version": stamp.MANIFEST_VERSION,
+        "system": spec.name,
+        "inputs_hash": h,
+        "structure": spec.structure(),
+        "structure_hash": spec.structure_hash(),
+        "system_file": Path(spec.source).name,
+        "param_names": list(param_names(n)),
+        "coordinate_names": coordinate_names(n),
+        "modes": modes,
+        "kernels": entries,
+        "tools": stamp.tool_versions(),
+        "conventions": {
+            "matrices": "row-major flattened",
+            "q": "theta_i1 (absolute), theta_i2 (relative) per arm, then x, y, phi",
+            "y": "minimal state (z, zdot), z = (x, y, phi, joints of flexible arms)",
+            "f": "force of end-effector i on the object, world frame, (fx, fy) per arm",
+            "t": "internal forces of the virtual links, tension positive",
+        },
+    }
+    (tmp / "manifest.json").write_text(json.dumps(manifest, indent=1, sort_keys=True) + "\n")
+    shutil.rmtree(out, ignore_errors=True)
+    tmp.rename(out)
+    return out
+
+
+def coordinate_names(n: int) -> list[str]:
+    return [f"theta_{i + 1}{j + 1}" for i in range(n) for j in range(2)] + ["x", "y", "phi"]

@@ -1,0 +1,1 @@
+"""Generated C kernels and manifests (written by `make generate`; do not edit)."""

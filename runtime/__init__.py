@@ -1,0 +1,20 @@
+"""coopdyn: closed-chain dynamics of several planar arms carrying one object.
+
+    import coopdyn
+    system = coopdyn.load_system()                 # the bundled three-arm system of the seed paper
+    q0, qd0 = system.initial_state()
+    qdd = system.forward_dynamics(q0, qd0, tau)
+    result = coopdyn.simulate(system, duration=40.0, dt=1e-3)
+
+Conventions (shapes, signs, units) are in the README and in `coopdyn.system`.
+"""
+from .errors import CoopdynError, KernelError, SimulationError, SpecError, StateError
+from .result import SIGNALS, SimulationResult
+from .simulate import simulate
+from .spec import SystemSpec, load_spec, param_names
+from .system import Dynamics, System, bundled_systems, load_system
+
+__version__ = "0.1.0"
+__all__ = ["load_system", "simulate", "System", "SystemSpec", "SimulationResult", "Dynamics", "SIGNALS",
+           "load_spec", "param_names", "bundled_systems", "CoopdynError", "SpecError", "KernelError",
+           "StateError", "SimulationError"]

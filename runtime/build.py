@@ -1,0 +1,155 @@
+"""Find generated kernels, compile them with the system C compiler into a content-keyed cache,
+and load them.
+
+The cache file name carries a hash of the C source, the compiler and the flags
+(`lib<stem>_<hash>.so`), so an old library is never served for new code: changed code gets a new
+file name. Set COOPDYN_CACHE_DIR to move the cache, CC to choose the compiler.
+"""
+from __future__ import annotations
+
+import ctypes
+import hashlib
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import threading
+from importlib import resources
+from pathlib import Path
+
+from . import stamp
+from .errors import KernelError
+
+CFLAGS = ("-O2", "-fPIC", "-shared", "-std=c99", "-D_DEFAULT_SOURCE", "-fno-fast-math")
+_lock = threading.Lock()
+_loaded: dict[str, ctypes.CDLL] = {}
+_cc_ident: dict[str, str] = {}
+
+
+def cache_dir() -> Path:
+    d = os.environ.get("COOPDYN_CACHE_DIR")
+    if d:
+        return Path(d)
+    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    return Path(base) / "coopdyn"
+
+
+def generated_roots(extra=None) -> list[Path]:
+    """Folders searched for generated/<system>/manifest.json, in order."""
+    roots = []
+    if extra:
+        roots.append(Path(extra))
+    env = os.environ.get("COOPDYN_GENERATED")
+    if env:
+        roots += [Path(p) for p in env.split(os.pathsep) if p]
+    roots.append(Path(str(resources.files("coopdyn.generated"))))
+    roots.append(cache_dir() / "generated")
+    return roots
+
+
+def find_manifest(structure_hash: str, name: str, extra=None) -> tuple[Path, dict]:
+    """The generated folder for a structure: one generated for a system of this name first,
+    else any with the same structure. Raises KernelError saying how to generate it."""
+    candidates = []
+    for root in generated_roots(extra):
+        if not root.is_dir():
+            continue
+        for m in sorted(root.glob("*/manifest.json")):
+            try:
+                man = json.loads(m.read_text())
+            except (OSError, json.JSONDecodeError):
+                continue
+            if man.get("structure_hash") == structure_hash:
+                candidates.append((man.get("system") != name, m.parent, man))
+    if not candidates:
+        raise KernelError(
+            f"no generated kernels for system '{name}' (structure {structure_hash}); searched "
+            + ", ".join(str(r) for r in generated_roots(extra))
+            + ". Generate them with `coopdyn generate SYSTEM.toml` (needs `pip install coopdyn[derive]`), "
+              "or in a checkout add the file to runtime/systems/ and run `make generate`.")
+    candidates.sort(key=lambda c: c[0])
+    _, folder, man = candidates[0]
+    _check_fresh(folder, man)
+    return folder, man
+
+
+def _check_fresh(folder: Path, man: dict):
+    """In a checkout (derive/ beside pyproject.toml), refuse kernels older than derive/."""
+    if os.environ.get("COOPDYN_SKIP_STALE_CHECK"):
+        return
+    try:
+        import importlib.util
+        sp = importlib.util.find_spec("coopdyn_derive")
+    except (ImportError, ValueError):
+        sp = None
+    if sp is None or not sp.origin:
+        return
+    derive_dir = Path(sp.origin).parent
+    if not (derive_dir.parent / "pyproject.toml").is_file():
+        return
+    versions = stamp.tool_versions()
+    if None in versions.values():
+        return
+    now = stamp.inputs_hash(man["system"], man["structure"], list(man["modes"]), derive_dir, versions)
+    if now != man["inputs_hash"]:
+        raise KernelError(
+            f"generated kernels in {folder} are stale: their inputs hash is {man['inputs_hash']}, but "
+            f"derive/ and the tool versions now give {now}. Run `make generate` (and commit generated/), "
+            f"or set COOPDYN_SKIP_STALE_CHECK=1 to use them anyway.")
+
+
+def _compiler() -> str:
+    cc = os.environ.get("CC", "cc")
+    if shutil.which(cc) is None:
+        raise KernelError(f"no C compiler: '{cc}' is not on PATH. coopdyn compiles its generated kernels "
+                          f"on first use; install one (e.g. `apt-get install gcc`) or set CC.")
+    return cc
+
+
+def _cc_id(cc: str) -> str:
+    if cc not in _cc_ident:
+        try:
+            out = subprocess.run([cc, "--version"], capture_output=True, text=True, timeout=30).stdout
+        except (OSError, subprocess.SubprocessError) as e:
+            raise KernelError(f"the C compiler '{cc}' does not run: {e}") from None
+        _cc_ident[cc] = out.splitlines()[0] if out else cc
+    return _cc_ident[cc]
+
+
+def library_path(source: Path) -> Path:
+    cc = _compiler()
+    key = hashlib.sha256(source.read_bytes() + _cc_id(cc).encode() + " ".join(CFLAGS).encode()
+                         + sys.platform.encode()).hexdigest()[:16]
+    return cache_dir() / f"lib{source.stem}_{key}.so"
+
+
+def compile_source(source: Path) -> Path:
+    """Compile one generated C file into the cache (if not there yet); return the library path."""
+    lib = library_path(source)
+    if lib.is_file():
+        return lib
+    lib.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=lib.stem + ".", suffix=".tmp.so", dir=lib.parent)
+    os.close(fd)
+    cmd = [_compiler(), *CFLAGS, "-o", tmp, str(source), "-lm"]
+    try:
+        r = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+    except subprocess.TimeoutExpired:
+        os.unlink(tmp)
+        raise KernelError(f"compiling {source} took over 600 s: {' '.join(cmd)}") from None
+    if r.returncode != 0:
+        os.unlink(tmp)
+        raise KernelError(f"compiling {source} failed (exit {r.returncode}):\n  {' '.join(cmd)}\n{r.stderr[-4000:]}")
+    os.replace(tmp, lib)  # atomic: a concurrent process sees the old name or the whole new file
+    return lib
+
+
+def load_library(source: Path) -> ctypes.CDLL:
+    with _lock:
+        lib_path = compile_source(source)
+        key = str(lib_path)
+        if key not in _loaded:
+            _loaded[key] = ctypes.CDLL(key)
+        return _loaded[key]

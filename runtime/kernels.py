@@ -1,0 +1,76 @@
+"""ctypes bindings of CasADi-generated kernels, checked against the manifest when bound."""
+from __future__ import annotations
+
+import ctypes
+import threading
+
+import numpy as np
+
+from .errors import KernelError, StateError
+
+_dp = ctypes.POINTER(ctypes.c_double)
+_KFUN = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.POINTER(_dp), ctypes.POINTER(_dp),
+                         ctypes.POINTER(ctypes.c_longlong), _dp, ctypes.c_int)
+
+
+class Kernel:
+    """One generated function: `outputs = kernel(*inputs)`.
+
+    Inputs are array-likes of the sizes the manifest states (flattened; matrices row-major);
+    outputs are new float64 arrays. Work buffers are per thread, so a Kernel can be shared.
+    """
+
+    def __init__(self, lib: ctypes.CDLL, entry: dict):
+        self.name = entry["name"]
+        self.doc = entry["doc"]
+        self.inputs = [(a["name"], a["size"]) for a in entry["inputs"]]
+        self.outputs = [(a["name"], a["size"]) for a in entry["outputs"]]
+        self.n_instructions = entry["n_instructions"]
+        try:
+            self._f = ctypes.cast(getattr(lib, self.name), _KFUN)
+            n_in = getattr(lib, self.name + "_n_in")
+            n_out = getattr(lib, self.name + "_n_out")
+        except AttributeError:
+            raise KernelError(f"kernel {self.name} is missing from its library: the generated C does not match "
+                              f"its manifest. Run `make generate`.") from None
+        n_in.restype = n_out.restype = ctypes.c_longlong
+        if n_in() != len(self.inputs) or n_out() != len(self.outputs):
+            raise KernelError(f"kernel {self.name} has {n_in()} inputs/{n_out()} outputs, manifest says "
+                              f"{len(self.inputs)}/{len(self.outputs)}. Run `make generate`.")
+        w = entry["work"]
+        self._sz = (w["arg"], w["res"], w["iw"], w["w"])
+        self._tls = threading.local()
+
+    def _work(self):
+        t = self._tls
+        if not hasattr(t, "arg"):
+            t.arg = (_dp * max(self._sz[0], 1))()
+            t.res = (_dp * max(self._sz[1], 1))()
+            t.iw = (ctypes.c_longlong * max(self._sz[2], 1))()
+            t.w = np.zeros(max(self._sz[3], 1))
+        return t
+
+    def __call__(self, *args):
+        if len(args) != len(self.inputs):
+            raise TypeError(f"{self.name} takes {len(self.inputs)} inputs "
+                            f"({', '.join(n for n, _ in self.inputs)}), got {len(args)}")
+        t = self._work()
+        keep = []
+        for i, ((nm, size), a) in enumerate(zip(self.inputs, args)):
+            arr = np.ascontiguousarray(a, dtype=np.float64).reshape(-1)
+            if arr.size != size:
+                raise StateError(f"{self.name}: argument '{nm}' must have {size} values, got {arr.size} "
+                                 f"(shape {np.shape(a)})")
+            keep.append(arr)
+            t.arg[i] = arr.ctypes.data_as(_dp)
+        outs = [np.empty(size) for _, size in self.outputs]
+        for i, o in enumerate(outs):
+            t.res[i] = o.ctypes.data_as(_dp)
+        status = self._f(t.arg, t.res, t.iw, t.w.ctypes.data_as(_dp), 0)
+        if status != 0:
+            raise KernelError(f"kernel {self.name} returned status {status}")
+        return outs
+
+
+def bind(lib: ctypes.CDLL, entries: list[dict]) -> dict[str, Kernel]:
+    return {e["name"]: Kernel(lib, e) for e in entries}

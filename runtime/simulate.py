@@ -1,0 +1,175 @@
+"""Fixed-step RK4 simulation of a cooperative system.
+
+The fast path runs the whole time loop in compiled code (the generated `<system>_<mode>_simulate`),
+with torques from a joint PD law that holds a configuration (the initial one by default):
+    tau = tau_bias + kp (q_hold - q) - kd qd, clipped to the torque limits, held over each step.
+The slow path calls a Python function `torques(t, q, qd) -> tau` every step.
+"""
+from __future__ import annotations
+
+import ctypes
+import math
+
+import numpy as np
+
+from .errors import SimulationError, StateError
+from .result import SimulationResult
+
+DEFAULT_KP = 400.0   # N m / rad
+DEFAULT_KD = 40.0    # N m s / rad
+_dp = ctypes.POINTER(ctypes.c_double)
+STATUS = {1: "the state became NaN or Inf (the integration diverged)",
+          2: "a rigid arm reached an elbow singularity (|sin theta_i2| below sing_tol)",
+          3: "a rigid grasp point left the reach of its arm"}
+
+
+def _arr(x, n, name):
+    a = np.asarray(x, dtype=float).reshape(-1)
+    if a.size == 1:
+        a = np.full(n, float(a[0]))
+    if a.size != n:
+        raise StateError(f"argument '{name}': expected a scalar or {n} values, got shape {np.shape(x)}")
+    return np.ascontiguousarray(a)
+
+
+def simulate(system, duration: float = 10.0, dt: float = 1e-3, *, torques=None, grasps=None,
+             initial=None, wrench=(0.0, 0.0, 0.0), kp=DEFAULT_KP, kd=DEFAULT_KD, tau_bias=0.0,
+             q_hold=None, record_every: int = 1, sing_tol: float = 1e-3,
+             raise_on_failure: bool = True) -> SimulationResult:
+    """Simulate `system` for `duration` s with RK4 steps of `dt` s.
+
+    torques: None for the built-in joint PD (kp, kd: scalars or (2n,), tau_bias (2n,), q_hold (2n,)
+        joint angles to hold, default the initial ones; torques clipped to the torque limits), or a
+        callable torques(t, q, qd) -> tau (2n,) (slow path: Python runs every step; not clipped).
+    grasps: 'rigid'/'flexible' per arm or a string like "RFR"; None = the system file's.
+    initial: (q, qd) of shape (2n+3,) each, consistent with the rigid grasps; default
+        system.initial_state().
+    wrench: constant (fx, fy, mz) on the object. record_every: keep every k-th sample (and the last).
+    sing_tol: stop when |sin theta_i2| of a rigid arm falls below it.
+    Returns a SimulationResult (time first). A run that diverges or hits a singularity raises
+    SimulationError carrying the partial result, or with raise_on_failure=False returns it with
+    success=False.
+    """
+    n, nq = system.n_arms, system.nq
+    mode = system.mode(grasps)
+    if not (isinstance(duration, (int, float)) and duration > 0 and math.isfinite(duration)):
+        raise StateError(f"argument 'duration': expected a positive number of seconds, got {duration!r}")
+    if not (isinstance(dt, (int, float)) and 0 < dt <= duration):
+        raise StateError(f"argument 'dt': expected 0 < dt <= duration, got {dt!r}")
+    if not (isinstance(record_every, int) and record_every >= 1):
+        raise StateError(f"argument 'record_every': expected an integer >= 1, got {record_every!r}")
+    n_steps = int(round(duration / dt))
+    if abs(n_steps * dt - duration) > 1e-9 * max(1.0, duration):
+        raise StateError(f"argument 'duration': {duration} s is not a whole number of steps of dt = {dt} s")
+    q0, qd0 = system.initial_state() if initial is None else initial
+    q0, qd0 = system._check_state(q0, qd0, mode, 1e-6)
+    y0 = np.ascontiguousarray(system.to_minimal(q0, qd0, mode))
+    w = _arr(wrench, 3, "wrench")
+    attrs = {
+        "system": system.name, "grasps": mode, "dt": dt, "duration": duration,
+        "record_every": record_every, "integrator": "RK4, torques held over each step",
+        "params": system.param_dict(), "inputs_hash": system.inputs_hash,
+        "coordinate_names": list(system.coordinate_names),
+        "links": [[i + 1, j + 1] for i, j in system.links], "wrench": w.tolist(),
+        "torque_limits": system.torque_limits.tolist(), "spec": system.spec.to_dict(),
+        "q0": q0.tolist(), "qd0": qd0.tolist(),
+    }
+    if torques is None:
+        kp_, kd_ = _arr(kp, 2 * n, "kp"), _arr(kd, 2 * n, "kd")
+        tb = _arr(tau_bias, 2 * n, "tau_bias")
+        qh = _arr(q0[:2 * n] if q_hold is None else q_hold, 2 * n, "q_hold")
+        attrs["controller"] = {"type": "joint PD", "kp": kp_.tolist(), "kd": kd_.tolist(),
+                               "tau_bias": tb.tolist(), "q_hold": qh.tolist()}
+        sig, info, y_last = _run_compiled(system, mode, y0, q0, w, tb, kp_, kd_, qh, dt, n_steps,
+                                          record_every, sing_tol)
+    else:
+        attrs["controller"] = {"type": "python callback", "name": getattr(torques, "__name__", "torques")}
+        sig, info, y_last = _run_python(system, mode, y0, q0, w, torques, dt, n_steps, record_every, sing_tol)
+    nrec, status, arm, k = info
+    res = SimulationResult(**sig, attrs=attrs)
+    if status:
+        t_stop = k * dt
+        where = f" (arm {arm + 1})" if arm >= 0 else ""
+        res.success = False
+        res.message = (f"stopped at t = {t_stop:.6g} s (step {k}){where}: {STATUS[status]}; "
+                       f"{nrec} samples up to t = {res.t[-1] if nrec else 0:.6g} s kept")
+        attrs["stopped_at"] = t_stop
+        attrs["failed_arm"] = arm + 1 if arm >= 0 else None
+        attrs["y_last"] = y_last.tolist()
+        if raise_on_failure:
+            raise SimulationError(res.message, res)
+    return res
+
+
+def _buffers(n, nq, nl, nrec):
+    return {"t": np.zeros(nrec), "q": np.zeros((nrec, nq)), "qd": np.zeros((nrec, nq)),
+            "qdd": np.zeros((nrec, nq)), "tau": np.zeros((nrec, 2 * n)),
+            "grasp_forces": np.zeros((nrec, n, 2)), "internal_forces": np.zeros((nrec, nl)),
+            "constraint_residual": np.zeros(nrec), "energy": np.zeros(nrec), "power": np.zeros(nrec),
+            "grasp_gap": np.zeros((nrec, n))}
+
+
+def _trim(b, r):
+    return {k: v[:r].copy() for k, v in b.items()}
+
+
+def _run_compiled(system, mode, y0, q0, w, tb, kp, kd, qh, dt, n_steps, every, sing_tol):
+    n, nq, nl = system.n_arms, system.nq, len(system.links)
+    nrec = n_steps // every + 2
+    b = _buffers(n, nq, nl, nrec)
+    y_final = np.zeros_like(y0)
+    info = np.zeros(4, dtype=np.int64)
+    lib = system._mode_kernels(mode)["_lib"]
+    f = getattr(lib, f"{system._kname}_{mode}_simulate")
+    f.restype = ctypes.c_int
+    P = lambda a: np.ascontiguousarray(a).ctypes.data_as(_dp)  # noqa: E731
+    qref = np.ascontiguousarray(q0[:2 * n])
+    f(P(y0), P(qref), P(system.params), P(w), P(tb), P(kp), P(kd), P(qh), P(system.torque_limits),
+      ctypes.c_double(dt), ctypes.c_longlong(n_steps), ctypes.c_longlong(every), ctypes.c_double(sing_tol),
+      P(b["t"]), P(b["q"]), P(b["qd"]), P(b["qdd"]), P(b["tau"]), P(b["grasp_forces"]),
+      P(b["internal_forces"]), P(b["constraint_residual"]), P(b["energy"]), P(b["power"]),
+      P(b["grasp_gap"]), P(y_final), info.ctypes.data_as(ctypes.POINTER(ctypes.c_longlong)))
+    return _trim(b, int(info[0])), [int(v) for v in info], y_final
+
+
+def _run_python(system, mode, y0, q0, w, torques, dt, n_steps, every, sing_tol):
+    n, nq, nl = system.n_arms, system.nq, len(system.links)
+    ks = system._mode_kernels(mode)
+    p = system.params
+    b = _buffers(n, nq, nl, n_steps // every + 2)
+    y, qref = y0.copy(), q0[:2 * n].copy()
+    r = status = 0
+    arm = -1
+    rigid = [m == "R" for m in mode]
+    k = 0
+    for k in range(n_steps + 1):
+        q, qd, s2 = ks["state"](y, qref, p)
+        for i in range(n):
+            if rigid[i] and (np.isnan(s2[i]) or abs(s2[i]) < sing_tol):
+                status, arm = (3 if np.isnan(s2[i]) else 2), i
+                break
+        if not status and not (np.all(np.isfinite(q)) and np.all(np.isfinite(qd))):
+            status = 1
+        if status:
+            break
+        qref = q[:2 * n].copy()
+        t = k * dt
+        tau = np.asarray(torques(t, q.copy(), qd.copy()), dtype=float).reshape(-1)
+        if tau.size != 2 * n or not np.all(np.isfinite(tau)):
+            raise StateError(f"the torques callback returned {tau!r} at t = {t}: expected {2 * n} finite values")
+        if k % every == 0 or k == n_steps:
+            o = ks["outputs"](y, qref, tau, w, p)
+            for name, val in zip(("q", "qd", "qdd", "grasp_forces", "internal_forces", "constraint_residual",
+                                  "energy", "power", "grasp_gap"), o):
+                b[name][r] = val.reshape(b[name].shape[1:])
+            b["t"][r] = t
+            b["tau"][r] = tau
+            r += 1
+        if k == n_steps:
+            break
+        y_new = ks["step"](y, tau, w, p, [dt])[0]
+        if not np.all(np.isfinite(y_new)):
+            status = 1
+            break
+        y = y_new
+    return _trim(b, r), [r, status, arm, k], y

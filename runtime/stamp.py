@@ -1,0 +1,48 @@
+"""The inputs hash that stamps generated code: spec structure, derive/ sources, tool versions.
+
+Shared by `coopdyn_derive` (which writes it) and the runtime (which, in a checkout, recomputes it
+to refuse stale kernels). Reads package versions from metadata, so it imports neither SymPy nor
+CasADi.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+from importlib import metadata
+from pathlib import Path
+
+MANIFEST_VERSION = 1
+TOOLS = ("casadi", "sympy")
+
+
+def tool_versions() -> dict:
+    out = {}
+    for t in TOOLS:
+        try:
+            out[t] = metadata.version(t)
+        except metadata.PackageNotFoundError:
+            out[t] = None
+    return out
+
+
+def derive_sources_digest(derive_dir: Path) -> list[tuple[str, str]]:
+    files = sorted(p for p in Path(derive_dir).rglob("*") if p.is_file() and p.suffix in (".py", ".c")
+                   and "__pycache__" not in p.parts)
+    return [(p.relative_to(derive_dir).as_posix(), hashlib.sha256(p.read_bytes()).hexdigest()) for p in files]
+
+
+def inputs_hash(name: str, structure: dict, modes: list[str], derive_dir: Path, versions: dict) -> str:
+    h = hashlib.sha256(json.dumps({
+        "manifest_version": MANIFEST_VERSION, "name": name, "structure": structure, "modes": sorted(modes),
+        "derive": derive_sources_digest(derive_dir), "tools": versions,
+    }, sort_keys=True).encode())
+    return h.hexdigest()[:16]
+
+
+def modes_for(n_arms: int, own_mode: str) -> list[str]:
+    """Grasp-mode variants generated: every rigid/flexible combination for up to 4 arms; beyond
+    that the file's own mode plus all-rigid and all-flexible (2^n variants would build slowly)."""
+    import itertools
+    if n_arms <= 4:
+        return ["".join(m) for m in itertools.product("RF", repeat=n_arms)]
+    return sorted({own_mode, "R" * n_arms, "F" * n_arms})
