@@ -19,7 +19,8 @@ DEFAULT_KP = 400.0   # N m / rad
 DEFAULT_KD = 40.0    # N m s / rad
 _dp = ctypes.POINTER(ctypes.c_double)
 STATUS = {1: "the state became NaN or Inf (the integration diverged)",
-          2: "a rigid arm reached an elbow singularity (|sin theta_i2| below sing_tol)",
+          2: "a rigid arm reached its elbow singularity (|sin theta_i2| below sing_tol, or the step "
+             "diverged with the arm nearly stretched or folded)",
           3: "a rigid grasp point left the reach of its arm"}
 
 
@@ -170,6 +171,9 @@ def _run_python(system, mode, y0, q0, w, torques, dt, n_steps, every, sing_tol):
         y_new = ks["step"](y, tau, w, p, [dt])[0]
         if not np.all(np.isfinite(y_new)):
             status = 1
+            near = [(abs(s2[i]), i) for i in range(n) if rigid[i] and abs(s2[i]) < 0.05]
+            if near:
+                status, arm = 2, min(near)[1]
             break
         y = y_new
     return _trim(b, r), [r, status, arm, k], y

@@ -6,7 +6,7 @@
  * Every `every` steps (and at the last one) the outputs kernel is recorded into caller-owned
  * buffers, time first: rec_X[r * size_X + j].
  * info[0] = records written, info[1] = status (0 ok, 1 non-finite state, 2 elbow singularity of a
- * rigid arm, 3 grasp point out of reach of a rigid arm), info[2] = arm index (0-based, -1 none),
+ * rigid arm (|s2| < sing_tol, or the step diverged with |s2| < 0.05), 3 grasp point out of reach of a rigid arm), info[2] = arm index (0-based, -1 none),
  * info[3] = step index at which the loop stopped.
  * ------------------------------------------------------------------------------------------- */
 #ifndef M_PI
@@ -77,10 +77,37 @@ CASADI_SYMBOL_EXPORT int @PRE@_simulate(
     for (i = 0; i < NY; ++i) {
       if (!isfinite(y_new[i])) status = 1;
     }
-    if (status) break;
+    if (status) {
+      /* An RK4 stage left the workspace or met a singularity inside the step: blame the rigid
+       * arm nearest its elbow singularity if it is near one (|s2| < 0.05). */
+      casadi_real best = 0.05;
+      for (i = 0; i < NA; ++i)
+        if (@PRE@_rigid[i] && fabs(s2[i]) < best) { best = fabs(s2[i]); bad = i; status = 2; }
+      break;
+    }
     for (i = 0; i < NY; ++i) y[i] = y_new[i];
   }
   for (i = 0; i < NY; ++i) y_final[i] = y[i];
   info[0] = r; info[1] = status; info[2] = bad; info[3] = k;
   return (int)status;
+}
+
+/* Benchmark helper: n_rep evaluations of @PRE@_rhs, each fed by the last (so none can be skipped);
+ * the state moves by at most 1e-12 per call. Returns the last ydot in ydot. */
+CASADI_SYMBOL_EXPORT void @PRE@_repeat_rhs(const casadi_real* y0, const casadi_real* tau,
+    const casadi_real* w_ext, const casadi_real* p, long long n_rep, casadi_real* ydot)
+{
+  enum { NY = 2 * @NZ@ };
+  casadi_real y[NY], w[@WORK_W@];
+  casadi_int iw[@WORK_IW@ + 1];
+  const casadi_real* arg[@WORK_ARG@];
+  casadi_real* out[@WORK_RES@];
+  long long k;
+  int i;
+  for (i = 0; i < NY; ++i) y[i] = y0[i];
+  for (k = 0; k < n_rep; ++k) {
+    arg[0] = y; arg[1] = tau; arg[2] = w_ext; arg[3] = p; out[0] = ydot;
+    @PRE@_rhs(arg, out, iw, w, 0);
+    y[NY - 1] += 1e-12 * ydot[NY - 1];
+  }
 }

@@ -1,0 +1,145 @@
+"""The `coopdyn` command. User errors print a message and exit 2, never a traceback."""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from .errors import CoopdynError, SimulationError
+
+
+def _cmd_simulate(a):
+    from .simulate import simulate
+    from .system import load_system
+    system = load_system(a.system, generated=a.generated)
+    initial = None
+    if a.twist is not None:
+        q0, _ = system.initial_state()
+        initial = system.consistent_state(q0[-3:], a.twist)
+    t0 = time.perf_counter()
+    failed = None
+    try:
+        res = simulate(system, a.duration, a.dt, grasps=a.grasps, initial=initial, wrench=a.wrench,
+                       kp=a.kp, kd=a.kd, record_every=a.every)
+    except SimulationError as e:
+        failed, res = e, e.result
+    wall = time.perf_counter() - t0
+    out = res.save(a.out)
+    print(f"{system.name} grasps {res.attrs['grasps']}: {len(res)} samples over {res.t[-1]:.3f} s "
+          f"simulated in {wall:.3f} s -> {out}")
+    print(f"  max constraint residual {res.constraint_residual.max():.2e} m, "
+          f"energy {res.energy[0]:.6g} -> {res.energy[-1]:.6g} J, "
+          f"peak |grasp force| {np.abs(res.grasp_forces).max():.4g} N")
+    if a.figure:
+        res.plot(a.figure)
+        print(f"  figure -> {a.figure}")
+    if failed:
+        print(f"error: {failed}", file=sys.stderr)
+        return 3
+    return 0
+
+
+def _cmd_info(a):
+    from .system import load_system
+    s = load_system(a.system, generated=a.generated)
+    man = s.manifest
+    info = {"system": s.name, "source": s.spec.source, "arms": s.n_arms, "grasps": s.mode(),
+            "coordinates": list(s.coordinate_names), "internal_force_links": [[i + 1, j + 1] for i, j in s.links],
+            "kernels_folder": str(s._shared["folder"]), "inputs_hash": s.inputs_hash,
+            "modes_generated": sorted(man["modes"]),
+            "kernel_instructions": {k["name"]: k["n_instructions"] for k in man["kernels"]}}
+    if a.json:
+        print(json.dumps(info, indent=1))
+    else:
+        for k, v in info.items():
+            if k == "kernel_instructions":
+                print("kernel instructions:")
+                for nm, c in v.items():
+                    print(f"  {nm:32s} {c}")
+            else:
+                print(f"{k}: {v}")
+    return 0
+
+
+def _cmd_build(a):
+    from .system import load_system
+    t0 = time.perf_counter()
+    s = load_system(a.system, generated=a.generated)
+    s.build("all" if a.all else [s.mode()])
+    print(f"built kernels of {s.name} in {time.perf_counter() - t0:.1f} s")
+    return 0
+
+
+def _cmd_generate(a):
+    try:
+        from coopdyn_derive.__main__ import main as derive_main
+        import casadi  # noqa: F401
+        import sympy  # noqa: F401
+    except ImportError as e:
+        raise CoopdynError(f"`coopdyn generate` needs the generator: pip install 'coopdyn[derive]' ({e})") from None
+    from .build import cache_dir
+    out = a.out or cache_dir() / "generated"
+    return derive_main([str(f) for f in a.systems] + ["--out", str(out)])
+
+
+def _triple(s):
+    return [float(x) for x in s]
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="coopdyn", description="Cooperative manipulation dynamics.")
+    sub = ap.add_subparsers(dest="cmd", required=True)
+
+    def common(p):
+        p.add_argument("--system", default=None,
+                       help="system file (.toml) or bundled system name (default three_arm)")
+        p.add_argument("--generated", default=None, type=Path, help="extra folder of generated kernels")
+
+    p = sub.add_parser("simulate", help="simulate a system under the built-in joint PD; write results")
+    common(p)
+    p.add_argument("--duration", type=float, default=10.0, help="s (default 10)")
+    p.add_argument("--dt", type=float, default=1e-3, help="RK4 step, s (default 1e-3)")
+    p.add_argument("--grasps", default=None, help="e.g. RFR (R rigid, F flexible); default the file's")
+    p.add_argument("--twist", type=float, nargs=3, default=None, metavar=("VX", "VY", "OMEGA"),
+                   help="initial object twist (m/s, m/s, rad/s); default at rest")
+    p.add_argument("--wrench", type=float, nargs=3, default=(0.0, 0.0, 0.0), metavar=("FX", "FY", "MZ"),
+                   help="constant external wrench on the object (N, N, N m)")
+    p.add_argument("--kp", type=float, default=400.0, help="joint PD stiffness, N m/rad (default 400)")
+    p.add_argument("--kd", type=float, default=40.0, help="joint PD damping, N m s/rad (default 40)")
+    p.add_argument("--every", type=int, default=1, help="record every k-th step (default 1)")
+    p.add_argument("--out", default="run.npz", help="result file, .npz or .mat (default run.npz)")
+    p.add_argument("--figure", default=None, help="write an overview figure (PNG) here")
+    p.set_defaults(fn=_cmd_simulate)
+
+    p = sub.add_parser("info", help="show a system's coordinates, kernels and their operation counts")
+    common(p)
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(fn=_cmd_info)
+
+    p = sub.add_parser("build", help="compile a system's kernels now (otherwise done on first use)")
+    common(p)
+    p.add_argument("--all", action="store_true", help="every grasp mode, not only the file's")
+    p.set_defaults(fn=_cmd_build)
+
+    p = sub.add_parser("generate", help="generate kernels for your own system files (needs coopdyn[derive])")
+    p.add_argument("systems", nargs="+", type=Path)
+    p.add_argument("--out", type=Path, default=None, help="folder (default the user cache, searched by load_system)")
+    p.set_defaults(fn=_cmd_generate)
+
+    a = ap.parse_args(argv)
+    try:
+        return a.fn(a)
+    except CoopdynError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())
