@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 import coopdyn
-from coopdyn import build
+from coopdyn import build, stamp
 
 _dp = ctypes.POINTER(ctypes.c_double)
 N_REP = 20000
@@ -161,7 +161,11 @@ def test_generate(benchmark, system, tmp_path_factory):
     assert r.returncode == 0, r.stderr
     folder = outs[-1] / system._kname
     man = json.loads((folder / "manifest.json").read_text())
-    assert man["inputs_hash"] == system.inputs_hash
+    # stamped with the hash the runtime recomputes from derive/ (not compared with generated/:
+    # freshness is `make check-generated`'s job, and derive/ may be edited during a run)
+    now = stamp.inputs_hash(man["system"], man["structure"], list(man["modes"]), MAIN / "derive",
+                            stamp.tool_versions())
+    assert man["inputs_hash"] == now
     assert sorted(man["modes"]) == sorted(system.manifest["modes"])
     kept = lambda d: {p.name for p in d.iterdir() if p.suffix in (".c", ".json")}  # noqa: E731
     assert kept(folder) == kept(system._shared["folder"])

@@ -1,0 +1,137 @@
+"""Generated C against the CasADi expressions it was generated from; determinism of
+`make generate`; stamps, stale-kernel refusal and the compile cache."""
+import json
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import coopdyn
+from coopdyn import build
+from coopdyn.errors import KernelError
+
+casadi = pytest.importorskip("casadi")
+from coopdyn_derive import kernels as K  # noqa: E402
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def _random_inputs(kernel, system, rng):
+    vals = []
+    q0, _ = system.initial_state()
+    for name, size in kernel.inputs:
+        if name == "p" or name == "arm_params":
+            base = system.params if name == "p" else system.params[:12]
+            v = base * (1 + rng.normal(0, 0.05, base.size))
+            if name == "p":
+                for i in range(system.n_arms):  # keep the elbow signs exact
+                    k = system.param_names.index(f"arm{i + 1}.elbow")
+                    v[k] = system.params[k]
+        elif name == "y":
+            v = np.r_[q0[-3:], rng.normal(0, 0.3, size - 3)]
+            nz = size // 2
+            v[:nz][3:] = rng.normal(0, 1, nz - 3) + 1.0
+            v[nz:] = rng.normal(0, 0.2, nz)
+        elif name in ("q",):
+            v = q0 + rng.normal(0, 0.2, size)
+        elif name == "qref":
+            v = q0[:size] + rng.normal(0, 0.2, size)
+        elif name == "dt":
+            v = np.array([1e-3])
+        else:
+            v = rng.normal(0, 1, size)
+        vals.append(np.asarray(v, dtype=float))
+    return vals
+
+
+@pytest.mark.parametrize("system_name", ["three_arm", "two_arm_bar"])
+def test_every_generated_kernel_matches_its_symbolic_expression(system_name, request):
+    system = request.getfixturevalue("three_arm" if system_name == "three_arm" else "two_arm")
+    man = system.manifest
+    n, links = system.n_arms, system.links
+    symbolic = {k.name: k.fn for k in K.common_kernels(man["system"], n, links)}
+    for mode in man["modes"]:
+        symbolic.update({k.name: k.fn for k in K.mode_kernels(man["system"], n, links, mode)})
+    compiled = dict(system._shared["common"])
+    for mode in man["modes"]:
+        mk = system._mode_kernels(mode)
+        compiled.update({f"{man['system']}_{mode}_{k}": v for k, v in mk.items() if k != "_lib"})
+    assert set(symbolic) == set(compiled) == {e["name"] for e in man["kernels"]}
+    rng = np.random.default_rng(11)
+    checked = finite = total = 0
+    for name, kern in compiled.items():
+        for _ in range(3):
+            args = _random_inputs(kern, system, rng)
+            got = kern(*args)
+            want = [np.asarray(o).ravel(order="F") for o in symbolic[name].call(args)]
+            for (oname, _), g, wv in zip(kern.outputs, got, want):
+                fin = np.isfinite(wv)
+                assert np.array_equal(fin, np.isfinite(g)), (name, oname)
+                scale = max(1.0, np.abs(wv[fin]).max()) if fin.any() else 1.0
+                assert np.abs(g[fin] - wv[fin]).max(initial=0) <= 1e-12 * scale, (name, oname)
+                finite += int(fin.sum())
+                total += fin.size
+            checked += 1
+    assert checked == 3 * len(compiled)
+    assert finite > 0.95 * total  # the random inputs exercise real values, not NaN = NaN
+
+
+def test_generation_is_deterministic_and_committed_copy_is_fresh(tmp_path):
+    """Two generations in fresh processes with different hash seeds give byte-identical trees,
+    equal to the committed generated/."""
+    outs = []
+    for seed in ("1", "12345"):
+        d = tmp_path / f"gen{seed}"
+        env = dict(os.environ, PYTHONHASHSEED=seed)
+        subprocess.run([sys.executable, "-m", "coopdyn_derive", "--out", str(d)], check=True, env=env,
+                       capture_output=True, cwd=ROOT)
+        outs.append(d)
+    files = sorted(p.relative_to(outs[0]) for p in outs[0].rglob("*") if p.is_file())
+    assert len(files) > 10
+    for f in files:
+        a = (outs[0] / f).read_bytes()
+        assert a == (outs[1] / f).read_bytes(), f
+        assert a == (ROOT / "generated" / f).read_bytes(), f"generated/{f} is stale: run make generate"
+
+
+def test_every_generated_file_carries_the_stamp(three_arm):
+    man = three_arm.manifest
+    folder = three_arm._shared["folder"]
+    for c in folder.glob("*.c"):
+        head = c.read_text()[:400]
+        assert "DO NOT EDIT" in head and f"inputs hash {man['inputs_hash']}" in head
+    for e in man["kernels"]:
+        assert e["n_instructions"] > 0 and e["inputs"] and e["outputs"]
+    assert "/work" not in json.dumps(man) and str(ROOT) not in json.dumps(man)  # no absolute paths
+
+
+def test_stale_or_foreign_kernels_are_refused(three_arm, tmp_path):
+    src = three_arm._shared["folder"]
+    dst = tmp_path / "gen" / "three_arm"
+    shutil.copytree(src, dst)
+    man = json.loads((dst / "manifest.json").read_text())
+    man["inputs_hash"] = "0" * 16
+    (dst / "manifest.json").write_text(json.dumps(man))
+    with pytest.raises(KernelError, match="stale.*make generate"):
+        build._check_fresh(dst, man)
+    # a system whose structure was never generated gets the command that fixes it
+    spec = coopdyn.load_spec(ROOT / "runtime/systems/three_arm.toml")
+    with pytest.raises(KernelError, match="coopdyn generate"):
+        build.find_manifest("no-such-structure", spec.name, tmp_path / "empty")
+
+
+def test_compile_cache_is_keyed_by_source_content(tmp_path, monkeypatch, three_arm):
+    monkeypatch.setenv("COOPDYN_CACHE_DIR", str(tmp_path / "cache"))
+    src = three_arm._shared["folder"] / "three_arm.c"
+    a = tmp_path / "three_arm.c"
+    a.write_text(src.read_text())
+    lib1 = build.compile_source(a)
+    assert lib1.is_file() and lib1.parent == tmp_path / "cache"
+    assert build.compile_source(a) == lib1  # cached
+    a.write_text(src.read_text() + "\n/* changed */\n")
+    lib2 = build.library_path(a)
+    assert lib2 != lib1 and not lib2.exists()  # new code never gets the old library's name
