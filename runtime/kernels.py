@@ -8,9 +8,8 @@ import numpy as np
 
 from .errors import KernelError, StateError
 
-_dp = ctypes.POINTER(ctypes.c_double)
-_KFUN = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.POINTER(_dp), ctypes.POINTER(_dp),
-                         ctypes.POINTER(ctypes.c_longlong), _dp, ctypes.c_int)
+_vp = ctypes.c_void_p
+_KFUN = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.POINTER(_vp), ctypes.POINTER(_vp), _vp, _vp, ctypes.c_int)
 
 
 class Kernel:
@@ -44,10 +43,11 @@ class Kernel:
     def _work(self):
         t = self._tls
         if not hasattr(t, "arg"):
-            t.arg = (_dp * max(self._sz[0], 1))()
-            t.res = (_dp * max(self._sz[1], 1))()
-            t.iw = (ctypes.c_longlong * max(self._sz[2], 1))()
+            t.arg = (_vp * max(self._sz[0], 1))()
+            t.res = (_vp * max(self._sz[1], 1))()
+            t.iw = np.zeros(max(self._sz[2], 1), dtype=np.int64)
             t.w = np.zeros(max(self._sz[3], 1))
+            t.iw_p, t.w_p = t.iw.ctypes.data, t.w.ctypes.data
         return t
 
     def __call__(self, *args):
@@ -62,11 +62,11 @@ class Kernel:
                 raise StateError(f"{self.name}: argument '{nm}' must have {size} values, got {arr.size} "
                                  f"(shape {np.shape(a)})")
             keep.append(arr)
-            t.arg[i] = arr.ctypes.data_as(_dp)
+            t.arg[i] = arr.ctypes.data
         outs = [np.empty(size) for _, size in self.outputs]
         for i, o in enumerate(outs):
-            t.res[i] = o.ctypes.data_as(_dp)
-        status = self._f(t.arg, t.res, t.iw, t.w.ctypes.data_as(_dp), 0)
+            t.res[i] = o.ctypes.data
+        status = self._f(t.arg, t.res, t.iw_p, t.w_p, 0)
         if status != 0:
             raise KernelError(f"kernel {self.name} returned status {status}")
         return outs
