@@ -24,8 +24,10 @@ INIT = '"""Generated C kernels and manifests (written by `make generate`; do not
 
 def _diff(a: Path, b: Path) -> list[str]:
     out = []
-    names = {p.relative_to(a).as_posix() for p in a.rglob("*") if p.is_file()} | \
-            {p.relative_to(b).as_posix() for p in b.rglob("*") if p.is_file()}
+    def files(root):
+        return {p.relative_to(root).as_posix() for p in root.rglob("*")
+                if p.is_file() and "__pycache__" not in p.parts}
+    names = files(a) | files(b)
     for nm in sorted(names):
         pa, pb = a / nm, b / nm
         if not pa.exists() or not pb.exists() or not filecmp.cmp(pa, pb, shallow=False):
@@ -45,22 +47,37 @@ def main(argv=None) -> int:
     except CoopdynError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
-    target = Path(tempfile.mkdtemp(prefix="coopdyn-gen-")) if args.check else args.out
+    if args.out == ROOT / "generated" and not (ROOT / "pyproject.toml").is_file():
+        print(f"error: {ROOT} is not a coopdyn checkout; pass --out DIR (or use `coopdyn generate`)",
+              file=sys.stderr)
+        return 2
+    if args.check:
+        with tempfile.TemporaryDirectory(prefix="coopdyn-gen-") as tmp:
+            return _generate_and_check(specs, Path(tmp), args.out, whole_tree=not args.systems)
+    _generate(specs, args.out)
+    return 0
+
+
+def _generate(specs, target: Path):
     target.mkdir(parents=True, exist_ok=True)
     (target / "__init__.py").write_text(INIT)
     for spec in specs:
         t0 = time.perf_counter()
         d = generate(spec, target)
         print(f"generated {d.name}/ ({len(list(d.iterdir()))} files) in {time.perf_counter() - t0:.1f} s")
-    if args.check:
-        stale = []
-        for spec in specs:
-            stale += [f"{spec.name}/{x}" for x in _diff(target / spec.name, args.out / spec.name)]
-        if stale:
-            print(f"error: {args.out} is stale: {len(stale)} file(s) differ from a fresh generation: "
-                  + ", ".join(stale) + ". Run `make generate` and commit generated/.", file=sys.stderr)
-            return 1
-        print(f"{args.out} is fresh")
+
+
+def _generate_and_check(specs, target: Path, committed: Path, whole_tree: bool) -> int:
+    _generate(specs, target)
+    if whole_tree:  # every file of the committed tree, orphans included
+        stale = _diff(target, committed)
+    else:
+        stale = [f"{spec.name}/{x}" for spec in specs for x in _diff(target / spec.name, committed / spec.name)]
+    if stale:
+        print(f"error: {committed} is stale: {len(stale)} file(s) differ from a fresh generation: "
+              + ", ".join(stale) + ". Run `make generate` and commit generated/.", file=sys.stderr)
+        return 1
+    print(f"{committed} is fresh")
     return 0
 
 

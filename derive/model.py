@@ -24,15 +24,9 @@ from dataclasses import dataclass
 import casadi as ca
 import sympy as sp
 
-from coopdyn.spec import ARM_PARAMS, GLOBAL_PARAMS, param_names
+from coopdyn.spec import ARM_PARAMS, param_names
 
 from .arm import derive_arm
-
-
-@dataclass
-class ArmKernels:
-    """CasADi functions of one arm's SymPy model: (trig(4), rates(2), arm params(12), gravity(2))."""
-    terms: ca.Function
 
 
 def sympy_arm_to_casadi() -> ca.Function:

@@ -11,6 +11,7 @@ import ctypes
 import hashlib
 import json
 import os
+import platform
 import shutil
 import subprocess
 import sys
@@ -94,9 +95,15 @@ def _check_fresh(folder: Path, man: dict):
         return
     now = stamp.inputs_hash(man["system"], man["structure"], list(man["modes"]), derive_dir, versions)
     if now != man["inputs_hash"]:
+        checkout_gen = (derive_dir.parent / "generated").resolve()
+        if checkout_gen in Path(folder).resolve().parents:
+            fix = "Run `make generate` (and commit generated/)"
+        else:
+            fix = (f"Regenerate them: `coopdyn generate {man.get('system_file', 'SYSTEM.toml')} "
+                   f"--out {Path(folder).parent}`")
         raise KernelError(
             f"generated kernels in {folder} are stale: their inputs hash is {man['inputs_hash']}, but "
-            f"derive/ and the tool versions now give {now}. Run `make generate` (and commit generated/), "
+            f"derive/, the runtime's spec layout and the tool versions now give {now}. {fix}, "
             f"or set COOPDYN_SKIP_STALE_CHECK=1 to use them anyway.")
 
 
@@ -121,7 +128,7 @@ def _cc_id(cc: str) -> str:
 def library_path(source: Path) -> Path:
     cc = _compiler()
     key = hashlib.sha256(source.read_bytes() + _cc_id(cc).encode() + " ".join(CFLAGS).encode()
-                         + sys.platform.encode()).hexdigest()[:16]
+                         + sys.platform.encode() + platform.machine().encode()).hexdigest()[:16]
     return cache_dir() / f"lib{source.stem}_{key}.so"
 
 
@@ -151,5 +158,13 @@ def load_library(source: Path) -> ctypes.CDLL:
         lib_path = compile_source(source)
         key = str(lib_path)
         if key not in _loaded:
-            _loaded[key] = ctypes.CDLL(key)
+            try:
+                _loaded[key] = ctypes.CDLL(key)
+            except OSError:
+                lib_path.unlink(missing_ok=True)  # a truncated or foreign file in the cache: rebuild once
+                lib_path = compile_source(source)
+                try:
+                    _loaded[key] = ctypes.CDLL(str(lib_path))
+                except OSError as e:
+                    raise KernelError(f"cannot load {lib_path} (compiled from {source}): {e}") from None
         return _loaded[key]

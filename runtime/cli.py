@@ -15,6 +15,11 @@ from .errors import CoopdynError, SimulationError
 def _cmd_simulate(a):
     from .simulate import simulate
     from .system import load_system
+    out_path = Path(a.out)
+    if out_path.suffix not in (".npz", ".mat", ""):
+        raise CoopdynError(f"argument '--out': expected a .npz or .mat file name, got '{a.out}'")
+    if a.figure and Path(a.figure).suffix.lower() not in (".png", ".pdf", ".svg"):
+        raise CoopdynError(f"argument '--figure': expected a .png, .pdf or .svg file name, got '{a.figure}'")
     system = load_system(a.system, generated=a.generated)
     initial = None
     if a.twist is not None:
@@ -28,14 +33,22 @@ def _cmd_simulate(a):
     except SimulationError as e:
         failed, res = e, e.result
     wall = time.perf_counter() - t0
-    out = res.save(a.out)
-    print(f"{system.name} grasps {res.attrs['grasps']}: {len(res)} samples over {res.t[-1]:.3f} s "
+    try:
+        out = res.save(a.out)
+    except OSError as e:
+        raise CoopdynError(f"cannot write the result file '{a.out}': {e}") from None
+    span = f"{res.t[-1]:.3f} s" if len(res) else "no time (stopped at the first step)"
+    print(f"{system.name} grasps {res.attrs['grasps']}: {len(res)} samples over {span} "
           f"simulated in {wall:.3f} s -> {out}")
-    print(f"  max constraint residual {res.constraint_residual.max():.2e} m, "
-          f"energy {res.energy[0]:.6g} -> {res.energy[-1]:.6g} J, "
-          f"peak |grasp force| {np.abs(res.grasp_forces).max():.4g} N")
-    if a.figure:
-        res.plot(a.figure)
+    if len(res):
+        print(f"  max constraint residual {res.constraint_residual.max():.2e} m, "
+              f"energy {res.energy[0]:.6g} -> {res.energy[-1]:.6g} J, "
+              f"peak |grasp force| {np.abs(res.grasp_forces).max():.4g} N")
+    if a.figure and len(res) > 1:
+        try:
+            res.plot(a.figure)
+        except OSError as e:
+            raise CoopdynError(f"cannot write the figure '{a.figure}': {e}") from None
         print(f"  figure -> {a.figure}")
     if failed:
         print(f"error: {failed}", file=sys.stderr)
@@ -77,17 +90,13 @@ def _cmd_build(a):
 def _cmd_generate(a):
     try:
         from coopdyn_derive.__main__ import main as derive_main
-        import casadi  # noqa: F401
+        import casadi  # noqa: F401  (fail early with the install hint)
         import sympy  # noqa: F401
     except ImportError as e:
         raise CoopdynError(f"`coopdyn generate` needs the generator: pip install 'coopdyn[derive]' ({e})") from None
     from .build import cache_dir
     out = a.out or cache_dir() / "generated"
     return derive_main([str(f) for f in a.systems] + ["--out", str(out)])
-
-
-def _triple(s):
-    return [float(x) for x in s]
 
 
 def main(argv=None) -> int:

@@ -78,7 +78,6 @@ def assemble(spec, pose=None):
     Elbow branches and angle ranges follow the file's initial joints. Raises ValueError with a
     message naming the field when the arms do not close on the object or cannot reach it.
     """
-    n = spec.n_arms
     if pose is None:
         phi = spec.initial_phi
         R = rot(phi)

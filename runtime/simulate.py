@@ -9,11 +9,13 @@ from __future__ import annotations
 
 import ctypes
 import math
+import numbers
 
 import numpy as np
 
 from .errors import SimulationError, StateError
 from .result import SimulationResult
+from .spec import SINGULAR_SIN
 
 DEFAULT_KP = 400.0   # N m / rad
 DEFAULT_KD = 40.0    # N m s / rad
@@ -35,13 +37,14 @@ def _arr(x, n, name):
 
 def simulate(system, duration: float = 10.0, dt: float = 1e-3, *, torques=None, grasps=None,
              initial=None, wrench=(0.0, 0.0, 0.0), kp=DEFAULT_KP, kd=DEFAULT_KD, tau_bias=0.0,
-             q_hold=None, record_every: int = 1, sing_tol: float = 1e-3,
+             q_hold=None, record_every: int = 1, sing_tol: float = SINGULAR_SIN, clip_torques: bool = True,
              raise_on_failure: bool = True) -> SimulationResult:
     """Simulate `system` for `duration` s with RK4 steps of `dt` s.
 
     torques: None for the built-in joint PD (kp, kd: scalars or (2n,), tau_bias (2n,), q_hold (2n,)
-        joint angles to hold, default the initial ones; torques clipped to the torque limits), or a
-        callable torques(t, q, qd) -> tau (2n,) (slow path: Python runs every step; not clipped).
+        joint angles to hold, default the initial ones), or a callable torques(t, q, qd) -> tau (2n,)
+        (slow path: Python runs every step). Torques are clipped to the system's torque limits
+        (the callback's only if clip_torques, the default).
     grasps: 'rigid'/'flexible' per arm or a string like "RFR"; None = the system file's.
     initial: (q, qd) of shape (2n+3,) each, consistent with the rigid grasps; default
         system.initial_state().
@@ -51,25 +54,27 @@ def simulate(system, duration: float = 10.0, dt: float = 1e-3, *, torques=None, 
     SimulationError carrying the partial result, or with raise_on_failure=False returns it with
     success=False.
     """
-    n, nq = system.n_arms, system.nq
+    n = system.n_arms
     mode = system.mode(grasps)
-    if not (isinstance(duration, (int, float)) and duration > 0 and math.isfinite(duration)):
+    if not (isinstance(duration, numbers.Real) and duration > 0 and math.isfinite(duration)):
         raise StateError(f"argument 'duration': expected a positive number of seconds, got {duration!r}")
-    if not (isinstance(dt, (int, float)) and 0 < dt <= duration):
+    if not (isinstance(dt, numbers.Real) and 0 < dt <= duration):
         raise StateError(f"argument 'dt': expected 0 < dt <= duration, got {dt!r}")
-    if not (isinstance(record_every, int) and record_every >= 1):
+    if not (isinstance(record_every, numbers.Integral) and record_every >= 1):
         raise StateError(f"argument 'record_every': expected an integer >= 1, got {record_every!r}")
+    duration, dt, record_every = float(duration), float(dt), int(record_every)
     n_steps = int(round(duration / dt))
     if abs(n_steps * dt - duration) > 1e-9 * max(1.0, duration):
         raise StateError(f"argument 'duration': {duration} s is not a whole number of steps of dt = {dt} s")
     q0, qd0 = system.initial_state() if initial is None else initial
-    q0, qd0 = system._check_state(q0, qd0, mode, 1e-6)
+    q0, qd0 = system.check_state(q0, qd0, mode, 1e-6)
     y0 = np.ascontiguousarray(system.to_minimal(q0, qd0, mode))
     w = _arr(wrench, 3, "wrench")
     attrs = {
         "system": system.name, "grasps": mode, "dt": dt, "duration": duration,
         "record_every": record_every, "integrator": "RK4, torques held over each step",
         "params": system.param_dict(), "inputs_hash": system.inputs_hash,
+        "spec_hash": system.spec.content_hash(),
         "coordinate_names": list(system.coordinate_names),
         "links": [[i + 1, j + 1] for i, j in system.links], "wrench": w.tolist(),
         "torque_limits": system.torque_limits.tolist(), "spec": system.spec.to_dict(),
@@ -84,21 +89,25 @@ def simulate(system, duration: float = 10.0, dt: float = 1e-3, *, torques=None, 
         sig, info, y_last = _run_compiled(system, mode, y0, q0, w, tb, kp_, kd_, qh, dt, n_steps,
                                           record_every, sing_tol)
     else:
-        attrs["controller"] = {"type": "python callback", "name": getattr(torques, "__name__", "torques")}
-        sig, info, y_last = _run_python(system, mode, y0, q0, w, torques, dt, n_steps, record_every, sing_tol)
-    nrec, status, arm, k = info
+        attrs["controller"] = {"type": "python callback", "name": getattr(torques, "__name__", "torques"),
+                               "clipped": bool(clip_torques)}
+        sig, info, y_last = _run_python(system, mode, y0, q0, w, torques, dt, n_steps, record_every, sing_tol,
+                                        clip_torques)
+    nrec, status, arm, k = info[:4]
+    cause = info[4] if len(info) > 4 else None
     res = SimulationResult(**sig, attrs=attrs)
     if status:
         t_stop = k * dt
         where = f" (arm {arm + 1})" if arm >= 0 else ""
         res.success = False
-        res.message = (f"stopped at t = {t_stop:.6g} s (step {k}){where}: {STATUS[status]}; "
+        why = STATUS[status] if status != 4 else f"the torques callback raised {cause!r}"
+        res.message = (f"stopped at t = {t_stop:.6g} s (step {k}){where}: {why}; "
                        f"{nrec} samples up to t = {res.t[-1] if nrec else 0:.6g} s kept")
         attrs["stopped_at"] = t_stop
         attrs["failed_arm"] = arm + 1 if arm >= 0 else None
         attrs["y_last"] = y_last.tolist()
         if raise_on_failure:
-            raise SimulationError(res.message, res)
+            raise SimulationError(res.message, res) from cause
     return res
 
 
@@ -120,8 +129,7 @@ def _run_compiled(system, mode, y0, q0, w, tb, kp, kd, qh, dt, n_steps, every, s
     b = _buffers(n, nq, nl, nrec)
     y_final = np.zeros_like(y0)
     info = np.zeros(4, dtype=np.int64)
-    lib = system._mode_kernels(mode)["_lib"]
-    f = getattr(lib, f"{system._kname}_{mode}_simulate")
+    f = system.c_function(mode, "simulate")
     f.restype = ctypes.c_int
     P = lambda a: np.ascontiguousarray(a).ctypes.data_as(_dp)  # noqa: E731
     qref = np.ascontiguousarray(q0[:2 * n])
@@ -133,15 +141,17 @@ def _run_compiled(system, mode, y0, q0, w, tb, kp, kd, qh, dt, n_steps, every, s
     return _trim(b, int(info[0])), [int(v) for v in info], y_final
 
 
-def _run_python(system, mode, y0, q0, w, torques, dt, n_steps, every, sing_tol):
+def _run_python(system, mode, y0, q0, w, torques, dt, n_steps, every, sing_tol, clip):
     n, nq, nl = system.n_arms, system.nq, len(system.links)
-    ks = system._mode_kernels(mode)
+    ks = system.kernels(mode)
     p = system.params
+    lim = system.torque_limits
     b = _buffers(n, nq, nl, n_steps // every + 2)
     y, qref = y0.copy(), q0[:2 * n].copy()
     r = status = 0
     arm = -1
     rigid = [m == "R" for m in mode]
+    failure = [None]
     k = 0
     for k in range(n_steps + 1):
         q, qd, s2 = ks["state"](y, qref, p)
@@ -155,9 +165,15 @@ def _run_python(system, mode, y0, q0, w, torques, dt, n_steps, every, sing_tol):
             break
         qref = q[:2 * n].copy()
         t = k * dt
-        tau = np.asarray(torques(t, q.copy(), qd.copy()), dtype=float).reshape(-1)
-        if tau.size != 2 * n or not np.all(np.isfinite(tau)):
-            raise StateError(f"the torques callback returned {tau!r} at t = {t}: expected {2 * n} finite values")
+        try:
+            tau = np.asarray(torques(t, q.copy(), qd.copy()), dtype=float).reshape(-1)
+            if tau.size != 2 * n or not np.all(np.isfinite(tau)):
+                raise StateError(f"the torques callback returned {tau!r} at t = {t}: expected {2 * n} finite values")
+        except Exception as e:  # the user's code: keep what was computed, report where it failed
+            status, failure[0] = 4, e
+            break
+        if clip:
+            tau = np.clip(tau, -lim, lim)
         if k % every == 0 or k == n_steps:
             o = ks["outputs"](y, qref, tau, w, p)
             for name, val in zip(("q", "qd", "qdd", "grasp_forces", "internal_forces", "constraint_residual",
@@ -176,4 +192,4 @@ def _run_python(system, mode, y0, q0, w, torques, dt, n_steps, every, sing_tol):
                 status, arm = 2, min(near)[1]
             break
         y = y_new
-    return _trim(b, r), [r, status, arm, k], y
+    return _trim(b, r), [r, status, arm, k, failure[0]], y

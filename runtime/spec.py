@@ -11,7 +11,7 @@ import hashlib
 import json
 import math
 import tomllib
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -19,6 +19,7 @@ import numpy as np
 from .errors import SpecError
 
 GRASP_TYPES = ("rigid", "flexible")
+SINGULAR_SIN = 1e-3  # |sin theta_i2| below this is an elbow singularity (also simulate's default)
 
 # Per-arm run-time parameters, in kernel order. Lengths in m, masses in kg, inertias in kg m^2,
 # stiffness N/m, damping N s/m. com = centre of mass of a link in that link's frame
@@ -117,9 +118,9 @@ class SystemSpec:
         """Joint angles of the file (rad), shape (2 n_arms,), before assembly."""
         return np.asarray([t for a in self.arms for t in a.initial_joints], dtype=float)
 
-    def with_grasps(self, grasps) -> "SystemSpec":
-        arms = tuple(replace(a, grasp=replace(a.grasp, type=g)) for a, g in zip(self.arms, grasps))
-        return replace(self, arms=arms)
+    def content_hash(self) -> str:
+        """Hash of the whole description (numbers included); results record it."""
+        return hashlib.sha256(json.dumps(self.to_dict() | {"source": None}, sort_keys=True).encode()).hexdigest()[:16]
 
     def to_dict(self) -> dict:
         """A JSON-able description (degrees as in the file), used in manifests and result files."""
@@ -229,6 +230,8 @@ def spec_from_dict(data: dict, source: str = "<dict>") -> SystemSpec:
         ck.add("name", "a C identifier (letters, digits, underscores)", name)
         name = "system"
     description = top.get("description", "")
+    if not isinstance(description, str):
+        ck.add("description", "a string", description)
     gravity = ck.vector(top, "gravity", "", 2, default=(0.0, 0.0)) or (0.0, 0.0)
 
     obj = ck.table(top.get("object", {}), "object", ("mass", "inertia"), ("mass", "inertia"))
@@ -254,7 +257,8 @@ def spec_from_dict(data: dict, source: str = "<dict>") -> SystemSpec:
         if "com" in a:
             c = a["com"]
             if (isinstance(c, list) and len(c) == 2 and all(isinstance(r, list) and len(r) == 2 for r in c)
-                    and all(isinstance(x, (int, float)) and not isinstance(x, bool) for r in c for x in r)):
+                    and all(isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
+                            for r in c for x in r)):
                 com = (tuple(map(float, c[0])), tuple(map(float, c[1])))
             else:
                 ck.add(f"{w}.com", "[[along, perp], [along, perp]] in m, one pair per link", c)
@@ -291,7 +295,8 @@ def spec_from_dict(data: dict, source: str = "<dict>") -> SystemSpec:
         raw_links = itf.get("links")
         if raw_links is not None:
             ok = isinstance(raw_links, list) and all(
-                isinstance(l, list) and len(l) == 2 and all(isinstance(x, int) and 1 <= x <= n for x in l)
+                isinstance(l, list) and len(l) == 2
+                and all(isinstance(x, int) and not isinstance(x, bool) and 1 <= x <= n for x in l)
                 and l[0] != l[1] for l in raw_links)
             if not ok:
                 ck.add("internal_forces.links", f"a list of [i, j] pairs of arm numbers 1..{n}", raw_links)
@@ -337,6 +342,14 @@ def _check_geometry(spec: SystemSpec, ck: _Checker):
             "internal forces are not determined by the grasp forces. Move a grasp point off the line.")
         return
     try:
-        assemble(spec)
+        _, q = assemble(spec)
     except ValueError as e:
         ck.problems.append(str(e))
+        return
+    for i, a in enumerate(spec.arms):
+        s2 = math.sin(q[2 * i + 1])
+        if abs(s2) < SINGULAR_SIN:
+            ck.problems.append(
+                f"field 'arms[{i}].initial_joints_deg': arm {i + 1} starts at its elbow singularity "
+                f"(theta_{i + 1}2 = {math.degrees(q[2 * i + 1]):.3f} deg, |sin| = {abs(s2):.1e} < {SINGULAR_SIN}): "
+                f"the arm is stretched or folded and cannot hold a rigid grasp. Move the object or the base.")

@@ -31,10 +31,16 @@ def derive_sources_digest(derive_dir: Path) -> list[tuple[str, str]]:
     return [(p.relative_to(derive_dir).as_posix(), hashlib.sha256(p.read_bytes()).hexdigest()) for p in files]
 
 
+# Runtime modules the generator imports (parameter layout, structure, this hash).
+RUNTIME_INPUTS = ("spec.py", "stamp.py")
+
+
 def inputs_hash(name: str, structure: dict, modes: list[str], derive_dir: Path, versions: dict) -> str:
+    here = Path(__file__).resolve().parent
+    runtime = [(f, hashlib.sha256((here / f).read_bytes()).hexdigest()) for f in RUNTIME_INPUTS]
     h = hashlib.sha256(json.dumps({
         "manifest_version": MANIFEST_VERSION, "name": name, "structure": structure, "modes": sorted(modes),
-        "derive": derive_sources_digest(derive_dir), "tools": versions,
+        "derive": derive_sources_digest(derive_dir), "runtime": runtime, "tools": versions,
     }, sort_keys=True).encode())
     return h.hexdigest()[:16]
 

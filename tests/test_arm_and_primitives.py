@@ -1,5 +1,7 @@
 """Symbolic H_i and C_i against an independent kinetic energy; every generated Jacobian against
 finite differences; grasp map identities."""
+import re
+
 import numpy as np
 import pytest
 
@@ -98,3 +100,44 @@ def test_tension_sign_convention(three_arm):
     f[0], f[1] = -5.0 * e12, 5.0 * e12
     t = three_arm.internal_forces(q, f)
     assert np.allclose(t, [5.0, 0.0, 0.0], atol=1e-12)
+
+
+def test_bundled_three_arm_numbers_are_the_papers(three_arm):
+    """The system file against NOTES.md, through the independent model's own parameter set."""
+    mine, paper = ref_params(three_arm), ref.three_arm_params()
+    for key in ("bases", "l", "m", "I", "com", "grasp_points", "k", "d", "gravity"):
+        assert np.array_equal(mine[key], paper[key]), key
+    assert mine["m_obj"] == paper["m_obj"] and mine["I_obj"] == paper["I_obj"]
+    assert [tuple(l) for l in mine["links"]] == [tuple(l) for l in paper["links"]]
+    assert np.array_equal(three_arm.torque_limits, np.full(6, 100.0))
+
+
+def test_arm_kernel_matches_the_sympy_expressions(three_arm):
+    """The compiled per-arm kernel against the SymPy derivation evaluated by NumPy (lambdify),
+    i.e. across the SymPy -> CasADi -> C translation."""
+    sp = pytest.importorskip("sympy")
+    from coopdyn_derive.arm import derive_arm
+    m = derive_arm()
+    names = list(m.params)
+    args = list(m.trig) + list(m.rates) + [m.params[k] for k in names] + list(m.gravity)
+    f = sp.lambdify(args, [m.ee, m.J, m.Jdq, m.H, m.C], "numpy")
+    rng = np.random.default_rng(5)
+    s = three_arm.with_params({"gravity_x": 0.7, "gravity_y": -9.81, "arm2.com2_p": 0.04})
+    P = s.param_dict()
+    for i in range(3):
+        th, thd = rng.normal(0, 1.5, 2), rng.normal(0, 1.0, 2)
+        trig = [np.cos(th[0]), np.sin(th[0]), np.cos(th.sum()), np.sin(th.sum())]
+        vals = [P[f"arm{i + 1}.{k}"] for k in names]
+        ee, J, Jdq, H, C = (np.asarray(v, dtype=float) for v in f(*trig, *thd, *vals, 0.7, -9.81))
+        t = s.arm_terms(i, th, thd)
+        assert np.allclose(t["ee"], ee.ravel(), atol=1e-13) and np.allclose(t["J"], J, atol=1e-13)
+        assert np.allclose(t["Jdq"], Jdq.ravel(), atol=1e-12) and np.allclose(t["H"], H, atol=1e-12)
+        assert np.allclose(t["C"], C.ravel(), atol=1e-11)
+
+
+def test_with_params_validates(three_arm):
+    import coopdyn
+    for bad, msg in (({"arm1.m1": -1.0}, "> 0"), ({"I_obj": 0.0}, "> 0"), ({"arm2.elbow": 0.5}, "+1 or -1"),
+                     ({"arm3.d": -2.0}, ">= 0"), ({"m_obj": float("nan")}, "finite"), ({"arm1.l1": "x"}, "number")):
+        with pytest.raises(coopdyn.StateError, match=re.escape(msg)):
+            three_arm.with_params(bad)

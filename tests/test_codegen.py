@@ -116,7 +116,7 @@ def test_stale_or_foreign_kernels_are_refused(three_arm, tmp_path):
     man = json.loads((dst / "manifest.json").read_text())
     man["inputs_hash"] = "0" * 16
     (dst / "manifest.json").write_text(json.dumps(man))
-    with pytest.raises(KernelError, match="stale.*make generate"):
+    with pytest.raises(KernelError, match="stale.*coopdyn generate three_arm.toml --out"):
         build._check_fresh(dst, man)
     # a system whose structure was never generated gets the command that fixes it
     spec = coopdyn.load_spec(ROOT / "runtime/systems/three_arm.toml")
@@ -135,3 +135,19 @@ def test_compile_cache_is_keyed_by_source_content(tmp_path, monkeypatch, three_a
     a.write_text(src.read_text() + "\n/* changed */\n")
     lib2 = build.library_path(a)
     assert lib2 != lib1 and not lib2.exists()  # new code never gets the old library's name
+
+
+def test_inputs_hash_follows_every_generator_source(tmp_path):
+    """One changed byte in derive/ or in the runtime's spec layout changes the stamp."""
+    from coopdyn import stamp
+    copy = tmp_path / "derive"
+    shutil.copytree(ROOT / "derive", copy, ignore=shutil.ignore_patterns("__pycache__"))
+    v = stamp.tool_versions()
+    args = ("three_arm", {"n_arms": 3, "links": [[0, 1], [0, 2], [1, 2]]}, ["RRR"])
+    h0 = stamp.inputs_hash(*args, copy, v)
+    assert h0 == stamp.inputs_hash(*args, ROOT / "derive", v)
+    f = copy / "model.py"
+    f.write_bytes(f.read_bytes().replace(b"ldl_solve", b"ldl_solvf", 1))
+    assert stamp.inputs_hash(*args, copy, v) != h0
+    assert stamp.inputs_hash(*args, ROOT / "derive", dict(v, casadi="0.0")) != h0
+    assert set(stamp.RUNTIME_INPUTS) == {"spec.py", "stamp.py"}

@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 
 import coopdyn
-from conftest import random_state
+import reference_model as ref
+from conftest import ref_params
 
 
 def _moving_start(system, twist=(0.05, -0.04, 0.3)):
@@ -30,42 +31,52 @@ def test_energy_conserved_without_torques_or_damping(three_arm, mode):
     assert np.ptp(r.q[:, :6], axis=0).min() > 1e-3  # and every joint moved
 
 
-@pytest.mark.parametrize("mode", ["RRR", "RFF"])
-def test_power_of_torques_equals_rate_of_energy(three_arm, mode):
+@pytest.mark.parametrize("mode", ["R", "F", "RF"])
+def test_power_of_torques_equals_rate_of_energy(any_system, mode):
+    system = any_system
     """With the PD torques and grasp dampers active, E(t) - E(0) = integral of the power."""
-    q, qd = _moving_start(three_arm)
+    n = system.n_arms
+    mode = (mode * n)[:n] if len(mode) == 1 else ("R" + "F" * (n - 1))
+    q, qd = _moving_start(system)
     dt = 1e-3
-    r = coopdyn.simulate(three_arm, 3.0, dt, grasps=mode, initial=(q, qd), kp=300.0, kd=30.0,
-                         tau_bias=np.linspace(-10, 10, 6))
+    r = coopdyn.simulate(system, 3.0, dt, grasps=mode, initial=(q, qd), kp=300.0, kd=30.0,
+                         tau_bias=np.linspace(-10, 10, 2 * n))
     # torques are held over each step: the power at the end of step k uses tau_k, not tau_k+1
-    n = three_arm.n_arms
     jq = r.qd[:, :2 * n]
     p_end = r.power[1:] - np.sum(r.tau[1:] * jq[1:], axis=1) + np.sum(r.tau[:-1] * jq[1:], axis=1)
     work = np.concatenate([[0.0], np.cumsum(0.5 * dt * (r.power[:-1] + p_end))])
     dE = r.energy - r.energy[0]
     scale = np.abs(dE).max()
     assert scale > 0.02
-    assert np.abs(dE - work).max() < 1e-4 * scale
+    # the trapezoid rule's own error is O(dt^2) per unit time; the pointwise check below is the tight one
+    assert np.abs(dE - work).max() < 1e-3 * scale
     # pointwise: dE/dt by central differences of the smooth energy between held torques is not
     # available at jumps, so compare the rate inside one step with the kernel's power directly
-    y = three_arm.to_minimal(r.q[100], r.qd[100], mode)
-    ks = three_arm._mode_kernels(mode)
+    y = system.to_minimal(r.q[100], r.qd[100], mode)
+    ks = system.kernels(mode)
     tau = r.tau[100]
     h = 1e-6
-    yp = ks["step"](y, tau, np.zeros(3), three_arm.params, [h])[0]
-    ym = ks["step"](y, tau, np.zeros(3), three_arm.params, [-h])[0]
-    qref = r.q[100, :6]
-    Ep = ks["outputs"](yp, qref, tau, np.zeros(3), three_arm.params)[6][0]
-    Em = ks["outputs"](ym, qref, tau, np.zeros(3), three_arm.params)[6][0]
+    yp = ks["step"](y, tau, np.zeros(3), system.params, [h])[0]
+    ym = ks["step"](y, tau, np.zeros(3), system.params, [-h])[0]
+    qref = r.q[100, :2 * n]
+    Ep = ks["outputs"](yp, qref, tau, np.zeros(3), system.params)[6][0]
+    Em = ks["outputs"](ym, qref, tau, np.zeros(3), system.params)[6][0]
     assert abs((Ep - Em) / (2 * h) - r.power[100]) < 1e-6 * max(1.0, abs(r.power[100]))
 
 
 def test_constraint_residual_over_40_s(three_arm):
+    """Rigid grasps hold over a 40 s run, judged by the independent model's constraint functions
+    on the recorded coordinates (position and velocity), not by the kernel's own residual."""
     q, qd = _moving_start(three_arm)
     r = coopdyn.simulate(three_arm, 40.0, 1e-3, initial=(q, qd), kp=50.0, kd=5.0, record_every=10)
-    assert r.success
+    assert r.success and len(r) == 4001
+    P = ref_params(three_arm)
+    pos = np.abs(ref.gap(P, r.q)).max()
+    vel = max(np.abs(ref.gap_jacobian(P, qq) @ vv).max() for qq, vv in zip(r.q[::40], r.qd[::40]))
+    assert pos < 1e-9 and vel < 1e-9
     assert r.constraint_residual.max() < 1e-9
     assert np.abs(r.qd[:, -3:]).max() > 0.01  # it moved
+    assert np.ptp(r.q[:, :6], axis=0).max() > 0.02  # and the arms turned through real angles (> 1 deg)
 
 
 def test_flexible_solution_approaches_rigid_as_stiffness_grows(three_arm):

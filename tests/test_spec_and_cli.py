@@ -133,3 +133,17 @@ def test_cli_simulation_failure_keeps_partial_result(tmp_path):
     assert r.returncode == 3 and "Traceback" not in r.stderr and "arm 3" in r.stderr
     res = coopdyn.SimulationResult.load(tmp_path / "partial.npz")
     assert not res.success and len(res) > 100
+
+
+def test_non_finite_com_and_starting_at_a_singularity_are_refused():
+    d = base()
+    d["arms"][1]["com"] = [[0.5, float("nan")], [0.5, 0.0]]
+    assert any("arms[1].com" in p for p in problems(d))
+    d = base()  # arm 3's base moved so that it holds its grasp point stretched out straight
+    x, y, phi = 0.25864, 0.94854, np.radians(5.0)
+    s3 = np.array([x - 0.2 * np.sin(phi), y + 0.2 * np.cos(phi)])
+    d["initial"]["position"] = [x, y]
+    d["arms"][2]["base"] = [float(s3[0]), float(s3[1] + 2.0)]
+    d["arms"][2]["initial_joints_deg"] = [-90.0, 0.0]
+    ps = problems(d)
+    assert any("arms[2].initial_joints_deg" in p and "singularity" in p for p in ps), ps
