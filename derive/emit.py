@@ -19,7 +19,9 @@ import casadi as ca
 from coopdyn import stamp
 from coopdyn.spec import SystemSpec, param_names
 
+from . import control as C
 from . import kernels as K
+from .task import PATH_PARAMS, WALL_PARAMS
 
 DERIVE_DIR = Path(__file__).resolve().parent
 
@@ -77,25 +79,41 @@ def generate(spec: SystemSpec, out_root: Path) -> Path:
     (tmp / fname).write_text(_stamp(h, f"Common kernels of system '{spec.name}'.") + _codegen(common, fname))
     entries += [_kernel_entry(k, fname) for k in common]
 
+    ctrl = K.control_kernels(spec.name, n, links)
+    ctrl_file = f"{spec.name}_control.c"
+    (tmp / ctrl_file).write_text(_stamp(h, f"Task environment and controllers of system '{spec.name}'.")
+                                 + _codegen(ctrl, ctrl_file))
+    entries += [_kernel_entry(k, ctrl_file) for k in ctrl]
+    layout = K.record_layout(n, len(links))
+    n_plant = sum(sz for nm, sz in layout[:len(K.RECORD_PLANT)])
+
     template = (DERIVE_DIR / "templates" / "loop.c").read_text()
+    ctemplate = (DERIVE_DIR / "templates" / "control_loop.c").read_text()
     modes = {}
     for mode in modes_for(spec):
-        ks = K.mode_kernels(spec.name, n, links, mode)
+        ks = K.mode_kernels(spec.name, n, links, mode) + K.contact_mode_kernels(spec.name, n, links, mode)
         pre = f"{spec.name}_{mode}"
         fname = f"{pre}.c"
-        work = {key: max(getattr(k.fn, f"sz_{key}")() for k in ks) for key in ("arg", "res", "iw", "w")}
-        loop = template
-        for key, val in {"@PRE@": pre, "@NA@": n, "@NQ@": 2 * n + 3, "@NZ@": K.nz_of(mode),
-                         "@NL@": len(links), "@NP@": len(param_names(n)),
-                         "@RIGID@": ", ".join("1" if m == "R" else "0" for m in mode),
-                         "@WORK_W@": max(work["w"], 1), "@WORK_IW@": work["iw"],
-                         "@WORK_ARG@": max(work["arg"], 5), "@WORK_RES@": max(work["res"], 9)}.items():
-            loop = loop.replace(key, str(val))
+        work = {key: max(getattr(k.fn, f"sz_{key}")() for k in ks + ctrl) for key in ("arg", "res", "iw", "w")}
+        subs = {"@PRE@": pre, "@SYS@": spec.name, "@NA@": n, "@NQ@": 2 * n + 3, "@NZ@": K.nz_of(mode),
+                "@NL@": len(links), "@NP@": len(param_names(n)),
+                "@RIGID@": ", ".join("1" if m == "R" else "0" for m in mode),
+                "@NREC@": sum(sz for _, sz in layout), "@NPLANT@": n_plant,
+                "@WORK_W@": max(work["w"], 1), "@WORK_IW@": work["iw"],
+                "@WORK_ARG@": max(work["arg"], 9), "@WORK_RES@": max(work["res"], 9)}
+        protos = "".join(f"int {k.name}(const casadi_real** arg, casadi_real** res, casadi_int* iw, "
+                         f"casadi_real* w, int mem);\n" for k in ctrl)
+        loops = template + "\n/* Kernels of " + ctrl_file + " (compiled into the same library). */\n" + protos
+        for law in C.CONTROLLERS:
+            loops += ctemplate.replace("@LAW@", law)
+        for key, val in subs.items():
+            loops = loops.replace(key, str(val))
         (tmp / fname).write_text(_stamp(h, f"Kernels of system '{spec.name}', grasps {mode}.")
-                                 + _codegen(ks, fname) + "\n" + loop)
+                                 + _codegen(ks, fname) + "\n" + loops)
         entries += [_kernel_entry(k, fname) for k in ks]
-        modes[mode] = {"file": fname, "nz": K.nz_of(mode), "flexible_arms": K.flex_arms(mode),
-                       "simulate": f"{pre}_simulate"}
+        modes[mode] = {"file": fname, "sources": [fname, ctrl_file], "nz": K.nz_of(mode),
+                       "flexible_arms": K.flex_arms(mode), "simulate": f"{pre}_simulate",
+                       "run": {law: f"{pre}_{law}_run" for law in C.CONTROLLERS}}
 
     manifest = {
         "manifest_version": stamp.MANIFEST_VERSION,
@@ -106,6 +124,11 @@ def generate(spec: SystemSpec, out_root: Path) -> Path:
         "system_file": Path(spec.source).name,
         "param_names": list(param_names(n)),
         "coordinate_names": coordinate_names(n),
+        "controllers": list(C.CONTROLLERS),
+        "ctrl_param_names": list(C.ctrl_param_names(len(links))),
+        "path_param_names": list(PATH_PARAMS),
+        "wall_param_names": list(WALL_PARAMS),
+        "record_layout": [[nm, sz] for nm, sz in layout],
         "modes": modes,
         "kernels": entries,
         "tools": stamp.tool_versions(),

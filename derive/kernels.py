@@ -209,3 +209,106 @@ def mode_kernels(sys_name, n, links, mode):
         f"({len(links)}), rigid-grasp residual (max over rigid arms of |FK(q_i) - s_i|, m), energy (J), "
         f"power of torques, wrench and dampers (W), |p_i - s_i| per arm ({n})."))
     return ks
+
+
+# ---------------------------------------------------------------------------------------------
+# Controlled runs (issue 3): task environment, controllers, contact-aware step and record.
+
+def control_kernels(sys_name, n, links):
+    from . import control as C
+    from .task import PATH_PARAMS, WALL_PARAMS, path_expressions, wall_wrench
+    P = M.Params(n)
+    nq, nl = 2 * n + 3, len(links)
+    ks = []
+    t = ca.SX.sym("t")
+    pp, wp = ca.SX.sym("pp", len(PATH_PARAMS)), ca.SX.sym("wp", len(WALL_PARAMS))
+    pose, vel, acc = path_expressions(t, pp)
+    ks.append(Kernel(f"{sys_name}_path", _finish(f"{sys_name}_path", [t, pp], [pose, vel, acc],
+                                                 ["t", "path"], ["pose", "vel", "acc"]),
+                     "Desired object pose, velocity, acceleration (3 each) on the S path at time t."))
+    x, v = ca.SX.sym("pose", 3), ca.SX.sym("twist", 3)
+    F, wr, pc, delta = wall_wrench(x, v, wp)
+    ks.append(Kernel(f"{sys_name}_wall", _finish(f"{sys_name}_wall", [x, v, wp], [F, wr, pc, delta],
+                                                 ["pose", "twist", "wall"], ["force", "wrench", "point", "depth"]),
+                     "Penalty wall: its force on the object (2), that force as a wrench at the centre of mass "
+                     "(3), the world contact point (2), the penetration (1, m, > 0 in contact)."))
+    q, qd = ca.SX.sym("q", nq), ca.SX.sym("qd", nq)
+    Fc, fm, ti = ca.SX.sym("F_c", 3), ca.SX.sym("f_meas", 2 * n), ca.SX.sym("t_int", nl)
+    cp = ca.SX.sym("cp", len(C.ctrl_param_names(nl)))
+    for law in C.CONTROLLERS:
+        o = C.controller(law, P, links, t, q, qd, Fc, fm, ti, cp, pp)
+        outs = ["tau", "t_cmd", "t_des", "t_meas", "t_err", "F_cmd", "pose_des", "ee_des"]
+        ks.append(Kernel(f"{sys_name}_{law}", _finish(
+            f"{sys_name}_{law}", [t, q, qd, Fc, fm, ti, P.p, cp, pp], [o[k] for k in outs],
+            ["t", "q", "qd", "F_c", "f_meas", "t_int", "p", "ctrl", "path"], outs),
+            f"{law.upper()} law (docs/controllers.md): commanded torques ({2 * n}) from measured q, qd "
+            f"({nq}), contact wrench F_c (3), grasp forces f_meas ({2 * n}) and the tension-error "
+            f"integral t_int ({nl}); also t_cmd, t_des, t_meas, t_err ({nl}), commanded grasp forces "
+            f"({2 * n}), desired pose (3) and end-effector positions ({2 * n})."))
+    return ks
+
+
+RECORD_PLANT = (("q", "nq"), ("qd", "nq"), ("f_grasp", "2n"), ("internal", "nl"), ("energy", "1"),
+                ("constraint_residual", "1"), ("ee_pos", "2n"), ("f_contact", "2"), ("contact_point", "2"),
+                ("penetration", "1"))
+RECORD_CTRL = (("pose_des", "3"), ("ee_pos_des", "2n"), ("internal_des", "nl"), ("tau_cmd", "2n"),
+               ("tau", "2n"), ("saturated", "2n"))
+
+
+def record_layout(n, nl):
+    size = {"nq": 2 * n + 3, "2n": 2 * n, "nl": nl, "1": 1, "2": 2, "3": 3}
+    return [(name, size[s]) for name, s in RECORD_PLANT + RECORD_CTRL]
+
+
+def contact_mode_kernels(sys_name, n, links, mode):
+    from .task import WALL_PARAMS, wall_wrench
+    P = M.Params(n)
+    nz = nz_of(mode)
+    pre = f"{sys_name}_{mode}"
+    y = ca.SX.sym("y", 2 * nz)
+    tau, w = ca.SX.sym("tau", 2 * n), ca.SX.sym("w", 3)
+    wp = ca.SX.sym("wp", len(WALL_PARAMS))
+    ks = []
+
+    def rhs_of(yy):
+        obj, arms, _, _ = _minimal_state(P, mode, yy)
+        _, wr, _, _ = wall_wrench(ca.vertcat(obj.x, obj.y, obj.phi), obj.twist, wp)
+        dyn = M.dynamics(P, mode, obj, arms, tau, w + wr)
+        return ca.vertcat(yy[nz:], _zdd(mode, dyn))
+
+    crhs = ca.Function("crhs", [y, tau, w, P.p, wp], [rhs_of(y)])
+    dt = ca.SX.sym("dt")
+    k1 = crhs(y, tau, w, P.p, wp)
+    k2 = crhs(y + dt / 2 * k1, tau, w, P.p, wp)
+    k3 = crhs(y + dt / 2 * k2, tau, w, P.p, wp)
+    k4 = crhs(y + dt * k3, tau, w, P.p, wp)
+    ks.append(Kernel(f"{pre}_cstep", _finish(f"{pre}_cstep", [y, tau, w, P.p, wp, dt],
+                                             [y + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)],
+                                             ["y", "tau", "w", "p", "wall", "dt"], ["y_next"]),
+                     "RK4 step with the wall force inside every stage; tau and w held."))
+
+    qref = ca.SX.sym("qref", 2 * n)
+    obj, arms, elbow, angles = _minimal_state(P, mode, y)
+    F, wr, pc, delta = wall_wrench(ca.vertcat(obj.x, obj.y, obj.phi), obj.twist, wp)
+    dyn = M.dynamics(P, mode, obj, arms, tau, w + wr)
+    ang = M.stack([_wrap_near(angles[i][j], qref[2 * i + j]) if mode[i] == "R" else angles[i][j]
+                   for i in range(n) for j in range(2)])
+    f = M.stack(dyn["f"])
+    Eb = M.internal_map(P, obj, links)[2]
+    E, _ = M.energy_power(P, mode, obj, arms, tau, w + wr)
+    res = ca.SX(0)
+    for i in range(n):
+        if mode[i] == "R":
+            tr = M.trig_of_angles(ang[2 * i], ang[2 * i + 1])
+            ee = ca.vertcat(P.arm(i, "base_x") + P.arm(i, "l1") * tr[0] + P.arm(i, "l2") * tr[2],
+                            P.arm(i, "base_y") + P.arm(i, "l1") * tr[1] + P.arm(i, "l2") * tr[3])
+            gap = ee - obj.s_pt[i]
+            res = ca.fmax(res, ca.sqrt(ca.dot(gap, gap)))
+    row = [ca.vertcat(ang, y[0:3]), ca.vertcat(*[a.qd for a in arms], y[nz:nz + 3]), f, Eb @ f, E, res,
+           ca.vertcat(*[a.ee for a in arms]), F, pc, delta]
+    ks.append(Kernel(f"{pre}_crecord", _finish(
+        f"{pre}_crecord", [y, qref, tau, w, P.p, wp], [ca.vertcat(*row)],
+        ["y", "qref", "tau", "w", "p", "wall"], ["row"]),
+        "The plant part of a controlled run's record row: " + ", ".join(nm for nm, _ in RECORD_PLANT)
+        + " (sizes in the manifest's record layout); grasp forces with the wall in the dynamics."))
+    return ks

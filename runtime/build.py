@@ -23,7 +23,7 @@ from pathlib import Path
 from . import stamp
 from .errors import KernelError
 
-CFLAGS = ("-O2", "-fPIC", "-shared", "-std=c99", "-D_DEFAULT_SOURCE", "-fno-fast-math")
+CFLAGS = ("-O2", "-fPIC", "-std=c99", "-D_DEFAULT_SOURCE", "-fno-fast-math")
 _lock = threading.Lock()
 _loaded: dict[str, ctypes.CDLL] = {}
 _cc_ident: dict[str, str] = {}
@@ -125,35 +125,69 @@ def _cc_id(cc: str) -> str:
     return _cc_ident[cc]
 
 
-def library_path(source: Path) -> Path:
+def _key(data: bytes) -> str:
     cc = _compiler()
-    key = hashlib.sha256(source.read_bytes() + _cc_id(cc).encode() + " ".join(CFLAGS).encode()
-                         + sys.platform.encode() + platform.machine().encode()).hexdigest()[:16]
-    return cache_dir() / f"lib{source.stem}_{key}.so"
+    return hashlib.sha256(data + _cc_id(cc).encode() + " ".join(CFLAGS).encode()
+                          + sys.platform.encode() + platform.machine().encode()).hexdigest()[:16]
 
 
-def compile_source(source: Path) -> Path:
-    """Compile one generated C file into the cache (if not there yet); return the library path."""
-    lib = library_path(source)
-    if lib.is_file():
-        return lib
-    lib.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=lib.stem + ".", suffix=".tmp.so", dir=lib.parent)
-    os.close(fd)
-    cmd = [_compiler(), *CFLAGS, "-o", tmp, str(source), "-lm"]
+def _sources(source) -> list[Path]:
+    return [Path(s) for s in source] if isinstance(source, (list, tuple)) else [Path(source)]
+
+
+def library_path(source) -> Path:
+    """Cache path of the library built from one C file or a list of them (content-keyed)."""
+    srcs = _sources(source)
+    key = _key(b"".join(hashlib.sha256(s.read_bytes()).digest() for s in srcs))
+    return cache_dir() / f"lib{srcs[0].stem}_{key}.so"
+
+
+def _run(cmd, what):
     try:
         r = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
     except subprocess.TimeoutExpired:
-        os.unlink(tmp)
-        raise KernelError(f"compiling {source} took over 600 s: {' '.join(cmd)}") from None
+        raise KernelError(f"{what} took over 600 s: {' '.join(cmd)}") from None
     if r.returncode != 0:
-        os.unlink(tmp)
-        raise KernelError(f"compiling {source} failed (exit {r.returncode}):\n  {' '.join(cmd)}\n{r.stderr[-4000:]}")
-    os.replace(tmp, lib)  # atomic: a concurrent process sees the old name or the whole new file
+        raise KernelError(f"{what} failed (exit {r.returncode}):\n  {' '.join(cmd)}\n{r.stderr[-4000:]}")
+
+
+def _object(source: Path) -> Path:
+    """Compile one C file to an object file in the cache (shared by every library that uses it)."""
+    obj = cache_dir() / f"{source.stem}_{_key(source.read_bytes())}.o"
+    if obj.is_file():
+        return obj
+    obj.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=obj.stem + ".", suffix=".tmp.o", dir=obj.parent)
+    os.close(fd)
+    try:
+        _run([_compiler(), *CFLAGS, "-c", "-o", tmp,
+              str(source)], f"compiling {source}")
+        os.replace(tmp, obj)  # atomic: a concurrent process sees no file or the whole file
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+    return obj
+
+
+def compile_source(source) -> Path:
+    """Compile one generated C file, or several into one library, into the cache (if not there
+    yet); return the library path."""
+    lib = library_path(source)
+    if lib.is_file():
+        return lib
+    objs = [_object(s) for s in _sources(source)]
+    fd, tmp = tempfile.mkstemp(prefix=lib.stem + ".", suffix=".tmp.so", dir=lib.parent)
+    os.close(fd)
+    try:
+        _run([_compiler(), "-shared", "-o", tmp, *map(str, objs), "-lm"], f"linking {lib.name}")
+        os.replace(tmp, lib)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
     return lib
 
 
-def load_library(source: Path) -> ctypes.CDLL:
+def load_library(source) -> ctypes.CDLL:
     with _lock:
         lib_path = compile_source(source)
         key = str(lib_path)
@@ -166,5 +200,5 @@ def load_library(source: Path) -> ctypes.CDLL:
                 try:
                     _loaded[key] = ctypes.CDLL(str(lib_path))
                 except OSError as e:
-                    raise KernelError(f"cannot load {lib_path} (compiled from {source}): {e}") from None
+                    raise KernelError(f"cannot load {lib_path} (compiled from {_sources(source)}): {e}") from None
         return _loaded[key]

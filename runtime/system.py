@@ -171,17 +171,22 @@ class System:
             if mode not in man["modes"]:
                 raise KernelError(f"grasps {mode} were not generated for system '{self.name}' "
                                   f"(generated: {', '.join(sorted(man['modes']))})")
-            fname = man["modes"][mode]["file"]
-            lib = build.load_library(self._shared["folder"] / fname)
-            ks = bind(lib, [e for e in man["kernels"] if e["file"] == fname])
-            mk[mode] = {k.split("_")[-1]: v for k, v in ks.items()} | {"_lib": lib}
+            files = man["modes"][mode]["sources"]
+            lib = build.load_library([self._shared["folder"] / f for f in files])
+            ks = bind(lib, [e for e in man["kernels"] if e["file"] in files])
+            pre = f"{self._kname}_{mode}_"
+            mk[mode] = {k[len(pre):] if k.startswith(pre) else k[len(self._kname) + 1:]: v
+                        for k, v in ks.items()} | {"_lib": lib}
         return mk[mode]
 
     def build(self, modes="all", threads=2) -> "System":
         """Compile the kernels of `modes` ("all" or a list of mode strings) now, in parallel."""
         modes = sorted(self.manifest["modes"]) if modes == "all" else list(modes)
-        sources = [self._shared["folder"] / self.manifest["modes"][m]["file"] for m in modes]
+        folder = self._shared["folder"]
+        sources = [[folder / f for f in self.manifest["modes"][m]["sources"]] for m in modes]
+        shared = sorted({str(f) for s in sources for f in s[1:]})
         with ThreadPoolExecutor(max_workers=threads) as ex:
+            list(ex.map(build._object, [Path(f) for f in shared]))  # common parts first, once
             list(ex.map(build.compile_source, sources))
         for m in modes:
             self._mode_kernels(m)

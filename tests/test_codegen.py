@@ -42,6 +42,14 @@ def _random_inputs(kernel, system, rng):
             v = q0[:size] + rng.normal(0, 0.2, size)
         elif name == "dt":
             v = np.array([1e-3])
+        elif name == "t":
+            v = rng.uniform(0, 30, 1)
+        elif name == "path":  # x0, y0, phi0, L, A, t0, T
+            v = np.r_[q0[-3:], 0.3, 0.2, 1.0, 25.0] + rng.normal(0, 0.01, 7)
+        elif name == "wall":  # normal, point, contact point, K, D
+            v = np.r_[1.0, 0.0, q0[-3] + 0.1, 0.0, -0.2, 0.0, 1e5, 5e3] + rng.normal(0, 0.01, 8)
+        elif name == "ctrl":
+            v = np.abs(rng.normal(1, 0.3, size)) * np.r_[10, 600, 3000, 0.4, 0.5, 0.1, 5, np.ones(size - 7)]
         else:
             v = rng.normal(0, 1, size)
         vals.append(np.asarray(v, dtype=float))
@@ -53,13 +61,15 @@ def test_every_generated_kernel_matches_its_symbolic_expression(system_name, req
     system = request.getfixturevalue("three_arm" if system_name == "three_arm" else "two_arm")
     man = system.manifest
     n, links = system.n_arms, system.links
-    symbolic = {k.name: k.fn for k in K.common_kernels(man["system"], n, links)}
+    symbolic = {k.name: k.fn for k in K.common_kernels(man["system"], n, links)
+                + K.control_kernels(man["system"], n, links)}
     for mode in man["modes"]:
-        symbolic.update({k.name: k.fn for k in K.mode_kernels(man["system"], n, links, mode)})
+        symbolic.update({k.name: k.fn for k in K.mode_kernels(man["system"], n, links, mode)
+                         + K.contact_mode_kernels(man["system"], n, links, mode)})
     compiled = dict(system._shared["common"])
     for mode in man["modes"]:
         mk = system._mode_kernels(mode)
-        compiled.update({f"{man['system']}_{mode}_{k}": v for k, v in mk.items() if k != "_lib"})
+        compiled.update({v.name: v for k, v in mk.items() if k != "_lib"})
     assert set(symbolic) == set(compiled) == {e["name"] for e in man["kernels"]}
     rng = np.random.default_rng(11)
     checked = finite = total = 0

@@ -1,0 +1,107 @@
+
+/* ---------------------------------------------------------------------------------------------
+ * Controlled run of @PRE@ with the @LAW@ law (template derive/templates/control_loop.c).
+ * Plant: RK4 steps of dt with the wall force inside every stage. Controller: sampled every n_sub
+ * steps (zero-order hold), torques saturated at +-tau_max after the law. At each control sample it
+ * measures q, qd, the wall's wrench on the object and, if measure_forces, the grasp forces under
+ * the torques still applied (a force sensor's reading just before the update); the tension-error
+ * integral advances by the control period.
+ * Every `every` steps (and at the last) one record row of @NREC@ values goes to rec + r * @NREC@
+ * (layout: manifest "record_layout") and the time to rec_t[r].
+ * sat_time (2n): seconds each joint spent saturated. info as in @PRE@_simulate.
+ * ------------------------------------------------------------------------------------------- */
+CASADI_SYMBOL_EXPORT int @PRE@_@LAW@_run(
+    const casadi_real* y0, const casadi_real* qref0, const casadi_real* p, const casadi_real* cp,
+    const casadi_real* pp, const casadi_real* wp, const casadi_real* w_ext, const casadi_real* tau_max,
+    casadi_real dt, long long n_steps, long long n_sub, long long every, casadi_real sing_tol,
+    long long measure_forces, casadi_real* rec_t, casadi_real* rec, casadi_real* sat_time,
+    casadi_real* y_final, long long* info)
+{
+  enum { NA = @NA@, NQ = @NQ@, NY = 2 * @NZ@, NL = @NL@, NREC = @NREC@, NPLANT = @NPLANT@ };
+  casadi_real y[NY], y_new[NY], qref[2 * NA], q[NQ], qd[NQ], s2[NA], tau[2 * NA], tau_cmd[2 * NA];
+  casadi_real sat[2 * NA], plant[NPLANT], wall_f[2], wall_w[3], wall_p[2], wall_d, f_meas[2 * NA];
+  casadi_real t_int[NL], t_cmd[NL], t_des[NL], t_meas[NL], t_err[NL], F_cmd[2 * NA], pose_des[3];
+  casadi_real ee_des[2 * NA], dt_v = dt, t_ctrl = dt * (casadi_real)n_sub;
+  casadi_real w[@WORK_W@];
+  casadi_int iw[@WORK_IW@ + 1];
+  const casadi_real* arg[@WORK_ARG@];
+  casadi_real* out[@WORK_RES@];
+  long long k, r = 0, status = 0, bad = -1;
+  int i;
+  for (i = 0; i < NY; ++i) y[i] = y0[i];
+  for (i = 0; i < 2 * NA; ++i) { qref[i] = qref0[i]; tau[i] = 0; tau_cmd[i] = 0; sat[i] = 0; sat_time[i] = 0; }
+  for (i = 0; i < NL; ++i) t_int[i] = 0;
+  for (k = 0; ; ++k) {
+    casadi_real t = (casadi_real)k * dt;
+    arg[0] = y; arg[1] = qref; arg[2] = p;
+    out[0] = q; out[1] = qd; out[2] = s2;
+    @PRE@_state(arg, out, iw, w, 0);
+    for (i = 0; i < NA && !status; ++i) {
+      if (@PRE@_rigid[i]) {
+        if (s2[i] != s2[i]) { status = 3; bad = i; }
+        else if (fabs(s2[i]) < sing_tol) { status = 2; bad = i; }
+      }
+    }
+    for (i = 0; i < NQ && !status; ++i)
+      if (!isfinite(q[i]) || !isfinite(qd[i])) status = 1;
+    if (status) break;
+    for (i = 0; i < 2 * NA; ++i) qref[i] = q[i];
+    if (k % n_sub == 0) {
+      arg[0] = q + 2 * NA; arg[1] = qd + 2 * NA; arg[2] = wp;
+      out[0] = wall_f; out[1] = wall_w; out[2] = wall_p; out[3] = &wall_d;
+      @SYS@_wall(arg, out, iw, w, 0);
+      if (measure_forces) {
+        arg[0] = y; arg[1] = qref; arg[2] = tau; arg[3] = w_ext; arg[4] = p; arg[5] = wp;
+        out[0] = plant;
+        @PRE@_crecord(arg, out, iw, w, 0);
+        for (i = 0; i < 2 * NA; ++i) f_meas[i] = plant[2 * NQ + i];
+      } else {
+        for (i = 0; i < 2 * NA; ++i) f_meas[i] = 0;
+      }
+      arg[0] = &t; arg[1] = q; arg[2] = qd; arg[3] = wall_w; arg[4] = f_meas; arg[5] = t_int;
+      arg[6] = p; arg[7] = cp; arg[8] = pp;
+      out[0] = tau_cmd; out[1] = t_cmd; out[2] = t_des; out[3] = t_meas; out[4] = t_err;
+      out[5] = F_cmd; out[6] = pose_des; out[7] = ee_des;
+      @SYS@_@LAW@(arg, out, iw, w, 0);
+      for (i = 0; i < 2 * NA; ++i) {
+        casadi_real c = tau_cmd[i];
+        sat[i] = (c > tau_max[i] || c < -tau_max[i]) ? 1.0 : 0.0;
+        tau[i] = c > tau_max[i] ? tau_max[i] : (c < -tau_max[i] ? -tau_max[i] : c);
+      }
+      for (i = 0; i < 2 * NA; ++i) if (!isfinite(tau[i])) status = 1;
+      if (status) break;
+      if (measure_forces) for (i = 0; i < NL; ++i) t_int[i] += t_err[i] * t_ctrl;
+    }
+    if (k % every == 0 || k == n_steps) {
+      casadi_real* row = rec + r * NREC;
+      arg[0] = y; arg[1] = qref; arg[2] = tau; arg[3] = w_ext; arg[4] = p; arg[5] = wp;
+      out[0] = row;
+      @PRE@_crecord(arg, out, iw, w, 0);
+      row += NPLANT;
+      for (i = 0; i < 3; ++i) *row++ = pose_des[i];
+      for (i = 0; i < 2 * NA; ++i) *row++ = ee_des[i];
+      for (i = 0; i < NL; ++i) *row++ = t_des[i];
+      for (i = 0; i < 2 * NA; ++i) *row++ = tau_cmd[i];
+      for (i = 0; i < 2 * NA; ++i) *row++ = tau[i];
+      for (i = 0; i < 2 * NA; ++i) *row++ = sat[i];
+      rec_t[r] = t;
+      ++r;
+    }
+    if (k == n_steps) break;
+    for (i = 0; i < 2 * NA; ++i) if (sat[i] > 0) sat_time[i] += dt;
+    arg[0] = y; arg[1] = tau; arg[2] = w_ext; arg[3] = p; arg[4] = wp; arg[5] = &dt_v;
+    out[0] = y_new;
+    @PRE@_cstep(arg, out, iw, w, 0);
+    for (i = 0; i < NY; ++i) if (!isfinite(y_new[i])) status = 1;
+    if (status) {
+      casadi_real best = 0.05;
+      for (i = 0; i < NA; ++i)
+        if (@PRE@_rigid[i] && fabs(s2[i]) < best) { best = fabs(s2[i]); bad = i; status = 2; }
+      break;
+    }
+    for (i = 0; i < NY; ++i) y[i] = y_new[i];
+  }
+  for (i = 0; i < NY; ++i) y_final[i] = y[i];
+  info[0] = r; info[1] = status; info[2] = bad; info[3] = k;
+  return (int)status;
+}
