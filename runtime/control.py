@@ -1,0 +1,287 @@
+"""Closed-loop runs: a controller (MIC, AOC or OIC) drives the plant along the planned S path,
+optionally into a penalty wall, entirely in compiled code (`<system>_<mode>_<law>_run`).
+
+Laws, gains and the choices the paper leaves open: docs/controllers.md.
+"""
+from __future__ import annotations
+
+import ctypes
+import json
+import math
+import numbers
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from .errors import CoopdynError, SimulationError, StateError
+from .simulate import STATUS
+
+CONTROLLERS = ("mic", "aoc", "oic")
+GAIN_NAMES = ("m_des", "Kp", "Kd", "rho")
+INTERNAL_NAMES = ("mode", "Kt", "Kti", "t_des", "t_des_after", "t_switch")
+PATH_NAMES = ("L", "A", "t0", "T", "start")
+WALL_NAMES = ("normal", "point", "contact_point", "stiffness", "damping")
+_dp = ctypes.POINTER(ctypes.c_double)
+_lp = ctypes.POINTER(ctypes.c_longlong)
+
+
+@dataclass
+class RunResult:
+    """Signals of a controlled run, time first (names, shapes and units: RUN_SIGNALS), plus
+    `saturation_time` (2n,) s per joint, success/message and attrs (scenario, gains, params,
+    kernel stamp)."""
+    signals: dict
+    success: bool = True
+    message: str = "completed"
+    attrs: dict = field(default_factory=dict)
+
+    def __getattr__(self, name):
+        sig = self.__dict__.get("signals", {})
+        if name in sig:
+            return sig[name]
+        raise AttributeError(f"RunResult has no signal '{name}'; signals: {', '.join(sig)}")
+
+    def __len__(self):
+        return len(self.signals["t"])
+
+    def save(self, path) -> Path:
+        path = Path(path)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        d = dict(self.signals)
+        d.update(success=np.asarray(self.success), message=np.asarray(self.message),
+                 attrs_json=np.asarray(json.dumps(self.attrs, sort_keys=True, default=_json)))
+        if path.suffix == ".mat":
+            from scipy.io import savemat
+            savemat(path, d, do_compression=True)
+        elif path.suffix in (".npz", ""):
+            path = path.with_suffix(".npz")
+            np.savez_compressed(path, **d)
+        else:
+            raise CoopdynError(f"result file '{path}': expected a .npz or .mat name, got '{path.suffix}'")
+        return path
+
+    @classmethod
+    def load(cls, path) -> "RunResult":
+        path = Path(path)
+        if path.suffix == ".mat":
+            from scipy.io import loadmat
+            raw = {k: v for k, v in loadmat(path).items() if not k.startswith("__")}
+            meta = {k: np.asarray(raw.pop(k)).reshape(-1)[0] for k in ("success", "message", "attrs_json")}
+            attrs = json.loads(str(meta["attrs_json"]))
+            shapes = attrs.get("signal_shapes", {})
+            sig = {k: np.asarray(v).reshape([-1] + shapes.get(k, [])) if k in shapes else v for k, v in raw.items()}
+            return cls(sig, bool(meta["success"]), str(meta["message"]), attrs)
+        with np.load(path) as z:
+            sig = {k: z[k] for k in z.files if k not in ("success", "message", "attrs_json")}
+            return cls(sig, bool(z["success"]), str(z["message"]), json.loads(str(z["attrs_json"])))
+
+
+def _json(o):
+    if isinstance(o, np.ndarray):
+        return o.tolist()
+    if isinstance(o, (np.floating, np.integer)):
+        return o.item()
+    raise TypeError(type(o))
+
+
+RUN_SIGNALS = {
+    "t": "(T,) s",
+    "q": "(T, 2n+3) rad, m", "qd": "(T, 2n+3)",
+    "pose": "(T, 3) object pose x, y [m], phi [rad]", "pose_des": "(T, 3) desired object pose",
+    "ee_pos": "(T, n, 2) end-effector positions [m]", "ee_pos_des": "(T, n, 2) desired end-effector positions",
+    "f_grasp": "(T, n, 2) force of each end-effector on the object [N]",
+    "internal": "(T, 2n-3) virtual-link tensions [N]", "internal_des": "(T, 2n-3) desired tensions [N]",
+    "f_contact": "(T, 2) force of the wall on the object [N]", "contact_point": "(T, 2) where it acts [m]",
+    "penetration": "(T,) depth of the contact point behind the wall [m] (> 0 in contact)",
+    "tau_cmd": "(T, 2n) commanded torques before saturation [N m]", "tau": "(T, 2n) applied torques",
+    "saturated": "(T, 2n) 1 where the command exceeded the limit", "energy": "(T,) J",
+    "constraint_residual": "(T,) m",
+}
+
+
+def _num(d, key, where, default=None, positive=False, nonneg=False):
+    v = d.get(key, default)
+    if v is None:
+        raise StateError(f"{where}.{key}: missing (required)")
+    if isinstance(v, bool) or not isinstance(v, numbers.Real) or not math.isfinite(v):
+        raise StateError(f"{where}.{key}: expected a finite number, got {v!r}")
+    if positive and v <= 0:
+        raise StateError(f"{where}.{key}: expected a number > 0, got {v!r}")
+    if nonneg and v < 0:
+        raise StateError(f"{where}.{key}: expected a number >= 0, got {v!r}")
+    return float(v)
+
+
+def _unknown(d, known, where):
+    bad = [k for k in d if k not in known]
+    if bad:
+        raise StateError(f"{where}: unknown {'key' if len(bad) == 1 else 'keys'} {bad} (known: {', '.join(known)})")
+
+
+def control_params(system, gains: dict, internal: dict) -> np.ndarray:
+    """The controller's run-time parameter vector (manifest ctrl_param_names order)."""
+    _unknown(gains, GAIN_NAMES, "gains")
+    _unknown(internal, INTERNAL_NAMES, "internal")
+    nl = len(system.links)
+    P = system.param_dict()
+    rho = gains.get("rho")
+    rho = math.sqrt(P["I_obj"] / P["m_obj"]) if rho is None else _num(gains, "rho", "gains", positive=True)
+    mode = internal.get("mode", "open")
+    if mode not in ("open", "closed"):
+        raise StateError(f"internal.mode: expected 'open' or 'closed', got {mode!r}")
+    kt = _num(internal, "Kt", "internal", 0.0, nonneg=True)
+    kti = _num(internal, "Kti", "internal", 0.0, nonneg=True)
+    if mode == "open" and (kt or kti):
+        raise StateError("internal: Kt/Kti are gains of the closed loop; set internal.mode = 'closed' or drop them")
+    if mode == "closed" and not (kt or kti):
+        raise StateError("internal.mode = 'closed' needs Kt > 0 or Kti > 0")
+    t_a = np.asarray(internal.get("t_des", np.zeros(nl)), dtype=float).reshape(-1)
+    t_b = np.asarray(internal.get("t_des_after", t_a), dtype=float).reshape(-1)
+    for name, t in (("t_des", t_a), ("t_des_after", t_b)):
+        if t.size != nl or not np.all(np.isfinite(t)):
+            raise StateError(f"internal.{name}: expected {nl} finite tensions [N] (one per virtual link), got {t}")
+    t_sw = _num(internal, "t_switch", "internal", 1e30)
+    vals = {"m_des": _num(gains, "m_des", "gains", positive=True), "Kd": _num(gains, "Kd", "gains", nonneg=True),
+            "Kp": _num(gains, "Kp", "gains", nonneg=True), "rho": rho, "Kt": kt, "Kti": kti, "t_switch": t_sw}
+    vals.update({f"t_des_a{k + 1}": t_a[k] for k in range(nl)})
+    vals.update({f"t_des_b{k + 1}": t_b[k] for k in range(nl)})
+    return np.array([vals[nm] for nm in system.manifest["ctrl_param_names"]])
+
+
+def path_params(system, q0, path: dict) -> np.ndarray:
+    """(x0, y0, phi0, L, A, t0, T): the S path from the object's initial pose."""
+    _unknown(path, PATH_NAMES, "path")
+    start = np.asarray(path.get("start", q0[-3:]), dtype=float)
+    return np.array([start[0], start[1], start[2], _num(path, "L", "path", 0.0), _num(path, "A", "path", 0.0),
+                     _num(path, "t0", "path", 0.0, nonneg=True), _num(path, "T", "path", 1.0, positive=True)])
+
+
+def wall_params(wall) -> np.ndarray:
+    """(nx, ny, wx, wy, cx, cy, K, D); None or {} = no wall (K = 0)."""
+    if not wall:
+        return np.array([1.0, 0.0, 1e9, 0.0, 0.0, 0.0, 0.0, 0.0])
+    _unknown(wall, WALL_NAMES, "obstacle")
+    n = np.asarray(wall.get("normal", (1.0, 0.0)), dtype=float)
+    if n.size != 2 or not np.isfinite(n).all() or np.linalg.norm(n) == 0:
+        raise StateError(f"obstacle.normal: expected a non-zero 2-vector, got {n}")
+    n = n / np.linalg.norm(n)
+    pt = np.asarray(wall.get("point"), dtype=float)
+    cp = np.asarray(wall.get("contact_point"), dtype=float)
+    for nm, v in (("point", pt), ("contact_point", cp)):
+        if v.size != 2 or not np.isfinite(v).all():
+            raise StateError(f"obstacle.{nm}: expected 2 finite coordinates [m], got {v}")
+    return np.array([n[0], n[1], pt[0], pt[1], cp[0], cp[1], _num(wall, "stiffness", "obstacle", positive=True),
+                     _num(wall, "damping", "obstacle", nonneg=True)])
+
+
+def check_path(system, mode, pp, duration, margin=0.02, samples=400):
+    """Refuse a desired path that takes a rigid arm out of reach or within `margin` of its elbow
+    singularity (|sin theta_i2| < margin): names the time and the arm."""
+    ks = system.kernels(mode)
+    n = system.n_arms
+    nz = 3 + 2 * mode.count("F")
+    q0, _ = system.initial_state()
+    qref = q0[:2 * n].copy()
+    for t in np.linspace(0.0, duration, samples):
+        pose = ks["path"]([t], pp)[0]
+        y = np.zeros(2 * nz)
+        y[:3] = pose
+        # flexible arms: their own joints, not checked here (they follow the spring)
+        _, _, s2 = ks["state"](y, qref, system.params)
+        for i, m in enumerate(mode):
+            if m == "R" and (not np.isfinite(s2[i]) or abs(s2[i]) < margin):
+                what = "out of reach" if not np.isfinite(s2[i]) else f"within |sin theta_{i + 1}2| = {abs(s2[i]):.3f} of its elbow singularity"
+                raise StateError(f"path: at t = {t:.2f} s the desired pose ({pose[0]:.3f}, {pose[1]:.3f}, "
+                                 f"{math.degrees(pose[2]):.1f} deg) puts arm {i + 1}'s grasp point {what}; "
+                                 f"shorten path.L / path.A or move the start")
+    return True
+
+
+def run(system, controller: str = "mic", *, duration: float = 40.0, dt: float = 1e-3, control_dt: float | None = None,
+        grasps=None, gains: dict | None = None, internal: dict | None = None, path: dict | None = None,
+        obstacle: dict | None = None, initial=None, wrench=(0.0, 0.0, 0.0), record_every: int = 1,
+        sing_tol: float = 1e-3, raise_on_failure: bool = True, attrs: dict | None = None) -> RunResult:
+    """Closed-loop run in compiled code; see RUN_SIGNALS for what is recorded.
+
+    controller: "mic", "aoc" or "oic". gains: m_des, Kp, Kd (translational) and rho (m; rotational
+    gains are the translational ones times rho^2; default the object's radius of gyration).
+    internal: mode "open" (Eq. 27) or "closed" with Kt (P) and Kti (I) on the tension error;
+    t_des (2n-3,) N, optionally t_des_after from t_switch s. path: L, A [m], t0, T [s] of the S path
+    from the initial pose. obstacle: normal, point, contact_point (object frame), stiffness, damping;
+    None = no wall. control_dt: controller period (multiple of dt, default dt); record_every:
+    record every k-th step.
+    """
+    if controller not in CONTROLLERS:
+        raise StateError(f"controller: expected one of {', '.join(CONTROLLERS)}, got {controller!r}")
+    mode = system.mode(grasps)
+    n, nq, nl = system.n_arms, system.nq, len(system.links)
+    for nm, v in (("duration", duration), ("dt", dt)):
+        if isinstance(v, bool) or not isinstance(v, numbers.Real) or not (v > 0 and math.isfinite(v)):
+            raise StateError(f"{nm}: expected a positive number of seconds, got {v!r}")
+    control_dt = dt if control_dt is None else control_dt
+    n_sub = int(round(control_dt / dt))
+    if n_sub < 1 or abs(n_sub * dt - control_dt) > 1e-9:
+        raise StateError(f"control_dt: expected a whole multiple of dt = {dt}, got {control_dt!r}")
+    n_steps = int(round(duration / dt))
+    if abs(n_steps * dt - duration) > 1e-9 * max(1.0, duration):
+        raise StateError(f"duration: {duration} s is not a whole number of steps of dt = {dt} s")
+    if not (isinstance(record_every, numbers.Integral) and record_every >= 1):
+        raise StateError(f"record_every: expected an integer >= 1, got {record_every!r}")
+    q0, qd0 = system.initial_state() if initial is None else initial
+    q0, qd0 = system.check_state(q0, qd0, mode, 1e-6)
+    cp = control_params(system, dict(gains or {"m_des": 10.0, "Kp": 3000.0, "Kd": 600.0}), dict(internal or {}))
+    pp = path_params(system, q0, dict(path or {}))
+    wp = wall_params(obstacle)
+    check_path(system, mode, pp, duration)
+    w = np.ascontiguousarray(np.asarray(wrench, dtype=float).reshape(3))
+    layout = [(nm, sz) for nm, sz in system.manifest["record_layout"]]
+    nrec_row = sum(sz for _, sz in layout)
+    n_rec = n_steps // record_every + 2
+    rec = np.zeros((n_rec, nrec_row))
+    rec_t = np.zeros(n_rec)
+    sat_time = np.zeros(2 * n)
+    y0 = np.ascontiguousarray(system.to_minimal(q0, qd0, mode))
+    y_final = np.zeros_like(y0)
+    info = np.zeros(4, dtype=np.int64)
+    measure = 1 if (cp[system.manifest["ctrl_param_names"].index("Kt")] > 0
+                    or cp[system.manifest["ctrl_param_names"].index("Kti")] > 0) else 0
+    f = system.c_function(mode, f"{controller}_run")
+    f.restype = ctypes.c_int
+    P = lambda a: np.ascontiguousarray(a, dtype=float).ctypes.data_as(_dp)  # noqa: E731
+    qref = np.ascontiguousarray(q0[:2 * n])
+    keep = [y0, qref, system.params, cp, pp, wp, w, system.torque_limits]
+    f(*[P(a) for a in keep], ctypes.c_double(dt), ctypes.c_longlong(n_steps), ctypes.c_longlong(n_sub),
+      ctypes.c_longlong(record_every), ctypes.c_double(sing_tol), ctypes.c_longlong(measure),
+      rec_t.ctypes.data_as(_dp), rec.ctypes.data_as(_dp), sat_time.ctypes.data_as(_dp),
+      y_final.ctypes.data_as(_dp), info.ctypes.data_as(_lp))
+    r, status, arm, k = (int(v) for v in info)
+    sig = {"t": rec_t[:r].copy()}
+    off = 0
+    shapes = {"ee_pos": (n, 2), "ee_pos_des": (n, 2), "f_grasp": (n, 2)}
+    for nm, sz in layout:
+        block = rec[:r, off:off + sz]
+        off += sz
+        sig[nm] = block.reshape((r,) + shapes[nm]) if nm in shapes else (block[:, 0] if sz == 1 else block.copy())
+    sig["pose"] = sig["q"][:, -3:]
+    res = RunResult(sig, attrs={
+        "system": system.name, "controller": controller, "grasps": mode, "dt": dt, "control_dt": control_dt,
+        "duration": duration, "record_every": record_every, "gains": dict(gains or {}),
+        "internal": {k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in dict(internal or {}).items()},
+        "ctrl_params": dict(zip(system.manifest["ctrl_param_names"], cp.tolist())),
+        "path_params": dict(zip(system.manifest["path_param_names"], pp.tolist())),
+        "wall_params": dict(zip(system.manifest["wall_param_names"], wp.tolist())) if obstacle else None,
+        "params": system.param_dict(), "inputs_hash": system.inputs_hash,
+        "spec_hash": system.spec.content_hash(), "torque_limits": system.torque_limits.tolist(),
+        "saturation_time": sat_time.tolist(), "links": [[i + 1, j + 1] for i, j in system.links],
+        "signal_shapes": {nm: list(v.shape[1:]) for nm, v in sig.items()},
+        **(attrs or {})})
+    res.signals["saturation_time"] = sat_time
+    if status:
+        where = f" (arm {arm + 1})" if arm >= 0 else ""
+        res.success = False
+        res.message = (f"stopped at t = {k * dt:.6g} s (step {k}){where}: {STATUS[status]}; {r} samples kept")
+        res.attrs["stopped_at"] = k * dt
+        if raise_on_failure:
+            raise SimulationError(res.message, res)
+    return res
