@@ -9,7 +9,7 @@ rest-to-rest timing law s = 10 tau^3 - 15 tau^4 + 6 tau^5 (continuous accelerati
 
 The curve is an S: it leaves and arrives parallel to the x axis and its curvature changes sign at
 s = 1/2 (the inflection point). The orientation follows the direction of the desired velocity,
-offset so that it starts at phi0. Velocities and accelerations are exact time derivatives (CasADi
+offset so that it starts at phi0 (L > 0; with L = A = 0 the path is the fixed pose (x0, y0, phi0)). Velocities and accelerations are exact time derivatives (CasADi
 differentiates the expressions).
 
 Wall parameters (WALL_PARAMS order): unit normal (nx, ny) pointing into free space, a point on the
@@ -36,7 +36,8 @@ def path_expressions(t, pp):
     ys = y0 + A * (s - ca.sin(2 * math.pi * s) / (2 * math.pi))
     dxs = L
     dys = A * (1 - ca.cos(2 * math.pi * s))
-    phis = phi0 + ca.atan2(dys, dxs)
+    # heading of the path; a path with L = 0 has none and keeps phi0 (and needs A = 0: run() checks)
+    phis = phi0 + ca.if_else(dxs != 0, ca.atan2(dys, dxs), 0)
     pose = ca.vertcat(xs, ys, phis)
     vel = ca.jacobian(pose, t)
     acc = ca.jacobian(vel, t)

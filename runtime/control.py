@@ -153,6 +153,9 @@ def path_params(system, q0, path: dict) -> np.ndarray:
     """(x0, y0, phi0, L, A, t0, T): the S path from the object's initial pose."""
     _unknown(path, PATH_NAMES, "path")
     start = np.asarray(path.get("start", q0[-3:]), dtype=float)
+    if path.get("L", 0.0) == 0 and path.get("A", 0.0) != 0:
+        raise StateError("path.L: the S path needs L != 0 (its heading is along x at the ends); "
+                         "use L = A = 0 to hold a fixed pose")
     return np.array([start[0], start[1], start[2], _num(path, "L", "path", 0.0), _num(path, "A", "path", 0.0),
                      _num(path, "t0", "path", 0.0, nonneg=True), _num(path, "T", "path", 1.0, positive=True)])
 
@@ -231,6 +234,13 @@ def run(system, controller: str = "mic", *, duration: float = 40.0, dt: float = 
     q0, qd0 = system.initial_state() if initial is None else initial
     q0, qd0 = system.check_state(q0, qd0, mode, 1e-6)
     cp = control_params(system, dict(gains or {"m_des": 10.0, "Kp": 3000.0, "Kd": 600.0}), dict(internal or {}))
+    names = system.manifest["ctrl_param_names"]
+    kt, kti = cp[names.index("Kt")], cp[names.index("Kti")]
+    if "R" in mode and (kt >= 1 or (kti > 0 and not 0 < kti * control_dt < 2 * (1 - kt))):
+        raise StateError(
+            f"internal: Kt = {kt:g}, Kti = {kti:g} make the closed tension loop unstable with rigid grasps "
+            f"({mode}): a rigid grasp transmits the commanded tension at once, so the sampled error obeys "
+            f"e_k = -Kt e_(k-1) (docs/controllers.md); use Kt < 1 and 0 < Kti*control_dt < 2(1 - Kt)")
     pp = path_params(system, q0, dict(path or {}))
     wp = wall_params(obstacle)
     check_path(system, mode, pp, duration)
