@@ -1,0 +1,128 @@
+"""Scenario files: one experiment (system, grasps, controller, gains, internal forces, path,
+obstacle, timing) in TOML. A scenario may name a `base` scenario and override some of its tables.
+
+    result = coopdyn.run_scenario("mic_flexible_contact")     # bundled name, or a path
+    result = coopdyn.run_scenario("mic_flexible_contact", gains={"Kp": 30.0})   # overrides
+"""
+from __future__ import annotations
+
+import copy
+import tomllib
+from importlib import resources
+from pathlib import Path
+
+from .control import CONTROLLERS, GAIN_NAMES, INTERNAL_NAMES, PATH_NAMES, WALL_NAMES, run
+from .errors import CoopdynError, SpecError, StateError
+from .system import load_system, resolve_system_file
+
+TOP = ("name", "description", "base", "system", "grasps", "controller", "duration", "dt", "control_dt",
+       "record_every", "gains", "internal", "path", "obstacle", "notes")
+TABLES = {"gains": GAIN_NAMES, "internal": INTERNAL_NAMES, "path": PATH_NAMES, "obstacle": WALL_NAMES + ("enabled",)}
+
+
+def bundled_scenarios() -> dict[str, Path]:
+    d = resources.files("coopdyn") / "scenarios"
+    return {Path(str(p)).stem: Path(str(p)) for p in d.iterdir() if str(p).endswith(".toml")}
+
+
+def _resolve(name_or_path) -> Path:
+    p = Path(name_or_path)
+    if p.suffix == ".toml" or p.exists():
+        if not p.is_file():
+            raise SpecError(p, [f"scenario file not found (looked for {p})"])
+        return p
+    b = bundled_scenarios()
+    if str(name_or_path) in b:
+        return b[str(name_or_path)]
+    raise SpecError(name_or_path, [f"no such scenario file or bundled scenario (bundled: {', '.join(sorted(b))})"])
+
+
+def _merge(base: dict, over: dict) -> dict:
+    out = copy.deepcopy(base)
+    for k, v in over.items():
+        if isinstance(v, dict) and isinstance(out.get(k), dict):
+            out[k] = _merge(out[k], v)
+        else:
+            out[k] = copy.deepcopy(v)
+    return out
+
+
+def load_scenario(name_or_path, _seen=()) -> dict:
+    """The scenario as a validated dict (base scenarios merged in). Raises SpecError listing problems."""
+    path = _resolve(name_or_path)
+    try:
+        data = tomllib.loads(path.read_text())
+    except tomllib.TOMLDecodeError as e:
+        raise SpecError(path, [f"not valid TOML: {e}"]) from None
+    problems = [f"field '{k}': unknown field (known: {', '.join(TOP)})" for k in data if k not in TOP]
+    for t, known in TABLES.items():
+        if t in data:
+            if not isinstance(data[t], dict):
+                problems.append(f"field '{t}': expected a table, found {data[t]!r}")
+                continue
+            problems += [f"field '{t}.{k}': unknown field (known: {', '.join(known)})" for k in data[t] if k not in known]
+    if "base" in data:
+        if str(path) in _seen:
+            raise SpecError(path, [f"field 'base': circular base scenarios ({' -> '.join(_seen)})"])
+        ref = str(data["base"])
+        if ref.endswith(".toml") and not Path(ref).is_absolute():
+            ref = str(path.parent / ref)
+        base = load_scenario(ref, _seen + (str(path),))
+        base.pop("_source", None)
+        merged = _merge(base, {k: v for k, v in data.items() if k != "base"})
+    else:
+        merged = dict(data)
+    if problems:
+        raise SpecError(path, problems)
+    merged["_source"] = str(path)
+    if "system" in data and str(data["system"]).endswith(".toml") and not Path(data["system"]).is_absolute():
+        merged["system"] = str(path.parent / data["system"])
+    _validate(merged, path)
+    return merged
+
+
+def _validate(sc: dict, path):
+    problems = []
+    for k in ("name", "system", "controller", "duration"):
+        if k not in sc:
+            problems.append(f"field '{k}': missing (required)")
+    if sc.get("controller") not in CONTROLLERS and "controller" in sc:
+        problems.append(f"field 'controller': expected one of {', '.join(CONTROLLERS)}, found {sc['controller']!r}")
+    for k, v in sc.get("gains", {}).items():
+        if isinstance(v, bool) or not isinstance(v, (int, float)):
+            problems.append(f"field 'gains.{k}': expected a number, found {v!r}")
+        elif v < 0 or (k in ("m_des", "rho") and v == 0):
+            problems.append(f"field 'gains.{k}': expected a number {'> 0' if k in ('m_des', 'rho') else '>= 0'}, found {v!r}")
+    if "system" in sc:
+        try:
+            f = resolve_system_file(sc["system"])
+            if not Path(f).is_file():
+                problems.append(f"field 'system': the system file {f} does not exist")
+        except CoopdynError as e:
+            problems.append(f"field 'system': {e}")
+    if problems:
+        raise SpecError(path, problems)
+
+
+def run_scenario(name_or_path, *, system=None, record_every=None, raise_on_failure=True, **overrides):
+    """Run a scenario (bundled name or path). Keyword overrides replace top-level fields or merge
+    into its tables (gains, internal, path, obstacle). Returns a RunResult."""
+    sc = load_scenario(name_or_path)
+    for k in overrides:
+        if k not in TOP:
+            raise StateError(f"run_scenario: unknown override '{k}' (known: {', '.join(t for t in TOP if t != 'base')})")
+    sc = _merge(sc, overrides)
+    try:
+        _validate(sc, sc["_source"])
+    except SpecError as e:
+        raise StateError(str(e)) from None
+    system = system or load_system(sc["system"])
+    obstacle = dict(sc.get("obstacle", {}))
+    if obstacle and not obstacle.pop("enabled", True):
+        obstacle = None
+    return run(system, sc["controller"], duration=float(sc["duration"]), dt=float(sc.get("dt", 1e-3)),
+               control_dt=sc.get("control_dt"), grasps=sc.get("grasps"), gains=sc.get("gains"),
+               internal=sc.get("internal"), path=sc.get("path"), obstacle=obstacle or None,
+               record_every=int(record_every or sc.get("record_every", 1)), raise_on_failure=raise_on_failure,
+               attrs={"scenario": sc["name"], "scenario_file": Path(sc["_source"]).name,
+                      "description": sc.get("description", ""), "notes": sc.get("notes", "")})
