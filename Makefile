@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 export PYTHONHASHSEED := 0
 
-.PHONY: setup generate check-generated run test bench clean
+.PHONY: setup generate check-generated run test bench reproduce clean
 
 setup: $(STAMP)
 
@@ -22,7 +22,10 @@ check-generated: $(STAMP)
 	$(BIN)/python -m coopdyn_derive --check
 
 run: $(STAMP)
-	$(BIN)/coopdyn simulate --duration 40 --twist 0.05 -0.03 0.2 --out out/run.npz --figure out/run.png
+	$(BIN)/coopdyn simulate mic_flexible_contact --out out/mic_flexible_contact
+
+reproduce: $(STAMP)
+	$(BIN)/python -m coopdyn.reproduce docs
 
 test: $(STAMP) check-generated
 	$(BIN)/python -m pytest -q

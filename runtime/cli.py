@@ -12,7 +12,41 @@ import numpy as np
 from .errors import CoopdynError, SimulationError
 
 
+def _cmd_scenario(a):
+    from .metrics import run_metrics
+    from .plots import save_figures
+    from .scenario import run_scenario
+    out = Path(a.out if a.out != "run.npz" else f"out/{Path(a.scenario).stem}")
+    if out.suffix:
+        raise CoopdynError(f"argument '--out': with a scenario, expected a folder for the result and figures, got '{a.out}'")
+    t0 = time.perf_counter()
+    failed = None
+    try:
+        res = run_scenario(a.scenario, record_every=a.every if a.every != 1 else None, raise_on_failure=True)
+    except SimulationError as e:
+        failed, res = e, e.result
+    wall = time.perf_counter() - t0
+    out.mkdir(parents=True, exist_ok=True)
+    try:
+        path = res.save(out / f"{res.attrs['scenario']}.npz")
+    except OSError as e:
+        raise CoopdynError(f"cannot write into '{out}': {e}") from None
+    print(f"{res.attrs['scenario']}: {len(res)} samples, {res.t[-1] if len(res) else 0:.3f} s simulated in {wall:.3f} s -> {path}")
+    if len(res) > 1:
+        m = run_metrics(res)
+        print("  " + ", ".join(f"{k} {v:.4g}" for k, v in m.items()))
+        if not a.no_figures:
+            for p in save_figures(res, out):
+                print(f"  figure -> {p}")
+    if failed:
+        print(f"error: {failed}", file=sys.stderr)
+        return 3
+    return 0
+
+
 def _cmd_simulate(a):
+    if a.scenario:
+        return _cmd_scenario(a)
     from .simulate import simulate
     from .system import load_system
     out_path = Path(a.out)
@@ -108,7 +142,12 @@ def main(argv=None) -> int:
                        help="system file (.toml) or bundled system name (default three_arm)")
         p.add_argument("--generated", default=None, type=Path, help="extra folder of generated kernels")
 
-    p = sub.add_parser("simulate", help="simulate a system under the built-in joint PD; write results")
+    p = sub.add_parser("simulate", help="run a scenario (controller, path, obstacle) or simulate a system "
+                                        "under the built-in joint PD; write results and figures")
+    p.add_argument("scenario", nargs="?", default=None,
+                   help="a bundled scenario name (e.g. mic_flexible_contact) or a scenario .toml; results and "
+                        "figures go to --out (default out/<scenario>/)")
+    p.add_argument("--no-figures", action="store_true", help="with a scenario: skip the figures")
     common(p)
     p.add_argument("--duration", type=float, default=10.0, help="s (default 10)")
     p.add_argument("--dt", type=float, default=1e-3, help="RK4 step, s (default 1e-3)")

@@ -163,7 +163,7 @@ def path_params(system, q0, path: dict) -> np.ndarray:
 def wall_params(wall) -> np.ndarray:
     """(nx, ny, wx, wy, cx, cy, K, D); None or {} = no wall (K = 0)."""
     if not wall:
-        return np.array([1.0, 0.0, 1e9, 0.0, 0.0, 0.0, 0.0, 0.0])
+        return np.array([1.0, 0.0, -1e9, 0.0, 0.0, 0.0, 0.0, 0.0])  # far behind the object: never touched
     _unknown(wall, WALL_NAMES, "obstacle")
     n = np.asarray(wall.get("normal", (1.0, 0.0)), dtype=float)
     if n.size != 2 or not np.isfinite(n).all() or np.linalg.norm(n) == 0:
@@ -179,21 +179,21 @@ def wall_params(wall) -> np.ndarray:
 
 
 def check_path(system, mode, pp, duration, margin=0.02, samples=400):
-    """Refuse a desired path that takes a rigid arm out of reach or within `margin` of its elbow
-    singularity (|sin theta_i2| < margin): names the time and the arm."""
-    ks = system.kernels(mode)
+    """Refuse a desired path whose grasp points leave an arm's reach or come within `margin` of its
+    elbow singularity (|sin theta_i2| < margin): names the time and the arm. Every arm is checked:
+    a flexible arm's end-effector is commanded to its grasp point too."""
     n = system.n_arms
-    nz = 3 + 2 * mode.count("F")
+    ks = system.kernels("R" * n)  # every end-effector is commanded to its grasp point, flexible or not
+    nz = 3
     q0, _ = system.initial_state()
     qref = q0[:2 * n].copy()
     for t in np.linspace(0.0, duration, samples):
         pose = ks["path"]([t], pp)[0]
         y = np.zeros(2 * nz)
         y[:3] = pose
-        # flexible arms: their own joints, not checked here (they follow the spring)
         _, _, s2 = ks["state"](y, qref, system.params)
-        for i, m in enumerate(mode):
-            if m == "R" and (not np.isfinite(s2[i]) or abs(s2[i]) < margin):
+        for i in range(n):
+            if not np.isfinite(s2[i]) or abs(s2[i]) < margin:
                 what = "out of reach" if not np.isfinite(s2[i]) else f"within |sin theta_{i + 1}2| = {abs(s2[i]):.3f} of its elbow singularity"
                 raise StateError(f"path: at t = {t:.2f} s the desired pose ({pose[0]:.3f}, {pose[1]:.3f}, "
                                  f"{math.degrees(pose[2]):.1f} deg) puts arm {i + 1}'s grasp point {what}; "

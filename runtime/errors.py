@@ -8,12 +8,12 @@ class CoopdynError(Exception):
 class SpecError(CoopdynError):
     """A system file is invalid. `problems` lists every problem found, one string each."""
 
-    def __init__(self, source, problems):
+    def __init__(self, source, problems, kind="system file"):
         self.source = str(source)
         self.problems = list(problems)
         lines = "\n".join(f"  - {p}" for p in self.problems)
         n = len(self.problems)
-        super().__init__(f"{self.source}: {n} problem{'s' if n != 1 else ''} in the system file:\n{lines}")
+        super().__init__(f"{self.source}: {n} problem{'s' if n != 1 else ''} in the {kind}:\n{lines}")
 
 
 class KernelError(CoopdynError):

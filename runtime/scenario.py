@@ -29,12 +29,13 @@ def _resolve(name_or_path) -> Path:
     p = Path(name_or_path)
     if p.suffix == ".toml" or p.exists():
         if not p.is_file():
-            raise SpecError(p, [f"scenario file not found (looked for {p})"])
+            raise SpecError(p, [f"scenario file not found (looked for {p})"], "scenario file")
         return p
     b = bundled_scenarios()
     if str(name_or_path) in b:
         return b[str(name_or_path)]
-    raise SpecError(name_or_path, [f"no such scenario file or bundled scenario (bundled: {', '.join(sorted(b))})"])
+    raise SpecError(name_or_path, [f"no such scenario file or bundled scenario (bundled: {', '.join(sorted(b))})"],
+                    "scenario name")
 
 
 def _merge(base: dict, over: dict) -> dict:
@@ -53,7 +54,7 @@ def load_scenario(name_or_path, _seen=()) -> dict:
     try:
         data = tomllib.loads(path.read_text())
     except tomllib.TOMLDecodeError as e:
-        raise SpecError(path, [f"not valid TOML: {e}"]) from None
+        raise SpecError(path, [f"not valid TOML: {e}"], "scenario file") from None
     problems = [f"field '{k}': unknown field (known: {', '.join(TOP)})" for k in data if k not in TOP]
     for t, known in TABLES.items():
         if t in data:
@@ -63,7 +64,7 @@ def load_scenario(name_or_path, _seen=()) -> dict:
             problems += [f"field '{t}.{k}': unknown field (known: {', '.join(known)})" for k in data[t] if k not in known]
     if "base" in data:
         if str(path) in _seen:
-            raise SpecError(path, [f"field 'base': circular base scenarios ({' -> '.join(_seen)})"])
+            raise SpecError(path, [f"field 'base': circular base scenarios ({' -> '.join(_seen)})"], "scenario file")
         ref = str(data["base"])
         if ref.endswith(".toml") and not Path(ref).is_absolute():
             ref = str(path.parent / ref)
@@ -73,7 +74,7 @@ def load_scenario(name_or_path, _seen=()) -> dict:
     else:
         merged = dict(data)
     if problems:
-        raise SpecError(path, problems)
+        raise SpecError(path, problems, "scenario file")
     merged["_source"] = str(path)
     if "system" in data and str(data["system"]).endswith(".toml") and not Path(data["system"]).is_absolute():
         merged["system"] = str(path.parent / data["system"])
@@ -101,7 +102,7 @@ def _validate(sc: dict, path):
         except CoopdynError as e:
             problems.append(f"field 'system': {e}")
     if problems:
-        raise SpecError(path, problems)
+        raise SpecError(path, problems, "scenario file")
 
 
 def run_scenario(name_or_path, *, system=None, record_every=None, raise_on_failure=True, **overrides):

@@ -1,0 +1,171 @@
+"""Figures of a controlled run, laid out like the seed paper's Figures 4-17 (2x2 panels each)."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+
+def _plt():
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    return plt
+
+
+def _contact_window(r):
+    on = np.flatnonzero(r.penetration > 0)
+    return (r.t[on[0]], r.t[on[-1]]) if on.size else None
+
+
+def figure_paths(r, ax=None):
+    """(a) desired and real object path, (b) the same near the contact point, (c) orientation,
+    (d) end-effector paths."""
+    plt = _plt()
+    fig, ax = plt.subplots(2, 2, figsize=(11, 8.5), constrained_layout=True)
+    a = ax[0, 0]
+    a.plot(r.pose_des[:, 0], r.pose_des[:, 1], "k--", label="desired")
+    a.plot(r.pose[:, 0], r.pose[:, 1], "C0", label="real")
+    a.set_xlabel("x [m]"); a.set_ylabel("y [m]"); a.set_title("(a) object path"); a.axis("equal"); a.legend()
+    a = ax[0, 1]
+    a.plot(r.t, r.contact_point[:, 0], "C0", label="contact point x (real)")
+    wall = r.attrs.get("wall_params")
+    if wall:
+        a.axhline(wall["wx"], color="k", lw=0.8, label="wall")
+    cw = _contact_window(r)
+    if cw:
+        a.axvspan(*cw, color="0.9", label="in contact")
+    a.set_xlabel("t [s]"); a.set_ylabel("[m]"); a.set_title("(b) at the contact point"); a.legend(fontsize=8)
+    a = ax[1, 0]
+    a.plot(r.t, np.degrees(r.pose_des[:, 2]), "k--", label="desired")
+    a.plot(r.t, np.degrees(r.pose[:, 2]), "C0", label="real")
+    a.set_xlabel("t [s]"); a.set_ylabel("phi [deg]"); a.set_title("(c) object orientation"); a.legend()
+    a = ax[1, 1]
+    for i in range(r.ee_pos.shape[1]):
+        a.plot(r.ee_pos_des[:, i, 0], r.ee_pos_des[:, i, 1], "k--", lw=0.8)
+        a.plot(r.ee_pos[:, i, 0], r.ee_pos[:, i, 1], f"C{i}", label=f"end-effector {i + 1}")
+    a.set_xlabel("x [m]"); a.set_ylabel("y [m]"); a.set_title("(d) end-effector paths (dashed: desired)")
+    a.axis("equal"); a.legend(fontsize=8)
+    return fig
+
+
+def figure_errors(r):
+    """(a) end-effector tracking errors, (b) their velocity errors."""
+    plt = _plt()
+    fig, ax = plt.subplots(1, 2, figsize=(12, 4.5), constrained_layout=True)
+    err = r.ee_pos_des - r.ee_pos
+    derr = np.gradient(err, r.t, axis=0)
+    for i in range(err.shape[1]):
+        ax[0].plot(r.t, 1000 * err[:, i, 0], f"C{i}", label=f"ee{i + 1} x")
+        ax[0].plot(r.t, 1000 * err[:, i, 1], f"C{i}--", label=f"ee{i + 1} y")
+        ax[1].plot(r.t, 1000 * derr[:, i, 0], f"C{i}", label=f"ee{i + 1} x")
+        ax[1].plot(r.t, 1000 * derr[:, i, 1], f"C{i}--", label=f"ee{i + 1} y")
+    ax[0].set_title("(a) end-effector tracking errors [mm]"); ax[1].set_title("(b) velocity errors [mm/s]")
+    for a in ax:
+        a.set_xlabel("t [s]"); a.legend(fontsize=7, ncol=3); a.grid(alpha=0.3)
+    return fig
+
+
+def figure_forces(r):
+    """(a) contact force, (b-d) force of each end-effector on the object."""
+    plt = _plt()
+    n = r.f_grasp.shape[1]
+    fig, ax = plt.subplots(2, 2, figsize=(11, 8), constrained_layout=True)
+    a = ax.flat[0]
+    a.plot(r.t, r.f_contact[:, 0], label="fx"); a.plot(r.t, r.f_contact[:, 1], label="fy")
+    a.set_title("(a) contact force on the object [N]"); a.legend()
+    for i in range(min(n, 3)):
+        a = ax.flat[i + 1]
+        a.plot(r.t, r.f_grasp[:, i, 0], label="fx"); a.plot(r.t, r.f_grasp[:, i, 1], label="fy")
+        a.set_title(f"({'bcd'[i]}) force of end-effector {i + 1} on the object [N]"); a.legend()
+    for a in ax.flat:
+        a.set_xlabel("t [s]"); a.grid(alpha=0.3)
+    return fig
+
+
+def figure_internal(r):
+    """(a) internal forces and their errors, (b-d) torques of each arm against the limits."""
+    plt = _plt()
+    n = r.f_grasp.shape[1]
+    links = r.attrs.get("links", [])
+    fig, ax = plt.subplots(2, 2, figsize=(11, 8), constrained_layout=True)
+    a = ax.flat[0]
+    for j in range(r.internal.shape[1]):
+        lab = f"t{links[j][0]}{links[j][1]}" if j < len(links) else f"t{j}"
+        a.plot(r.t, r.internal[:, j] - r.internal_des[:, j], f"C{j}", label=f"{lab} error")
+        a.plot(r.t, r.internal[:, j], f"C{j}:", lw=0.8, label=f"{lab}")
+    a.set_title("(a) internal forces (dotted) and their errors [N]"); a.legend(fontsize=7, ncol=2)
+    lim = np.asarray(r.attrs.get("torque_limits", []))
+    for i in range(min(n, 3)):
+        a = ax.flat[i + 1]
+        a.plot(r.t, r.tau[:, 2 * i], label=f"tau_{i + 1}1"); a.plot(r.t, r.tau[:, 2 * i + 1], label=f"tau_{i + 1}2")
+        if lim.size:
+            a.axhline(lim[2 * i], color="r", lw=0.6); a.axhline(-lim[2 * i], color="r", lw=0.6)
+        a.set_title(f"({'bcd'[i]}) torques of arm {i + 1} [N m] (red: limits)"); a.legend(fontsize=8)
+    for a in ax.flat:
+        a.set_xlabel("t [s]"); a.grid(alpha=0.3)
+    return fig
+
+
+FIGURES = {"paths": figure_paths, "errors": figure_errors, "forces": figure_forces, "internal": figure_internal}
+
+
+def save_figures(r, outdir, prefix=None) -> list[Path]:
+    """Write the four figures of a run as PNG into outdir; returns their paths."""
+    plt = _plt()
+    outdir = Path(outdir)
+    outdir.mkdir(parents=True, exist_ok=True)
+    prefix = prefix or r.attrs.get("scenario", "run")
+    paths = []
+    for name, fn in FIGURES.items():
+        fig = fn(r)
+        title = f"{r.attrs.get('scenario', '')}: {r.attrs.get('description', '')}"
+        if not r.success:
+            title += f" [stopped: {r.message}]"
+        fig.suptitle(title, fontsize=10)
+        p = outdir / f"{prefix}_{name}.png"
+        fig.savefig(p, dpi=90)
+        plt.close(fig)
+        paths.append(p)
+    return paths
+
+
+def animate(r, system, path, fps=15, speed=4.0):
+    """GIF of the arms carrying the object along the path (and into the wall)."""
+    plt = _plt()
+    from matplotlib.animation import FuncAnimation, PillowWriter
+    P = system.param_dict()
+    n = system.n_arms
+    step = max(1, int(round(speed / fps / (r.t[1] - r.t[0]))))
+    idx = np.arange(0, len(r.t), step)
+    fig, a = plt.subplots(figsize=(6, 6))
+    allx = np.r_[[P[f"arm{i + 1}.base_x"] for i in range(n)], r.ee_pos[:, :, 0].ravel()]
+    ally = np.r_[[P[f"arm{i + 1}.base_y"] for i in range(n)], r.ee_pos[:, :, 1].ravel()]
+    a.set_xlim(allx.min() - 0.4, allx.max() + 0.4); a.set_ylim(ally.min() - 0.4, ally.max() + 0.4)
+    a.set_aspect("equal"); a.grid(alpha=0.3)
+    wall = r.attrs.get("wall_params")
+    if wall:
+        a.axvline(wall["wx"], color="k", lw=3, alpha=0.6)
+    a.plot(r.pose_des[:, 0], r.pose_des[:, 1], "k--", lw=0.7)
+    lines = [a.plot([], [], "o-", lw=4, color=f"C{i}")[0] for i in range(n)]
+    body = a.plot([], [], "k-", lw=2)[0]
+    txt = a.text(0.02, 0.96, "", transform=a.transAxes)
+    g = np.array([[P[f"arm{i + 1}.grasp_x"], P[f"arm{i + 1}.grasp_y"]] for i in range(n)])
+
+    def draw(k):
+        q = r.q[k]
+        for i in range(n):
+            b = np.array([P[f"arm{i + 1}.base_x"], P[f"arm{i + 1}.base_y"]])
+            e = b + P[f"arm{i + 1}.l1"] * np.array([np.cos(q[2 * i]), np.sin(q[2 * i])])
+            lines[i].set_data([b[0], e[0], r.ee_pos[k, i, 0]], [b[1], e[1], r.ee_pos[k, i, 1]])
+        x, y, phi = r.pose[k]
+        R = np.array([[np.cos(phi), -np.sin(phi)], [np.sin(phi), np.cos(phi)]])
+        pts = np.r_[g, g[:1]] @ R.T + [x, y]
+        body.set_data(pts[:, 0], pts[:, 1])
+        txt.set_text(f"t = {r.t[k]:5.1f} s   |F_contact| = {np.linalg.norm(r.f_contact[k]):6.1f} N")
+        return lines + [body, txt]
+
+    anim = FuncAnimation(fig, draw, frames=idx, blit=True)
+    anim.save(path, writer=PillowWriter(fps=fps))
+    plt.close(fig)
+    return Path(path)
