@@ -203,7 +203,7 @@ def check_path(system, mode, pp, duration, margin=0.02, samples=400):
 
 def run(system, controller: str = "mic", *, duration: float = 40.0, dt: float = 1e-3, control_dt: float | None = None,
         grasps=None, gains: dict | None = None, internal: dict | None = None, path: dict | None = None,
-        obstacle: dict | None = None, initial=None, wrench=(0.0, 0.0, 0.0), record_every: int = 1,
+        obstacle: dict | None = None, initial=None, wrench=(0.0, 0.0, 0.0), record_every: int | None = None,
         sing_tol: float = 1e-3, raise_on_failure: bool = True, attrs: dict | None = None) -> RunResult:
     """Closed-loop run in compiled code; see RUN_SIGNALS for what is recorded.
 
@@ -213,7 +213,7 @@ def run(system, controller: str = "mic", *, duration: float = 40.0, dt: float = 
     t_des (2n-3,) N, optionally t_des_after from t_switch s. path: L, A [m], t0, T [s] of the S path
     from the initial pose. obstacle: normal, point, contact_point (object frame), stiffness, damping;
     None = no wall. control_dt: controller period (multiple of dt, default dt); record_every:
-    record every k-th step.
+    record every k-th step (default: every control period).
     """
     if controller not in CONTROLLERS:
         raise StateError(f"controller: expected one of {', '.join(CONTROLLERS)}, got {controller!r}")
@@ -229,6 +229,8 @@ def run(system, controller: str = "mic", *, duration: float = 40.0, dt: float = 
     n_steps = int(round(duration / dt))
     if abs(n_steps * dt - duration) > 1e-9 * max(1.0, duration):
         raise StateError(f"duration: {duration} s is not a whole number of steps of dt = {dt} s")
+    if record_every is None:
+        record_every = n_sub
     if not (isinstance(record_every, numbers.Integral) and record_every >= 1):
         raise StateError(f"record_every: expected an integer >= 1, got {record_every!r}")
     q0, qd0 = system.initial_state() if initial is None else initial

@@ -124,6 +124,6 @@ def run_scenario(name_or_path, *, system=None, record_every=None, raise_on_failu
     return run(system, sc["controller"], duration=float(sc["duration"]), dt=float(sc.get("dt", 1e-3)),
                control_dt=sc.get("control_dt"), grasps=sc.get("grasps"), gains=sc.get("gains"),
                internal=sc.get("internal"), path=sc.get("path"), obstacle=obstacle or None,
-               record_every=int(record_every or sc.get("record_every", 1)), raise_on_failure=raise_on_failure,
+               record_every=record_every or sc.get("record_every"), raise_on_failure=raise_on_failure,
                attrs={"scenario": sc["name"], "scenario_file": Path(sc["_source"]).name,
                       "description": sc.get("description", ""), "notes": sc.get("notes", "")})
