@@ -1,6 +1,9 @@
 """Benchmarks (pytest-benchmark): compiled RHS cost, Python call overhead, compiled RK4 loop,
-first-use compile and code generation. `make bench` runs them with timing; under plain `pytest`
-(--benchmark-disable) each benchmarked call runs once, and the compile/generate ones are skipped.
+closed-loop controlled runs (controller, contact and saturation in the compiled loop) and their
+Python-side setup, first-use compile and code generation. `make bench` runs them with timing and
+prints the derived per-call numbers (extra_info keys us_per_*, tests/bench/conftest.py); under
+plain `pytest` (--benchmark-disable) each benchmarked call runs once, and the compile/generate
+ones are skipped.
 
 Assertions check results only, never timings.
 """
@@ -122,25 +125,92 @@ def test_rk4_step_in_loop(benchmark, system, state, mode, record_every):
         benchmark.extra_info["us_per_step"] = m / N_STEPS * 1e6
 
 
+CONTROLLED = ["mic_flexible_contact", "mic_rigid_contact", "aoc_flexible_contact", "oic_flexible_contact"]
+
+
+@pytest.mark.parametrize("record_every", [1, N_STEPS], ids=["record_all", "record_2"])
+@pytest.mark.parametrize("scenario", CONTROLLED)
+def test_controlled_run(benchmark, system, scenario, record_every):
+    """A bundled 40 s scenario through coopdyn.run_scenario: the compiled closed loop (controller at
+    1 kHz, penalty wall, saturation, RK4) plus the Python-side setup (scenario file, parameter
+    checks, check_path: see test_run_setup_overhead) and unpacking of the recorded rows."""
+    sc = coopdyn.load_scenario(scenario)
+    controller, mode = sc["controller"], system.mode(sc.get("grasps"))
+    duration, dt = float(sc["duration"]), float(sc.get("dt", 1e-3))
+    n_steps = int(round(duration / dt))
+    assert n_steps == N_STEPS  # the per-step number below divides by 40000 steps
+
+    def run(every):
+        return coopdyn.run_scenario(scenario, system=system, record_every=every, raise_on_failure=False)
+
+    res = benchmark(run, record_every)
+    assert res.success, res.message
+    assert res.attrs["controller"] == controller and res.attrs["grasps"] == mode
+    assert len(res.t) == (2 if record_every == N_STEPS else N_STEPS + 1)
+    assert res.t[0] == 0.0 and res.t[-1] == pytest.approx(duration)
+    for name, v in res.signals.items():
+        assert np.all(np.isfinite(v)), f"signal {name} has non-finite values"
+    lim = system.torque_limits
+    sat = np.asarray(res.attrs["saturation_time"])
+    assert sat.shape == lim.shape and np.all(sat >= 0) and np.all(sat <= duration)
+    # the applied torque is the command clipped at each joint's limit, never beyond it
+    assert np.all(np.abs(res.tau) <= lim)
+    np.testing.assert_array_equal(res.tau, np.clip(res.tau_cmd, -lim, lim))
+    np.testing.assert_array_equal(res.saturated.astype(bool), np.abs(res.tau_cmd) > lim)
+    if record_every == 1:  # every control period recorded: the flags add up to the saturated time
+        ctrl_dt = res.attrs["control_dt"]
+        assert np.abs(res.saturated.sum(axis=0) * ctrl_dt - sat).max() <= ctrl_dt + 1e-9
+    # recording must not change the run: same final state and saturation time either way
+    other = run(N_STEPS if record_every == 1 else 1)
+    assert other.success, other.message
+    np.testing.assert_array_equal(res.q[-1], other.q[-1])
+    np.testing.assert_array_equal(res.qd[-1], other.qd[-1])
+    np.testing.assert_array_equal(sat, other.attrs["saturation_time"])
+    ops = {**_ops(system, controller), **_ops(system, "cstep", "crecord", mode=mode)}
+    assert len(ops) == 3, ops  # <sys>_<law>, <sys>_<mode>_cstep, <sys>_<mode>_crecord
+    benchmark.extra_info.update(ops, controller=controller, grasps=mode, n_steps=n_steps,
+                                n_records=len(res.t), saturation_time_max=float(sat.max()))
+    if (m := _median(benchmark)) is not None:
+        benchmark.extra_info["us_per_step"] = m / n_steps * 1e6
+
+
+def test_run_setup_overhead(benchmark, system):
+    """The pre-run path check each controlled run does in Python (400 samples of the desired path
+    through the ctypes path/state kernels), to subtract from test_controlled_run's per-step cost."""
+    sc = coopdyn.load_scenario("mic_flexible_contact")
+    mode, duration = system.mode(sc.get("grasps")), float(sc["duration"])
+    q0, _ = system.initial_state()
+    pp = coopdyn.control.path_params(system, q0, dict(sc["path"]))
+    ok = benchmark(coopdyn.control.check_path, system, mode, pp, duration)
+    assert ok is True
+    n_samples = 400  # check_path's default
+    benchmark.extra_info.update(grasps=mode, n_samples=n_samples, n_steps_equiv=N_STEPS)
+    if (m := _median(benchmark)) is not None:
+        benchmark.extra_info.update(us_per_call=m * 1e6, us_per_sample=m / n_samples * 1e6,
+                                    us_per_step_equiv=m / N_STEPS * 1e6)
+
+
 def test_first_use_compile(benchmark, system, monkeypatch, tmp_path_factory):
-    """Compiling one mode's C file (RRR) from scratch into an empty cache."""
+    """Compiling one mode's library (RRR: its C file plus the shared controller file, the
+    manifest's `sources`) from scratch into an empty cache."""
     _skip_unless_benchmarking(benchmark)
-    src = system._shared["folder"] / system.manifest["modes"]["RRR"]["file"]
+    srcs = [system._shared["folder"] / f for f in system.manifest["modes"]["RRR"]["sources"]]
     dirs = []
 
     def setup():
         d = tmp_path_factory.mktemp("cache")
         monkeypatch.setenv("COOPDYN_CACHE_DIR", str(d))
         dirs.append(d)
-        return (src,), {}
+        return (srcs,), {}
 
     lib_path = benchmark.pedantic(build.compile_source, setup=setup, rounds=1, iterations=1)
     assert lib_path.parent == dirs[-1] and lib_path.is_file()
     lib = ctypes.CDLL(str(lib_path))
-    for suffix in ("rhs", "step", "simulate", "repeat_rhs"):
+    for suffix in ("rhs", "step", "simulate", "repeat_rhs", "mic_run"):
         getattr(lib, f"{system._kname}_RRR_{suffix}")  # AttributeError if missing
-    ops = {k["name"]: k["n_instructions"] for k in system.manifest["kernels"] if k["file"] == src.name}
-    benchmark.extra_info.update(source=src.name, source_bytes=src.stat().st_size,
+    names = {f.name for f in srcs}
+    ops = {k["name"]: k["n_instructions"] for k in system.manifest["kernels"] if k["file"] in names}
+    benchmark.extra_info.update(sources=sorted(names), source_bytes=sum(f.stat().st_size for f in srcs),
                                 n_instructions_total=sum(ops.values()), n_kernels=len(ops))
 
 
