@@ -8,8 +8,10 @@ the same times rho^2 (rho a length, by default the object's radius of gyration),
 rotation gets the same natural frequency and damping ratio as its translation.
 
 Internal-force tuning: t_cmd = t_des + Kt (t_des - t_meas) + Kti * integral(t_des - t_meas),
-t_meas = E_bar f_meas. Kt = Kti = 0 is the open loop of Eq. 27. The desired tensions step from
-t_des_a to t_des_b at t_switch (equal values for a constant set point).
+t_meas = E_bar f_meas, the integral a rectangle sum over control periods Tc including the current
+sample. Kt = Kti = 0 is the open loop of Eq. 27. The desired tensions go from t_des_a to t_des_b,
+linearly over [t_switch, t_switch + t_ramp] (a step when t_ramp = 0; equal values: constant).
+There is no known external wrench input: any wrench other than the contact is a disturbance.
 """
 from __future__ import annotations
 
@@ -22,7 +24,7 @@ CONTROLLERS = ("mic", "aoc", "oic")
 
 
 def ctrl_param_names(n_links: int) -> tuple[str, ...]:
-    return (("m_des", "Kd", "Kp", "rho", "Kt", "Kti", "t_switch")
+    return (("m_des", "Kd", "Kp", "rho", "Kt", "Kti", "Tc", "t_switch", "t_ramp")
             + tuple(f"t_des_a{k + 1}" for k in range(n_links))
             + tuple(f"t_des_b{k + 1}" for k in range(n_links)))
 
@@ -34,7 +36,8 @@ class Gains:
         self.m, self.kd, self.kp, rho = g["m_des"], g["Kd"], g["Kp"], g["rho"]
         s = ca.vertcat(1, 1, rho ** 2)
         self.M3, self.D3, self.K3 = self.m * s, self.kd * s, self.kp * s
-        self.kt, self.kti, self.t_switch = g["Kt"], g["Kti"], g["t_switch"]
+        self.kt, self.kti, self.tc = g["Kt"], g["Kti"], g["Tc"]
+        self.t_switch, self.t_ramp = g["t_switch"], g["t_ramp"]
         self.t_des_a = ca.vertcat(*[g[f"t_des_a{k + 1}"] for k in range(n_links)])
         self.t_des_b = ca.vertcat(*[g[f"t_des_b{k + 1}"] for k in range(n_links)])
 
@@ -52,10 +55,14 @@ def controller(law: str, P: M.Params, links, t, q, qd, F_c, f_meas, t_int, cp, p
     b_o = -ca.vertcat(m_o * P.gravity, 0)
     G, E, E_bar = M.internal_map(P, obj, links)
     G_plus = G.T @ M.ldl_solve(G @ G.T, ca.SX.eye(3))
-    t_des = ca.if_else(t < gains.t_switch, gains.t_des_a, gains.t_des_b)
+    ramp = ca.if_else(gains.t_ramp > 0, ca.fmin(ca.fmax((t - gains.t_switch) / gains.t_ramp, 0), 1),
+                      ca.if_else(t < gains.t_switch, 0, 1))
+    t_des = gains.t_des_a + ramp * (gains.t_des_b - gains.t_des_a)
     t_meas = E_bar @ f_meas
     t_err = t_des - t_meas
-    t_cmd = t_des + gains.kt * t_err + gains.kti * t_int
+    # PI on the tension error with the integral up to and including this sample (Tc = control
+    # period): t_int holds the sum of the previous samples; the loop adds t_err * Tc afterwards
+    t_cmd = t_des + gains.kt * t_err + gains.kti * (t_int + t_err * gains.tc)
 
     # desired end-effector motion: the grasp points of the object moving on its desired path
     c, s = ca.cos(x_des[2]), ca.sin(x_des[2])

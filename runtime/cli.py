@@ -19,10 +19,17 @@ def _cmd_scenario(a):
     out = Path(a.out if a.out != "run.npz" else f"out/{Path(a.scenario).stem}")
     if out.suffix:
         raise CoopdynError(f"argument '--out': with a scenario, expected a folder for the result and figures, got '{a.out}'")
+    ignored = [f"--{k}" for k in ("system", "twist", "kp", "kd", "figure") if getattr(a, k) is not None]
+    if tuple(a.wrench) != (0.0, 0.0, 0.0):
+        ignored.append("--wrench")
+    if ignored:
+        raise CoopdynError(f"{', '.join(ignored)}: options of the joint-PD simulation, not of a scenario; "
+                           f"set them in a scenario file (or drop SCENARIO)")
+    over = {k: v for k, v in (("duration", a.duration), ("dt", a.dt), ("grasps", a.grasps)) if v is not None}
     t0 = time.perf_counter()
     failed = None
     try:
-        res = run_scenario(a.scenario, record_every=a.every if a.every != 1 else None, raise_on_failure=True)
+        res = run_scenario(a.scenario, record_every=a.every, raise_on_failure=True, **over)
     except SimulationError as e:
         failed, res = e, e.result
     wall = time.perf_counter() - t0
@@ -62,8 +69,10 @@ def _cmd_simulate(a):
     t0 = time.perf_counter()
     failed = None
     try:
-        res = simulate(system, a.duration, a.dt, grasps=a.grasps, initial=initial, wrench=a.wrench,
-                       kp=a.kp, kd=a.kd, record_every=a.every)
+        res = simulate(system, 10.0 if a.duration is None else a.duration, 1e-3 if a.dt is None else a.dt,
+                       grasps=a.grasps, initial=initial, wrench=a.wrench,
+                       kp=400.0 if a.kp is None else a.kp, kd=40.0 if a.kd is None else a.kd,
+                       record_every=a.every or 1)
     except SimulationError as e:
         failed, res = e, e.result
     wall = time.perf_counter() - t0
@@ -149,16 +158,16 @@ def main(argv=None) -> int:
                         "figures go to --out (default out/<scenario>/)")
     p.add_argument("--no-figures", action="store_true", help="with a scenario: skip the figures")
     common(p)
-    p.add_argument("--duration", type=float, default=10.0, help="s (default 10)")
-    p.add_argument("--dt", type=float, default=1e-3, help="RK4 step, s (default 1e-3)")
+    p.add_argument("--duration", type=float, default=None, help="s (default 10, or the scenario's)")
+    p.add_argument("--dt", type=float, default=None, help="RK4 step, s (default 1e-3, or the scenario's)")
     p.add_argument("--grasps", default=None, help="e.g. RFR (R rigid, F flexible); default the file's")
     p.add_argument("--twist", type=float, nargs=3, default=None, metavar=("VX", "VY", "OMEGA"),
                    help="initial object twist (m/s, m/s, rad/s); default at rest")
     p.add_argument("--wrench", type=float, nargs=3, default=(0.0, 0.0, 0.0), metavar=("FX", "FY", "MZ"),
                    help="constant external wrench on the object (N, N, N m)")
-    p.add_argument("--kp", type=float, default=400.0, help="joint PD stiffness, N m/rad (default 400)")
-    p.add_argument("--kd", type=float, default=40.0, help="joint PD damping, N m s/rad (default 40)")
-    p.add_argument("--every", type=int, default=1, help="record every k-th step (default 1)")
+    p.add_argument("--kp", type=float, default=None, help="joint PD stiffness, N m/rad (default 400)")
+    p.add_argument("--kd", type=float, default=None, help="joint PD damping, N m s/rad (default 40)")
+    p.add_argument("--every", type=int, default=None, help="record every k-th step (default 1, or the scenario's)")
     p.add_argument("--out", default="run.npz", help="result file, .npz or .mat (default run.npz)")
     p.add_argument("--figure", default=None, help="write an overview figure (PNG) here")
     p.set_defaults(fn=_cmd_simulate)

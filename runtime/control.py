@@ -19,7 +19,7 @@ from .simulate import STATUS
 
 CONTROLLERS = ("mic", "aoc", "oic")
 GAIN_NAMES = ("m_des", "Kp", "Kd", "rho")
-INTERNAL_NAMES = ("mode", "Kt", "Kti", "t_des", "t_des_after", "t_switch")
+INTERNAL_NAMES = ("mode", "Kt", "Kti", "t_des", "t_des_after", "t_switch", "t_ramp")
 PATH_NAMES = ("L", "A", "t0", "T", "start")
 WALL_NAMES = ("normal", "point", "contact_point", "stiffness", "damping")
 _dp = ctypes.POINTER(ctypes.c_double)
@@ -113,13 +113,31 @@ def _num(d, key, where, default=None, positive=False, nonneg=False):
     return float(v)
 
 
+def _floats(v, where) -> np.ndarray:
+    try:
+        a = np.asarray(v, dtype=float).reshape(-1)
+    except (TypeError, ValueError):
+        raise StateError(f"{where}: expected numbers, got {v!r}") from None
+    if not np.all(np.isfinite(a)):
+        raise StateError(f"{where}: expected finite numbers, got {v!r}")
+    return np.ascontiguousarray(a)
+
+
+def _table(v, where, default):
+    if v is None:
+        return dict(default)
+    if not isinstance(v, dict):
+        raise StateError(f"{where}: expected a table (dict) of settings, got {v!r}")
+    return dict(v)
+
+
 def _unknown(d, known, where):
     bad = [k for k in d if k not in known]
     if bad:
         raise StateError(f"{where}: unknown {'key' if len(bad) == 1 else 'keys'} {bad} (known: {', '.join(known)})")
 
 
-def control_params(system, gains: dict, internal: dict) -> np.ndarray:
+def control_params(system, gains: dict, internal: dict, control_dt: float = 1e-3) -> np.ndarray:
     """The controller's run-time parameter vector (manifest ctrl_param_names order)."""
     _unknown(gains, GAIN_NAMES, "gains")
     _unknown(internal, INTERNAL_NAMES, "internal")
@@ -136,14 +154,16 @@ def control_params(system, gains: dict, internal: dict) -> np.ndarray:
         raise StateError("internal: Kt/Kti are gains of the closed loop; set internal.mode = 'closed' or drop them")
     if mode == "closed" and not (kt or kti):
         raise StateError("internal.mode = 'closed' needs Kt > 0 or Kti > 0")
-    t_a = np.asarray(internal.get("t_des", np.zeros(nl)), dtype=float).reshape(-1)
-    t_b = np.asarray(internal.get("t_des_after", t_a), dtype=float).reshape(-1)
+    t_a = _floats(internal.get("t_des", np.zeros(nl)), "internal.t_des")
+    t_b = _floats(internal.get("t_des_after", t_a), "internal.t_des_after")
     for name, t in (("t_des", t_a), ("t_des_after", t_b)):
         if t.size != nl or not np.all(np.isfinite(t)):
             raise StateError(f"internal.{name}: expected {nl} finite tensions [N] (one per virtual link), got {t}")
     t_sw = _num(internal, "t_switch", "internal", 1e30)
+    t_ramp = _num(internal, "t_ramp", "internal", 0.0, nonneg=True)
     vals = {"m_des": _num(gains, "m_des", "gains", positive=True), "Kd": _num(gains, "Kd", "gains", nonneg=True),
-            "Kp": _num(gains, "Kp", "gains", nonneg=True), "rho": rho, "Kt": kt, "Kti": kti, "t_switch": t_sw}
+            "Kp": _num(gains, "Kp", "gains", nonneg=True), "rho": rho, "Kt": kt, "Kti": kti, "Tc": control_dt,
+            "t_switch": t_sw, "t_ramp": t_ramp}
     vals.update({f"t_des_a{k + 1}": t_a[k] for k in range(nl)})
     vals.update({f"t_des_b{k + 1}": t_b[k] for k in range(nl)})
     return np.array([vals[nm] for nm in system.manifest["ctrl_param_names"]])
@@ -152,10 +172,13 @@ def control_params(system, gains: dict, internal: dict) -> np.ndarray:
 def path_params(system, q0, path: dict) -> np.ndarray:
     """(x0, y0, phi0, L, A, t0, T): the S path from the object's initial pose."""
     _unknown(path, PATH_NAMES, "path")
-    start = np.asarray(path.get("start", q0[-3:]), dtype=float)
-    if path.get("L", 0.0) == 0 and path.get("A", 0.0) != 0:
-        raise StateError("path.L: the S path needs L != 0 (its heading is along x at the ends); "
+    start = _floats(path.get("start", q0[-3:]), "path.start")
+    L, A = _num(path, "L", "path", 0.0), _num(path, "A", "path", 0.0)
+    if L < 0 or (L == 0 and A != 0):
+        raise StateError(f"path.L: the S path needs L > 0 (it leaves and arrives heading along +x), got {L}; "
                          "use L = A = 0 to hold a fixed pose")
+    if start.shape != (3,) or not np.all(np.isfinite(start)):
+        raise StateError(f"path.start: expected the start pose (x, y, phi), 3 finite numbers, got {path.get('start')!r}")
     return np.array([start[0], start[1], start[2], _num(path, "L", "path", 0.0), _num(path, "A", "path", 0.0),
                      _num(path, "t0", "path", 0.0, nonneg=True), _num(path, "T", "path", 1.0, positive=True)])
 
@@ -165,12 +188,12 @@ def wall_params(wall) -> np.ndarray:
     if not wall:
         return np.array([1.0, 0.0, -1e9, 0.0, 0.0, 0.0, 0.0, 0.0])  # far behind the object: never touched
     _unknown(wall, WALL_NAMES, "obstacle")
-    n = np.asarray(wall.get("normal", (1.0, 0.0)), dtype=float)
+    n = _floats(wall.get("normal", (1.0, 0.0)), "obstacle.normal")
     if n.size != 2 or not np.isfinite(n).all() or np.linalg.norm(n) == 0:
         raise StateError(f"obstacle.normal: expected a non-zero 2-vector, got {n}")
     n = n / np.linalg.norm(n)
-    pt = np.asarray(wall.get("point"), dtype=float)
-    cp = np.asarray(wall.get("contact_point"), dtype=float)
+    pt = _floats(wall.get("point"), "obstacle.point")
+    cp = _floats(wall.get("contact_point"), "obstacle.contact_point")
     for nm, v in (("point", pt), ("contact_point", cp)):
         if v.size != 2 or not np.isfinite(v).all():
             raise StateError(f"obstacle.{nm}: expected 2 finite coordinates [m], got {v}")
@@ -223,6 +246,8 @@ def run(system, controller: str = "mic", *, duration: float = 40.0, dt: float = 
         if isinstance(v, bool) or not isinstance(v, numbers.Real) or not (v > 0 and math.isfinite(v)):
             raise StateError(f"{nm}: expected a positive number of seconds, got {v!r}")
     control_dt = dt if control_dt is None else control_dt
+    if isinstance(control_dt, bool) or not isinstance(control_dt, numbers.Real) or not control_dt > 0:
+        raise StateError(f"control_dt: expected a positive number of seconds, got {control_dt!r}")
     n_sub = int(round(control_dt / dt))
     if n_sub < 1 or abs(n_sub * dt - control_dt) > 1e-9:
         raise StateError(f"control_dt: expected a whole multiple of dt = {dt}, got {control_dt!r}")
@@ -235,18 +260,21 @@ def run(system, controller: str = "mic", *, duration: float = 40.0, dt: float = 
         raise StateError(f"record_every: expected an integer >= 1, got {record_every!r}")
     q0, qd0 = system.initial_state() if initial is None else initial
     q0, qd0 = system.check_state(q0, qd0, mode, 1e-6)
-    cp = control_params(system, dict(gains or {"m_des": 10.0, "Kp": 3000.0, "Kd": 600.0}), dict(internal or {}))
+    cp = control_params(system, _table(gains, "gains", {"m_des": 10.0, "Kp": 3000.0, "Kd": 600.0}),
+                        _table(internal, "internal", {}), control_dt)
     names = system.manifest["ctrl_param_names"]
     kt, kti = cp[names.index("Kt")], cp[names.index("Kti")]
-    if "R" in mode and (kt >= 1 or (kti > 0 and not 0 < kti * control_dt < 2 * (1 - kt))):
+    if "R" in mode and (kt >= 1 or (kti > 0 and not kti * control_dt < 2 * (1 - kt))):
         raise StateError(
             f"internal: Kt = {kt:g}, Kti = {kti:g} make the closed tension loop unstable with rigid grasps "
             f"({mode}): a rigid grasp transmits the commanded tension at once, so the sampled error obeys "
             f"e_k = -Kt e_(k-1) (docs/controllers.md); use Kt < 1 and 0 < Kti*control_dt < 2(1 - Kt)")
-    pp = path_params(system, q0, dict(path or {}))
-    wp = wall_params(obstacle)
+    pp = path_params(system, q0, _table(path, "path", {}))
+    wp = wall_params(_table(obstacle, "obstacle", {}))
     check_path(system, mode, pp, duration)
-    w = np.ascontiguousarray(np.asarray(wrench, dtype=float).reshape(3))
+    w = _floats(wrench, "wrench")
+    if w.size != 3:
+        raise StateError(f"wrench: expected (fx, fy, mz), got {wrench!r}")
     layout = [(nm, sz) for nm, sz in system.manifest["record_layout"]]
     nrec_row = sum(sz for _, sz in layout)
     n_rec = n_steps // record_every + 2

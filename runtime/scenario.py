@@ -82,8 +82,32 @@ def load_scenario(name_or_path, _seen=()) -> dict:
     return merged
 
 
+_TYPES = {"name": str, "description": str, "notes": str, "system": str, "grasps": str, "controller": str,
+          "duration": float, "dt": float, "control_dt": float, "record_every": int,
+          "gains": dict, "internal": dict, "path": dict, "obstacle": dict}
+
+
 def _validate(sc: dict, path):
     problems = []
+    for k, typ in _TYPES.items():
+        if k not in sc:
+            continue
+        v = sc[k]
+        if typ is float:
+            ok = isinstance(v, (int, float)) and not isinstance(v, bool) and v > 0
+            want = "a positive number"
+        elif typ is int:
+            ok = isinstance(v, int) and not isinstance(v, bool) and v >= 1
+            want = "an integer >= 1"
+        else:
+            ok = isinstance(v, typ)
+            want = {str: "a string", dict: "a table"}[typ]
+        if not ok:
+            problems.append(f"field '{k}': expected {want}, found {v!r}")
+    if isinstance(sc.get("obstacle"), dict) and not isinstance(sc["obstacle"].get("enabled", True), bool):
+        problems.append(f"field 'obstacle.enabled': expected true or false, found {sc['obstacle']['enabled']!r}")
+    if problems:
+        raise SpecError(path, problems, "scenario")
     for k in ("name", "system", "controller", "duration"):
         if k not in sc:
             problems.append(f"field '{k}': missing (required)")
@@ -107,11 +131,14 @@ def _validate(sc: dict, path):
 
 def run_scenario(name_or_path, *, system=None, record_every=None, raise_on_failure=True, **overrides):
     """Run a scenario (bundled name or path). Keyword overrides replace top-level fields or merge
-    into its tables (gains, internal, path, obstacle). Returns a RunResult."""
+    into its tables (gains, internal, path, obstacle). system: a loaded System to reuse (its
+    parameters are used), or a system file/name overriding the scenario's. Returns a RunResult."""
     sc = load_scenario(name_or_path)
     for k in overrides:
         if k not in TOP:
             raise StateError(f"run_scenario: unknown override '{k}' (known: {', '.join(t for t in TOP if t != 'base')})")
+    if isinstance(system, (str, Path)):  # a system file or name: an override of the scenario's field
+        overrides["system"], system = str(system), None
     sc = _merge(sc, overrides)
     try:
         _validate(sc, sc["_source"])

@@ -49,7 +49,7 @@ def _random_inputs(kernel, system, rng):
         elif name == "wall":  # normal, point, contact point, K, D
             v = np.r_[1.0, 0.0, q0[-3] + 0.1, 0.0, -0.2, 0.0, 1e5, 5e3] + rng.normal(0, 0.01, 8)
         elif name == "ctrl":
-            v = np.abs(rng.normal(1, 0.3, size)) * np.r_[10, 600, 3000, 0.4, 0.5, 0.1, 5, np.ones(size - 7)]
+            v = np.abs(rng.normal(1, 0.3, size)) * np.r_[10, 600, 3000, 0.4, 0.5, 0.1, 1e-3, 5, 2, np.ones(size - 9)]
         else:
             v = rng.normal(0, 1, size)
         vals.append(np.asarray(v, dtype=float))

@@ -32,10 +32,9 @@ def test_generated_law_equals_numpy_prototype(three_arm, law, mode):
             des = tuple(ks["path"]([t], pp))
             gains = rc.make_gains(10.0, 600.0, 3000.0, P=P)
             tuning = None
-            if internal["mode"] == "closed":
+            if internal["mode"] == "closed":  # both add this sample's e*Tc to the integral, then use it
                 tuning = rc.ForceTuning("PI", K_P=0.5, K_I=2.0)
-                tuning.integral = t_int.copy()  # the prototype adds e*dt before using it: undo that
-                tuning.integral -= (np.asarray(internal["t_des"]) - ref_params_tmeas(P, q, f_meas)) * 1e-3
+                tuning.integral = t_int.copy()
             ref_tau = rc.LAWS[law](P, q, qd, F_c, des, gains, internal["t_des"], f_meas=f_meas.reshape(3, 2),
                                    tuning=tuning, dt=1e-3, w_known=np.zeros(3))
             assert np.abs(tau - ref_tau).max() < 1e-9 * max(1.0, np.abs(ref_tau).max()), (law, mode)
@@ -45,10 +44,6 @@ def test_generated_law_equals_numpy_prototype(three_arm, law, mode):
             if law != "aoc":
                 xdd_cmd = rc.object_command(q, qd, F_c, des, gains)
                 assert np.allclose(G @ F_cmd, rc.required_wrench(P, xdd_cmd, F_c), atol=1e-9)
-
-
-def ref_params_tmeas(P, q, f):
-    return rc.internal_maps(P, q[-1])["Ebar"] @ np.ravel(f)
 
 
 @pytest.mark.parametrize("law", ["mic", "aoc", "oic"])
@@ -124,3 +119,18 @@ def test_rigid_contact_force_approaches_kp_times_commanded_penetration(three_arm
         assert F == pytest.approx(1e5 * pen, rel=0.01)
         forces[kp, law] = F
     assert forces[300.0, "mic"] < forces[3000.0, "mic"] / 5
+
+
+def test_rigid_closed_tension_loop_converges_inside_its_bound_and_is_refused_outside(three_arm):
+    """With rigid grasps the commanded tension is transmitted at once, so the sampled loop is
+    e_k = -Kt e_(k-1) - Kti T sum(e): stable inside the bound run() enforces, refused outside it."""
+    t_des = [-10.0, 5.0, -3.0]
+    common = dict(duration=1.0, grasps="RRR", path={"L": 0.0, "A": 0.0})
+    for kt, kti in ((0.5, 20.0), (0.0, 1500.0)):  # the second is close to the bound Kti*T < 2(1 - Kt)
+        r = run(three_arm, "mic", internal={"mode": "closed", "Kt": kt, "Kti": kti, "t_des": t_des}, **common)
+        err = np.abs(r.internal - r.internal_des)
+        assert err[-100:].max() < 1e-3, (kt, kti, err[-100:].max())
+        assert np.all(np.isfinite(r.tau))
+    for kt, kti in ((1.0, 0.0), (0.5, 1000.0), (0.0, 2100.0)):
+        with pytest.raises(coopdyn.StateError, match="unstable with rigid grasps"):
+            run(three_arm, "mic", internal={"mode": "closed", "Kt": kt, "Kti": kti, "t_des": t_des}, **common)

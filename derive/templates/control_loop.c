@@ -5,7 +5,8 @@
  * steps (zero-order hold), torques saturated at +-tau_max after the law. At each control sample it
  * measures q, qd, the wall's wrench on the object and, if measure_forces, the grasp forces under
  * the torques still applied (a force sensor's reading just before the update); the tension-error
- * integral advances by the control period.
+ * integral advances by the control period unless a joint saturated. Desired signals in the record
+ * are those of the last control sample (what the controller is holding).
  * Every `every` steps (and at the last) one record row of @NREC@ values goes to rec + r * @NREC@
  * (layout: manifest "record_layout") and the time to rec_t[r].
  * sat_time (2n): seconds each joint spent saturated. info as in @PRE@_simulate.
@@ -21,7 +22,8 @@ CASADI_SYMBOL_EXPORT int @PRE@_@LAW@_run(
   casadi_real y[NY], y_new[NY], qref[2 * NA], q[NQ], qd[NQ], s2[NA], tau[2 * NA], tau_cmd[2 * NA];
   casadi_real sat[2 * NA], plant[NPLANT], wall_f[2], wall_w[3], wall_p[2], wall_d, f_meas[2 * NA];
   casadi_real t_int[NL], t_cmd[NL], t_des[NL], t_meas[NL], t_err[NL], F_cmd[2 * NA], pose_des[3];
-  casadi_real ee_des[2 * NA], dt_v = dt, t_ctrl = dt * (casadi_real)n_sub;
+  casadi_real ee_des[2 * NA], path_x[3], path_v[3], path_a[3], dt_v = dt, t_ctrl = dt * (casadi_real)n_sub;
+  int any_sat = 0;
   casadi_real w[@WORK_W@];
   casadi_int iw[@WORK_IW@ + 1];
   const casadi_real* arg[@WORK_ARG@];
@@ -63,14 +65,20 @@ CASADI_SYMBOL_EXPORT int @PRE@_@LAW@_run(
       out[0] = tau_cmd; out[1] = t_cmd; out[2] = t_des; out[3] = t_meas; out[4] = t_err;
       out[5] = F_cmd; out[6] = pose_des; out[7] = ee_des;
       @SYS@_@LAW@(arg, out, iw, w, 0);
+      arg[0] = &t; arg[1] = pp;
+      out[0] = path_x; out[1] = path_v; out[2] = path_a;
+      @SYS@_path(arg, out, iw, w, 0);
+      for (i = 0; i < 2 * NA; ++i) if (!isfinite(tau_cmd[i])) status = 1;  /* before clipping hides it */
+      if (status) break;
+      any_sat = 0;
       for (i = 0; i < 2 * NA; ++i) {
         casadi_real c = tau_cmd[i];
         sat[i] = (c > tau_max[i] || c < -tau_max[i]) ? 1.0 : 0.0;
+        any_sat |= sat[i] > 0;
         tau[i] = c > tau_max[i] ? tau_max[i] : (c < -tau_max[i] ? -tau_max[i] : c);
       }
-      for (i = 0; i < 2 * NA; ++i) if (!isfinite(tau[i])) status = 1;
-      if (status) break;
-      if (measure_forces) for (i = 0; i < NL; ++i) t_int[i] += t_err[i] * t_ctrl;
+      /* tension integral: conditional integration (no wind-up while any joint is saturated) */
+      if (measure_forces && !any_sat) for (i = 0; i < NL; ++i) t_int[i] += t_err[i] * t_ctrl;
     }
     if (k % every == 0 || k == n_steps) {
       casadi_real* row = rec + r * NREC;
@@ -79,6 +87,8 @@ CASADI_SYMBOL_EXPORT int @PRE@_@LAW@_run(
       @PRE@_crecord(arg, out, iw, w, 0);
       row += NPLANT;
       for (i = 0; i < 3; ++i) *row++ = pose_des[i];
+      for (i = 0; i < 3; ++i) *row++ = path_v[i];
+      for (i = 0; i < 3; ++i) *row++ = path_a[i];
       for (i = 0; i < 2 * NA; ++i) *row++ = ee_des[i];
       for (i = 0; i < NL; ++i) *row++ = t_des[i];
       for (i = 0; i < 2 * NA; ++i) *row++ = tau_cmd[i];
