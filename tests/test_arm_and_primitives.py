@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import reference_model as ref
-from conftest import perturbed, random_state, ref_params
+from support import perturbed, random_state, ref_params
 
 
 @pytest.mark.parametrize("gravity_and_offsets", [False, True])

@@ -5,7 +5,7 @@ import pytest
 
 import coopdyn
 import reference_controllers as rc
-from conftest import random_state, ref_params
+from support import random_state, ref_params
 from coopdyn.control import control_params, path_params, run
 
 PATH = dict(L=0.3, A=0.15, t0=1.0, T=20.0)

@@ -6,7 +6,7 @@ import pytest
 
 import coopdyn
 import reference_model as ref
-from conftest import MODES2, MODES3, grasps_of, perturbed, random_state, ref_params
+from support import MODES2, MODES3, grasps_of, perturbed, random_state, ref_params
 
 
 def kkt_from_primitives(system, q, qd, tau, w, mode):

@@ -5,7 +5,7 @@ import pytest
 
 import coopdyn
 import reference_model as ref
-from conftest import ref_params
+from support import ref_params
 
 
 def _moving_start(system, twist=(0.05, -0.04, 0.3)):

@@ -1,0 +1,56 @@
+"""Helpers shared by the tests: parameters in the reference model's layout, random states."""
+from __future__ import annotations
+
+import itertools
+
+import reference_model as ref
+
+MODES3 = ["".join(m) for m in itertools.product("RF", repeat=3)]
+MODES2 = ["".join(m) for m in itertools.product("RF", repeat=2)]
+
+
+def grasps_of(mode):
+    return tuple("rigid" if m == "R" else "flexible" for m in mode)
+
+
+def ref_params(system) -> dict:
+    """The System's run-time parameters in reference_model's dict layout."""
+    P = system.param_dict()
+    n = system.n_arms
+    a = lambda i, k: P[f"arm{i + 1}.{k}"]  # noqa: E731
+    return ref.make_params(
+        bases=[(a(i, "base_x"), a(i, "base_y")) for i in range(n)],
+        l=[(a(i, "l1"), a(i, "l2")) for i in range(n)],
+        m=[(a(i, "m1"), a(i, "m2")) for i in range(n)],
+        I=[(a(i, "I1"), a(i, "I2")) for i in range(n)],
+        com=[[(a(i, "com1_a"), a(i, "com1_p")), (a(i, "com2_a"), a(i, "com2_p"))] for i in range(n)],
+        m_obj=P["m_obj"], I_obj=P["I_obj"],
+        grasp_points=[(a(i, "grasp_x"), a(i, "grasp_y")) for i in range(n)],
+        k=[a(i, "k") for i in range(n)], d=[a(i, "d") for i in range(n)],
+        gravity=(P["gravity_x"], P["gravity_y"]), links=list(system.links))
+
+
+def random_state(system, mode, rng, flex_offset=0.01):
+    """A random state near the initial pose: rigid grasps satisfied exactly, flexible arms
+    displaced from their grasp points and moving relative to them."""
+    q0, _ = system.initial_state()
+    pose = q0[-3:] + rng.normal(0, [0.02, 0.02, 0.05])
+    twist = rng.normal(0, [0.2, 0.2, 0.5])
+    q, qd = system.consistent_state(pose, twist)
+    for i, m in enumerate(mode):
+        if m == "F":
+            q[2 * i:2 * i + 2] += rng.normal(0, flex_offset, 2)
+            qd[2 * i:2 * i + 2] += rng.normal(0, 0.1, 2)
+    return q, qd
+
+
+def perturbed(system, rng):
+    """The same system with gravity in the plane and off-axis centres of mass, so that every
+    term of the derivation is exercised (the bundled systems have neither)."""
+    P = system.param_dict()
+    new = {"gravity_x": 1.3, "gravity_y": -9.81}
+    for i in range(system.n_arms):
+        new[f"arm{i + 1}.com1_p"] = float(rng.normal(0, 0.05))
+        new[f"arm{i + 1}.com2_p"] = float(rng.normal(0, 0.05))
+        new[f"arm{i + 1}.com2_a"] = P[f"arm{i + 1}.com2_a"] * 0.8
+    return system.with_params(new)
