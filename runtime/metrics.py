@@ -14,7 +14,9 @@ METRICS = {
     "contact_force_peak": "N, peak |wall force|",
     "contact_force_steady": "N, mean |wall force| over the last 2 s",
     "contact_start": "s, first time in contact (NaN if never)",
+    "err_max_inflection": "m, max object position error within 2 s of the path's inflection point",
     "internal_err_max": "N, max |internal force error| after the first 2 s",
+    "internal_err_max_post_impact": "N, the same without the first 0.1 s of contact (the impact's one-sample spikes)",
     "internal_err_rms": "N, RMS internal force error after the first 2 s",
     "internal_err_peak_time": "s, when the internal force error peaks (after 2 s)",
     "grasp_force_peak": "N, peak |grasp force| over arms",
@@ -36,7 +38,17 @@ def run_metrics(r, settle: float = 2.0, tail: float = 2.0) -> dict:
     ie = np.abs(r.internal - r.internal_des)[after]
     on = np.flatnonzero(r.penetration > 0)
     ie_max = ie.max(axis=1) if ie.size else np.zeros(1)
+    if on.size:
+        quiet = after & ~((t >= t[on[0]]) & (t < t[on[0]] + 0.1))
+    else:
+        quiet = after
+    ieq = np.abs(r.internal - r.internal_des)[quiet]
+    pp = r.attrs.get("path_params") or {}
+    t_infl = pp.get("t0", 0.0) + 0.5 * pp.get("T", 0.0)
+    near = np.abs(t - t_infl) <= 2.0
     return {
+        "internal_err_max_post_impact": float(ieq.max()) if ieq.size else 0.0,
+        "err_max_inflection": float(pe[near].max()) if near.any() else float("nan"),
         "pos_err_max": float(pe.max()), "pos_err_rms": float(np.sqrt(np.mean(pe ** 2))),
         "phi_err_max": float(np.degrees(np.abs(e[:, 2]).max())),
         "y_err_steady": float(e[late, 1].mean()), "phi_err_steady": float(np.degrees(e[late, 2].mean())),

@@ -28,8 +28,13 @@ def figure_paths(r, ax=None):
     a.plot(r.pose[:, 0], r.pose[:, 1], "C0", label="real")
     a.set_xlabel("x [m]"); a.set_ylabel("y [m]"); a.set_title("(a) object path"); a.axis("equal"); a.legend()
     a = ax[0, 1]
-    a.plot(r.t, r.contact_point[:, 0], "C0", label="contact point x (real)")
     wall = r.attrs.get("wall_params")
+    if wall:
+        c = np.array([wall["cx"], wall["cy"]])
+        ph = r.pose_des[:, 2]
+        xd = r.pose_des[:, 0] + np.cos(ph) * c[0] - np.sin(ph) * c[1]
+        a.plot(r.t, xd, "k--", label="contact point x (desired)")
+    a.plot(r.t, r.contact_point[:, 0], "C0", label="contact point x (real)")
     if wall:
         a.axhline(wall["wx"], color="k", lw=0.8, label="wall")
     cw = _contact_window(r)

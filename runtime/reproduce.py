@@ -23,6 +23,7 @@ FIGURE_SETS = {  # our figure files per scenario, and the paper figures they cor
     "oic_flexible_contact": "(OIC; not in the paper's figures)",
     "mic_internal_open": "(Fig. 2 open loop)",
     "mic_internal_closed": "(Fig. 3 closed loop)",
+    "mic_one_flexible_contact": "(gain-study baseline, one flexible grasp)",
 }
 
 
@@ -79,7 +80,7 @@ def main(argv=None) -> int:
                                   internal={"t_des": [-2.0] * len(runs["mic_flexible_contact"].internal_des[0])}))
     ok2y = 0.5 * 8 <= abs(1000 * b["y_err_steady"]) <= 2 * 8
     ok2p = 0.5 * 3 <= abs(b["phi_err_steady"]) <= 2 * 3
-    ok2i = b["internal_err_max"] <= 0.5
+    ok2i = b["internal_err_max_post_impact"] <= 0.5
     ok2t = b["torque_peak"] <= 100 and b["saturation_time_max"] == 0
     L.append("## 2. MIC, flexible grasps, contact (paper Figs. 8-11)\n")
     L.append("Paper: object y error about 8 mm, steady orientation error about 3 deg; inner-force error at most "
@@ -87,47 +88,60 @@ def main(argv=None) -> int:
     L.append("| quantity | paper | coopdyn | verdict (within x2 / bound) |\n|---|---|---|---|\n"
              f"| steady y error | ~8 mm | {1000 * b['y_err_steady']:.1f} mm | {_v(ok2y)} |\n"
              f"| steady orientation error | ~3 deg | {b['phi_err_steady']:.2f} deg | {_v(ok2p)} |\n"
-             f"| max inner-force error (after 2 s) | <= 0.5 N | {b['internal_err_max']:.2f} N | {_v(ok2i)} |\n"
+             f"| max inner-force error (after 2 s; the first 0.1 s of contact excluded) | <= 0.5 N | "
+             f"{b['internal_err_max_post_impact']:.2f} N ({b['internal_err_max']:.2f} N with the impact) | {_v(ok2i)} |\n"
              f"| peak torque, time saturated | within limits | {b['torque_peak']:.0f} N m, {b['saturation_time_max']:.2f} s | {_v(ok2t)} |\n")
     L.append("Why the steady errors differ: with the RCC's 120 N/m the object hangs on soft springs; in steady "
              "contact the wall's moment about the centre of mass and any internal-force set point displace it "
              "through the springs (docs/controllers.md: the offset is independent of Kp). We hold zero "
              "desired tension (point grasps are pins and need no squeeze). The same scenario with a 2 N "
              f"squeeze per link gives a steady y error of {1000 * sq['y_err_steady']:.1f} mm and orientation error "
-             f"of {sq['phi_err_steady']:.2f} deg, the paper's size, so the paper probably held some squeeze it does "
-             "not state; we did not adopt it to match the paper.\n")
+             f"of {sq['phi_err_steady']:.2f} deg, of the same order as the paper's; the paper may have held a squeeze "
+             "it does not state (a guess we cannot check), and we did not adopt one to match it. At first contact "
+             "the wall's damper force jumps within one sample; the controller answers in the next, which shows as "
+             "one-sample spikes in torques and tensions (hence the impact-excluded column).\n")
     L.append("Figures: " + ", ".join(f"[{k}](figures/mic_flexible_contact_{k}.png)" for k in ("paths", "errors", "forces", "internal")) + "\n")
 
     # 3. AOC vs MIC, flexible, no contact
     c, cm = m["aoc_flexible"], m["mic_flexible"]
-    ratio3 = _ratio(c["internal_err_max"], cm["internal_err_max"])
-    ok3 = ratio3 >= 5
+    openl = {"mode": "open", "Kt": 0.0, "Kti": 0.0}
+    co = run_metrics(run_scenario("aoc_flexible", internal=openl, raise_on_failure=False))
+    cmo = run_metrics(run_scenario("mic_flexible", internal=openl, raise_on_failure=False))
+    ratio3, ratio3o = _ratio(c["internal_err_max"], cm["internal_err_max"]), _ratio(co["internal_err_max"], cmo["internal_err_max"])
     L.append("## 3. AOC vs MIC, flexible grasps, no contact (paper Figs. 12-13 vs 11)\n")
     L.append("Paper: AOC inner-force errors about 10 times MIC's, peaking at the path's inflection point.\n")
-    L.append(f"coopdyn: max inner-force error AOC {c['internal_err_max']:.4f} N at t = {c['internal_err_peak_time']:.1f} s, "
-             f"MIC {cm['internal_err_max']:.4f} N at t = {cm['internal_err_peak_time']:.1f} s (ratio {ratio3:.1f}); "
-             "the inflection point is at t = 17 s.\n")
-    L.append(f"Verdict (ratio >= 5): {_v(ok3)}. Both errors are tiny here: our S path takes 34 s, so "
-             "accelerations (and with them the arms' inertial forces, which are what AOC lets into the "
-             "internal forces) are small. The paper's path timing is not given; a faster path raises both.\n")
+    L.append("The paper does not say whether its comparison ran the internal-force loop open or closed; both are shown. "
+             "The inflection point of our path is at t = 17 s.\n")
+    L.append("| internal-force loop | AOC max error (time) | MIC max error (time) | ratio | verdict (ratio >= 5) |\n|---|---|---|---|---|\n"
+             f"| closed (P+I, the scenarios') | {c['internal_err_max']:.4f} N ({c['internal_err_peak_time']:.1f} s) | "
+             f"{cm['internal_err_max']:.4f} N ({cm['internal_err_peak_time']:.1f} s) | {ratio3:.1f} | {_v(ratio3 >= 5)} |\n"
+             f"| open (Eq. 27) | {co['internal_err_max']:.4f} N ({co['internal_err_peak_time']:.1f} s) | "
+             f"{cmo['internal_err_max']:.4f} N ({cmo['internal_err_peak_time']:.1f} s) | {ratio3o:.1f} | {_v(ratio3o >= 5)} |\n")
+    L.append("With the open loop AOC's inner-force error is over ten times MIC's, as the paper says; the closed "
+             "tension loop removes most of it for both laws. AOC's error peaks where the desired acceleration "
+             "is largest (about 11-14 s on our quintic-timed path), before the geometric inflection point at "
+             "17 s: the arms' inertial forces, which AOC lets into the internal forces, follow the acceleration. "
+             "All errors are small on this slow (34 s) path.\n")
 
     # 4. AOC vs MIC, flexible, contact
     d = m["aoc_flexible_contact"]
     r_ee = _ratio(d["ee_err_max"], b["ee_err_max"])
     r_fc = _ratio(d["contact_force_peak"], b["contact_force_peak"])
+    r_fs = _ratio(d["contact_force_steady"], b["contact_force_steady"])
     r_in = _ratio(d["internal_err_max"], b["internal_err_max"])
     L.append("## 4. AOC vs MIC, flexible grasps, contact (paper Figs. 14-17 vs 8-11)\n")
     L.append("Paper: AOC end-effector tracking errors over 20 times MIC's; contact and inner forces over 5 times.\n")
     L.append("| ratio AOC / MIC | paper | coopdyn | verdict |\n|---|---|---|---|\n"
              f"| end-effector tracking error | > 20 | {r_ee:.1f} ({1000 * d['ee_err_max']:.0f} vs {1000 * b['ee_err_max']:.1f} mm) | {_v(r_ee > 20)} |\n"
-             f"| peak contact force | > 5 | {r_fc:.1f} ({d['contact_force_peak']:.0f} vs {b['contact_force_peak']:.0f} N) | {_v(r_fc > 5)} |\n"
+             f"| peak contact force (impact) | > 5 | {r_fc:.1f} ({d['contact_force_peak']:.0f} vs {b['contact_force_peak']:.0f} N) | {_v(r_fc > 5)} |\n"
+             f"| steady contact force | > 5 | {r_fs:.1f} ({d['contact_force_steady']:.0f} vs {b['contact_force_steady']:.0f} N) | {_v(r_fs > 5)} |\n"
              f"| max inner-force error | > 5 | {r_in:.1f} ({d['internal_err_max']:.2f} vs {b['internal_err_max']:.2f} N) | {_v(r_in > 5)} |\n")
     L.append("AOC commands the augmented object only: with soft grasps its end-effectors are not held to "
              "their grasp points and run far from the object (Fig. 14d's 'out of the ordinary' behaviour), "
-             "and the arms press the object into the wall with the full augmented impedance. The contact "
-             "force ratio is smaller than the paper's because AOC's force here is capped by the torque "
-             "limits (AOC saturates for about "
-             f"{d['saturation_time_max']:.0f} s) while MIC's contact force is set by the soft RCC.\n")
+             "and the arms press the object into the wall with the full augmented impedance (AOC saturates "
+             f"for about {d['saturation_time_max']:.0f} s). In steady contact its force is over five times "
+             "MIC's, as the paper says; the impact peak is not, because at the moment of impact the wall's "
+             "own stiffness and damping, not the controller, set the force for both laws.\n")
     L.append("Figures: " + ", ".join(f"[{k}](figures/aoc_flexible_contact_{k}.png)" for k in ("paths", "errors", "forces", "internal")) + "\n")
     o = m["oic_flexible_contact"]
     L.append(f"OIC on the same task ({'completed' if runs['oic_flexible_contact'].success else 'stopped'}): "
@@ -135,13 +149,34 @@ def main(argv=None) -> int:
              f"OIC without contact: {'stable' if runs['oic_flexible'].success else runs['oic_flexible'].message}. "
              "The instability Schneider & Cannon warn of did not appear on this slow path with these gains.\n")
 
+    # internal-force tuning
+    io, ic = runs["mic_internal_open"], runs["mic_internal_closed"]
+
+    def final_err(r):
+        return float(np.abs(r.internal[-1] - r.internal_des[-1]).max())
+
+    eo, ec = final_err(io), final_err(ic)
+    L.append("## Internal-force tuning: open vs closed loop (paper Figs. 2-3)\n")
+    L.append("Paper: the virtual-linkage model lets MIC command internal forces open loop (Eq. 27) or through a "
+             "closed P loop (Fig. 3); no numbers are given.\n")
+    L.append(f"coopdyn (flexible grasps, set point -10 N per link, then -20 N from t = 10 s): final tension error "
+             f"open loop {eo:.2f} N, closed P+I loop {ec:.4f} N. Verdict (closed loop removes the error, open loop "
+             f"does not): {_v(ec < 0.05 * max(eo, 1e-9) and eo > 1.0)}.\n")
+    mo, mc = m["mic_internal_open"], m["mic_internal_closed"]
+    L.append(f"The price of holding a squeeze on 120 N/m grasps: the closed loop stretches the springs until they carry "
+             f"it, so the end-effectors sit up to {1000 * mc['ee_err_max']:.0f} mm from their grasp points and the object "
+             f"is displaced by up to {1000 * mc['pos_err_max']:.0f} mm and {mc['phi_err_max']:.1f} deg (open loop: "
+             f"{1000 * mo['ee_err_max']:.0f} mm, {1000 * mo['pos_err_max']:.0f} mm, {mo['phi_err_max']:.1f} deg). The set "
+             "points are chosen to make the effect visible, not as a recommendation.\n")
+    L.append("Figures: " + ", ".join(f"[{k} {x}](figures/mic_internal_{x}_{k}.png)" for x in ("open", "closed") for k in ("internal", "paths")) + "\n")
+
     # 5. gain study
     L.append("## 5. Gain study (the paper's last section)\n")
     L.append("Paper: Kp 3000 -> 30 gives larger tracking errors, smoother motion, lower contact and grasp forces; "
              "m_des 10 -> 100 is more robust with smaller errors at the inflection and contact; Kd 600 -> 60 gives "
              "a smaller contact transient and inner forces, smoother behaviour.\n")
     L.append("| grasps | change | pos. error max [mm] | orient. error max [deg] | contact peak / steady [N] | grasp force peak [N] | inner-force error max [N] |\n|---|---|---|---|---|---|---|\n")
-    bases = {"rigid": "mic_rigid_contact", "one_flexible": None, "flexible": "mic_flexible_contact"}
+    bases = {"rigid": "mic_rigid_contact", "one_flexible": "mic_one_flexible_contact", "flexible": "mic_flexible_contact"}
     for g in ("rigid", "one_flexible", "flexible"):
         for tag, what in (("kp30", "Kp 30"), ("mdes100", "m_des 100"), ("kd60", "Kd 60")):
             x = m[f"gain_{tag}_{g}"]
@@ -153,16 +188,28 @@ def main(argv=None) -> int:
             L.append(f"| {g} | paper gains | {1000 * x['pos_err_max']:.1f} | {x['phi_err_max']:.2f} | "
                      f"{x['contact_force_peak']:.0f} / {x['contact_force_steady']:.0f} | {x['grasp_force_peak']:.0f} | "
                      f"{x['internal_err_max']:.2f} |\n")
-    kp_lower = all(m[f"gain_kp30_{g}"]["contact_force_steady"] < m[b_]["contact_force_steady"]
-                   for g, b_ in (("rigid", "mic_rigid_contact"), ("flexible", "mic_flexible_contact")))
-    kp_grasp = all(m[f"gain_kp30_{g}"]["grasp_force_peak"] < m[b_]["grasp_force_peak"]
-                   for g, b_ in (("rigid", "mic_rigid_contact"), ("flexible", "mic_flexible_contact")))
-    L.append(f"\nKp 3000 -> 30, lower steady contact force: {_v(kp_lower)}; lower peak grasp forces: {_v(kp_grasp)}. "
-             "The position error is dominated by the commanded press into the wall (the object stops at "
-             "the wall whatever the gain), so 'larger tracking errors' shows in the orientation error. "
-             "m_des and Kd change little on flexible grasps: through 120 N/m springs the controllers barely "
-             "act on the object on the time scale of the impact, which the wall's own stiffness and damping "
-             "set; with rigid grasps the arms are saturated in steady contact, which hides the gains.\n")
+    def claim(tag, test):
+        return {g: bool(test(m[f"gain_{tag}_{g}"], m[bases[g]])) for g in bases}
+
+    checks = [
+        ("Kp 3000 -> 30: lower steady contact force", claim("kp30", lambda x, b0: x["contact_force_steady"] < b0["contact_force_steady"])),
+        ("Kp 3000 -> 30: lower peak grasp force", claim("kp30", lambda x, b0: x["grasp_force_peak"] < b0["grasp_force_peak"])),
+        ("Kp 3000 -> 30: larger orientation tracking error", claim("kp30", lambda x, b0: x["phi_err_max"] > b0["phi_err_max"])),
+        ("m_des 10 -> 100: smaller error near the inflection", claim("mdes100", lambda x, b0: x["err_max_inflection"] < b0["err_max_inflection"])),
+        ("m_des 10 -> 100: smaller orientation error (contact)", claim("mdes100", lambda x, b0: x["phi_err_max"] < b0["phi_err_max"])),
+        ("Kd 600 -> 60: smaller contact transient (peak force)", claim("kd60", lambda x, b0: x["contact_force_peak"] < b0["contact_force_peak"])),
+        ("Kd 600 -> 60: smaller inner forces", claim("kd60", lambda x, b0: x["internal_err_max"] < b0["internal_err_max"])),
+    ]
+    L.append("\n| claim | rigid | one flexible | flexible |\n|---|---|---|---|\n")
+    for what, res in checks:
+        L.append(f"| {what} | " + " | ".join(_v(res[g]) for g in bases) + " |\n")
+    L.append("\nThe position error is dominated by the commanded press into the wall (the object stops at the wall "
+             "whatever the gain), so the tracking claims are judged on the orientation error and on the error near "
+             "the inflection point. Where m_des and Kd change little: through 120 N/m springs the controllers barely "
+             "act on the object on the time scale of the impact, which the wall's own stiffness and damping set; "
+             "with rigid grasps the arms are saturated in steady contact, which hides the gains. With one flexible "
+             "grasp the two rigid arms hold the object while the third pulls through its spring: the steady "
+             "orientation error and internal-force error are the largest of the three grasp sets (see the table).\n")
     L.append("\n## All scenarios\n\n| scenario | completed | " + " | ".join(
         ("pos err max [mm]", "ee err max [mm]", "contact peak [N]", "inner err max [N]", "torque peak [N m]", "saturated [s]")) + " |\n|---|---|---|---|---|---|---|---|\n")
     for name, x in m.items():
