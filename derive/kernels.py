@@ -214,6 +214,9 @@ def mode_kernels(sys_name, n, links, mode):
 # ---------------------------------------------------------------------------------------------
 # Controlled runs (issue 3): task environment, controllers, contact-aware step and record.
 
+N_REACH = 512
+
+
 def control_kernels(sys_name, n, links):
     from . import control as C
     from .task import PATH_PARAMS, WALL_PARAMS, path_expressions, wall_wrench
@@ -232,6 +235,17 @@ def control_kernels(sys_name, n, links):
                                                  ["pose", "twist", "wall"], ["force", "wrench", "point", "depth"]),
                      "Penalty wall: its force on the object (2), that force as a wrench at the centre of mass "
                      "(3), the world contact point (2), the penetration (1, m, > 0 in contact)."))
+    # workspace check of a desired path: |sin theta_i2| of every arm holding the desired grasp
+    # points, at N_REACH times in one call (CasADi map)
+    o = M.Object(P, pose, ca.SX.zeros(3))
+    s2s = ca.vertcat(*[M.ik_trig(P, i, o.s_pt[i])[2] for i in range(n)])
+    one = ca.Function(f"{sys_name}_reach1", [t, pp, P.p], [s2s])
+    tv, ppm, pm = ca.MX.sym("t", 1, N_REACH), ca.MX.sym("path", pp.numel()), ca.MX.sym("p", P.p.numel())
+    s2m = one.map(N_REACH, "serial")(tv, ppm, pm)  # a loop in the generated C, not N copies
+    ks.append(Kernel(f"{sys_name}_reach", ca.Function(
+        f"{sys_name}_reach", [ca.vec(tv), ppm, pm], [ca.vec(s2m)], ["t", "path", "p"], ["s2"]),
+        f"sin(theta_i2) of every arm (as if rigid) holding the desired grasp points at {N_REACH} times t: "
+        f"column-major ({n} x {N_REACH}), i.e. arm fastest; NaN where out of reach."))
     q, qd = ca.SX.sym("q", nq), ca.SX.sym("qd", nq)
     Fc, fm, ti = ca.SX.sym("F_c", 3), ca.SX.sym("f_meas", 2 * n), ca.SX.sym("t_int", nl)
     cp = ca.SX.sym("cp", len(C.ctrl_param_names(nl)))
@@ -291,6 +305,10 @@ def contact_mode_kernels(sys_name, n, links, mode):
     obj, arms, elbow, angles = _minimal_state(P, mode, y)
     F, wr, pc, delta = wall_wrench(ca.vertcat(obj.x, obj.y, obj.phi), obj.twist, wp)
     dyn = M.dynamics(P, mode, obj, arms, tau, w + wr)
+    ks.append(Kernel(f"{pre}_fmeas", _finish(f"{pre}_fmeas", [y, tau, w, P.p, wp], [M.stack(dyn["f"])],
+                                             ["y", "tau", "w", "p", "wall"], ["f"]),
+                     f"Grasp forces ({2 * n}) at state y under torques tau with the wall in the dynamics: "
+                     "what a force sensor at each grasp reads (the controller's measurement)."))
     ang = M.stack([_wrap_near(angles[i][j], qref[2 * i + j]) if mode[i] == "R" else angles[i][j]
                    for i in range(n) for j in range(2)])
     f = M.stack(dyn["f"])

@@ -201,26 +201,25 @@ def wall_params(wall) -> np.ndarray:
                      _num(wall, "damping", "obstacle", nonneg=True)])
 
 
-def check_path(system, mode, pp, duration, margin=0.02, samples=400):
+def check_path(system, mode, pp, duration, margin=0.02):
     """Refuse a desired path whose grasp points leave an arm's reach or come within `margin` of its
     elbow singularity (|sin theta_i2| < margin): names the time and the arm. Every arm is checked:
     a flexible arm's end-effector is commanded to its grasp point too."""
     n = system.n_arms
-    ks = system.kernels("R" * n)  # every end-effector is commanded to its grasp point, flexible or not
-    nz = 3
-    q0, _ = system.initial_state()
-    qref = q0[:2 * n].copy()
-    for t in np.linspace(0.0, duration, samples):
-        pose = ks["path"]([t], pp)[0]
-        y = np.zeros(2 * nz)
-        y[:3] = pose
-        _, _, s2 = ks["state"](y, qref, system.params)
-        for i in range(n):
-            if not np.isfinite(s2[i]) or abs(s2[i]) < margin:
-                what = "out of reach" if not np.isfinite(s2[i]) else f"within |sin theta_{i + 1}2| = {abs(s2[i]):.3f} of its elbow singularity"
-                raise StateError(f"path: at t = {t:.2f} s the desired pose ({pose[0]:.3f}, {pose[1]:.3f}, "
-                                 f"{math.degrees(pose[2]):.1f} deg) puts arm {i + 1}'s grasp point {what}; "
-                                 f"shorten path.L / path.A or move the start")
+    reach = system.kernels(mode)["reach"]  # every end-effector is commanded to its grasp point, flexible or not
+    n_t = reach.inputs[0][1]
+    ts = np.linspace(0.0, duration, n_t)
+    s2 = reach(ts, pp, system.params)[0].reshape(n_t, n)
+    bad = ~np.isfinite(s2) | (np.abs(s2) < margin)
+    if bad.any():
+        k, i = np.argwhere(bad)[0]
+        t = ts[k]
+        pose = system.kernels(mode)["path"]([t], pp)[0]
+        what = ("out of reach" if not np.isfinite(s2[k, i])
+                else f"within |sin theta_{i + 1}2| = {abs(s2[k, i]):.3f} of its elbow singularity")
+        raise StateError(f"path: at t = {t:.2f} s the desired pose ({pose[0]:.3f}, {pose[1]:.3f}, "
+                         f"{math.degrees(pose[2]):.1f} deg) puts arm {i + 1}'s grasp point {what}; "
+                         f"shorten path.L / path.A or move the start")
     return True
 
 

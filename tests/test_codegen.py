@@ -43,7 +43,7 @@ def _random_inputs(kernel, system, rng):
         elif name == "dt":
             v = np.array([1e-3])
         elif name == "t":
-            v = rng.uniform(0, 30, 1)
+            v = rng.uniform(0, 30, size)
         elif name == "path":  # x0, y0, phi0, L, A, t0, T
             v = np.r_[q0[-3:], 0.3, 0.2, 1.0, 25.0] + rng.normal(0, 0.01, 7)
         elif name == "wall":  # normal, point, contact point, K, D

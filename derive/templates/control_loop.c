@@ -20,7 +20,7 @@ CASADI_SYMBOL_EXPORT int @PRE@_@LAW@_run(
 {
   enum { NA = @NA@, NQ = @NQ@, NY = 2 * @NZ@, NL = @NL@, NREC = @NREC@, NPLANT = @NPLANT@ };
   casadi_real y[NY], y_new[NY], qref[2 * NA], q[NQ], qd[NQ], s2[NA], tau[2 * NA], tau_cmd[2 * NA];
-  casadi_real sat[2 * NA], plant[NPLANT], wall_f[2], wall_w[3], wall_p[2], wall_d, f_meas[2 * NA];
+  casadi_real sat[2 * NA], wall_f[2], wall_w[3], wall_p[2], wall_d, f_meas[2 * NA];
   casadi_real t_int[NL], t_cmd[NL], t_des[NL], t_meas[NL], t_err[NL], F_cmd[2 * NA], pose_des[3];
   casadi_real ee_des[2 * NA], path_x[3], path_v[3], path_a[3], dt_v = dt, t_ctrl = dt * (casadi_real)n_sub;
   int any_sat = 0;
@@ -53,10 +53,9 @@ CASADI_SYMBOL_EXPORT int @PRE@_@LAW@_run(
       out[0] = wall_f; out[1] = wall_w; out[2] = wall_p; out[3] = &wall_d;
       @SYS@_wall(arg, out, iw, w, 0);
       if (measure_forces) {
-        arg[0] = y; arg[1] = qref; arg[2] = tau; arg[3] = w_ext; arg[4] = p; arg[5] = wp;
-        out[0] = plant;
-        @PRE@_crecord(arg, out, iw, w, 0);
-        for (i = 0; i < 2 * NA; ++i) f_meas[i] = plant[2 * NQ + i];
+        arg[0] = y; arg[1] = tau; arg[2] = w_ext; arg[3] = p; arg[4] = wp;
+        out[0] = f_meas;
+        @PRE@_fmeas(arg, out, iw, w, 0);
       } else {
         for (i = 0; i < 2 * NA; ++i) f_meas[i] = 0;
       }
