@@ -14,7 +14,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import CoopdynError, SimulationError, StateError
+from .errors import SimulationError, StateError
+from .result import save_arrays
 from .simulate import STATUS
 
 CONTROLLERS = ("mic", "aoc", "oic")
@@ -46,20 +47,11 @@ class RunResult:
         return len(self.signals["t"])
 
     def save(self, path) -> Path:
-        path = Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
+        """Write .npz (default) or .mat with the signals' names; returns the path."""
         d = dict(self.signals)
         d.update(success=np.asarray(self.success), message=np.asarray(self.message),
                  attrs_json=np.asarray(json.dumps(self.attrs, sort_keys=True, default=_json)))
-        if path.suffix == ".mat":
-            from scipy.io import savemat
-            savemat(path, d, do_compression=True)
-        elif path.suffix in (".npz", ""):
-            path = path.with_suffix(".npz")
-            np.savez_compressed(path, **d)
-        else:
-            raise CoopdynError(f"result file '{path}': expected a .npz or .mat name, got '{path.suffix}'")
-        return path
+        return save_arrays(path, d)
 
     @classmethod
     def load(cls, path) -> "RunResult":
@@ -240,7 +232,7 @@ def run(system, controller: str = "mic", *, duration: float = 40.0, dt: float = 
     if controller not in CONTROLLERS:
         raise StateError(f"controller: expected one of {', '.join(CONTROLLERS)}, got {controller!r}")
     mode = system.mode(grasps)
-    n, nq, nl = system.n_arms, system.nq, len(system.links)
+    n = system.n_arms
     for nm, v in (("duration", duration), ("dt", dt)):
         if isinstance(v, bool) or not isinstance(v, numbers.Real) or not (v > 0 and math.isfinite(v)):
             raise StateError(f"{nm}: expected a positive number of seconds, got {v!r}")

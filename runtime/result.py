@@ -26,6 +26,21 @@ SIGNALS = {
 }
 
 
+def save_arrays(path, arrays: dict) -> Path:
+    """Write named arrays as .npz (default) or .mat (SciPy); returns the path written."""
+    path = Path(path)
+    if path.suffix not in (".npz", ".mat", ""):
+        raise CoopdynError(f"result file '{path}': expected a .npz or .mat name, got '{path.suffix}'")
+    path.parent.mkdir(parents=True, exist_ok=True)
+    if path.suffix == ".mat":
+        from scipy.io import savemat
+        savemat(path, arrays, do_compression=True)
+        return path
+    path = path.with_suffix(".npz")
+    np.savez_compressed(path, **arrays)
+    return path
+
+
 @dataclass
 class SimulationResult:
     """Signals of one simulation (see SIGNALS for names, shapes and units) and its metadata.
@@ -70,17 +85,7 @@ class SimulationResult:
 
     def save(self, path) -> Path:
         """Write .npz (default) or .mat; the same names in both. Returns the path."""
-        path = Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        if path.suffix == ".mat":
-            from scipy.io import savemat
-            savemat(path, self.to_dict(), do_compression=True)
-        elif path.suffix in (".npz", ""):
-            path = path.with_suffix(".npz")
-            np.savez_compressed(path, **self.to_dict())
-        else:
-            raise CoopdynError(f"result file '{path}': expected a .npz or .mat name, got '{path.suffix}'")
-        return path
+        return save_arrays(path, self.to_dict())
 
     @classmethod
     def load(cls, path) -> "SimulationResult":
