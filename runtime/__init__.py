@@ -3,11 +3,13 @@
     import coopdyn
     system = coopdyn.load_system()                 # the bundled three-arm system of the seed paper
     q0, qd0 = system.initial_state()
-    qdd = system.forward_dynamics(q0, qd0, tau)
-    result = coopdyn.simulate(system, duration=40.0, dt=1e-3)
+    qdd = system.forward_dynamics(q0, qd0, tau=[1.0] * 6)   # joint torques, N m
+    result = coopdyn.simulate(system, duration=40.0, dt=1e-3)   # joint PD holding the initial pose
+    result = coopdyn.run_scenario("mic_flexible_contact")      # MIC along the S path into a wall
 
 Conventions (shapes, signs, units) are in the README and in `coopdyn.system`.
 """
+from . import metrics
 from .control import RUN_SIGNALS, RunResult, run
 from .errors import CoopdynError, KernelError, SimulationError, SpecError, StateError
 from .result import SIGNALS, SimulationResult

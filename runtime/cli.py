@@ -196,6 +196,9 @@ def main(argv=None) -> int:
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:  # e.g. `coopdyn info | head`
+        sys.stderr.close()
+        return 0
 
 
 if __name__ == "__main__":

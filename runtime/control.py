@@ -20,6 +20,7 @@ from .simulate import STATUS
 
 CONTROLLERS = ("mic", "aoc", "oic")
 GAIN_NAMES = ("m_des", "Kp", "Kd", "rho")
+DEFAULT_GAINS = {"m_des": 10.0, "Kp": 3000.0, "Kd": 600.0}  # the paper's MIC gains
 INTERNAL_NAMES = ("mode", "Kt", "Kti", "t_des", "t_des_after", "t_switch", "t_ramp")
 PATH_NAMES = ("L", "A", "t0", "T", "start")
 WALL_NAMES = ("normal", "point", "contact_point", "stiffness", "damping")
@@ -221,8 +222,9 @@ def run(system, controller: str = "mic", *, duration: float = 40.0, dt: float = 
         sing_tol: float = 1e-3, raise_on_failure: bool = True, attrs: dict | None = None) -> RunResult:
     """Closed-loop run in compiled code; see RUN_SIGNALS for what is recorded.
 
-    controller: "mic", "aoc" or "oic". gains: m_des, Kp, Kd (translational) and rho (m; rotational
-    gains are the translational ones times rho^2; default the object's radius of gyration).
+    controller: "mic", "aoc" or "oic". gains: m_des, Kp, Kd (translational; those not given keep the
+    paper's 10, 3000, 600) and rho (m; rotational gains are the translational ones times rho^2;
+    default the object's radius of gyration).
     internal: mode "open" (Eq. 27) or "closed" with Kt (P) and Kti (I) on the tension error;
     t_des (2n-3,) N, optionally t_des_after from t_switch s. path: L, A [m], t0, T [s] of the S path
     from the initial pose. obstacle: normal, point, contact_point (object frame), stiffness, damping;
@@ -251,7 +253,7 @@ def run(system, controller: str = "mic", *, duration: float = 40.0, dt: float = 
         raise StateError(f"record_every: expected an integer >= 1, got {record_every!r}")
     q0, qd0 = system.initial_state() if initial is None else initial
     q0, qd0 = system.check_state(q0, qd0, mode, 1e-6)
-    cp = control_params(system, _table(gains, "gains", {"m_des": 10.0, "Kp": 3000.0, "Kd": 600.0}),
+    cp = control_params(system, {**DEFAULT_GAINS, **_table(gains, "gains", {})},
                         _table(internal, "internal", {}), control_dt)
     names = system.manifest["ctrl_param_names"]
     kt, kti = cp[names.index("Kt")], cp[names.index("Kti")]
@@ -297,7 +299,7 @@ def run(system, controller: str = "mic", *, duration: float = 40.0, dt: float = 
     sig["pose"] = sig["q"][:, -3:]
     res = RunResult(sig, attrs={
         "system": system.name, "controller": controller, "grasps": mode, "dt": dt, "control_dt": control_dt,
-        "duration": duration, "record_every": record_every, "gains": dict(gains or {}),
+        "duration": duration, "record_every": record_every, "gains": {**DEFAULT_GAINS, **dict(gains or {})},
         "internal": {k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in dict(internal or {}).items()},
         "ctrl_params": dict(zip(system.manifest["ctrl_param_names"], cp.tolist())),
         "path_params": dict(zip(system.manifest["path_param_names"], pp.tolist())),

@@ -56,8 +56,7 @@ def main(argv=None) -> int:
              "(runtime/scenarios/*.toml, where every value the paper leaves open is chosen with a reason). "
              "Numbers below are computed by this run; verdicts follow from them by the rule stated "
              "with each claim. Nothing was tuned to match the paper.\n")
-    L.append(f"Animation of mic_flexible_contact: [animation.gif](animation.gif). Run time "
-             f"{time.perf_counter() - t0:.0f} s.\n")
+    L.append("Animation of mic_flexible_contact: [animation.gif](animation.gif).\n")
 
     # 1. rigid MIC contact
     a = m["mic_rigid_contact"]
