@@ -10,6 +10,7 @@
 Conventions (shapes, signs, units) are in the README and in `coopdyn.system`.
 """
 from . import metrics
+from .batch import Batch, rollout
 from .control import RUN_SIGNALS, RunResult, run
 from .errors import CoopdynError, KernelError, SimulationError, SpecError, StateError
 from .result import SIGNALS, SimulationResult
@@ -19,7 +20,7 @@ from .spec import SystemSpec, load_spec, param_names
 from .system import Dynamics, System, bundled_systems, load_system
 
 __version__ = "0.1.0"
-__all__ = ["load_system", "simulate", "run", "run_scenario", "load_scenario", "bundled_scenarios",
+__all__ = ["load_system", "simulate", "run", "run_scenario", "rollout", "Batch", "load_scenario", "bundled_scenarios",
            "RunResult", "RUN_SIGNALS", "System", "SystemSpec", "SimulationResult", "Dynamics", "SIGNALS",
            "load_spec", "param_names", "bundled_systems", "CoopdynError", "SpecError", "KernelError",
            "StateError", "SimulationError"]

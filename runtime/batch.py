@@ -1,0 +1,118 @@
+"""Batch rollouts: many closed-loop runs of one scenario, each member with its own run-time
+parameters, on several threads (each member is one compiled run; ctypes releases the GIL, so the
+members run in parallel).
+
+    batch = coopdyn.rollout("mic_flexible_contact", params={"Kp": [30.0, 300.0, 3000.0]})
+    batch.metrics            # pandas DataFrame: one row per member, its parameters and METRICS
+    batch.signals            # with record="full" or an int k: one RunResult per member
+
+Parameter names: controller gains (m_des, Kp, Kd, rho), internal-force settings (Kt, Kti), the
+obstacle's stiffness and damping (wall_K, wall_D), and any plant parameter by its System name
+(m_obj, I_obj, arm1.k, arm2.d, ...). Values are scalars or 1-D arrays; arrays of one length n make
+n members, scalars and length-1 arrays broadcast.
+"""
+from __future__ import annotations
+
+import os
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass
+
+import numpy as np
+
+from .errors import CoopdynError, SimulationError, StateError
+from .metrics import METRICS, run_metrics
+from .scenario import load_scenario, run_scenario
+from .system import load_system
+
+GAIN_PARAMS = ("m_des", "Kp", "Kd", "rho")
+INTERNAL_PARAMS = ("Kt", "Kti")
+WALL_PARAMS = {"wall_K": "stiffness", "wall_D": "damping"}
+
+
+@dataclass
+class Batch:
+    """Result of `rollout`: `metrics` (DataFrame, one row per member: parameters, METRICS,
+    success, message), `signals` (list of RunResult or None per member, when recorded)."""
+    metrics: object
+    signals: list | None
+    params: dict
+
+    def __len__(self):
+        return len(self.metrics)
+
+
+def _members(params: dict) -> tuple[int, dict]:
+    arrays = {}
+    for k, v in params.items():
+        a = np.asarray(v, dtype=float).reshape(-1)
+        if a.size == 0 or not np.all(np.isfinite(a)):
+            raise StateError(f"params['{k}']: expected finite numbers, got {v!r}")
+        arrays[k] = a
+    sizes = {a.size for a in arrays.values()} - {1}
+    if len(sizes) > 1:
+        raise StateError(f"params: arrays of different lengths {sorted(sizes)} cannot broadcast "
+                         f"({', '.join(f'{k}: {a.size}' for k, a in arrays.items())})")
+    n = sizes.pop() if sizes else 1
+    return n, {k: np.broadcast_to(a, (n,)) for k, a in arrays.items()}
+
+
+def rollout(scenario, *, params: dict | None = None, record="metrics", threads: int | None = None,
+            system=None) -> Batch:
+    """Run `scenario` once per member of `params` (see the module docstring).
+
+    record: "metrics" (summary only), "full" (every sample) or an int k (every k-th step).
+    threads: worker threads (default: the CPU count). A member that diverges, hits a singularity
+    or leaves the workspace is marked failed with its reason; the others go on.
+    """
+    sc = load_scenario(scenario)
+    system = system or load_system(sc["system"])
+    n, cols = _members(dict(params or {}))
+    plant_names = set(system.param_names)
+    known = set(GAIN_PARAMS) | set(INTERNAL_PARAMS) | set(WALL_PARAMS) | plant_names
+    unknown = [k for k in cols if k not in known]
+    if unknown:
+        raise StateError(f"params: unknown parameter(s) {unknown}; known: gains {', '.join(GAIN_PARAMS)}, "
+                         f"internal {', '.join(INTERNAL_PARAMS)}, obstacle {', '.join(WALL_PARAMS)}, "
+                         f"or a plant parameter ({', '.join(system.param_names[:4])}, ...)")
+    if record == "metrics":
+        every, keep = 1, False
+    elif record == "full":
+        every, keep = 1, True
+    elif isinstance(record, int) and record >= 1:
+        every, keep = record, True
+    else:
+        raise StateError(f"record: expected 'metrics', 'full' or an integer >= 1, got {record!r}")
+    threads = threads or os.cpu_count() or 1
+    if not (isinstance(threads, int) and threads >= 1):
+        raise StateError(f"threads: expected an integer >= 1, got {threads!r}")
+
+    def member(i):
+        over = {}
+        plant = {k: float(cols[k][i]) for k in cols if k in plant_names}
+        gains = {k: float(cols[k][i]) for k in GAIN_PARAMS if k in cols}
+        internal = {k: float(cols[k][i]) for k in INTERNAL_PARAMS if k in cols}
+        wall = {WALL_PARAMS[k]: float(cols[k][i]) for k in WALL_PARAMS if k in cols}
+        if gains:
+            over["gains"] = gains
+        if internal:
+            over["internal"] = internal
+        if wall:
+            over["obstacle"] = wall
+        s = system.with_params(plant) if plant else system
+        try:
+            r = run_scenario(scenario, system=s, record_every=every, raise_on_failure=True, **over)
+        except SimulationError as e:
+            r = e.result
+        except CoopdynError as e:
+            return None, {"success": False, "message": str(e)}
+        row = run_metrics(r) if len(r) > 1 else {k: float("nan") for k in METRICS}
+        row.update(success=r.success, message=r.message)
+        return (r if keep else None), row
+
+    system.kernels(system.mode(sc.get("grasps")))  # compile once, before the threads start
+    with ThreadPoolExecutor(max_workers=threads) as ex:
+        out = list(ex.map(member, range(n)))
+    import pandas as pd
+    table = pd.DataFrame([{**{k: float(cols[k][i]) for k in cols}, **row} for i, (_, row) in enumerate(out)])
+    return Batch(metrics=table, signals=[r for r, _ in out] if keep else None,
+                 params={k: np.asarray(v).tolist() for k, v in cols.items()})

@@ -1,0 +1,42 @@
+"""Batch rollouts: members equal single runs bit for bit, parameters broadcast, a failing member
+does not stop the others."""
+import numpy as np
+import pytest
+
+import coopdyn
+
+
+def test_batch_members_equal_single_runs_bit_for_bit(three_arm):
+    kps = [30.0, 300.0, 3000.0]
+    b = coopdyn.rollout("mic_flexible", system=three_arm, params={"Kp": kps, "arm1.k": 200.0},
+                        record=10, threads=2)
+    assert len(b) == 3 and b.metrics["success"].all()
+    for i, kp in enumerate(kps):
+        one = coopdyn.run_scenario("mic_flexible", system=three_arm.with_params({"arm1.k": 200.0}),
+                                   gains={"Kp": kp}, record_every=10)
+        for name, v in one.signals.items():
+            assert np.array_equal(b.signals[i].signals[name], v), (i, name)
+        assert b.metrics.loc[i, "Kp"] == kp and b.metrics.loc[i, "arm1.k"] == 200.0
+    # metrics-only gives the same table as recorded runs at full rate
+    m = coopdyn.rollout("mic_flexible", system=three_arm, params={"Kp": kps, "arm1.k": 200.0}, threads=1)
+    assert m.signals is None
+    full = coopdyn.rollout("mic_flexible", system=three_arm, params={"Kp": kps, "arm1.k": 200.0}, record="full")
+    cols = [c for c in m.metrics.columns if c != "message"]
+    assert m.metrics[cols].equals(full.metrics[cols])
+
+
+def test_failing_member_is_marked_and_the_others_go_on(three_arm):
+    b = coopdyn.rollout("mic_flexible", system=three_arm, params={"arm1.k": [120.0, 1e9, 150.0]},
+                        record="metrics")
+    ok = b.metrics["success"].tolist()
+    assert ok == [True, False, True]
+    assert "stopped at t =" in b.metrics.loc[1, "message"]
+
+
+def test_bad_batch_parameters():
+    with pytest.raises(coopdyn.StateError, match="unknown parameter"):
+        coopdyn.rollout("mic_flexible", params={"Kq": [1.0]})
+    with pytest.raises(coopdyn.StateError, match="cannot broadcast"):
+        coopdyn.rollout("mic_flexible", params={"Kp": [1.0, 2.0], "Kd": [1.0, 2.0, 3.0]})
+    with pytest.raises(coopdyn.StateError, match="record"):
+        coopdyn.rollout("mic_flexible", params={"Kp": 1.0}, record="some")
