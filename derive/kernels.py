@@ -80,6 +80,26 @@ def _minimal_state(P, mode, y):
     return obj, arms, elbow, angles
 
 
+def _continuous_angles(mode, angles, qref):
+    """Joint angles (2n): rigid arms' atan2 angles shifted to lie within pi of qref."""
+    return M.stack([_wrap_near(angles[i][j], qref[2 * i + j]) if mode[i] == "R" else angles[i][j]
+                    for i in range(len(mode)) for j in range(2)])
+
+
+def _gaps(P, mode, ang, obj):
+    """|FK(angles) - grasp point| per arm, and their max over the rigid arms (the residual)."""
+    res, dists = ca.SX(0), []
+    for i in range(P.n):
+        tr = M.trig_of_angles(ang[2 * i], ang[2 * i + 1])
+        ee = ca.vertcat(P.arm(i, "base_x") + P.arm(i, "l1") * tr[0] + P.arm(i, "l2") * tr[2],
+                        P.arm(i, "base_y") + P.arm(i, "l1") * tr[1] + P.arm(i, "l2") * tr[3])
+        gap = ee - obj.s_pt[i]
+        dists.append(ca.sqrt(ca.dot(gap, gap)))
+        if mode[i] == "R":
+            res = ca.fmax(res, dists[-1])
+    return res, dists
+
+
 def _zdd(mode, dyn):
     return ca.vertcat(dyn["zdd_o"], *[dyn["qdd"][i] for i in flex_arms(mode)])
 
@@ -174,8 +194,7 @@ def mode_kernels(sys_name, n, links, mode):
                      "One classical RK4 step of the minimal state, tau and w held constant."))
 
     qref = ca.SX.sym("qref", 2 * n)
-    ang = M.stack([_wrap_near(angles[i][j], qref[2 * i + j]) if mode[i] == "R" else angles[i][j]
-                   for i in range(n) for j in range(2)])
+    ang = _continuous_angles(mode, angles, qref)
     q_full = ca.vertcat(ang, y[0:3])
     qd_full = ca.vertcat(*[a.qd for a in arms], y[nz:nz + 3])
     sing = M.stack([elbow[i][1] for i in range(n)])
@@ -188,17 +207,7 @@ def mode_kernels(sys_name, n, links, mode):
     Eb = M.internal_map(P, obj, links)[2]
     f = M.stack(dyn["f"])
     qdd_full = ca.vertcat(*dyn["qdd"], dyn["zdd_o"])
-    res = ca.SX(0)
-    stretch = []
-    for i in range(n):
-        tr = M.trig_of_angles(ang[2 * i], ang[2 * i + 1])
-        ee = ca.vertcat(P.arm(i, "base_x") + P.arm(i, "l1") * tr[0] + P.arm(i, "l2") * tr[2],
-                        P.arm(i, "base_y") + P.arm(i, "l1") * tr[1] + P.arm(i, "l2") * tr[3])
-        gap = ee - obj.s_pt[i]
-        dist = ca.sqrt(ca.dot(gap, gap))
-        stretch.append(dist)
-        if mode[i] == "R":
-            res = ca.fmax(res, dist)
+    res, stretch = _gaps(P, mode, ang, obj)
     E, pw = M.energy_power(P, mode, obj, arms, tau, w)
     ks.append(Kernel(f"{pre}_outputs", _finish(
         f"{pre}_outputs", [y, qref, tau, w, P.p],
@@ -309,19 +318,11 @@ def contact_mode_kernels(sys_name, n, links, mode):
                                              ["y", "tau", "w", "p", "wall"], ["f"]),
                      f"Grasp forces ({2 * n}) at state y under torques tau with the wall in the dynamics: "
                      "what a force sensor at each grasp reads (the controller's measurement)."))
-    ang = M.stack([_wrap_near(angles[i][j], qref[2 * i + j]) if mode[i] == "R" else angles[i][j]
-                   for i in range(n) for j in range(2)])
+    ang = _continuous_angles(mode, angles, qref)
     f = M.stack(dyn["f"])
     Eb = M.internal_map(P, obj, links)[2]
     E, _ = M.energy_power(P, mode, obj, arms, tau, w + wr)
-    res = ca.SX(0)
-    for i in range(n):
-        if mode[i] == "R":
-            tr = M.trig_of_angles(ang[2 * i], ang[2 * i + 1])
-            ee = ca.vertcat(P.arm(i, "base_x") + P.arm(i, "l1") * tr[0] + P.arm(i, "l2") * tr[2],
-                            P.arm(i, "base_y") + P.arm(i, "l1") * tr[1] + P.arm(i, "l2") * tr[3])
-            gap = ee - obj.s_pt[i]
-            res = ca.fmax(res, ca.sqrt(ca.dot(gap, gap)))
+    res, _ = _gaps(P, mode, ang, obj)
     row = [ca.vertcat(ang, y[0:3]), ca.vertcat(*[a.qd for a in arms], y[nz:nz + 3]), f, Eb @ f, E, res,
            ca.vertcat(*[a.ee for a in arms]), F, pc, delta]
     ks.append(Kernel(f"{pre}_crecord", _finish(
