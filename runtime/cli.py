@@ -142,6 +142,14 @@ def _cmd_generate(a):
     return derive_main([str(f) for f in a.systems] + ["--out", str(out)])
 
 
+def _cmd_sweep(a):
+    from .sweep import read_sweep, run_sweep
+    out = run_sweep(a.sweep, a.out, confirm=a.yes, threads=a.threads)
+    df = read_sweep(out)
+    print(f"{out}: {len(df)} members ({int((~df['success']).sum())} failed) -> {out / 'members.csv'}")
+    return 0
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="coopdyn", description="Cooperative manipulation dynamics.")
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -171,6 +179,13 @@ def main(argv=None) -> int:
     p.add_argument("--out", default="run.npz", help="result file, .npz or .mat (default run.npz)")
     p.add_argument("--figure", default=None, help="write an overview figure (PNG) here")
     p.set_defaults(fn=_cmd_simulate)
+
+    p = sub.add_parser("sweep", help="run (or resume) a parameter sweep of a scenario; write members.csv/.parquet")
+    p.add_argument("sweep", help="a sweep .toml or a bundled sweep name")
+    p.add_argument("--out", type=Path, default=None, help="output folder (default out/sweeps/NAME)")
+    p.add_argument("--yes", action="store_true", help="run sweeps larger than 10000 members")
+    p.add_argument("--threads", type=int, default=None, help="worker threads (default: CPU count)")
+    p.set_defaults(fn=_cmd_sweep)
 
     p = sub.add_parser("info", help="show a system's coordinates, kernels and their operation counts")
     common(p)

@@ -1,0 +1,231 @@
+"""Sweep files and `coopdyn sweep SWEEP.toml`: a scenario plus the parameters to vary, run as
+batches, written incrementally and resumable.
+
+    name = "kp_study"
+    scenario = "mic_flexible_contact"      # bundled name or a path relative to this file
+    [grid]                                 # cartesian product ...
+    Kp = { low = 30.0, high = 3000.0, n = 5, log = true }
+    m_des = [10.0, 100.0]
+    # [list]                               # ... or zipped lists of equal length ...
+    # [lhs]                                # ... or a Latin hypercube: n, seed and ranges
+    # n = 64
+    # seed = 1
+    # Kp = { low = 30.0, high = 3000.0, log = true }
+
+Output folder: members.csv (one row per finished member, appended as they finish), sweep.json
+(the definition and its hash), members.parquet once complete. Rerun: finished members are not
+recomputed; a complete sweep does nothing; a folder written by another sweep is refused.
+"""
+from __future__ import annotations
+
+import csv
+import hashlib
+import json
+import sys
+import time
+import tomllib
+from pathlib import Path
+
+import numpy as np
+
+from .batch import GAIN_PARAMS, INTERNAL_PARAMS, WALL_PARAMS, rollout
+from .errors import CoopdynError, SpecError
+from .metrics import METRICS
+from .scenario import load_scenario
+from .system import load_system
+
+MAX_MEMBERS = 10_000  # larger sweeps need confirm=True (--yes)
+TOP = ("name", "description", "scenario", "grid", "list", "lhs", "chunk", "threads")
+
+
+def _range(spec, where, problems, n_default=None):
+    if isinstance(spec, list):
+        vals = np.asarray(spec, dtype=float) if all(isinstance(v, (int, float)) and not isinstance(v, bool)
+                                                    for v in spec) else None
+        if vals is None or vals.size == 0:
+            problems.append(f"field '{where}': expected a non-empty list of numbers, found {spec!r}")
+        return vals
+    if not isinstance(spec, dict):
+        problems.append(f"field '{where}': expected a list of values or a table {{low, high, n, log}}, found {spec!r}")
+        return None
+    unknown = [k for k in spec if k not in ("low", "high", "n", "log")]
+    if unknown:
+        problems.append(f"field '{where}': unknown keys {unknown} (known: low, high, n, log)")
+    lo, hi, log = spec.get("low"), spec.get("high"), bool(spec.get("log", False))
+    n = spec.get("n", n_default)
+    if not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in (lo, hi)):
+        problems.append(f"field '{where}': low and high must be numbers, found {lo!r}, {hi!r}")
+        return None
+    if lo > hi:
+        problems.append(f"field '{where}': low > high ({lo} > {hi})")
+        return None
+    if log and lo <= 0:
+        problems.append(f"field '{where}': a log range must be > 0, found low = {lo}")
+        return None
+    if n_default is None and not (isinstance(n, int) and n >= 1):
+        problems.append(f"field '{where}.n': expected an integer >= 1, found {n!r}")
+        return None
+    return (lo, hi, log) if n_default == 0 else (np.geomspace(lo, hi, n) if log else np.linspace(lo, hi, n))
+
+
+def bundled_sweeps() -> dict:
+    from importlib import resources
+    d = resources.files("coopdyn") / "sweeps"
+    return {Path(str(p)).stem: Path(str(p)) for p in d.iterdir() if str(p).endswith(".toml")}
+
+
+def load_sweep(path) -> dict:
+    """The sweep definition with its member table (dict of equal-length arrays). Raises SpecError."""
+    path = Path(path)
+    if not path.suffix and str(path) in bundled_sweeps():
+        path = bundled_sweeps()[str(path)]
+    if not path.is_file():
+        raise SpecError(path, [f"sweep file not found (looked for {path})"], "sweep file")
+    try:
+        d = tomllib.loads(path.read_text())
+    except tomllib.TOMLDecodeError as e:
+        raise SpecError(path, [f"not valid TOML: {e}"], "sweep file") from None
+    problems = [f"field '{k}': unknown field (known: {', '.join(TOP)})" for k in d if k not in TOP]
+    kinds = [k for k in ("grid", "list", "lhs") if k in d]
+    if len(kinds) != 1:
+        problems.append(f"exactly one of [grid], [list], [lhs] is needed, found {kinds or 'none'}")
+    for k in ("name", "scenario"):
+        if not isinstance(d.get(k), str):
+            problems.append(f"field '{k}': expected a string, found {d.get(k)!r}")
+    scen = d.get("scenario")
+    if isinstance(scen, str) and scen.endswith(".toml") and not Path(scen).is_absolute():
+        scen = str(path.parent / scen)
+    members = {}
+    if len(kinds) == 1:
+        kind, table = kinds[0], d[kinds[0]]
+        if kind == "grid":
+            axes = {k: _range(v, f"grid.{k}", problems) for k, v in table.items()}
+            if axes and all(v is not None for v in axes.values()):
+                mesh = np.meshgrid(*axes.values(), indexing="ij")
+                members = {k: m.reshape(-1) for k, m in zip(axes, mesh)}
+        elif kind == "list":
+            cols = {k: _range(v, f"list.{k}", problems) for k, v in table.items()}
+            if all(v is not None for v in cols.values()):
+                sizes = {v.size for v in cols.values()}
+                if len(sizes) > 1:
+                    problems.append(f"field 'list': lists of different lengths {sorted(sizes)}")
+                else:
+                    members = cols
+        else:
+            n, seed = table.get("n"), table.get("seed", 0)
+            if not (isinstance(n, int) and n >= 1):
+                problems.append(f"field 'lhs.n': expected an integer >= 1, found {n!r}")
+            ranges = {k: _range(v, f"lhs.{k}", problems, n_default=0) for k, v in table.items() if k not in ("n", "seed")}
+            if isinstance(n, int) and n >= 1 and all(v is not None for v in ranges.values()):
+                rng = np.random.default_rng(seed)
+                for k, (lo, hi, log) in ranges.items():
+                    u = (rng.permutation(n) + rng.uniform(size=n)) / n
+                    members[k] = np.exp(np.log(lo) + u * (np.log(hi) - np.log(lo))) if log else lo + u * (hi - lo)
+    allowed = set(GAIN_PARAMS) | set(INTERNAL_PARAMS) | set(WALL_PARAMS)
+    if isinstance(scen, str) and not problems:
+        try:
+            sc = load_scenario(scen)
+            allowed |= set(load_system(sc["system"]).param_names)
+        except CoopdynError as e:
+            problems.append(f"field 'scenario': {e}")
+    bad = [k for k in members if k not in allowed]
+    if bad:
+        problems.append(f"parameters {bad} cannot be swept: not a gain, internal-force gain, wall_K/wall_D or "
+                        f"plant parameter (structure, e.g. grasps or the number of arms, needs regeneration "
+                        f"and another scenario)")
+    if problems:
+        raise SpecError(path, problems, "sweep file")
+    d["scenario"] = scen
+    d["members"] = members
+    d["n_members"] = int(next(iter(members.values())).size) if members else 0
+    return d
+
+
+def _hash(d: dict) -> str:
+    body = {"scenario": d["scenario"], "members": {k: np.asarray(v).tolist() for k, v in d["members"].items()},
+            "scenario_text": Path(load_scenario(d["scenario"])["_source"]).read_text()}
+    return hashlib.sha256(json.dumps(body, sort_keys=True).encode()).hexdigest()[:16]
+
+
+def run_sweep(path, out=None, *, confirm=False, threads=None, progress=True) -> Path:
+    """Run (or resume) a sweep; returns the output folder. See the module docstring."""
+    d = load_sweep(path)
+    n = d["n_members"]
+    if n > MAX_MEMBERS and not confirm:
+        raise CoopdynError(f"{path}: {n} members is more than {MAX_MEMBERS}; pass --yes (confirm=True) to run them")
+    out = Path(out or Path("out") / "sweeps" / d["name"])
+    out.mkdir(parents=True, exist_ok=True)
+    meta_p, csv_p = out / "sweep.json", out / "members.csv"
+    h = _hash(d)
+    names = list(d["members"])
+    header = ["member", *names, *METRICS, "success", "message"]
+    done = set()
+    if meta_p.exists():
+        try:
+            meta = json.loads(meta_p.read_text())
+        except json.JSONDecodeError:
+            raise CoopdynError(f"{meta_p} is not a sweep record (corrupt JSON); move the folder away or choose another --out") from None
+        if meta.get("hash") != h:
+            raise CoopdynError(f"{out} holds another sweep (hash {meta.get('hash')}, this one {h}): refusing to mix "
+                               f"them; choose another --out or remove the folder")
+        if csv_p.exists():
+            with csv_p.open(newline="") as f:
+                rows = list(csv.reader(f))
+            if not rows or rows[0] != header:
+                raise CoopdynError(f"{csv_p} does not have this sweep's columns: refusing to append to it")
+            try:
+                done = {int(r[0]) for r in rows[1:] if len(r) == len(header)}
+            except ValueError:
+                raise CoopdynError(f"{csv_p} is corrupt (a member index is not an integer)") from None
+    else:
+        meta_p.write_text(json.dumps({"name": d["name"], "scenario": d["scenario"], "hash": h, "n_members": n,
+                                      "parameters": names}, indent=1))
+    todo = [i for i in range(n) if i not in done]
+    if not todo:
+        print(f"{d['name']}: all {n} members done ({csv_p})", file=sys.stderr)
+        _parquet(csv_p)
+        return out
+    new_file = not csv_p.exists()
+    chunk = int(d.get("chunk", 16))
+    system = load_system(load_scenario(d["scenario"])["system"])
+    t0 = time.perf_counter()
+    with csv_p.open("a", newline="") as f:
+        w = csv.writer(f)
+        if new_file:
+            w.writerow(header)
+        for c0 in range(0, len(todo), chunk):
+            idx = todo[c0:c0 + chunk]
+            b = rollout(d["scenario"], system=system, threads=threads or d.get("threads"),
+                        params={k: d["members"][k][idx] for k in names})
+            for j, i in enumerate(idx):
+                row = b.metrics.iloc[j]
+                w.writerow([i, *[repr(float(d["members"][k][i])) for k in names],
+                            *[repr(float(row[k])) for k in METRICS], bool(row["success"]), row["message"]])
+            f.flush()
+            if progress:
+                k = c0 + len(idx)
+                el = time.perf_counter() - t0
+                eta = el / k * (len(todo) - k)
+                print(f"\r{d['name']}: {len(done) + k}/{n} members, {el:.0f} s elapsed, ETA {eta:.0f} s",
+                      end="", file=sys.stderr, flush=True)
+    if progress:
+        print(file=sys.stderr)
+    _parquet(csv_p)
+    return out
+
+
+def _parquet(csv_p: Path):
+    import pandas as pd
+    df = pd.read_csv(csv_p).sort_values("member")
+    try:
+        df.to_parquet(csv_p.with_suffix(".parquet"), index=False)
+    except ImportError:  # pyarrow missing: the CSV is the result
+        pass
+    return df
+
+
+def read_sweep(out) -> "object":
+    """The members table of a sweep folder as a DataFrame (sorted by member)."""
+    import pandas as pd
+    return pd.read_csv(Path(out) / "members.csv").sort_values("member").reset_index(drop=True)
+

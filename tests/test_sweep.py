@@ -1,0 +1,94 @@
+"""Sweep files: member generation, incremental resumable output, refusal of bad or foreign input."""
+import csv
+
+import numpy as np
+import pytest
+
+import coopdyn
+from coopdyn.sweep import MAX_MEMBERS, load_sweep, read_sweep, run_sweep
+
+GRID = '''name = "t"
+scenario = "mic_flexible"
+[grid]
+Kp = { low = 30.0, high = 3000.0, n = 3, log = true }
+m_des = [10.0, 100.0]
+'''
+
+
+def _write(tmp_path, text, name="s.toml"):
+    p = tmp_path / name
+    p.write_text(text)
+    return p
+
+
+def test_members_of_grid_list_and_lhs(tmp_path):
+    d = load_sweep(_write(tmp_path, GRID))
+    assert d["n_members"] == 6
+    assert sorted(set(d["members"]["Kp"])) == pytest.approx([30.0, 300.0, 3000.0])
+    lhs = load_sweep(_write(tmp_path, 'name="l"\nscenario="mic_flexible"\n[lhs]\nn=10\nseed=3\n'
+                                      'Kp={low=30.0, high=3000.0, log=true}\nKd={low=60.0, high=600.0}\n'))
+    kp = np.log(lhs["members"]["Kp"])
+    bins = np.floor((kp - np.log(30)) / (np.log(3000) - np.log(30)) * 10).astype(int)
+    assert sorted(bins) == list(range(10))  # one sample per stratum: a Latin hypercube
+    assert lhs["members"]["Kd"].min() >= 60 and lhs["members"]["Kd"].max() <= 600
+
+
+def test_sweep_resumes_and_a_complete_sweep_does_nothing(tmp_path):
+    spec = _write(tmp_path, GRID)
+    full = read_sweep(run_sweep(spec, tmp_path / "full", progress=False))
+    assert len(full) == 6 and full["success"].all()
+    out = tmp_path / "cut"
+    run_sweep(spec, out, progress=False)
+    rows = list(csv.reader((out / "members.csv").open()))
+    with (out / "members.csv").open("w", newline="") as f:   # "interrupted" after 2 members
+        csv.writer(f).writerows(rows[:3])
+    run_sweep(spec, out, progress=False)
+    resumed = read_sweep(out)
+    assert resumed.drop(columns="message").equals(full.drop(columns="message"))
+    mtime = (out / "members.csv").stat().st_mtime_ns
+    run_sweep(spec, out, progress=False)
+    assert (out / "members.csv").stat().st_mtime_ns == mtime
+    assert (out / "members.parquet").is_file()
+
+
+def test_foreign_or_corrupt_results_are_refused(tmp_path):
+    out = tmp_path / "o"
+    run_sweep(_write(tmp_path, GRID), out, progress=False)
+    other = _write(tmp_path, GRID.replace("n = 3", "n = 2"), "other.toml")
+    with pytest.raises(coopdyn.CoopdynError, match="holds another sweep"):
+        run_sweep(other, out, progress=False)
+    (out / "members.csv").write_text("garbage\n")
+    with pytest.raises(coopdyn.CoopdynError, match="does not have this sweep's columns"):
+        run_sweep(_write(tmp_path, GRID), out, progress=False)
+    (out / "sweep.json").write_text("{not json")
+    with pytest.raises(coopdyn.CoopdynError, match="corrupt"):
+        run_sweep(_write(tmp_path, GRID), out, progress=False)
+
+
+@pytest.mark.parametrize("table, msg", [
+    ("[grid]\nKp = { low = 300.0, high = 30.0, n = 3 }", "low > high"),
+    ("[grid]\nKp = { low = 0.0, high = 30.0, n = 3, log = true }", "log range must be > 0"),
+    ("[grid]\nKq = [1.0, 2.0]", "cannot be swept"),
+    ("[grid]\ngrasps = [1.0]", "cannot be swept"),
+    ("[list]\nKp = [1.0, 2.0]\nKd = [1.0]", "different lengths"),
+    ("", "exactly one of"),
+])
+def test_bad_sweeps_are_refused_before_any_member_runs(tmp_path, table, msg):
+    with pytest.raises(coopdyn.SpecError, match=msg):
+        load_sweep(_write(tmp_path, 'name="b"\nscenario="mic_flexible"\n' + table + "\n"))
+
+
+def test_large_grid_needs_confirmation(tmp_path):
+    n = int(np.ceil(np.sqrt(MAX_MEMBERS + 1)))
+    p = _write(tmp_path, f'name="big"\nscenario="mic_flexible"\n[grid]\nKp={{low=30.0, high=3000.0, n={n}}}\n'
+                         f'Kd={{low=60.0, high=600.0, n={n}}}\n')
+    with pytest.raises(coopdyn.CoopdynError, match="--yes"):
+        run_sweep(p, tmp_path / "o", progress=False)
+
+
+def test_bundled_sweeps_load():
+    from coopdyn.sweep import bundled_sweeps
+    names = bundled_sweeps()
+    assert {"gain_study_rigid", "gain_study_flexible", "gain_study_one_flexible", "rcc_stiffness"} <= set(names)
+    for n in names:
+        assert load_sweep(n)["n_members"] > 0
