@@ -174,3 +174,77 @@ def animate(r, system, path, fps=15, speed=4.0):
     anim.save(path, writer=PillowWriter(fps=fps))
     plt.close(fig)
     return Path(path)
+
+
+# ---------------------------------------------------------------------------------------------
+# Sweep figures (a members table: one row per member, parameters and metrics)
+
+def sweep_lines(df, param, metrics, by=None, path=None):
+    """Each metric against one parameter (log axis if the parameter spans > 10x), one line per
+    value of `by`."""
+    plt = _plt()
+    fig, ax = plt.subplots(1, len(metrics), figsize=(4.5 * len(metrics), 3.8), constrained_layout=True)
+    ax = np.atleast_1d(ax)
+    groups = [(None, df)] if by is None else list(df.groupby(by))
+    for a, m in zip(ax, metrics):
+        for key, g in groups:
+            g = g[g["success"]].groupby(param)[m].mean()
+            a.plot(g.index, g.values, "o-", label=None if key is None else f"{by} = {key:g}")
+        if df[param].max() > 10 * max(df[param].min(), 1e-300):
+            a.set_xscale("log")
+        a.set_xlabel(param); a.set_title(m); a.grid(alpha=0.3)
+        if by is not None:
+            a.legend(fontsize=7)
+    if path:
+        fig.savefig(path, dpi=90); plt.close(fig)
+    return fig
+
+
+def sweep_heatmap(df, x, y, metric, path=None):
+    """A metric over two parameters (mean over the other ones); failed members drawn as X."""
+    plt = _plt()
+    ok = df[df["success"]]
+    piv = ok.pivot_table(index=y, columns=x, values=metric, aggfunc="mean")
+    fig, a = plt.subplots(figsize=(5.5, 4.5), constrained_layout=True)
+    im = a.imshow(piv.values, origin="lower", aspect="auto", cmap="viridis")
+    a.set_xticks(range(len(piv.columns)), [f"{v:.3g}" for v in piv.columns])
+    a.set_yticks(range(len(piv.index)), [f"{v:.3g}" for v in piv.index])
+    bad = df[~df["success"]]
+    for _, r in bad.iterrows():
+        if r[x] in list(piv.columns) and r[y] in list(piv.index):
+            a.plot(list(piv.columns).index(r[x]), list(piv.index).index(r[y]), "rx", ms=12)
+    a.set_xlabel(x); a.set_ylabel(y); a.set_title(metric)
+    fig.colorbar(im, ax=a)
+    if path:
+        fig.savefig(path, dpi=90); plt.close(fig)
+    return fig
+
+
+def pareto_front(df, objectives):
+    """Members not dominated in `objectives` (all minimised): a boolean mask."""
+    v = df[list(objectives)].to_numpy()
+    ok = df["success"].to_numpy()
+    keep = np.zeros(len(df), dtype=bool)
+    for i in range(len(df)):
+        if not ok[i]:
+            continue
+        dom = ok & np.all(v <= v[i], axis=1) & np.any(v < v[i], axis=1)
+        keep[i] = not dom.any()
+    return keep
+
+
+def sweep_pareto(df, objectives=("ee_err_max", "contact_force_peak", "internal_err_max"), path=None):
+    """Pairwise scatter of three objectives, the Pareto front highlighted."""
+    plt = _plt()
+    front = pareto_front(df, objectives)
+    pairs = [(0, 1), (0, 2), (1, 2)]
+    fig, ax = plt.subplots(1, 3, figsize=(13, 4), constrained_layout=True)
+    for a, (i, j) in zip(ax, pairs):
+        xi, yj = objectives[i], objectives[j]
+        a.scatter(df.loc[df["success"], xi], df.loc[df["success"], yj], s=12, c="0.6", label="members")
+        a.scatter(df.loc[front, xi], df.loc[front, yj], s=22, c="C3", label="Pareto front")
+        a.set_xlabel(xi); a.set_ylabel(yj); a.grid(alpha=0.3)
+    ax[0].legend(fontsize=8)
+    if path:
+        fig.savefig(path, dpi=90); plt.close(fig)
+    return fig

@@ -4,6 +4,7 @@ versions of the paper's figures and docs/reproduction.md, where each headline cl
 from __future__ import annotations
 
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -209,6 +210,27 @@ def main(argv=None) -> int:
              "with rigid grasps the arms are saturated in steady contact, which hides the gains. With one flexible "
              "grasp the two rigid arms hold the object while the third pulls through its spring: the steady "
              "orientation error and internal-force error are the largest of the three grasp sets (see the table).\n")
+    # gain-study sweeps (coopdyn sweep): the paper's three gain changes as a grid
+    from .plots import sweep_heatmap, sweep_lines, sweep_pareto, pareto_front
+    from .sweep import bundled_sweeps, read_sweep, run_sweep
+    L.append("\n## Gain-study sweeps (Kp x m_des x Kd grids)\n")
+    L.append("`coopdyn sweep gain_study_{rigid,one_flexible,flexible}`: Kp 30..3000 (4 values, log), m_des 10..100 "
+             "(3, log), Kd 60..600 (3, log), 36 members each, otherwise as the scenario.\n")
+    for g in ("rigid", "one_flexible", "flexible"):
+        with tempfile.TemporaryDirectory() as tmp:  # always recomputed: the report is never stale
+            df = read_sweep(run_sweep(bundled_sweeps()[f"gain_study_{g}"], Path(tmp) / g, progress=False))
+        sweep_lines(df, "Kp", ["contact_force_steady", "phi_err_max", "internal_err_max_post_impact"], by="Kd",
+                    path=figdir / f"sweep_{g}_kp.png")
+        sweep_heatmap(df, "Kp", "Kd", "contact_force_peak", path=figdir / f"sweep_{g}_kp_kd_contact.png")
+        sweep_pareto(df, path=figdir / f"sweep_{g}_pareto.png")
+        front = df[pareto_front(df, ("ee_err_max", "contact_force_peak", "internal_err_max"))]
+        mono = bool(np.all(np.diff(df.groupby("Kp")["contact_force_steady"].mean().values) > 0))
+        L.append(f"- {g}: {int(df['success'].sum())}/{len(df)} members completed; mean steady contact force rises "
+                 f"monotonically with Kp: {_v(mono)} (the paper's 'lower Kp, lower contact force'); "
+                 f"{len(front)} members on the Pareto front of end-effector error, contact force and inner-force "
+                 f"error. Figures: [metrics vs Kp](figures/sweep_{g}_kp.png), "
+                 f"[Kp x Kd contact peak](figures/sweep_{g}_kp_kd_contact.png), [Pareto](figures/sweep_{g}_pareto.png).\n")
+
     L.append("\n## All scenarios\n\n| scenario | completed | " + " | ".join(
         ("pos err max [mm]", "ee err max [mm]", "contact peak [N]", "inner err max [N]", "torque peak [N m]", "saturated [s]")) + " |\n|---|---|---|---|---|---|---|---|\n")
     for name, x in m.items():

@@ -142,8 +142,10 @@ def load_sweep(path) -> dict:
 
 
 def _hash(d: dict) -> str:
+    sc = load_scenario(d["scenario"])
     body = {"scenario": d["scenario"], "members": {k: np.asarray(v).tolist() for k, v in d["members"].items()},
-            "scenario_text": Path(load_scenario(d["scenario"])["_source"]).read_text()}
+            "scenario_text": Path(sc["_source"]).read_text(),
+            "kernels": load_system(sc["system"]).inputs_hash}  # new code never resumes old results
     return hashlib.sha256(json.dumps(body, sort_keys=True).encode()).hexdigest()[:16]
 
 

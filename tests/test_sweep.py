@@ -92,3 +92,14 @@ def test_bundled_sweeps_load():
     assert {"gain_study_rigid", "gain_study_flexible", "gain_study_one_flexible", "rcc_stiffness"} <= set(names)
     for n in names:
         assert load_sweep(n)["n_members"] > 0
+
+
+def test_pareto_front_on_a_known_table():
+    import pandas as pd
+    from coopdyn.plots import pareto_front
+    df = pd.DataFrame({"a": [1, 2, 3, 1, 2], "b": [3, 2, 1, 3, 3], "success": [True, True, True, True, False]})
+    # (1,3), (2,2), (3,1) are mutually non-dominated; the duplicate (1,3) too; the failed one never counts
+    assert pareto_front(df, ("a", "b")).tolist() == [True, True, True, True, False]
+    df.loc[4, "success"] = True
+    df.loc[4, ["a", "b"]] = [0, 0]  # now dominates everything
+    assert pareto_front(df, ("a", "b")).tolist() == [False, False, False, False, True]
