@@ -144,7 +144,7 @@ def _cmd_generate(a):
 
 def _cmd_sweep(a):
     from .sweep import read_sweep, run_sweep
-    out = run_sweep(a.sweep, a.out, confirm=a.yes, threads=a.threads)
+    out = run_sweep(a.sweep, a.out, confirm=a.yes, threads=a.threads, scheduler=a.scheduler)
     df = read_sweep(out)
     print(f"{out}: {len(df)} members ({int((~df['success']).sum())} failed) -> {out / 'members.csv'}")
     return 0
@@ -185,6 +185,8 @@ def main(argv=None) -> int:
     p.add_argument("--out", type=Path, default=None, help="output folder (default out/sweeps/NAME)")
     p.add_argument("--yes", action="store_true", help="run sweeps larger than 10000 members")
     p.add_argument("--threads", type=int, default=None, help="worker threads (default: CPU count)")
+    p.add_argument("--scheduler", default=None, metavar="tcp://HOST:PORT",
+                   help="run chunks of members on an existing Dask cluster (needs dask[distributed])")
     p.set_defaults(fn=_cmd_sweep)
 
     p = sub.add_parser("info", help="show a system's coordinates, kernels and their operation counts")

@@ -149,8 +149,19 @@ def _hash(d: dict) -> str:
     return hashlib.sha256(json.dumps(body, sort_keys=True).encode()).hexdigest()[:16]
 
 
-def run_sweep(path, out=None, *, confirm=False, threads=None, progress=True) -> Path:
-    """Run (or resume) a sweep; returns the output folder. See the module docstring."""
+def _chunk_rows(scenario, params, threads):
+    """Run one chunk of members (a Dask task or a local call); returns the metrics rows."""
+    b = rollout(scenario, params=params, threads=threads)
+    return b.metrics.to_dict("records")
+
+
+def run_sweep(path, out=None, *, confirm=False, threads=None, progress=True, scheduler=None) -> Path:
+    """Run (or resume) a sweep; returns the output folder. See the module docstring.
+
+    scheduler: address of a running Dask scheduler (e.g. "tcp://10.0.0.5:8786"); chunks of
+    members then run as Dask tasks on its workers (each a compiled batch), and the rows are written
+    here as they arrive. Without it the local threads are used and Dask is not needed.
+    """
     d = load_sweep(path)
     n = d["n_members"]
     if n > MAX_MEMBERS and not confirm:
@@ -191,25 +202,44 @@ def run_sweep(path, out=None, *, confirm=False, threads=None, progress=True) -> 
     chunk = int(d.get("chunk", 16))
     system = load_system(load_scenario(d["scenario"])["system"])
     t0 = time.perf_counter()
-    with csv_p.open("a", newline="") as f:
-        w = csv.writer(f)
-        if new_file:
-            w.writerow(header)
-        for c0 in range(0, len(todo), chunk):
-            idx = todo[c0:c0 + chunk]
-            b = rollout(d["scenario"], system=system, threads=threads or d.get("threads"),
-                        params={k: d["members"][k][idx] for k in names})
-            for j, i in enumerate(idx):
-                row = b.metrics.iloc[j]
-                w.writerow([i, *[repr(float(d["members"][k][i])) for k in names],
-                            *[repr(float(row[k])) for k in METRICS], bool(row["success"]), row["message"]])
-            f.flush()
-            if progress:
-                k = c0 + len(idx)
-                el = time.perf_counter() - t0
-                eta = el / k * (len(todo) - k)
-                print(f"\r{d['name']}: {len(done) + k}/{n} members, {el:.0f} s elapsed, ETA {eta:.0f} s",
-                      end="", file=sys.stderr, flush=True)
+    chunks = [todo[c0:c0 + chunk] for c0 in range(0, len(todo), chunk)]
+    params_of = lambda idx: {k: d["members"][k][idx].tolist() for k in names}  # noqa: E731
+    th = threads or d.get("threads")
+    if scheduler:
+        try:
+            from dask.distributed import Client, as_completed
+        except ImportError:
+            raise CoopdynError("--scheduler needs Dask: pip install 'dask[distributed]'") from None
+        try:
+            client = Client(scheduler, timeout=30)
+        except (OSError, TimeoutError) as e:
+            raise CoopdynError(f"cannot reach the Dask scheduler at {scheduler}: {e}") from None
+        futures = {client.submit(_chunk_rows, d["scenario"], params_of(idx), th, pure=False): idx for idx in chunks}
+        results = ((futures[fu], fu.result()) for fu in as_completed(futures))
+    else:
+        results = ((idx, [dict(r) for r in rollout(d["scenario"], system=system, threads=th,
+                                                   params=params_of(idx)).metrics.to_dict("records")])
+                   for idx in chunks)
+    written = 0
+    try:
+        with csv_p.open("a", newline="") as f:
+            w = csv.writer(f)
+            if new_file:
+                w.writerow(header)
+            for idx, rows in results:
+                for i, row in zip(idx, rows):
+                    w.writerow([i, *[repr(float(d["members"][k][i])) for k in names],
+                                *[repr(float(row[k])) for k in METRICS], bool(row["success"]), row["message"]])
+                f.flush()
+                written += len(idx)
+                if progress:
+                    el = time.perf_counter() - t0
+                    eta = el / written * (len(todo) - written)
+                    print(f"\r{d['name']}: {len(done) + written}/{n} members, {el:.0f} s elapsed, ETA {eta:.0f} s",
+                          end="", file=sys.stderr, flush=True)
+    finally:
+        if scheduler:
+            client.close()
     if progress:
         print(file=sys.stderr)
     _parquet(csv_p)

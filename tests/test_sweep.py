@@ -103,3 +103,16 @@ def test_pareto_front_on_a_known_table():
     df.loc[4, "success"] = True
     df.loc[4, ["a", "b"]] = [0, 0]  # now dominates everything
     assert pareto_front(df, ("a", "b")).tolist() == [False, False, False, False, True]
+
+
+def test_sweep_on_a_dask_cluster_equals_the_local_run(tmp_path):
+    distributed = pytest.importorskip("dask.distributed")
+    spec = _write(tmp_path, GRID)
+    local = read_sweep(run_sweep(spec, tmp_path / "local", progress=False))
+    with distributed.LocalCluster(n_workers=1, threads_per_worker=2, processes=True, host="127.0.0.1",
+                                  dashboard_address=None) as cluster:
+        remote = read_sweep(run_sweep(spec, tmp_path / "dask", progress=False, scheduler=cluster.scheduler_address))
+    assert remote.drop(columns="message").equals(local.drop(columns="message"))
+    # resuming the Dask-written folder locally finds nothing to do
+    run_sweep(spec, tmp_path / "dask", progress=False)
+    assert len(read_sweep(tmp_path / "dask")) == 6
