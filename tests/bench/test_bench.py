@@ -241,3 +241,19 @@ def test_generate(benchmark, system, tmp_path_factory):
     assert kept(folder) == kept(system._shared["folder"])
     benchmark.extra_info.update(n_kernels=len(man["kernels"]),
                                 n_instructions_total=sum(k["n_instructions"] for k in man["kernels"]))
+
+
+@pytest.mark.parametrize("threads", [1, 2])
+def test_batch_rollout(benchmark, system, threads):
+    """16 members of the 40 s MIC flexible scenario (Kp 30..3000) with metrics only: per
+    trajectory-step cost and thread scaling (issue 4; the compiled loop per member, metrics from
+    its full-rate record in NumPy)."""
+    _skip_unless_benchmarking(benchmark)
+    kps = np.geomspace(30.0, 3000.0, 16)
+    b = benchmark.pedantic(coopdyn.rollout, args=("mic_flexible_contact",),
+                           kwargs=dict(system=system, params={"Kp": kps}, threads=threads), rounds=3, iterations=1)
+    assert b.metrics["success"].all() and len(b) == 16
+    assert np.all(np.diff(b.metrics["contact_force_steady"].to_numpy()) > 0)  # stiffer, harder press
+    med = _median(benchmark)
+    if med is not None:
+        benchmark.extra_info["us_per_trajectory_step"] = med / (16 * N_STEPS) * 1e6
