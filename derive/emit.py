@@ -98,7 +98,7 @@ def generate(spec: SystemSpec, out_root: Path) -> Path:
         subs = {"@PRE@": pre, "@SYS@": spec.name, "@NA@": n, "@NQ@": 2 * n + 3, "@NZ@": K.nz_of(mode),
                 "@NL@": len(links), "@NP@": len(param_names(n)),
                 "@RIGID@": ", ".join("1" if m == "R" else "0" for m in mode),
-                "@NREC@": sum(sz for _, sz in layout), "@NPLANT@": n_plant,
+                "@NREC@": sum(sz for _, sz in layout), "@NPLANT@": n_plant, "@NMET@": len(K.METRIC_NAMES),
                 "@WORK_W@": max(work["w"], 1), "@WORK_IW@": work["iw"],
                 "@WORK_ARG@": max(work["arg"], 9), "@WORK_RES@": max(work["res"], 9)}
         protos = "".join(f"int {k.name}(const casadi_real** arg, casadi_real** res, casadi_int* iw, "
@@ -129,6 +129,7 @@ def generate(spec: SystemSpec, out_root: Path) -> Path:
         "path_param_names": list(PATH_PARAMS),
         "wall_param_names": list(WALL_PARAMS),
         "record_layout": [[nm, sz] for nm, sz in layout],
+        "metric_names": list(K.METRIC_NAMES),
         "modes": modes,
         "kernels": entries,
         "tools": stamp.tool_versions(),

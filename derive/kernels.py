@@ -278,6 +278,14 @@ RECORD_CTRL = (("pose_des", "3"), ("vel_des", "3"), ("acc_des", "3"), ("ee_pos_d
                ("tau", "2n"), ("saturated", "2n"))
 
 
+# The summary metrics the compiled loop accumulates, in its output order (coopdyn.metrics defines them).
+METRIC_NAMES = ("pos_err_max", "pos_err_rms", "phi_err_max", "y_err_steady", "phi_err_steady", "ee_err_max",
+                "ee_err_rms", "contact_force_peak", "contact_force_steady", "contact_start", "internal_err_max",
+                "internal_err_rms", "internal_err_peak_time", "internal_err_max_post_impact",
+                "err_max_inflection", "grasp_force_peak", "torque_peak", "saturation_time_max",
+                "constraint_residual_max")
+
+
 def record_layout(n, nl):
     size = {"nq": 2 * n + 3, "2n": 2 * n, "nl": nl, "1": 1, "2": 2, "3": 3}
     return [(name, size[s]) for name, s in RECORD_PLANT + RECORD_CTRL]

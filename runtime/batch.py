@@ -20,7 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .errors import CoopdynError, SimulationError, StateError
-from .metrics import METRICS, run_metrics
+from .metrics import METRICS
 from .scenario import load_scenario, run_scenario
 from .system import load_system
 
@@ -60,7 +60,9 @@ def rollout(scenario, *, params: dict | None = None, record="metrics", threads: 
             system=None) -> Batch:
     """Run `scenario` once per member of `params` (see the module docstring).
 
-    record: "metrics" (summary only), "full" (every sample) or an int k (every k-th step).
+    record: "metrics" (no samples kept: memory per member does not grow with the duration; the
+    metrics are accumulated in the compiled loop at every control period), "full" (every sample)
+    or an int k (every k-th step, metrics over those samples).
     threads: worker threads (default: the CPU count). A member that diverges, hits a singularity
     or leaves the workspace is marked failed with its reason; the others go on.
     """
@@ -100,12 +102,12 @@ def rollout(scenario, *, params: dict | None = None, record="metrics", threads: 
             over["obstacle"] = wall
         s = system.with_params(plant) if plant else system
         try:
-            r = run_scenario(scenario, system=s, record_every=every, raise_on_failure=True, **over)
+            r = run_scenario(scenario, system=s, record_every=every, raise_on_failure=True, store=keep, **over)
         except SimulationError as e:
             r = e.result
         except CoopdynError as e:
             return None, {"success": False, "message": str(e)}
-        row = run_metrics(r) if len(r) > 1 else {k: float("nan") for k in METRICS}
+        row = {k: r.metrics.get(k, float("nan")) for k in METRICS}  # accumulated in the compiled loop
         row.update(success=r.success, message=r.message)
         return (r if keep else None), row
 

@@ -31,12 +31,13 @@ _lp = ctypes.POINTER(ctypes.c_longlong)
 @dataclass
 class RunResult:
     """Signals of a controlled run, time first (names, shapes and units: RUN_SIGNALS), plus
-    `saturation_time` (2n,) s per joint, success/message and attrs (scenario, gains, params,
-    kernel stamp)."""
+    `saturation_time` (2n,) s per joint, success/message, attrs (scenario, gains, params,
+    kernel stamp) and `metrics` (coopdyn.metrics.METRICS, accumulated in the compiled loop)."""
     signals: dict
     success: bool = True
     message: str = "completed"
     attrs: dict = field(default_factory=dict)
+    metrics: dict = field(default_factory=dict)  # accumulated in the compiled loop (coopdyn.metrics)
 
     def __getattr__(self, name):
         sig = self.__dict__.get("signals", {})
@@ -219,7 +220,8 @@ def check_path(system, mode, pp, duration, margin=0.02):
 def run(system, controller: str = "mic", *, duration: float = 40.0, dt: float = 1e-3, control_dt: float | None = None,
         grasps=None, gains: dict | None = None, internal: dict | None = None, path: dict | None = None,
         obstacle: dict | None = None, initial=None, wrench=(0.0, 0.0, 0.0), record_every: int | None = None,
-        sing_tol: float = 1e-3, raise_on_failure: bool = True, attrs: dict | None = None) -> RunResult:
+        sing_tol: float = 1e-3, raise_on_failure: bool = True, attrs: dict | None = None,
+        store: bool = True) -> RunResult:
     """Closed-loop run in compiled code; see RUN_SIGNALS for what is recorded.
 
     controller: "mic", "aoc" or "oic". gains: m_des, Kp, Kd (translational; those not given keep the
@@ -229,7 +231,9 @@ def run(system, controller: str = "mic", *, duration: float = 40.0, dt: float = 
     t_des (2n-3,) N, optionally t_des_after from t_switch s. path: L, A [m], t0, T [s] of the S path
     from the initial pose. obstacle: normal, point, contact_point (object frame), stiffness, damping;
     None = no wall. control_dt: controller period (multiple of dt, default dt); record_every:
-    record every k-th step (default: every control period).
+    record every k-th step (default: every control period). store=False keeps no samples at all:
+    the result then has only `metrics` (accumulated in the compiled loop over the samples that
+    record_every would have recorded) and memory does not grow with the duration.
     """
     if controller not in CONTROLLERS:
         raise StateError(f"controller: expected one of {', '.join(CONTROLLERS)}, got {controller!r}")
@@ -270,7 +274,7 @@ def run(system, controller: str = "mic", *, duration: float = 40.0, dt: float = 
         raise StateError(f"wrench: expected (fx, fy, mz), got {wrench!r}")
     layout = [(nm, sz) for nm, sz in system.manifest["record_layout"]]
     nrec_row = sum(sz for _, sz in layout)
-    n_rec = n_steps // record_every + 2
+    n_rec = n_steps // record_every + 2 if store else 1
     rec = np.zeros((n_rec, nrec_row))
     rec_t = np.zeros(n_rec)
     sat_time = np.zeros(2 * n)
@@ -279,6 +283,10 @@ def run(system, controller: str = "mic", *, duration: float = 40.0, dt: float = 
     info = np.zeros(4, dtype=np.int64)
     measure = 1 if (cp[system.manifest["ctrl_param_names"].index("Kt")] > 0
                     or cp[system.manifest["ctrl_param_names"].index("Kti")] > 0) else 0
+    names_m = system.manifest["metric_names"]
+    metrics_out = np.full(len(names_m), np.nan)
+    pdict = dict(zip(system.manifest["path_param_names"], pp))
+    mpar = np.array([2.0, 2.0, n_steps * dt, pdict["t0"] + 0.5 * pdict["T"]])  # settle, tail, end, inflection
     f = system.c_function(mode, f"{controller}_run")
     f.restype = ctypes.c_int
     P = lambda a: np.ascontiguousarray(a, dtype=float).ctypes.data_as(_dp)  # noqa: E731
@@ -286,9 +294,13 @@ def run(system, controller: str = "mic", *, duration: float = 40.0, dt: float = 
     keep = [y0, qref, system.params, cp, pp, wp, w, system.torque_limits]
     f(*[P(a) for a in keep], ctypes.c_double(dt), ctypes.c_longlong(n_steps), ctypes.c_longlong(n_sub),
       ctypes.c_longlong(record_every), ctypes.c_double(sing_tol), ctypes.c_longlong(measure),
-      rec_t.ctypes.data_as(_dp), rec.ctypes.data_as(_dp), sat_time.ctypes.data_as(_dp),
-      y_final.ctypes.data_as(_dp), info.ctypes.data_as(_lp))
+      rec_t.ctypes.data_as(_dp), rec.ctypes.data_as(_dp) if store else None, sat_time.ctypes.data_as(_dp),
+      y_final.ctypes.data_as(_dp), info.ctypes.data_as(_lp), mpar.ctypes.data_as(_dp),
+      metrics_out.ctypes.data_as(_dp))
     r, status, arm, k = (int(v) for v in info)
+    compiled_metrics = dict(zip(names_m, metrics_out.tolist()))
+    if not store:
+        r = 0
     sig = {"t": rec_t[:r].copy()}
     off = 0
     shapes = {"ee_pos": (n, 2), "ee_pos_des": (n, 2), "f_grasp": (n, 2)}
@@ -310,6 +322,7 @@ def run(system, controller: str = "mic", *, duration: float = 40.0, dt: float = 
         "signal_shapes": {nm: list(v.shape[1:]) for nm, v in sig.items()},
         **(attrs or {})})
     res.signals["saturation_time"] = sat_time
+    res.metrics.update(compiled_metrics)
     if status:
         where = f" (arm {arm + 1})" if arm >= 0 else ""
         res.success = False

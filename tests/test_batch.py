@@ -17,12 +17,27 @@ def test_batch_members_equal_single_runs_bit_for_bit(three_arm):
         for name, v in one.signals.items():
             assert np.array_equal(b.signals[i].signals[name], v), (i, name)
         assert b.metrics.loc[i, "Kp"] == kp and b.metrics.loc[i, "arm1.k"] == 200.0
-    # metrics-only gives the same table as recorded runs at full rate
+    # metrics-only (nothing stored) gives the same table as recorded runs at full rate
     m = coopdyn.rollout("mic_flexible", system=three_arm, params={"Kp": kps, "arm1.k": 200.0}, threads=1)
     assert m.signals is None
     full = coopdyn.rollout("mic_flexible", system=three_arm, params={"Kp": kps, "arm1.k": 200.0}, record="full")
     cols = [c for c in m.metrics.columns if c != "message"]
     assert m.metrics[cols].equals(full.metrics[cols])
+    assert len(full.signals[0]) == 40001
+
+
+@pytest.mark.parametrize("scenario", ["mic_rigid_contact", "mic_flexible_contact", "aoc_flexible_contact"])
+def test_compiled_metrics_equal_the_numpy_definition(three_arm, scenario):
+    """The loop's streaming accumulators against coopdyn.metrics.run_metrics on the recorded run."""
+    from coopdyn.metrics import METRICS, run_metrics
+    r = coopdyn.run_scenario(scenario, system=three_arm)
+    ref = run_metrics(r)
+    assert set(r.metrics) == set(METRICS)
+    for k in METRICS:
+        a, b = r.metrics[k], ref[k]
+        assert (np.isnan(a) and np.isnan(b)) or a == pytest.approx(b, rel=1e-10, abs=1e-13), (k, a, b)
+    lean = coopdyn.run_scenario(scenario, system=three_arm, store=False)
+    assert len(lean) == 0 and lean.metrics == r.metrics
 
 
 def test_failing_member_is_marked_and_the_others_go_on(three_arm):
