@@ -134,3 +134,16 @@ def test_rigid_closed_tension_loop_converges_inside_its_bound_and_is_refused_out
     for kt, kti in ((1.0, 0.0), (0.5, 1000.0), (0.0, 2100.0)):
         with pytest.raises(coopdyn.StateError, match="unstable with rigid grasps"):
             run(three_arm, "mic", internal={"mode": "closed", "Kt": kt, "Kti": kti, "t_des": t_des}, **common)
+
+
+def test_wall_pushes_and_never_pulls(three_arm):
+    wall = three_arm.kernels("RRR")["wall"]
+    wp = np.array([-1.0, 0.0, 1.0, 0.0, 0.35, 0.0, 1e5, 5e3])  # normal -x, wall at x = 1, point (0.35, 0)
+    pose = np.array([0.66, 0.0, 0.0])                            # contact point 1 cm behind the wall
+    F, wr, pc, depth = wall(pose, np.zeros(3), wp)
+    assert depth[0] == pytest.approx(0.01) and F[0] == pytest.approx(-1e3) and F[1] == 0
+    assert wr[2] == pytest.approx(0.0, abs=1e-12) and pc[0] == pytest.approx(1.01)
+    F, *_ = wall(pose, np.array([-1.0, 0.0, 0.0]), wp)          # leaving fast: damping would pull
+    assert np.all(F == 0)
+    F, _, _, depth = wall(pose - [0.02, 0, 0], np.array([1.0, 0.0, 0.0]), wp)  # not touching
+    assert depth[0] < 0 and np.all(F == 0)

@@ -171,3 +171,20 @@ def test_bad_simulation_arguments(three_arm):
     q, qd = three_arm.initial_state()
     with pytest.raises(coopdyn.StateError, match="rigid grasp constraints"):
         coopdyn.simulate(three_arm, 1.0, initial=(q + 0.01, qd))
+
+
+def test_recorded_angles_keep_the_files_range_and_stay_continuous(three_arm):
+    """Arm 3's shoulder starts at 254.8 deg, outside atan2's (-180, 180]: the recovered angle must
+    stay near it (not jump to -105.2 deg) and move continuously."""
+    q, qd = _moving_start(three_arm)
+    r = coopdyn.simulate(three_arm, 2.0, 1e-3, initial=(q, qd), kp=0.0, kd=0.0)
+    assert r.q[0, 4] == pytest.approx(np.radians(254.8), abs=0.01)
+    assert np.abs(np.diff(r.q[:, :6], axis=0)).max() < 0.01
+
+
+def test_joint_pd_torques_are_clipped_at_the_limits(three_arm):
+    r = coopdyn.simulate(three_arm, 0.5, 1e-3, kp=5e4, kd=0.0, wrench=(30.0, 0.0, 0.0),
+                         q_hold=three_arm.initial_state()[0][:6] + 0.05)
+    lim = three_arm.torque_limits
+    assert np.abs(r.tau).max() == pytest.approx(lim.max())  # the command exceeded it
+    assert np.all(np.abs(r.tau) <= lim + 1e-12)
