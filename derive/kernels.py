@@ -274,7 +274,8 @@ def control_kernels(sys_name, n, links):
 RECORD_PLANT = (("q", "nq"), ("qd", "nq"), ("f_grasp", "2n"), ("internal", "nl"), ("energy", "1"),
                 ("constraint_residual", "1"), ("ee_pos", "2n"), ("f_contact", "2"), ("contact_point", "2"),
                 ("penetration", "1"))
-RECORD_CTRL = (("pose_des", "3"), ("vel_des", "3"), ("acc_des", "3"), ("ee_pos_des", "2n"), ("internal_des", "nl"), ("tau_cmd", "2n"),
+RECORD_CTRL = (("pose_des", "3"), ("vel_des", "3"), ("acc_des", "3"), ("ee_pos_des", "2n"), ("internal_des", "nl"),
+               ("internal_meas", "nl"), ("tau_cmd", "2n"),
                ("tau", "2n"), ("saturated", "2n"))
 
 

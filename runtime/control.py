@@ -86,6 +86,8 @@ RUN_SIGNALS = {
     "ee_pos": "(T, n, 2) end-effector positions [m]", "ee_pos_des": "(T, n, 2) desired end-effector positions",
     "f_grasp": "(T, n, 2) force of each end-effector on the object [N]",
     "internal": "(T, 2n-3) virtual-link tensions [N]", "internal_des": "(T, 2n-3) desired tensions [N]",
+    "internal_meas": "(T, 2n-3) tensions the controller measured at its last sample (NaN with the open loop)",
+    "vel_des": "(T, 3) desired object velocity", "acc_des": "(T, 3) desired object acceleration",
     "f_contact": "(T, 2) force of the wall on the object [N]", "contact_point": "(T, 2) where it acts [m]",
     "penetration": "(T,) depth of the contact point behind the wall [m] (> 0 in contact)",
     "tau_cmd": "(T, 2n) commanded torques before saturation [N m]", "tau": "(T, 2n) applied torques",

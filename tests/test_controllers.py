@@ -147,3 +147,21 @@ def test_wall_pushes_and_never_pulls(three_arm):
     assert np.all(F == 0)
     F, _, _, depth = wall(pose - [0.02, 0, 0], np.array([1.0, 0.0, 0.0]), wp)  # not touching
     assert depth[0] < 0 and np.all(F == 0)
+
+
+def test_controller_measures_grasp_forces_under_the_applied_torques(three_arm):
+    """The closed tension loop's measurement at sample k: the plant's grasp forces at state k
+    under the torques applied (saturated) over the previous period, through E_bar."""
+    q0, _ = three_arm.initial_state()
+    from coopdyn.control import wall_params
+    r = run(three_arm, "mic", duration=0.3, grasps="RRR", path={"L": 0.0, "A": 0.0, "start": q0[-3:].tolist()},
+            initial=three_arm.consistent_state(q0[-3:] + [0.1, 0.0, 0.1]),
+            internal={"mode": "closed", "Kt": 0.5, "Kti": 20.0, "t_des": [1.0, -1.0, 0.5]})
+    assert r.saturated[:50].any()  # the check matters only while the command is clipped
+    ks = three_arm.kernels("RRR")
+    wp = wall_params(None)
+    for k in (1, 5, 20, 100, 250):
+        y = three_arm.to_minimal(r.q[k], r.qd[k], "RRR")
+        f = ks["fmeas"](y, r.tau[k - 1], np.zeros(3), three_arm.params, wp)[0]
+        t = three_arm.grasp_map(r.q[k, -1])[2] @ f
+        assert np.allclose(r.internal_meas[k], t, rtol=1e-9, atol=1e-9), k

@@ -100,6 +100,7 @@ CASADI_SYMBOL_EXPORT int @PRE@_@LAW@_run(
       for (i = 0; i < 3; ++i) *row++ = path_a[i];
       for (i = 0; i < 2 * NA; ++i) *row++ = ee_des[i];
       for (i = 0; i < NL; ++i) *row++ = t_des[i];
+      for (i = 0; i < NL; ++i) *row++ = measure_forces ? t_meas[i] : NAN;
       for (i = 0; i < 2 * NA; ++i) *row++ = tau_cmd[i];
       for (i = 0; i < 2 * NA; ++i) *row++ = tau[i];
       for (i = 0; i < 2 * NA; ++i) *row++ = sat[i];
