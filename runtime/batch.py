@@ -57,14 +57,16 @@ def _members(params: dict) -> tuple[int, dict]:
 
 
 def rollout(scenario, *, params: dict | None = None, record="metrics", threads: int | None = None,
-            system=None) -> Batch:
+            system=None, overrides: dict | None = None) -> Batch:
     """Run `scenario` once per member of `params` (see the module docstring).
 
     record: "metrics" (no samples kept: memory per member does not grow with the duration; the
     metrics are accumulated in the compiled loop at every control period), "full" (every sample)
     or an int k (every k-th step, metrics over those samples).
-    threads: worker threads (default: the CPU count). A member that diverges, hits a singularity
-    or leaves the workspace is marked failed with its reason; the others go on.
+    threads: worker threads (default: the CPU count). overrides: scenario fields fixed for every
+    member (as run_scenario's keywords, e.g. controller="aoc"); a member's own parameters win
+    inside the gains/internal/obstacle tables. A member that diverges, hits a singularity or
+    leaves the workspace is marked failed with its reason; the others go on.
     """
     sc = load_scenario(scenario)
     system = system or load_system(sc["system"])
@@ -88,18 +90,17 @@ def rollout(scenario, *, params: dict | None = None, record="metrics", threads: 
     if not (isinstance(threads, int) and threads >= 1):
         raise StateError(f"threads: expected an integer >= 1, got {threads!r}")
 
+    fixed = dict(overrides or {})
+
     def member(i):
-        over = {}
+        over = {k: (dict(v) if isinstance(v, dict) else v) for k, v in fixed.items()}
         plant = {k: float(cols[k][i]) for k in cols if k in plant_names}
         gains = {k: float(cols[k][i]) for k in GAIN_PARAMS if k in cols}
         internal = {k: float(cols[k][i]) for k in INTERNAL_PARAMS if k in cols}
         wall = {WALL_PARAMS[k]: float(cols[k][i]) for k in WALL_PARAMS if k in cols}
-        if gains:
-            over["gains"] = gains
-        if internal:
-            over["internal"] = internal
-        if wall:
-            over["obstacle"] = wall
+        for key, vals in (("gains", gains), ("internal", internal), ("obstacle", wall)):
+            if vals:
+                over[key] = {**over.get(key, {}), **vals}
         s = system.with_params(plant) if plant else system
         try:
             r = run_scenario(scenario, system=s, record_every=every, raise_on_failure=True, store=keep, **over)
@@ -111,7 +112,7 @@ def rollout(scenario, *, params: dict | None = None, record="metrics", threads: 
         row.update(success=r.success, message=r.message)
         return (r if keep else None), row
 
-    system.kernels(system.mode(sc.get("grasps")))  # compile once, before the threads start
+    system.kernels(system.mode(fixed.get("grasps", sc.get("grasps"))))  # compile once, before the threads
     with ThreadPoolExecutor(max_workers=threads) as ex:
         out = list(ex.map(member, range(n)))
     import pandas as pd

@@ -6,6 +6,7 @@ batches, written incrementally and resumable.
     [grid]                                 # cartesian product ...
     Kp = { low = 30.0, high = 3000.0, n = 5, log = true }
     m_des = [10.0, 100.0]
+    # set = { controller = "aoc", grasps = "RRR" }   # fixed scenario overrides for every member
     # [list]                               # ... or zipped lists of equal length ...
     # [lhs]                                # ... or a Latin hypercube: n, seed and ranges
     # n = 64
@@ -35,7 +36,7 @@ from .scenario import load_scenario
 from .system import load_system
 
 MAX_MEMBERS = 10_000  # larger sweeps need confirm=True (--yes)
-TOP = ("name", "description", "scenario", "grid", "list", "lhs", "chunk", "threads")
+TOP = ("name", "description", "scenario", "set", "grid", "list", "lhs", "chunk", "threads")
 
 
 def _range(spec, where, problems, n_default=None):
@@ -92,6 +93,8 @@ def load_sweep(path) -> dict:
     for k in ("name", "scenario"):
         if not isinstance(d.get(k), str):
             problems.append(f"field '{k}': expected a string, found {d.get(k)!r}")
+    if "set" in d and not isinstance(d["set"], dict):
+        problems.append(f"field 'set': expected a table of scenario fields, found {d['set']!r}")
     scen = d.get("scenario")
     if isinstance(scen, str) and scen.endswith(".toml") and not Path(scen).is_absolute():
         scen = str(path.parent / scen)
@@ -125,6 +128,11 @@ def load_sweep(path) -> dict:
     if isinstance(scen, str) and not problems:
         try:
             sc = load_scenario(scen)
+            if d.get("set"):
+                from .scenario import TOP as SCENARIO_FIELDS
+                bad_set = [k for k in d["set"] if k not in SCENARIO_FIELDS or k in ("name", "base", "system")]
+                if bad_set:
+                    problems.append(f"field 'set': {bad_set} are not scenario fields that a sweep may fix")
             allowed |= set(load_system(sc["system"]).param_names)
         except CoopdynError as e:
             problems.append(f"field 'scenario': {e}")
@@ -143,15 +151,16 @@ def load_sweep(path) -> dict:
 
 def _hash(d: dict) -> str:
     sc = load_scenario(d["scenario"])
-    body = {"scenario": d["scenario"], "members": {k: np.asarray(v).tolist() for k, v in d["members"].items()},
+    body = {"scenario": d["scenario"], "set": d.get("set"),
+            "members": {k: np.asarray(v).tolist() for k, v in d["members"].items()},
             "scenario_text": Path(sc["_source"]).read_text(),
             "kernels": load_system(sc["system"]).inputs_hash}  # new code never resumes old results
     return hashlib.sha256(json.dumps(body, sort_keys=True).encode()).hexdigest()[:16]
 
 
-def _chunk_rows(scenario, params, threads):
+def _chunk_rows(scenario, params, threads, fixed=None):
     """Run one chunk of members (a Dask task or a local call); returns the metrics rows."""
-    b = rollout(scenario, params=params, threads=threads)
+    b = rollout(scenario, params=params, threads=threads, overrides=fixed)
     return b.metrics.to_dict("records")
 
 
@@ -205,6 +214,7 @@ def run_sweep(path, out=None, *, confirm=False, threads=None, progress=True, sch
     chunks = [todo[c0:c0 + chunk] for c0 in range(0, len(todo), chunk)]
     params_of = lambda idx: {k: d["members"][k][idx].tolist() for k in names}  # noqa: E731
     th = threads or d.get("threads")
+    fixed = d.get("set") or None
     if scheduler:
         try:
             from dask.distributed import Client, as_completed
@@ -214,10 +224,11 @@ def run_sweep(path, out=None, *, confirm=False, threads=None, progress=True, sch
             client = Client(scheduler, timeout=30)
         except (OSError, TimeoutError) as e:
             raise CoopdynError(f"cannot reach the Dask scheduler at {scheduler}: {e}") from None
-        futures = {client.submit(_chunk_rows, d["scenario"], params_of(idx), th, pure=False): idx for idx in chunks}
+        futures = {client.submit(_chunk_rows, d["scenario"], params_of(idx), th, fixed, pure=False): idx
+                   for idx in chunks}
         results = ((futures[fu], fu.result()) for fu in as_completed(futures))
     else:
-        results = ((idx, [dict(r) for r in rollout(d["scenario"], system=system, threads=th,
+        results = ((idx, [dict(r) for r in rollout(d["scenario"], system=system, threads=th, overrides=fixed,
                                                    params=params_of(idx)).metrics.to_dict("records")])
                    for idx in chunks)
     written = 0

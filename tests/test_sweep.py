@@ -116,3 +116,15 @@ def test_sweep_on_a_dask_cluster_equals_the_local_run(tmp_path):
     # resuming the Dask-written folder locally finds nothing to do
     run_sweep(spec, tmp_path / "dask", progress=False)
     assert len(read_sweep(tmp_path / "dask")) == 6
+
+
+def test_sweep_set_fixes_scenario_fields_for_every_member(tmp_path, three_arm):
+    spec = _write(tmp_path, GRID.replace('scenario = "mic_flexible"', 'scenario = "mic_flexible"\nset = { controller = "aoc" }'))
+    df = read_sweep(run_sweep(spec, tmp_path / "aoc", progress=False))
+    direct = coopdyn.rollout("mic_flexible", system=three_arm, overrides={"controller": "aoc"},
+                             params={"Kp": df["Kp"].to_numpy(), "m_des": df["m_des"].to_numpy()})
+    assert np.allclose(df["ee_err_max"], direct.metrics["ee_err_max"], rtol=1e-15)
+    mic = read_sweep(run_sweep(_write(tmp_path, GRID, "mic.toml"), tmp_path / "mic", progress=False))
+    assert not np.allclose(df["internal_err_max"], mic["internal_err_max"])  # the override took effect
+    with pytest.raises(coopdyn.SpecError, match="field 'set'"):
+        load_sweep(_write(tmp_path, GRID.replace('scenario = "mic_flexible"', 'scenario = "mic_flexible"\nset = { base = "x" }'), "bad.toml"))
