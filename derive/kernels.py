@@ -80,6 +80,15 @@ def _minimal_state(P, mode, y):
     return obj, arms, elbow, angles
 
 
+def _rk4(f, y, dt, *args):
+    """One classical RK4 step of ydot = f(y, *args), args held over the step."""
+    k1 = f(y, *args)
+    k2 = f(y + dt / 2 * k1, *args)
+    k3 = f(y + dt / 2 * k2, *args)
+    k4 = f(y + dt * k3, *args)
+    return y + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+
+
 def _continuous_angles(mode, angles, qref):
     """Joint angles (2n): rigid arms' atan2 angles shifted to lie within pi of qref."""
     return M.stack([_wrap_near(angles[i][j], qref[2 * i + j]) if mode[i] == "R" else angles[i][j]
@@ -184,11 +193,7 @@ def mode_kernels(sys_name, n, links, mode):
     ks.append(Kernel(f"{pre}_rhs", rhs, f"Minimal-state right-hand side ydot ({2 * nz}) for y ({2 * nz})."))
 
     dt = ca.SX.sym("dt")
-    k1 = rhs(y, tau, w, P.p)
-    k2 = rhs(y + dt / 2 * k1, tau, w, P.p)
-    k3 = rhs(y + dt / 2 * k2, tau, w, P.p)
-    k4 = rhs(y + dt * k3, tau, w, P.p)
-    y_next = y + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    y_next = _rk4(rhs, y, dt, tau, w, P.p)
     ks.append(Kernel(f"{pre}_step", _finish(f"{pre}_step", [y, tau, w, P.p, dt], [y_next],
                                             ["y", "tau", "w", "p", "dt"], ["y_next"]),
                      "One classical RK4 step of the minimal state, tau and w held constant."))
@@ -310,12 +315,8 @@ def contact_mode_kernels(sys_name, n, links, mode):
 
     crhs = ca.Function("crhs", [y, tau, w, P.p, wp], [rhs_of(y)])
     dt = ca.SX.sym("dt")
-    k1 = crhs(y, tau, w, P.p, wp)
-    k2 = crhs(y + dt / 2 * k1, tau, w, P.p, wp)
-    k3 = crhs(y + dt / 2 * k2, tau, w, P.p, wp)
-    k4 = crhs(y + dt * k3, tau, w, P.p, wp)
     ks.append(Kernel(f"{pre}_cstep", _finish(f"{pre}_cstep", [y, tau, w, P.p, wp, dt],
-                                             [y + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)],
+                                             [_rk4(crhs, y, dt, tau, w, P.p, wp)],
                                              ["y", "tau", "w", "p", "wall", "dt"], ["y_next"]),
                      "RK4 step with the wall force inside every stage; tau and w held."))
 

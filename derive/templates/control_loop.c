@@ -47,14 +47,7 @@ CASADI_SYMBOL_EXPORT int @PRE@_@LAW@_run(
     arg[0] = y; arg[1] = qref; arg[2] = p;
     out[0] = q; out[1] = qd; out[2] = s2;
     @PRE@_state(arg, out, iw, w, 0);
-    for (i = 0; i < NA && !status; ++i) {
-      if (@PRE@_rigid[i]) {
-        if (s2[i] != s2[i]) { status = 3; bad = i; }
-        else if (fabs(s2[i]) < sing_tol) { status = 2; bad = i; }
-      }
-    }
-    for (i = 0; i < NQ && !status; ++i)
-      if (!isfinite(q[i]) || !isfinite(qd[i])) status = 1;
+    status = @PRE@_check_state(q, qd, s2, sing_tol, &bad);
     if (status) break;
     for (i = 0; i < 2 * NA; ++i) qref[i] = q[i];
     if (k % n_sub == 0) {
@@ -149,12 +142,7 @@ CASADI_SYMBOL_EXPORT int @PRE@_@LAW@_run(
     out[0] = y_new;
     @PRE@_cstep(arg, out, iw, w, 0);
     for (i = 0; i < NY; ++i) if (!isfinite(y_new[i])) status = 1;
-    if (status) {
-      casadi_real best = 0.05;
-      for (i = 0; i < NA; ++i)
-        if (@PRE@_rigid[i] && fabs(s2[i]) < best) { best = fabs(s2[i]); bad = i; status = 2; }
-      break;
-    }
+    if (status) { status = @PRE@_blame_divergence(s2, &bad); break; }
     for (i = 0; i < NY; ++i) y[i] = y_new[i];
   }
   for (i = 0; i < NY; ++i) y_final[i] = y[i];

@@ -21,6 +21,36 @@
 
 static const int @PRE@_rigid[@NA@] = {@RIGID@};
 
+/* Status of a recovered state: 3 a rigid grasp point out of reach (s2 NaN), 2 a rigid arm within
+ * sing_tol of its elbow singularity, 1 a non-finite coordinate, 0 fine; *bad = the arm. */
+static long long @PRE@_check_state(const casadi_real* q, const casadi_real* qd, const casadi_real* s2,
+                                   casadi_real sing_tol, long long* bad)
+{
+  int i;
+  for (i = 0; i < @NA@; ++i) {
+    if (@PRE@_rigid[i]) {
+      if (s2[i] != s2[i]) { *bad = i; return 3; }
+      if (fabs(s2[i]) < sing_tol) { *bad = i; return 2; }
+    }
+  }
+  for (i = 0; i < @NQ@; ++i)
+    if (!isfinite(q[i]) || !isfinite(qd[i])) return 1;
+  return 0;
+}
+
+/* A step that turned NaN: an RK4 stage left the workspace or met a singularity inside the step.
+ * Blame the rigid arm nearest its elbow singularity if it is near one (|s2| < 0.05): status 2;
+ * else status 1. */
+static long long @PRE@_blame_divergence(const casadi_real* s2, long long* bad)
+{
+  casadi_real best = 0.05;
+  long long status = 1;
+  int i;
+  for (i = 0; i < @NA@; ++i)
+    if (@PRE@_rigid[i] && fabs(s2[i]) < best) { best = fabs(s2[i]); *bad = i; status = 2; }
+  return status;
+}
+
 CASADI_SYMBOL_EXPORT int @PRE@_simulate(
     const casadi_real* y0, const casadi_real* qref0, const casadi_real* p, const casadi_real* w_ext,
     const casadi_real* tau_bias, const casadi_real* kp, const casadi_real* kd,
@@ -46,14 +76,7 @@ CASADI_SYMBOL_EXPORT int @PRE@_simulate(
     arg[0] = y; arg[1] = qref; arg[2] = p;
     out[0] = q; out[1] = qd; out[2] = s2;
     @PRE@_state(arg, out, iw, w, 0);
-    for (i = 0; i < NA && !status; ++i) {
-      if (@PRE@_rigid[i]) {
-        if (s2[i] != s2[i]) { status = 3; bad = i; }
-        else if (fabs(s2[i]) < sing_tol) { status = 2; bad = i; }
-      }
-    }
-    for (i = 0; i < NQ && !status; ++i)
-      if (!isfinite(q[i]) || !isfinite(qd[i])) status = 1;
+    status = @PRE@_check_state(q, qd, s2, sing_tol, &bad);
     if (status) break;
     for (i = 0; i < 2 * NA; ++i) {
       casadi_real t = tau_bias[i] + kp[i] * remainder(q_hold[i] - q[i], 2.0 * M_PI) - kd[i] * qd[i];
@@ -77,14 +100,7 @@ CASADI_SYMBOL_EXPORT int @PRE@_simulate(
     for (i = 0; i < NY; ++i) {
       if (!isfinite(y_new[i])) status = 1;
     }
-    if (status) {
-      /* An RK4 stage left the workspace or met a singularity inside the step: blame the rigid
-       * arm nearest its elbow singularity if it is near one (|s2| < 0.05). */
-      casadi_real best = 0.05;
-      for (i = 0; i < NA; ++i)
-        if (@PRE@_rigid[i] && fabs(s2[i]) < best) { best = fabs(s2[i]); bad = i; status = 2; }
-      break;
-    }
+    if (status) { status = @PRE@_blame_divergence(s2, &bad); break; }
     for (i = 0; i < NY; ++i) y[i] = y_new[i];
   }
   for (i = 0; i < NY; ++i) y_final[i] = y[i];
