@@ -21,9 +21,22 @@ from coopdyn.spec import SystemSpec, param_names
 
 from . import control as C
 from . import kernels as K
+from . import simd
 from .task import PATH_PARAMS, WALL_PARAMS
 
 DERIVE_DIR = Path(__file__).resolve().parent
+
+
+# Kernels the batch loop needs in lane form (by name suffix), and the batch file's preamble.
+BATCH_KERNELS = ("state", "cstep", "fmeas", "crecord")
+BATCH_PREAMBLE = (
+    "/* Lane (SIMD) versions of the kernels, printed by derive/simd.py from the same CasADi functions as\n"
+    " * the scalar file; compiled with the host's vector instructions (coopdyn.build.SIMD_FLAGS). */\n"
+    "#define CD_VECTOR\n#include <math.h>\n" + simd.MATH_HEADER
+    + "#define casadi_real double\n#define casadi_int long long int\n"
+    "#ifndef CASADI_SYMBOL_EXPORT\n#if defined(__GNUC__)\n"
+    "#define CASADI_SYMBOL_EXPORT __attribute__((visibility(\"default\")))\n#else\n"
+    "#define CASADI_SYMBOL_EXPORT\n#endif\n#endif\n\n")
 
 
 def modes_for(spec: SystemSpec) -> list[str]:
@@ -47,7 +60,7 @@ def _codegen(kernels: list[K.Kernel], c_name: str) -> str:
         cg.add(k.fn)
     with tempfile.TemporaryDirectory() as d:
         cg.generate(d + "/")
-        return (Path(d) / c_name).read_text()
+        return simd.patch_scalar((Path(d) / c_name).read_text())
 
 
 def _io(fn: ca.Function):
@@ -87,8 +100,10 @@ def generate(spec: SystemSpec, out_root: Path) -> Path:
     layout = K.record_layout(n, len(links))
     n_plant = sum(sz for nm, sz in layout[:len(K.RECORD_PLANT)])
 
-    template = (DERIVE_DIR / "templates" / "loop.c").read_text()
-    ctemplate = (DERIVE_DIR / "templates" / "control_loop.c").read_text()
+    tdir = DERIVE_DIR / "templates"
+    common_t, template = (tdir / "run_common.c").read_text(), (tdir / "loop.c").read_text()
+    ctemplate, btemplate = (tdir / "control_loop.c").read_text(), (tdir / "batch_loop.c").read_text()
+    ctrl_v = "".join(simd.vector_kernel(k.fn, f"{k.name}_v") for k in ctrl if k.fn.is_a("SXFunction"))
     modes = {}
     for mode in modes_for(spec):
         ks = K.mode_kernels(spec.name, n, links, mode) + K.contact_mode_kernels(spec.name, n, links, mode)
@@ -99,11 +114,12 @@ def generate(spec: SystemSpec, out_root: Path) -> Path:
                 "@NL@": len(links), "@NP@": len(param_names(n)),
                 "@RIGID@": ", ".join("1" if m == "R" else "0" for m in mode),
                 "@NREC@": sum(sz for _, sz in layout), "@NPLANT@": n_plant, "@NMET@": len(K.METRIC_NAMES),
+                "@NCP@": len(C.ctrl_param_names(len(links))), "@NPP@": len(PATH_PARAMS), "@NWP@": len(WALL_PARAMS),
                 "@WORK_W@": max(work["w"], 1), "@WORK_IW@": work["iw"],
                 "@WORK_ARG@": max(work["arg"], 9), "@WORK_RES@": max(work["res"], 9)}
         protos = "".join(f"int {k.name}(const casadi_real** arg, casadi_real** res, casadi_int* iw, "
                          f"casadi_real* w, int mem);\n" for k in ctrl)
-        loops = template + "\n/* Kernels of " + ctrl_file + " (compiled into the same library). */\n" + protos
+        loops = common_t + template + "\n/* Kernels of " + ctrl_file + " (compiled into the same library). */\n" + protos
         for law in C.CONTROLLERS:
             loops += ctemplate.replace("@LAW@", law)
         for key, val in subs.items():
@@ -111,9 +127,19 @@ def generate(spec: SystemSpec, out_root: Path) -> Path:
         (tmp / fname).write_text(_stamp(h, f"Kernels of system '{spec.name}', grasps {mode}.")
                                  + _codegen(ks, fname) + "\n" + loops)
         entries += [_kernel_entry(k, fname) for k in ks]
+        bname = f"{pre}_batch.c"
+        batch = BATCH_PREAMBLE + "".join(simd.vector_kernel(k.fn, f"{k.name}_v") for k in ks
+                                         if k.name.split("_")[-1] in BATCH_KERNELS) + ctrl_v + common_t
+        batch += "".join(btemplate.replace("@LAW@", law) for law in C.CONTROLLERS)
+        batch += f"\nCASADI_SYMBOL_EXPORT int {pre}_batch_lanes(void) {{ return CD_LANES; }}\n"
+        for key, val in subs.items():
+            batch = batch.replace(key, str(val))
+        (tmp / bname).write_text(_stamp(h, f"SIMD batch loops of system '{spec.name}', grasps {mode}.") + batch)
         modes[mode] = {"file": fname, "sources": [fname, ctrl_file], "nz": K.nz_of(mode),
                        "flexible_arms": K.flex_arms(mode), "simulate": f"{pre}_simulate",
-                       "run": {law: f"{pre}_{law}_run" for law in C.CONTROLLERS}}
+                       "run": {law: f"{pre}_{law}_run" for law in C.CONTROLLERS},
+                       "batch": {"sources": [bname], "lanes": f"{pre}_batch_lanes",
+                                 "run": {law: f"{pre}_{law}_batch" for law in C.CONTROLLERS}}}
 
     manifest = {
         "manifest_version": stamp.MANIFEST_VERSION,

@@ -1,32 +1,42 @@
 """Batch rollouts: many closed-loop runs of one scenario, each member with its own run-time
-parameters, on several threads (each member is one compiled run; ctypes releases the GIL, so the
-members run in parallel).
+parameters and initial state, in compiled code.
 
     batch = coopdyn.rollout("mic_flexible_contact", params={"Kp": [30.0, 300.0, 3000.0]})
     batch.metrics            # pandas DataFrame: one row per member, its parameters and METRICS
     batch.signals            # with record="full" or an int k: one RunResult per member
 
-Parameter names: controller gains (m_des, Kp, Kd, rho), internal-force settings (Kt, Kti), the
-obstacle's stiffness and damping (wall_K, wall_D), and any plant parameter by its System name
-(m_obj, I_obj, arm1.k, arm2.d, ...). Values are scalars or 1-D arrays; arrays of one length n make
-n members, scalars and length-1 arrays broadcast.
+Engines: "simd" (default) steps CD_LANES members at once in SIMD lanes (structure-of-arrays
+kernels printed by derive/simd.py; 8 lanes with AVX-512, else 4) and spreads lane blocks over
+threads; "scalar" runs each member with the single-run loop on a thread pool. Both give every
+member exactly the single run's numbers (bit for bit).
+
+Parameter names: controller gains (m_des, Kp, Kd, rho), internal-force settings (Kt, Kti, and
+t_des1.. per virtual link), the obstacle's stiffness and damping (wall_K, wall_D), and any plant
+parameter by its System name (m_obj, I_obj, arm1.k, arm2.d, ...). Values are scalars or 1-D
+arrays; arrays of one length N make N members, scalars and length-1 arrays broadcast.
 """
 from __future__ import annotations
 
+import ctypes
 import os
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
 
+from .control import execute, finish, plan_run, record_rows
 from .errors import CoopdynError, SimulationError, StateError
 from .metrics import METRICS
-from .scenario import load_scenario, run_scenario
+from .scenario import load_scenario, scenario_args
 from .system import load_system
 
 GAIN_PARAMS = ("m_des", "Kp", "Kd", "rho")
 INTERNAL_PARAMS = ("Kt", "Kti")
 WALL_PARAMS = {"wall_K": "stiffness", "wall_D": "damping"}
+ENGINES = ("simd", "scalar")
+MAX_RECORD_BYTES = 4 << 30
+_dp = ctypes.POINTER(ctypes.c_double)
+_lp = ctypes.POINTER(ctypes.c_longlong)
 
 
 @dataclass
@@ -41,7 +51,7 @@ class Batch:
         return len(self.metrics)
 
 
-def _members(params: dict) -> tuple[int, dict]:
+def _members(params: dict, n_initial: int) -> tuple[int, dict]:
     arrays = {}
     for k, v in params.items():
         a = np.asarray(v, dtype=float).reshape(-1)
@@ -49,73 +59,188 @@ def _members(params: dict) -> tuple[int, dict]:
             raise StateError(f"params['{k}']: expected finite numbers, got {v!r}")
         arrays[k] = a
     sizes = {a.size for a in arrays.values()} - {1}
+    if n_initial > 1:
+        sizes.add(n_initial)
     if len(sizes) > 1:
         raise StateError(f"params: arrays of different lengths {sorted(sizes)} cannot broadcast "
-                         f"({', '.join(f'{k}: {a.size}' for k, a in arrays.items())})")
+                         f"({', '.join(f'{k}: {a.size}' for k, a in arrays.items())}"
+                         f"{f', initial: {n_initial}' if n_initial > 1 else ''})")
     n = sizes.pop() if sizes else 1
     return n, {k: np.broadcast_to(a, (n,)) for k, a in arrays.items()}
 
 
-def rollout(scenario, *, params: dict | None = None, record="metrics", threads: int | None = None,
-            system=None, overrides: dict | None = None) -> Batch:
+def _initial(initial, nq):
+    """initial = (q0, qd0): each (nq,) or (N, nq). Returns (q0 (N, nq), qd0 (N, nq)) or None."""
+    if initial is None:
+        return None
+    try:
+        q0, qd0 = initial
+        q0 = np.atleast_2d(np.asarray(q0, dtype=float))
+        qd0 = np.atleast_2d(np.asarray(qd0, dtype=float))
+    except (TypeError, ValueError):
+        raise StateError(f"initial: expected (q0, qd0), each of shape ({nq},) or (N, {nq}), got {initial!r}") from None
+    if q0.ndim != 2 or qd0.ndim != 2 or q0.shape[1] != nq or qd0.shape[1] != nq:
+        raise StateError(f"initial: expected (q0, qd0), each of shape ({nq},) or (N, {nq}); "
+                         f"got {q0.shape} and {qd0.shape}")
+    if q0.shape[0] != qd0.shape[0] and 1 not in (q0.shape[0], qd0.shape[0]):
+        raise StateError(f"initial: q0 has {q0.shape[0]} members and qd0 {qd0.shape[0]}: they cannot broadcast")
+    m = max(q0.shape[0], qd0.shape[0])
+    return np.broadcast_to(q0, (m, nq)), np.broadcast_to(qd0, (m, nq))
+
+
+def rollout(scenario, *, params: dict | None = None, initial=None, record="metrics", threads: int | None = None,
+            system=None, overrides: dict | None = None, engine: str = "simd") -> Batch:
     """Run `scenario` once per member of `params` (see the module docstring).
 
+    params: {name: scalar or (N,) array}. initial: None (the scenario's start) or (q0, qd0), each
+    (nq,) or (N, nq) full coordinates (system.coordinate_names), made consistent per member.
     record: "metrics" (no samples kept: memory per member does not grow with the duration; the
-    metrics are accumulated in the compiled loop at every control period), "full" (every sample)
-    or an int k (every k-th step, metrics over those samples).
-    threads: worker threads (default: the CPU count). overrides: scenario fields fixed for every
-    member (as run_scenario's keywords, e.g. controller="aoc"); a member's own parameters win
-    inside the gains/internal/obstacle tables. A member that diverges, hits a singularity or
-    leaves the workspace is marked failed with its reason; the others go on.
+    metrics are accumulated in the compiled loop at every step), "full" (every sample) or an int
+    k (every k-th step, metrics over those samples). threads: worker threads (default: the CPU
+    count). overrides: scenario fields fixed for every member (as run_scenario's keywords, e.g.
+    controller="aoc"); a member's own parameters win inside the gains/internal/obstacle tables.
+    A member that is refused, diverges, hits a singularity or leaves the workspace is marked failed
+    with its reason (and time); the others go on. Returns a Batch; batch.signals[i] is member i's
+    RunResult (signals time first, (T, ...)) when samples are recorded.
     """
     sc = load_scenario(scenario)
     system = system or load_system(sc["system"])
-    n, cols = _members(dict(params or {}))
+    nq = 2 * system.n_arms + 3
+    ini = _initial(initial, nq)
+    n, cols = _members(dict(params or {}), 0 if ini is None else ini[0].shape[0])
     plant_names = set(system.param_names)
-    known = set(GAIN_PARAMS) | set(INTERNAL_PARAMS) | set(WALL_PARAMS) | plant_names
+    nl = len(system.links)
+    tdes_names = tuple(f"t_des{j + 1}" for j in range(nl))
+    known = set(GAIN_PARAMS) | set(INTERNAL_PARAMS) | set(tdes_names) | set(WALL_PARAMS) | plant_names
     unknown = [k for k in cols if k not in known]
     if unknown:
         raise StateError(f"params: unknown parameter(s) {unknown}; known: gains {', '.join(GAIN_PARAMS)}, "
-                         f"internal {', '.join(INTERNAL_PARAMS)}, obstacle {', '.join(WALL_PARAMS)}, "
+                         f"internal {', '.join(INTERNAL_PARAMS + tdes_names)}, obstacle {', '.join(WALL_PARAMS)}, "
                          f"or a plant parameter ({', '.join(system.param_names[:4])}, ...)")
     if record == "metrics":
         every, keep = 1, False
     elif record == "full":
         every, keep = 1, True
-    elif isinstance(record, int) and record >= 1:
+    elif isinstance(record, int) and not isinstance(record, bool) and record >= 1:
         every, keep = record, True
     else:
         raise StateError(f"record: expected 'metrics', 'full' or an integer >= 1, got {record!r}")
     threads = threads or os.cpu_count() or 1
     if not (isinstance(threads, int) and threads >= 1):
         raise StateError(f"threads: expected an integer >= 1, got {threads!r}")
+    if engine not in ENGINES:
+        raise StateError(f"engine: expected one of {', '.join(ENGINES)}, got {engine!r}")
 
-    fixed = dict(overrides or {})
-
-    def member(i):
-        over = {k: (dict(v) if isinstance(v, dict) else v) for k, v in fixed.items()}
+    system, kw = scenario_args(scenario, system=system, record_every=every, **dict(overrides or {}))
+    if any(k in cols for k in WALL_PARAMS) and not kw["obstacle"]:
+        raise StateError(f"params: {[k for k in WALL_PARAMS if k in cols]} vary the obstacle, but scenario "
+                         f"'{sc['name']}' has none")
+    plans, rows = [None] * n, [None] * n
+    systems, cache = {}, {}
+    for i in range(n):
         plant = {k: float(cols[k][i]) for k in cols if k in plant_names}
-        gains = {k: float(cols[k][i]) for k in GAIN_PARAMS if k in cols}
-        internal = {k: float(cols[k][i]) for k in INTERNAL_PARAMS if k in cols}
-        wall = {WALL_PARAMS[k]: float(cols[k][i]) for k in WALL_PARAMS if k in cols}
-        for key, vals in (("gains", gains), ("internal", internal), ("obstacle", wall)):
+        mkw = dict(kw)
+        for key, vals in (("gains", {k: float(cols[k][i]) for k in GAIN_PARAMS if k in cols}),
+                          ("internal", {k: float(cols[k][i]) for k in INTERNAL_PARAMS if k in cols}),
+                          ("obstacle", {WALL_PARAMS[k]: float(cols[k][i]) for k in WALL_PARAMS if k in cols})):
             if vals:
-                over[key] = {**over.get(key, {}), **vals}
-        s = system.with_params(plant) if plant else system
+                mkw[key] = {**(mkw[key] or {}), **vals}
+        if any(k in cols for k in tdes_names):
+            internal = dict(mkw["internal"] or {})
+            t = np.array(internal.get("t_des", np.zeros(nl)), dtype=float).reshape(-1).copy()
+            for j, k in enumerate(tdes_names):
+                if k in cols and j < t.size:
+                    t[j] = cols[k][i]
+            internal["t_des"] = t
+            mkw["internal"] = internal
         try:
-            r = run_scenario(scenario, system=s, record_every=every, raise_on_failure=True, store=keep, **over)
-        except SimulationError as e:
-            r = e.result
+            key = tuple(sorted(plant.items()))
+            if key not in systems:
+                systems[key] = system.with_params(plant) if plant else system
+            plans[i] = plan_run(systems[key], initial=None if ini is None else (ini[0][i % len(ini[0])],
+                                                                                 ini[1][i % len(ini[1])]),
+                                _cache=cache, **mkw)
         except CoopdynError as e:
-            return None, {"success": False, "message": str(e)}
-        row = {k: r.metrics.get(k, float("nan")) for k in METRICS}  # accumulated in the compiled loop
-        row.update(success=r.success, message=r.message)
-        return (r if keep else None), row
+            rows[i] = {**{k: float("nan") for k in METRICS}, "success": False, "message": str(e)}
 
-    system.kernels(system.mode(fixed.get("grasps", sc.get("grasps"))))  # compile once, before the threads
-    with ThreadPoolExecutor(max_workers=threads) as ex:
-        out = list(ex.map(member, range(n)))
+    todo = [i for i in range(n) if plans[i] is not None]
+    results = [None] * n
+    if todo:
+        plans[todo[0]].system.kernels(plans[todo[0]].mode)  # compile once, before the threads
+    if engine == "scalar":
+        def one(i):
+            try:
+                return execute(plans[i], store=keep, raise_on_failure=False)
+            except SimulationError as e:  # pragma: no cover - raise_on_failure=False
+                return e.result
+        with ThreadPoolExecutor(max_workers=threads) as ex:
+            for i, r in zip(todo, ex.map(one, todo)):
+                results[i] = r
+                rows[i] = {**{k: r.metrics.get(k, float("nan")) for k in METRICS},
+                           "success": r.success, "message": r.message}
+    else:
+        groups = {}
+        for i in todo:
+            p = plans[i]
+            groups.setdefault((p.mode, p.controller, p.dt, p.n_steps, p.n_sub, p.record_every, p.sing_tol),
+                              []).append(i)
+        for members in groups.values():
+            _run_group([plans[i] for i in members], members, keep, threads, rows, results)
+
     import pandas as pd
-    table = pd.DataFrame([{**{k: float(cols[k][i]) for k in cols}, **row} for i, (_, row) in enumerate(out)])
-    return Batch(metrics=table, signals=[r for r, _ in out] if keep else None,
+    table = pd.DataFrame([{**{k: float(cols[k][i]) for k in cols}, **rows[i]} for i in range(n)])
+    return Batch(metrics=table, signals=results if keep else None,
                  params={k: np.asarray(v).tolist() for k, v in cols.items()})
+
+
+def _run_group(plans, members, keep, threads, rows, results):
+    """Members sharing mode, law and timing: one SIMD batch call per chunk of lanes, on threads."""
+    p0 = plans[0]
+    system = p0.system
+    f, lanes = system.batch_function(p0.mode, p0.controller)
+    f.restype = ctypes.c_int
+    m = len(plans)
+    man = system.manifest
+    n_met, n_rec_row = len(man["metric_names"]), sum(sz for _, sz in man["record_layout"])
+    rows_per = record_rows(p0) if keep else 1
+    if keep and m * rows_per * n_rec_row * 8 > MAX_RECORD_BYTES:
+        raise StateError(f"record: keeping every {p0.record_every}-th sample of {m} members needs "
+                         f"{m * rows_per * n_rec_row * 8 / 2**30:.1f} GiB (limit {MAX_RECORD_BYTES / 2**30:.0f}); "
+                         f"record every k-th step with a larger k, or record='metrics'")
+    stack = lambda get: np.ascontiguousarray(np.stack([np.asarray(get(p), dtype=float) for p in plans]))  # noqa: E731
+    y0, qref, cp, pp = stack(lambda p: p.y0), stack(lambda p: p.qref), stack(lambda p: p.cp), stack(lambda p: p.pp)
+    wp, w, mpar = stack(lambda p: p.wp), stack(lambda p: p.w), stack(lambda p: p.mpar)
+    par, tau_max = stack(lambda p: p.system.params), stack(lambda p: p.system.torque_limits)
+    measure = np.ascontiguousarray([p.measure for p in plans], dtype=np.int64)
+    rec_t = np.zeros((m, rows_per)) if keep else None
+    rec = np.zeros((m, rows_per, n_rec_row)) if keep else None
+    sat_time, y_final = np.zeros((m, tau_max.shape[1])), np.zeros_like(y0)
+    info, metrics = np.zeros((m, 4), dtype=np.int64), np.full((m, n_met), np.nan)
+
+    def ptr(a, start, kind=_dp):
+        return None if a is None else a[start:].ctypes.data_as(kind)
+
+    def chunk(bounds):
+        a, b = bounds
+        f(ctypes.c_longlong(b - a), ptr(y0, a), ptr(qref, a), ptr(par, a), ptr(cp, a), ptr(pp, a), ptr(wp, a),
+          ptr(w, a), ptr(tau_max, a), ptr(measure, a, _lp), ptr(mpar, a), ctypes.c_double(p0.dt),
+          ctypes.c_longlong(p0.n_steps), ctypes.c_longlong(p0.n_sub), ctypes.c_longlong(p0.record_every),
+          ctypes.c_double(p0.sing_tol), ctypes.c_longlong(rows_per), ptr(rec_t, a), ptr(rec, a),
+          ptr(sat_time, a), ptr(y_final, a), ptr(info, a, _lp), ptr(metrics, a))
+
+    blocks = -(-m // lanes)
+    per = max(1, -(-blocks // (4 * threads)))  # several chunks per thread: members that fail early even out
+    bounds = [(a, min(m, a + per * lanes)) for a in range(0, m, per * lanes)]
+    with ThreadPoolExecutor(max_workers=threads) as ex:
+        list(ex.map(chunk, bounds))
+    names = man["metric_names"]
+    for j, (i, p) in enumerate(zip(members, plans)):
+        if keep or info[j, 1]:
+            r = finish(p, rec_t[j] if keep else None, rec[j] if keep else None, info[j], sat_time[j], metrics[j],
+                       raise_on_failure=False)
+            results[i] = r if keep else None
+            rows[i] = {**{k: r.metrics.get(k, float("nan")) for k in METRICS}, "success": r.success,
+                       "message": r.message}
+        else:
+            met = dict(zip(names, metrics[j].tolist()))
+            rows[i] = {**{k: met.get(k, float("nan")) for k in METRICS}, "success": True, "message": "completed"}

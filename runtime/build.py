@@ -23,7 +23,11 @@ from pathlib import Path
 from . import stamp
 from .errors import KernelError
 
-CFLAGS = ("-O2", "-fPIC", "-std=c99", "-D_DEFAULT_SOURCE", "-fno-fast-math")
+# -ffp-contract=off: no fused multiply-adds, so a SIMD lane rounds exactly as the scalar code does.
+CFLAGS = ("-O2", "-fPIC", "-std=c99", "-D_DEFAULT_SOURCE", "-fno-fast-math", "-ffp-contract=off")
+# The batch (SIMD) files use the host's vector instructions; errno is not needed for sqrt there.
+# COOPDYN_SIMD_FLAGS replaces "-march=native" (e.g. "-mavx2" for a cache shared by several CPUs).
+SIMD_FLAGS = CFLAGS + ("-fno-math-errno",) + tuple(os.environ.get("COOPDYN_SIMD_FLAGS", "-march=native").split())
 _lock = threading.Lock()
 _loaded: dict[str, ctypes.CDLL] = {}
 _cc_ident: dict[str, str] = {}
@@ -125,9 +129,24 @@ def _cc_id(cc: str) -> str:
     return _cc_ident[cc]
 
 
-def _key(data: bytes) -> str:
+def _native_id(cc: str) -> str:
+    """What -march=native means on this machine (the compiler's predefined ISA macros), so a
+    cache shared by machines with different CPUs never serves one's vector code to the other."""
+    key = "native:" + cc
+    if key not in _cc_ident:
+        try:
+            out = subprocess.run([cc, "-march=native", "-dM", "-E", "-x", "c", os.devnull],
+                                 capture_output=True, text=True, timeout=30).stdout
+        except (OSError, subprocess.SubprocessError):
+            out = ""
+        _cc_ident[key] = hashlib.sha256(out.encode()).hexdigest()
+    return _cc_ident[key]
+
+
+def _key(data: bytes, flags=CFLAGS) -> str:
     cc = _compiler()
-    return hashlib.sha256(data + _cc_id(cc).encode() + " ".join(CFLAGS).encode()
+    native = _native_id(cc) if any(f.startswith(("-march=native", "-mcpu=native")) for f in flags) else ""
+    return hashlib.sha256(data + _cc_id(cc).encode() + " ".join(flags).encode() + native.encode()
                           + sys.platform.encode() + platform.machine().encode()).hexdigest()[:16]
 
 
@@ -135,10 +154,10 @@ def _sources(source) -> list[Path]:
     return [Path(s) for s in source] if isinstance(source, (list, tuple)) else [Path(source)]
 
 
-def library_path(source) -> Path:
+def library_path(source, flags=CFLAGS) -> Path:
     """Cache path of the library built from one C file or a list of them (content-keyed)."""
     srcs = _sources(source)
-    key = _key(b"".join(hashlib.sha256(s.read_bytes()).digest() for s in srcs))
+    key = _key(b"".join(hashlib.sha256(s.read_bytes()).digest() for s in srcs), flags)
     return cache_dir() / f"lib{srcs[0].stem}_{key}.so"
 
 
@@ -151,16 +170,16 @@ def _run(cmd, what):
         raise KernelError(f"{what} failed (exit {r.returncode}):\n  {' '.join(cmd)}\n{r.stderr[-4000:]}")
 
 
-def _object(source: Path) -> Path:
+def _object(source: Path, flags=CFLAGS) -> Path:
     """Compile one C file to an object file in the cache (shared by every library that uses it)."""
-    obj = cache_dir() / f"{source.stem}_{_key(source.read_bytes())}.o"
+    obj = cache_dir() / f"{source.stem}_{_key(source.read_bytes(), flags)}.o"
     if obj.is_file():
         return obj
     obj.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=obj.stem + ".", suffix=".tmp.o", dir=obj.parent)
     os.close(fd)
     try:
-        _run([_compiler(), *CFLAGS, "-c", "-o", tmp,
+        _run([_compiler(), *flags, "-c", "-o", tmp,
               str(source)], f"compiling {source}")
         os.replace(tmp, obj)  # atomic: a concurrent process sees no file or the whole file
     finally:
@@ -169,13 +188,13 @@ def _object(source: Path) -> Path:
     return obj
 
 
-def compile_source(source) -> Path:
+def compile_source(source, flags=CFLAGS) -> Path:
     """Compile one generated C file, or several into one library, into the cache (if not there
-    yet); return the library path."""
-    lib = library_path(source)
+    yet); return the library path. flags: CFLAGS, or SIMD_FLAGS for the batch files."""
+    lib = library_path(source, flags)
     if lib.is_file():
         return lib
-    objs = [_object(s) for s in _sources(source)]
+    objs = [_object(s, flags) for s in _sources(source)]
     fd, tmp = tempfile.mkstemp(prefix=lib.stem + ".", suffix=".tmp.so", dir=lib.parent)
     os.close(fd)
     try:
@@ -187,16 +206,16 @@ def compile_source(source) -> Path:
     return lib
 
 
-def load_library(source) -> ctypes.CDLL:
+def load_library(source, flags=CFLAGS) -> ctypes.CDLL:
     with _lock:
-        lib_path = compile_source(source)
+        lib_path = compile_source(source, flags)
         key = str(lib_path)
         if key not in _loaded:
             try:
                 _loaded[key] = ctypes.CDLL(key)
             except OSError:
                 lib_path.unlink(missing_ok=True)  # a truncated or foreign file in the cache: rebuild once
-                lib_path = compile_source(source)
+                lib_path = compile_source(source, flags)
                 try:
                     _loaded[key] = ctypes.CDLL(str(lib_path))
                 except OSError as e:

@@ -219,24 +219,52 @@ def check_path(system, mode, pp, duration, margin=0.02):
     return True
 
 
-def run(system, controller: str = "mic", *, duration: float = 40.0, dt: float = 1e-3, control_dt: float | None = None,
-        grasps=None, gains: dict | None = None, internal: dict | None = None, path: dict | None = None,
-        obstacle: dict | None = None, initial=None, wrench=(0.0, 0.0, 0.0), record_every: int | None = None,
-        sing_tol: float = 1e-3, raise_on_failure: bool = True, attrs: dict | None = None,
-        store: bool = True) -> RunResult:
-    """Closed-loop run in compiled code; see RUN_SIGNALS for what is recorded.
+@dataclass
+class RunPlan:
+    """Everything one compiled controlled run needs, validated: the inputs of
+    `<system>_<mode>_<law>_run` (and of one member of a batch). Built by plan_run."""
+    system: object
+    controller: str
+    mode: str
+    dt: float
+    control_dt: float
+    duration: float
+    n_steps: int
+    n_sub: int
+    record_every: int
+    sing_tol: float
+    y0: np.ndarray        # (2 nz,) minimal state
+    qref: np.ndarray      # (2n,) joint angles the rigid arms' IK angles are kept near
+    cp: np.ndarray        # controller parameters (manifest ctrl_param_names)
+    pp: np.ndarray        # path parameters
+    wp: np.ndarray        # wall parameters
+    w: np.ndarray         # (3,) constant external wrench
+    mpar: np.ndarray      # (4,) metric windows: settle, tail, end, inflection [s]
+    measure: int          # 1: the tension loop is closed (grasp forces are measured)
+    attrs: dict
 
-    controller: "mic", "aoc" or "oic". gains: m_des, Kp, Kd (translational; those not given keep the
-    paper's 10, 3000, 600) and rho (m; rotational gains are the translational ones times rho^2;
-    default the object's radius of gyration).
-    internal: mode "open" (Eq. 27) or "closed" with Kt (P) and Kti (I) on the tension error;
-    t_des (2n-3,) N, optionally t_des_after from t_switch s. path: L, A [m], t0, T [s] of the S path
-    from the initial pose. obstacle: normal, point, contact_point (object frame), stiffness, damping;
-    None = no wall. control_dt: controller period (multiple of dt, default dt); record_every:
-    record every k-th step (default: every control period). store=False keeps no samples at all:
-    the result then has only `metrics` (accumulated in the compiled loop over the samples that
-    record_every would have recorded) and memory does not grow with the duration.
-    """
+
+def controls(system, mode, gains, internal, obstacle, control_dt):
+    """(cp, measure, wp) of a run: the controller and wall parameters, validated."""
+    cp = control_params(system, {**DEFAULT_GAINS, **_table(gains, "gains", {})},
+                        _table(internal, "internal", {}), control_dt)
+    names = system.manifest["ctrl_param_names"]
+    kt, kti = cp[names.index("Kt")], cp[names.index("Kti")]
+    if "R" in mode and (kt >= 1 or (kti > 0 and not kti * control_dt < 2 * (1 - kt))):
+        raise StateError(
+            f"internal: Kt = {kt:g}, Kti = {kti:g} make the closed tension loop unstable with rigid grasps "
+            f"({mode}): a rigid grasp transmits the commanded tension at once, so the sampled error obeys "
+            f"e_k = -Kt e_(k-1) (docs/controllers.md); use Kt < 1 and 0 < Kti*control_dt < 2(1 - Kt)")
+    return cp, (1 if (kt > 0 or kti > 0) else 0), wall_params(_table(obstacle, "obstacle", {}))
+
+
+def plan_run(system, controller: str = "mic", *, duration: float = 40.0, dt: float = 1e-3,
+             control_dt: float | None = None, grasps=None, gains: dict | None = None, internal: dict | None = None,
+             path: dict | None = None, obstacle: dict | None = None, initial=None, wrench=(0.0, 0.0, 0.0),
+             record_every: int | None = None, sing_tol: float = 1e-3, attrs: dict | None = None,
+             _cache: dict | None = None) -> RunPlan:
+    """Validate a run's arguments (as `run`'s) into a RunPlan. _cache: a dict shared by the members
+    of a batch, so members with the same system, start and path check them once."""
     if controller not in CONTROLLERS:
         raise StateError(f"controller: expected one of {', '.join(CONTROLLERS)}, got {controller!r}")
     mode = system.mode(grasps)
@@ -257,52 +285,101 @@ def run(system, controller: str = "mic", *, duration: float = 40.0, dt: float = 
         record_every = n_sub
     if not (isinstance(record_every, numbers.Integral) and record_every >= 1):
         raise StateError(f"record_every: expected an integer >= 1, got {record_every!r}")
-    q0, qd0 = system.initial_state() if initial is None else initial
-    q0, qd0 = system.check_state(q0, qd0, mode, 1e-6)
-    cp = control_params(system, {**DEFAULT_GAINS, **_table(gains, "gains", {})},
-                        _table(internal, "internal", {}), control_dt)
-    names = system.manifest["ctrl_param_names"]
-    kt, kti = cp[names.index("Kt")], cp[names.index("Kti")]
-    if "R" in mode and (kt >= 1 or (kti > 0 and not kti * control_dt < 2 * (1 - kt))):
-        raise StateError(
-            f"internal: Kt = {kt:g}, Kti = {kti:g} make the closed tension loop unstable with rigid grasps "
-            f"({mode}): a rigid grasp transmits the commanded tension at once, so the sampled error obeys "
-            f"e_k = -Kt e_(k-1) (docs/controllers.md); use Kt < 1 and 0 < Kti*control_dt < 2(1 - Kt)")
-    pp = path_params(system, q0, _table(path, "path", {}))
-    wp = wall_params(_table(obstacle, "obstacle", {}))
-    check_path(system, mode, pp, duration)
+    cp, measure, wp = controls(system, mode, gains, internal, obstacle, control_dt)
+    key = None
+    if _cache is not None:
+        ini = None if initial is None else tuple(np.asarray(v, dtype=float).tobytes() for v in initial)
+        key = (system.params.tobytes(), mode, ini, repr(sorted(_table(path, "path", {}).items())), duration)
+    if key is not None and key in _cache:
+        y0, qref, pp = _cache[key]
+    else:
+        q0, qd0 = system.initial_state() if initial is None else initial
+        q0, qd0 = system.check_state(q0, qd0, mode, 1e-6)
+        pp = path_params(system, q0, _table(path, "path", {}))
+        check_path(system, mode, pp, duration)
+        y0 = np.ascontiguousarray(system.to_minimal(q0, qd0, mode))
+        qref = np.ascontiguousarray(q0[:2 * n])
+        if key is not None:
+            _cache[key] = (y0, qref, pp)
     w = _floats(wrench, "wrench")
     if w.size != 3:
         raise StateError(f"wrench: expected (fx, fy, mz), got {wrench!r}")
-    layout = [(nm, sz) for nm, sz in system.manifest["record_layout"]]
-    nrec_row = sum(sz for _, sz in layout)
-    n_rec = n_steps // record_every + 2 if store else 1
+    pdict = dict(zip(system.manifest["path_param_names"], pp))
+    mpar = np.array([2.0, 2.0, n_steps * dt, pdict["t0"] + 0.5 * pdict["T"]])  # settle, tail, end, inflection
+    attrs = {"system": system.name, "controller": controller, "grasps": mode, "dt": dt, "control_dt": control_dt,
+             "duration": duration, "record_every": record_every, "gains": {**DEFAULT_GAINS, **dict(gains or {})},
+             "internal": {k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in dict(internal or {}).items()},
+             "ctrl_params": dict(zip(system.manifest["ctrl_param_names"], cp.tolist())),
+             "path_params": dict(zip(system.manifest["path_param_names"], pp.tolist())),
+             "wall_params": dict(zip(system.manifest["wall_param_names"], wp.tolist())) if obstacle else None,
+             "params": system.param_dict(), "inputs_hash": system.inputs_hash,
+             "spec_hash": system.spec.content_hash(), "torque_limits": system.torque_limits.tolist(),
+             "links": [[i + 1, j + 1] for i, j in system.links], **(attrs or {})}
+    return RunPlan(system, controller, mode, dt, control_dt, duration, n_steps, n_sub, record_every, sing_tol,
+                   y0, qref, cp, pp, wp, w, mpar, measure, attrs)
+
+
+def record_rows(plan: RunPlan) -> int:
+    """Record rows a run can write (every record_every steps, the last step, and one spare)."""
+    return plan.n_steps // plan.record_every + 2
+
+
+def run(system, controller: str = "mic", *, duration: float = 40.0, dt: float = 1e-3, control_dt: float | None = None,
+        grasps=None, gains: dict | None = None, internal: dict | None = None, path: dict | None = None,
+        obstacle: dict | None = None, initial=None, wrench=(0.0, 0.0, 0.0), record_every: int | None = None,
+        sing_tol: float = 1e-3, raise_on_failure: bool = True, attrs: dict | None = None,
+        store: bool = True) -> RunResult:
+    """Closed-loop run in compiled code; see RUN_SIGNALS for what is recorded.
+
+    controller: "mic", "aoc" or "oic". gains: m_des, Kp, Kd (translational; those not given keep the
+    paper's 10, 3000, 600) and rho (m; rotational gains are the translational ones times rho^2;
+    default the object's radius of gyration).
+    internal: mode "open" (Eq. 27) or "closed" with Kt (P) and Kti (I) on the tension error;
+    t_des (2n-3,) N, optionally t_des_after from t_switch s. path: L, A [m], t0, T [s] of the S path
+    from the initial pose. obstacle: normal, point, contact_point (object frame), stiffness, damping;
+    None = no wall. control_dt: controller period (multiple of dt, default dt); record_every:
+    record every k-th step (default: every control period). store=False keeps no samples at all:
+    the result then has only `metrics` (accumulated in the compiled loop over the samples that
+    record_every would have recorded) and memory does not grow with the duration.
+    """
+    plan = plan_run(system, controller, duration=duration, dt=dt, control_dt=control_dt, grasps=grasps,
+                    gains=gains, internal=internal, path=path, obstacle=obstacle, initial=initial, wrench=wrench,
+                    record_every=record_every, sing_tol=sing_tol, attrs=attrs)
+    return execute(plan, store=store, raise_on_failure=raise_on_failure)
+
+
+def execute(plan: RunPlan, *, store: bool = True, raise_on_failure: bool = True) -> RunResult:
+    """Run a RunPlan with the scalar compiled loop."""
+    system, n = plan.system, plan.system.n_arms
+    nrec_row = sum(sz for _, sz in system.manifest["record_layout"])
+    n_rec = record_rows(plan) if store else 1
     rec = np.zeros((n_rec, nrec_row))
     rec_t = np.zeros(n_rec)
     sat_time = np.zeros(2 * n)
-    y0 = np.ascontiguousarray(system.to_minimal(q0, qd0, mode))
-    y_final = np.zeros_like(y0)
+    y_final = np.zeros_like(plan.y0)
     info = np.zeros(4, dtype=np.int64)
-    measure = 1 if (cp[system.manifest["ctrl_param_names"].index("Kt")] > 0
-                    or cp[system.manifest["ctrl_param_names"].index("Kti")] > 0) else 0
-    names_m = system.manifest["metric_names"]
-    metrics_out = np.full(len(names_m), np.nan)
-    pdict = dict(zip(system.manifest["path_param_names"], pp))
-    mpar = np.array([2.0, 2.0, n_steps * dt, pdict["t0"] + 0.5 * pdict["T"]])  # settle, tail, end, inflection
-    f = system.c_function(mode, f"{controller}_run")
+    metrics_out = np.full(len(system.manifest["metric_names"]), np.nan)
+    f = system.c_function(plan.mode, f"{plan.controller}_run")
     f.restype = ctypes.c_int
     P = lambda a: np.ascontiguousarray(a, dtype=float).ctypes.data_as(_dp)  # noqa: E731
-    qref = np.ascontiguousarray(q0[:2 * n])
-    keep = [y0, qref, system.params, cp, pp, wp, w, system.torque_limits]
-    f(*[P(a) for a in keep], ctypes.c_double(dt), ctypes.c_longlong(n_steps), ctypes.c_longlong(n_sub),
-      ctypes.c_longlong(record_every), ctypes.c_double(sing_tol), ctypes.c_longlong(measure),
-      rec_t.ctypes.data_as(_dp), rec.ctypes.data_as(_dp) if store else None, sat_time.ctypes.data_as(_dp),
-      y_final.ctypes.data_as(_dp), info.ctypes.data_as(_lp), mpar.ctypes.data_as(_dp),
-      metrics_out.ctypes.data_as(_dp))
+    keep = [plan.y0, plan.qref, system.params, plan.cp, plan.pp, plan.wp, plan.w, system.torque_limits]
+    f(*[P(a) for a in keep], ctypes.c_double(plan.dt), ctypes.c_longlong(plan.n_steps),
+      ctypes.c_longlong(plan.n_sub), ctypes.c_longlong(plan.record_every), ctypes.c_double(plan.sing_tol),
+      ctypes.c_longlong(plan.measure), rec_t.ctypes.data_as(_dp), rec.ctypes.data_as(_dp) if store else None,
+      sat_time.ctypes.data_as(_dp), y_final.ctypes.data_as(_dp), info.ctypes.data_as(_lp),
+      plan.mpar.ctypes.data_as(_dp), metrics_out.ctypes.data_as(_dp))
+    return finish(plan, rec_t if store else None, rec if store else None, info, sat_time, metrics_out,
+                  raise_on_failure=raise_on_failure)
+
+
+def finish(plan: RunPlan, rec_t, rec, info, sat_time, metrics, *, raise_on_failure: bool = True) -> RunResult:
+    """The RunResult of a finished compiled run: rec_t (R,) and rec (R, NREC) as the loop wrote
+    them (None when nothing was stored), info (4,), sat_time (2n,), metrics (NMET,)."""
+    system, n = plan.system, plan.system.n_arms
+    layout = [(nm, sz) for nm, sz in system.manifest["record_layout"]]
     r, status, arm, k = (int(v) for v in info)
-    compiled_metrics = dict(zip(names_m, metrics_out.tolist()))
-    if not store:
-        r = 0
+    if rec is None:
+        r, rec, rec_t = 0, np.zeros((0, sum(sz for _, sz in layout))), np.zeros(0)
     sig = {"t": rec_t[:r].copy()}
     off = 0
     shapes = {"ee_pos": (n, 2), "ee_pos_des": (n, 2), "f_grasp": (n, 2)}
@@ -311,25 +388,16 @@ def run(system, controller: str = "mic", *, duration: float = 40.0, dt: float = 
         off += sz
         sig[nm] = block.reshape((r,) + shapes[nm]) if nm in shapes else (block[:, 0] if sz == 1 else block.copy())
     sig["pose"] = sig["q"][:, -3:]
-    res = RunResult(sig, attrs={
-        "system": system.name, "controller": controller, "grasps": mode, "dt": dt, "control_dt": control_dt,
-        "duration": duration, "record_every": record_every, "gains": {**DEFAULT_GAINS, **dict(gains or {})},
-        "internal": {k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in dict(internal or {}).items()},
-        "ctrl_params": dict(zip(system.manifest["ctrl_param_names"], cp.tolist())),
-        "path_params": dict(zip(system.manifest["path_param_names"], pp.tolist())),
-        "wall_params": dict(zip(system.manifest["wall_param_names"], wp.tolist())) if obstacle else None,
-        "params": system.param_dict(), "inputs_hash": system.inputs_hash,
-        "spec_hash": system.spec.content_hash(), "torque_limits": system.torque_limits.tolist(),
-        "saturation_time": sat_time.tolist(), "links": [[i + 1, j + 1] for i, j in system.links],
-        "signal_shapes": {nm: list(v.shape[1:]) for nm, v in sig.items()},
-        **(attrs or {})})
+    sat_time = np.array(sat_time, dtype=float)
+    res = RunResult(sig, attrs={**plan.attrs, "saturation_time": sat_time.tolist(),
+                                "signal_shapes": {nm: list(v.shape[1:]) for nm, v in sig.items()}})
     res.signals["saturation_time"] = sat_time
-    res.metrics.update(compiled_metrics)
+    res.metrics.update(dict(zip(system.manifest["metric_names"], np.asarray(metrics, dtype=float).tolist())))
     if status:
         where = f" (arm {arm + 1})" if arm >= 0 else ""
         res.success = False
-        res.message = (f"stopped at t = {k * dt:.6g} s (step {k}){where}: {STATUS[status]}; {r} samples kept")
-        res.attrs["stopped_at"] = k * dt
+        res.message = (f"stopped at t = {k * plan.dt:.6g} s (step {k}){where}: {STATUS[status]}; {r} samples kept")
+        res.attrs["stopped_at"] = k * plan.dt
         if raise_on_failure:
             raise SimulationError(res.message, res)
     return res

@@ -129,10 +129,9 @@ def _validate(sc: dict, path):
         raise SpecError(path, problems, "scenario file")
 
 
-def run_scenario(name_or_path, *, system=None, record_every=None, raise_on_failure=True, store=True, **overrides):
-    """Run a scenario (bundled name or path). Keyword overrides replace top-level fields or merge
-    into its tables (gains, internal, path, obstacle). system: a loaded System to reuse (its
-    parameters are used), or a system file/name overriding the scenario's. Returns a RunResult."""
+def scenario_args(name_or_path, *, system=None, record_every=None, **overrides):
+    """(system, keyword arguments of coopdyn.run) for a scenario with overrides, as run_scenario
+    uses them; coopdyn.rollout plans its members from these."""
     sc = load_scenario(name_or_path)
     for k in overrides:
         if k not in TOP:
@@ -148,9 +147,18 @@ def run_scenario(name_or_path, *, system=None, record_every=None, raise_on_failu
     obstacle = dict(sc.get("obstacle", {}))
     if obstacle and not obstacle.pop("enabled", True):
         obstacle = None
-    return run(system, sc["controller"], duration=float(sc["duration"]), dt=float(sc.get("dt", 1e-3)),
-               control_dt=sc.get("control_dt"), grasps=sc.get("grasps"), gains=sc.get("gains"),
-               internal=sc.get("internal"), path=sc.get("path"), obstacle=obstacle or None,
-               record_every=record_every or sc.get("record_every"), raise_on_failure=raise_on_failure, store=store,
-               attrs={"scenario": sc["name"], "scenario_file": Path(sc["_source"]).name,
-                      "description": sc.get("description", ""), "notes": sc.get("notes", "")})
+    return system, dict(
+        controller=sc["controller"], duration=float(sc["duration"]), dt=float(sc.get("dt", 1e-3)),
+        control_dt=sc.get("control_dt"), grasps=sc.get("grasps"), gains=sc.get("gains"),
+        internal=sc.get("internal"), path=sc.get("path"), obstacle=obstacle or None,
+        record_every=record_every or sc.get("record_every"),
+        attrs={"scenario": sc["name"], "scenario_file": Path(sc["_source"]).name,
+               "description": sc.get("description", ""), "notes": sc.get("notes", "")})
+
+
+def run_scenario(name_or_path, *, system=None, record_every=None, raise_on_failure=True, store=True, **overrides):
+    """Run a scenario (bundled name or path). Keyword overrides replace top-level fields or merge
+    into its tables (gains, internal, path, obstacle). system: a loaded System to reuse (its
+    parameters are used), or a system file/name overriding the scenario's. Returns a RunResult."""
+    system, kw = scenario_args(name_or_path, system=system, record_every=record_every, **overrides)
+    return run(system, raise_on_failure=raise_on_failure, store=store, **kw)

@@ -26,7 +26,7 @@ def tool_versions() -> dict:
 
 
 def derive_sources_digest(derive_dir: Path) -> list[tuple[str, str]]:
-    files = sorted(p for p in Path(derive_dir).rglob("*") if p.is_file() and p.suffix in (".py", ".c")
+    files = sorted(p for p in Path(derive_dir).rglob("*") if p.is_file() and p.suffix in (".py", ".c", ".h")
                    and "__pycache__" not in p.parts)
     return [(p.relative_to(derive_dir).as_posix(), hashlib.sha256(p.read_bytes()).hexdigest()) for p in files]
 

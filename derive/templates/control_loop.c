@@ -32,16 +32,13 @@ CASADI_SYMBOL_EXPORT int @PRE@_@LAW@_run(
   const casadi_real* arg[@WORK_ARG@];
   casadi_real* out[@WORK_RES@];
   long long k, r = 0, status = 0, bad = -1;
-  int i, j;
+  int i;
   casadi_real rowbuf[NREC];
-  /* metric accumulators */
-  casadi_real m_pe_max = 0, m_pe_sq = 0, m_phi_max = 0, m_y_late = 0, m_phi_late = 0, m_ee_max = 0, m_ee_sq = 0;
-  casadi_real m_fc_max = 0, m_fc_late = 0, m_t_on = NAN, m_ie_max = -1, m_ie_sq = 0, m_ie_t = NAN, m_ieq_max = 0;
-  casadi_real m_infl = -1, m_fg_max = 0, m_tau_max = 0, m_res_max = 0;
-  long long m_n = 0, m_late = 0, m_after = 0, m_ieq_n = 0, m_infl_n = 0;
+  @PRE@_acc acc;
   for (i = 0; i < NY; ++i) y[i] = y0[i];
   for (i = 0; i < 2 * NA; ++i) { qref[i] = qref0[i]; tau[i] = 0; tau_cmd[i] = 0; sat[i] = 0; sat_time[i] = 0; }
   for (i = 0; i < NL; ++i) t_int[i] = 0;
+  @PRE@_acc_init(&acc);
   for (k = 0; ; ++k) {
     casadi_real t = (casadi_real)k * dt;
     arg[0] = y; arg[1] = qref; arg[2] = p;
@@ -99,42 +96,7 @@ CASADI_SYMBOL_EXPORT int @PRE@_@LAW@_run(
       for (i = 0; i < 2 * NA; ++i) *row++ = sat[i];
       if (rec) rec_t[r] = t;
       ++r;
-      if (metrics) {
-        const casadi_real *mq = row0, *mf = row0 + 2 * NQ, *mt = mf + 2 * NA, *mres = mt + NL + 1;
-        const casadi_real *mee = mres + 1, *mfc = mee + 2 * NA, *mpen = mfc + 4;
-        casadi_real ex = pose_des[0] - mq[NQ - 3], ey = pose_des[1] - mq[NQ - 2], ephi = pose_des[2] - mq[NQ - 1];
-        casadi_real pe = sqrt(ex * ex + ey * ey), fc = sqrt(mfc[0] * mfc[0] + mfc[1] * mfc[1]);
-        int late = t >= mpar[2] - mpar[1], after = t >= mpar[0];
-        ++m_n;
-        if (pe > m_pe_max) m_pe_max = pe;
-        m_pe_sq += pe * pe;
-        if (fabs(ephi) > m_phi_max) m_phi_max = fabs(ephi);
-        if (fc > m_fc_max) m_fc_max = fc;
-        if (late) { ++m_late; m_y_late += ey; m_phi_late += ephi; m_fc_late += fc; }
-        for (i = 0; i < NA; ++i) {
-          casadi_real dx = ee_des[2 * i] - mee[2 * i], dy = ee_des[2 * i + 1] - mee[2 * i + 1];
-          casadi_real e = sqrt(dx * dx + dy * dy), g = sqrt(mf[2 * i] * mf[2 * i] + mf[2 * i + 1] * mf[2 * i + 1]);
-          if (e > m_ee_max) m_ee_max = e;
-          m_ee_sq += e * e;
-          if (g > m_fg_max) m_fg_max = g;
-        }
-        if (*mpen > 0 && m_t_on != m_t_on) m_t_on = t;
-        if (after) {
-          casadi_real ie = 0;
-          int quiet = !(m_t_on == m_t_on && t >= m_t_on && t < m_t_on + 0.1);
-          ++m_after;
-          for (j = 0; j < NL; ++j) {
-            casadi_real e = fabs(mt[j] - t_des[j]);
-            if (e > ie) ie = e;
-            m_ie_sq += e * e;
-          }
-          if (ie > m_ie_max) { m_ie_max = ie; m_ie_t = t; }  /* the first time of the largest error */
-          if (quiet) { ++m_ieq_n; if (ie > m_ieq_max) m_ieq_max = ie; }
-        }
-        if (fabs(t - (mpar[3])) <= 2.0) { ++m_infl_n; if (pe > m_infl) m_infl = pe; }
-        for (i = 0; i < 2 * NA; ++i) if (fabs(tau[i]) > m_tau_max) m_tau_max = fabs(tau[i]);
-        if (*mres > m_res_max) m_res_max = *mres;
-      }
+      if (metrics) @PRE@_acc_row(&acc, row0, t, mpar);
     }
     if (k == n_steps) break;
     for (i = 0; i < 2 * NA; ++i) if (sat[i] > 0) sat_time[i] += dt;
@@ -147,16 +109,6 @@ CASADI_SYMBOL_EXPORT int @PRE@_@LAW@_run(
   }
   for (i = 0; i < NY; ++i) y_final[i] = y[i];
   info[0] = r; info[1] = status; info[2] = bad; info[3] = k;
-  if (metrics) {
-    casadi_real deg = 180.0 / M_PI, st = 0;
-    for (i = 0; i < 2 * NA; ++i) if (sat_time[i] > st) st = sat_time[i];
-    metrics[0] = m_pe_max; metrics[1] = m_n ? sqrt(m_pe_sq / m_n) : NAN; metrics[2] = deg * m_phi_max;
-    metrics[3] = m_late ? m_y_late / m_late : NAN; metrics[4] = m_late ? deg * m_phi_late / m_late : NAN;
-    metrics[5] = m_ee_max; metrics[6] = m_n ? sqrt(m_ee_sq / (m_n * NA)) : NAN;
-    metrics[7] = m_fc_max; metrics[8] = m_late ? m_fc_late / m_late : NAN; metrics[9] = m_t_on;
-    metrics[10] = m_after ? m_ie_max : 0.0; metrics[11] = m_after ? sqrt(m_ie_sq / (m_after * NL)) : 0.0; metrics[12] = m_ie_t;
-    metrics[13] = m_ieq_max; metrics[14] = m_infl_n ? m_infl : NAN; metrics[15] = m_fg_max;
-    metrics[16] = m_tau_max; metrics[17] = st; metrics[18] = m_res_max;
-  }
+  if (metrics) @PRE@_acc_finish(&acc, sat_time, metrics);
   return (int)status;
 }

@@ -9,47 +9,7 @@
  * rigid arm (|s2| < sing_tol, or the step diverged with |s2| < 0.05), 3 grasp point out of reach of a rigid arm), info[2] = arm index (0-based, -1 none),
  * info[3] = step index at which the loop stopped.
  * ------------------------------------------------------------------------------------------- */
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
-#define @PRE@_NA @NA@
-#define @PRE@_NQ @NQ@
-#define @PRE@_NZ @NZ@
-#define @PRE@_NY (2 * @NZ@)
-#define @PRE@_NL @NL@
-#define @PRE@_NP @NP@
-
-static const int @PRE@_rigid[@NA@] = {@RIGID@};
-
-/* Status of a recovered state: 3 a rigid grasp point out of reach (s2 NaN), 2 a rigid arm within
- * sing_tol of its elbow singularity, 1 a non-finite coordinate, 0 fine; *bad = the arm. */
-static long long @PRE@_check_state(const casadi_real* q, const casadi_real* qd, const casadi_real* s2,
-                                   casadi_real sing_tol, long long* bad)
-{
-  int i;
-  for (i = 0; i < @NA@; ++i) {
-    if (@PRE@_rigid[i]) {
-      if (s2[i] != s2[i]) { *bad = i; return 3; }
-      if (fabs(s2[i]) < sing_tol) { *bad = i; return 2; }
-    }
-  }
-  for (i = 0; i < @NQ@; ++i)
-    if (!isfinite(q[i]) || !isfinite(qd[i])) return 1;
-  return 0;
-}
-
-/* A step that turned NaN: an RK4 stage left the workspace or met a singularity inside the step.
- * Blame the rigid arm nearest its elbow singularity if it is near one (|s2| < 0.05): status 2;
- * else status 1. */
-static long long @PRE@_blame_divergence(const casadi_real* s2, long long* bad)
-{
-  casadi_real best = 0.05;
-  long long status = 1;
-  int i;
-  for (i = 0; i < @NA@; ++i)
-    if (@PRE@_rigid[i] && fabs(s2[i]) < best) { best = fabs(s2[i]); *bad = i; status = 2; }
-  return status;
-}
+/* check_state, blame_divergence: templates/run_common.c (above in the generated file). */
 
 CASADI_SYMBOL_EXPORT int @PRE@_simulate(
     const casadi_real* y0, const casadi_real* qref0, const casadi_real* p, const casadi_real* w_ext,

@@ -1,0 +1,149 @@
+/* ---------------------------------------------------------------------------------------------
+ * Batch of controlled runs of @PRE@ with the @LAW@ law (template derive/templates/batch_loop.c).
+ * Members run CD_LANES at a time in lock-step, one per SIMD lane of the *_v kernels, and each
+ * does exactly what @PRE@_@LAW@_run does for it (same kernels printed over lanes, same helpers),
+ * so its outputs equal a single run's bit for bit.
+ * Member m's inputs are rows m of (member-major) y0 (NY), qref0 (2n), p (NP), cp (NCP), pp (NPP),
+ * wp (NWP), w_ext (3), tau_max (2n), measure (1), mpar (4); dt, n_steps, n_sub, every and
+ * sing_tol are shared. Outputs per member m, as @PRE@_@LAW@_run's: rec_t[m * rec_rows + r] and
+ * rec[(m * rec_rows + r) * NREC + j] (rec NULL: nothing per sample), sat_time (2n), y_final (NY),
+ * info (4), metrics (NMET, or metrics NULL). A member that fails stops alone; the others go on.
+ * ------------------------------------------------------------------------------------------- */
+CASADI_SYMBOL_EXPORT int @PRE@_@LAW@_batch(
+    long long n_mem, const casadi_real* y0, const casadi_real* qref0, const casadi_real* p,
+    const casadi_real* cp, const casadi_real* pp, const casadi_real* wp, const casadi_real* w_ext,
+    const casadi_real* tau_max, const long long* measure, const casadi_real* mpar,
+    casadi_real dt, long long n_steps, long long n_sub, long long every, casadi_real sing_tol,
+    long long rec_rows, casadi_real* rec_t, casadi_real* rec, casadi_real* sat_time,
+    casadi_real* y_final, long long* info, casadi_real* metrics)
+{
+  enum { W = CD_LANES, NA = @NA@, NQ = @NQ@, NY = 2 * @NZ@, NL = @NL@, NREC = @NREC@, NPLANT = @NPLANT@,
+         NP = @NP@, NCP = @NCP@, NPP = @NPP@, NWP = @NWP@, NMET = @NMET@ };
+  long long m0, n_failed = 0;
+  for (m0 = 0; m0 < n_mem; m0 += W) {
+    cdv y[NY], y_new[NY], qref[2 * NA], q[NQ], qd[NQ], s2[NA], tau[2 * NA], tau_cmd[2 * NA];
+    cdv wall_f[2], wall_w[3], wall_p[2], wall_d[1], f_meas[2 * NA];
+    cdv t_int[NL], t_cmd[NL], t_des[NL], t_meas[NL], t_err[NL], F_cmd[2 * NA], pose_des[3];
+    cdv ee_des[2 * NA], path_x[3], path_v[3], path_a[3], row[NPLANT];
+    cdv P[NP], CP[NCP], PP[NPP], WP[NWP], WX[3], tv, dtv = cd_splat(dt);
+    casadi_real sat[2 * NA][W], t_ctrl = dt * (casadi_real)n_sub, rowbuf[NREC];
+    long long mem[W], r[W], k = 0, any_meas = 0;
+    int active[W], n_active = 0, l, i;
+    @PRE@_acc acc[W];
+    for (l = 0; l < W; ++l) {
+      long long m = m0 + l < n_mem ? m0 + l : n_mem - 1;  /* the last block's spare lanes repeat a member */
+      mem[l] = m; active[l] = m0 + l < n_mem; n_active += active[l]; r[l] = 0;
+      @PRE@_acc_init(&acc[l]);
+      for (i = 0; i < NY; ++i) y[i][l] = y0[m * NY + i];
+      for (i = 0; i < 2 * NA; ++i) {
+        qref[i][l] = qref0[m * 2 * NA + i]; tau[i][l] = 0; tau_cmd[i][l] = 0; sat[i][l] = 0;
+        if (active[l]) sat_time[m * 2 * NA + i] = 0;
+      }
+      for (i = 0; i < NL; ++i) t_int[i][l] = 0;
+      for (i = 0; i < NP; ++i) P[i][l] = p[m * NP + i];
+      for (i = 0; i < NCP; ++i) CP[i][l] = cp[m * NCP + i];
+      for (i = 0; i < NPP; ++i) PP[i][l] = pp[m * NPP + i];
+      for (i = 0; i < NWP; ++i) WP[i][l] = wp[m * NWP + i];
+      for (i = 0; i < 3; ++i) WX[i][l] = w_ext[m * 3 + i];
+      any_meas |= measure[m] != 0;
+    }
+#define @PRE@_FINISH(L, ST, BAD) do { \
+      long long m_ = mem[L]; int i_; \
+      for (i_ = 0; i_ < NY; ++i_) y_final[m_ * NY + i_] = y[i_][L]; \
+      info[m_ * 4] = r[L]; info[m_ * 4 + 1] = (ST); info[m_ * 4 + 2] = (BAD); info[m_ * 4 + 3] = k; \
+      if (metrics) @PRE@_acc_finish(&acc[L], sat_time + m_ * 2 * NA, metrics + m_ * NMET); \
+      if (ST) ++n_failed; \
+      active[L] = 0; --n_active; } while (0)
+    for (k = 0; n_active > 0; ++k) {
+      casadi_real t = (casadi_real)k * dt;
+      tv = cd_splat(t);
+      { const cdv* a[3] = {y, qref, P}; cdv* o[3] = {q, qd, s2}; @PRE@_state_v(a, o); }
+      for (l = 0; l < W; ++l) {
+        casadi_real ql[NQ], qdl[NQ], s2l[NA];
+        long long bad = -1, st;
+        if (!active[l]) continue;
+        for (i = 0; i < NQ; ++i) { ql[i] = q[i][l]; qdl[i] = qd[i][l]; }
+        for (i = 0; i < NA; ++i) s2l[i] = s2[i][l];
+        st = @PRE@_check_state(ql, qdl, s2l, sing_tol, &bad);
+        if (st) @PRE@_FINISH(l, st, bad);
+      }
+      if (!n_active) break;
+      for (i = 0; i < 2 * NA; ++i) qref[i] = q[i];
+      if (k % n_sub == 0) {
+        { const cdv* a[3] = {q + 2 * NA, qd + 2 * NA, WP}; cdv* o[4] = {wall_f, wall_w, wall_p, wall_d};
+          @SYS@_wall_v(a, o); }
+        if (any_meas) {
+          const cdv* a[5] = {y, tau, WX, P, WP}; cdv* o[1] = {f_meas};
+          @PRE@_fmeas_v(a, o);
+          for (l = 0; l < W; ++l) if (!measure[mem[l]]) for (i = 0; i < 2 * NA; ++i) f_meas[i][l] = 0;
+        } else {
+          for (i = 0; i < 2 * NA; ++i) f_meas[i] = cd_splat(0.0);
+        }
+        { const cdv* a[9] = {&tv, q, qd, wall_w, f_meas, t_int, P, CP, PP};
+          cdv* o[8] = {tau_cmd, t_cmd, t_des, t_meas, t_err, F_cmd, pose_des, ee_des};
+          @SYS@_@LAW@_v(a, o); }
+        { const cdv* a[2] = {&tv, PP}; cdv* o[3] = {path_x, path_v, path_a}; @SYS@_path_v(a, o); }
+        for (l = 0; l < W; ++l) {
+          long long m = mem[l];
+          int bad_cmd = 0, any_sat = 0;
+          if (!active[l]) continue;
+          for (i = 0; i < 2 * NA; ++i) if (!isfinite(tau_cmd[i][l])) bad_cmd = 1;  /* before clipping hides it */
+          if (bad_cmd) { @PRE@_FINISH(l, 1, -1); continue; }
+          for (i = 0; i < 2 * NA; ++i) {
+            casadi_real c = tau_cmd[i][l], tm = tau_max[m * 2 * NA + i];
+            sat[i][l] = (c > tm || c < -tm) ? 1.0 : 0.0;
+            any_sat |= sat[i][l] > 0;
+            tau[i][l] = c > tm ? tm : (c < -tm ? -tm : c);
+          }
+          if (measure[m] && !any_sat) for (i = 0; i < NL; ++i) t_int[i][l] += t_err[i][l] * t_ctrl;
+        }
+        if (!n_active) break;
+      }
+      if (k % every == 0 || k == n_steps) {
+        { const cdv* a[6] = {y, qref, tau, WX, P, WP}; cdv* o[1] = {row}; @PRE@_crecord_v(a, o); }
+        for (l = 0; l < W; ++l) {
+          long long m = mem[l];
+          casadi_real *rw, *rw0;
+          if (!active[l]) continue;
+          rw = rw0 = rec ? rec + (m * rec_rows + r[l]) * NREC : rowbuf;
+          for (i = 0; i < NPLANT; ++i) *rw++ = row[i][l];
+          for (i = 0; i < 3; ++i) *rw++ = pose_des[i][l];
+          for (i = 0; i < 3; ++i) *rw++ = path_v[i][l];
+          for (i = 0; i < 3; ++i) *rw++ = path_a[i][l];
+          for (i = 0; i < 2 * NA; ++i) *rw++ = ee_des[i][l];
+          for (i = 0; i < NL; ++i) *rw++ = t_des[i][l];
+          for (i = 0; i < NL; ++i) *rw++ = measure[m] ? t_meas[i][l] : NAN;
+          for (i = 0; i < 2 * NA; ++i) *rw++ = tau_cmd[i][l];
+          for (i = 0; i < 2 * NA; ++i) *rw++ = tau[i][l];
+          for (i = 0; i < 2 * NA; ++i) *rw++ = sat[i][l];
+          if (rec) rec_t[m * rec_rows + r[l]] = t;
+          ++r[l];
+          if (metrics) @PRE@_acc_row(&acc[l], rw0, t, mpar + 4 * m);
+        }
+      }
+      if (k == n_steps) {
+        for (l = 0; l < W; ++l) if (active[l]) @PRE@_FINISH(l, 0, -1);
+        break;
+      }
+      for (l = 0; l < W; ++l)
+        if (active[l]) for (i = 0; i < 2 * NA; ++i) if (sat[i][l] > 0) sat_time[mem[l] * 2 * NA + i] += dt;
+      { const cdv* a[6] = {y, tau, WX, P, WP, &dtv}; cdv* o[1] = {y_new}; @PRE@_cstep_v(a, o); }
+      for (l = 0; l < W; ++l) {
+        int bad_y = 0;
+        if (!active[l]) continue;
+        for (i = 0; i < NY; ++i) if (!isfinite(y_new[i][l])) bad_y = 1;
+        if (bad_y) {
+          casadi_real s2l[NA];
+          long long bad = -1, st;
+          for (i = 0; i < NA; ++i) s2l[i] = s2[i][l];
+          st = @PRE@_blame_divergence(s2l, &bad);
+          @PRE@_FINISH(l, st, bad);
+        } else {
+          for (i = 0; i < NY; ++i) y[i][l] = y_new[i][l];
+        }
+      }
+    }
+#undef @PRE@_FINISH
+  }
+  return (int)n_failed;
+}

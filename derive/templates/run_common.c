@@ -1,0 +1,115 @@
+/* ---------------------------------------------------------------------------------------------
+ * Helpers shared by the time loops of @PRE@, scalar and batch (template derive/templates/run_common.c).
+ * ------------------------------------------------------------------------------------------- */
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+#define @PRE@_NA @NA@
+#define @PRE@_NQ @NQ@
+#define @PRE@_NZ @NZ@
+#define @PRE@_NY (2 * @NZ@)
+#define @PRE@_NL @NL@
+#define @PRE@_NP @NP@
+
+static const int @PRE@_rigid[@NA@] = {@RIGID@};
+
+/* Status of a recovered state: 3 a rigid grasp point out of reach (s2 NaN), 2 a rigid arm within
+ * sing_tol of its elbow singularity, 1 a non-finite coordinate, 0 fine; *bad = the arm. */
+static long long @PRE@_check_state(const casadi_real* q, const casadi_real* qd, const casadi_real* s2,
+                                   casadi_real sing_tol, long long* bad)
+{
+  int i;
+  for (i = 0; i < @NA@; ++i) {
+    if (@PRE@_rigid[i]) {
+      if (s2[i] != s2[i]) { *bad = i; return 3; }
+      if (fabs(s2[i]) < sing_tol) { *bad = i; return 2; }
+    }
+  }
+  for (i = 0; i < @NQ@; ++i)
+    if (!isfinite(q[i]) || !isfinite(qd[i])) return 1;
+  return 0;
+}
+
+/* A step that turned NaN: an RK4 stage left the workspace or met a singularity inside the step.
+ * Blame the rigid arm nearest its elbow singularity if it is near one (|s2| < 0.05): status 2;
+ * else status 1. */
+static long long @PRE@_blame_divergence(const casadi_real* s2, long long* bad)
+{
+  casadi_real best = 0.05;
+  long long status = 1;
+  int i;
+  for (i = 0; i < @NA@; ++i)
+    if (@PRE@_rigid[i] && fabs(s2[i]) < best) { best = fabs(s2[i]); *bad = i; status = 2; }
+  return status;
+}
+
+/* Summary metrics (manifest "metric_names", definitions: coopdyn.metrics) accumulated over the
+ * record rows of a controlled run; mpar = (settle, tail, t_end, t_inflection) in s. */
+typedef struct {
+  casadi_real pe_max, pe_sq, phi_max, y_late, phi_late, ee_max, ee_sq, fc_max, fc_late, t_on;
+  casadi_real ie_max, ie_sq, ie_t, ieq_max, infl, fg_max, tau_max, res_max;
+  long long n, late, after, ieq_n, infl_n;
+} @PRE@_acc;
+
+static void @PRE@_acc_init(@PRE@_acc* a)
+{
+  memset(a, 0, sizeof *a);
+  a->t_on = NAN; a->ie_max = -1; a->ie_t = NAN; a->infl = -1;
+}
+
+/* one record row (layout: manifest "record_layout") at time t */
+static void @PRE@_acc_row(@PRE@_acc* a, const casadi_real* row0, casadi_real t, const casadi_real* mpar)
+{
+  enum { NA = @NA@, NQ = @NQ@, NL = @NL@ };
+  const casadi_real *mq = row0, *mf = row0 + 2 * NQ, *mt = mf + 2 * NA, *mres = mt + NL + 1;
+  const casadi_real *mee = mres + 1, *mfc = mee + 2 * NA, *mpen = mfc + 4;
+  const casadi_real *pose_des = row0 + @NPLANT@, *ee_des = pose_des + 9, *t_des = ee_des + 2 * NA;
+  const casadi_real *tau = t_des + 2 * NL + 2 * NA;
+  casadi_real ex = pose_des[0] - mq[NQ - 3], ey = pose_des[1] - mq[NQ - 2], ephi = pose_des[2] - mq[NQ - 1];
+  casadi_real pe = sqrt(ex * ex + ey * ey), fc = sqrt(mfc[0] * mfc[0] + mfc[1] * mfc[1]);
+  int late = t >= mpar[2] - mpar[1], after = t >= mpar[0], i, j;
+  ++a->n;
+  if (pe > a->pe_max) a->pe_max = pe;
+  a->pe_sq += pe * pe;
+  if (fabs(ephi) > a->phi_max) a->phi_max = fabs(ephi);
+  if (fc > a->fc_max) a->fc_max = fc;
+  if (late) { ++a->late; a->y_late += ey; a->phi_late += ephi; a->fc_late += fc; }
+  for (i = 0; i < NA; ++i) {
+    casadi_real dx = ee_des[2 * i] - mee[2 * i], dy = ee_des[2 * i + 1] - mee[2 * i + 1];
+    casadi_real e = sqrt(dx * dx + dy * dy), g = sqrt(mf[2 * i] * mf[2 * i] + mf[2 * i + 1] * mf[2 * i + 1]);
+    if (e > a->ee_max) a->ee_max = e;
+    a->ee_sq += e * e;
+    if (g > a->fg_max) a->fg_max = g;
+  }
+  if (*mpen > 0 && a->t_on != a->t_on) a->t_on = t;
+  if (after) {
+    casadi_real ie = 0;
+    int quiet = !(a->t_on == a->t_on && t >= a->t_on && t < a->t_on + 0.1);
+    ++a->after;
+    for (j = 0; j < NL; ++j) {
+      casadi_real e = fabs(mt[j] - t_des[j]);
+      if (e > ie) ie = e;
+      a->ie_sq += e * e;
+    }
+    if (ie > a->ie_max) { a->ie_max = ie; a->ie_t = t; }  /* the first time of the largest error */
+    if (quiet) { ++a->ieq_n; if (ie > a->ieq_max) a->ieq_max = ie; }
+  }
+  if (fabs(t - (mpar[3])) <= 2.0) { ++a->infl_n; if (pe > a->infl) a->infl = pe; }
+  for (i = 0; i < 2 * NA; ++i) if (fabs(tau[i]) > a->tau_max) a->tau_max = fabs(tau[i]);
+  if (*mres > a->res_max) a->res_max = *mres;
+}
+
+static void @PRE@_acc_finish(const @PRE@_acc* a, const casadi_real* sat_time, casadi_real* metrics)
+{
+  enum { NA = @NA@, NL = @NL@ };
+  casadi_real deg = 180.0 / M_PI, st = 0;
+  int i;
+  for (i = 0; i < 2 * NA; ++i) if (sat_time[i] > st) st = sat_time[i];
+  metrics[0] = a->pe_max; metrics[1] = a->n ? sqrt(a->pe_sq / a->n) : NAN; metrics[2] = deg * a->phi_max;
+  metrics[3] = a->late ? a->y_late / a->late : NAN; metrics[4] = a->late ? deg * a->phi_late / a->late : NAN;
+  metrics[5] = a->ee_max; metrics[6] = a->n ? sqrt(a->ee_sq / (a->n * NA)) : NAN;
+  metrics[7] = a->fc_max; metrics[8] = a->late ? a->fc_late / a->late : NAN; metrics[9] = a->t_on;
+  metrics[10] = a->after ? a->ie_max : 0.0; metrics[11] = a->after ? sqrt(a->ie_sq / (a->after * NL)) : 0.0;
+  metrics[12] = a->ie_t; metrics[13] = a->ieq_max; metrics[14] = a->infl_n ? a->infl : NAN; metrics[15] = a->fg_max;
+  metrics[16] = a->tau_max; metrics[17] = st; metrics[18] = a->res_max;
+}
