@@ -1,0 +1,169 @@
+"""The SIMD batch engine: its math helpers against libm, lanes against the scalar code bit for bit,
+and whole batches against single runs (every law, rigid and flexible grasps, contact, saturation,
+members that fail mid-run, spare lanes, per-member initial states)."""
+import ctypes
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import coopdyn
+from coopdyn import build
+from coopdyn.control import run
+from coopdyn.scenario import scenario_args
+
+ROOT = Path(__file__).resolve().parent.parent
+HEADER = ROOT / "derive" / "templates" / "cd_math.h"
+
+SCALAR_C = """
+#include "{h}"
+void scal(const double* x, const double* y, double* out, long n) {{
+  for (long i = 0; i < n; ++i) {{
+    out[4 * i] = cd_sin(x[i]); out[4 * i + 1] = cd_cos(x[i]);
+    out[4 * i + 2] = cd_fmax(x[i], y[i]); out[4 * i + 3] = cd_fmin(x[i], y[i]);
+  }}
+}}
+"""
+VECTOR_C = """
+#define CD_VECTOR
+#include "{h}"
+int lanes(void) {{ return CD_LANES; }}
+void vect(const double* x, const double* y, double* out, long n) {{
+  for (long i = 0; i + CD_LANES <= n; i += CD_LANES) {{
+    cdv a, b, r[4];
+    memcpy(&a, x + i, sizeof a); memcpy(&b, y + i, sizeof b);
+    r[0] = cd_vsin(a); r[1] = cd_vcos(a); r[2] = cd_vfmax(a, b); r[3] = cd_vfmin(a, b);
+    for (int l = 0; l < CD_LANES; ++l) for (int j = 0; j < 4; ++j) out[4 * (i + l) + j] = r[j][l];
+  }}
+}}
+"""
+
+
+def _lib(tmp_path, name, code, flags):
+    src = tmp_path / f"{name}.c"
+    src.write_text(code.format(h=HEADER))
+    so = tmp_path / f"{name}.so"
+    subprocess.run([build._compiler(), *flags, "-shared", "-o", str(so), str(src), "-lm"], check=True)
+    return ctypes.CDLL(str(so))
+
+
+def test_math_helpers_are_accurate_and_lanes_equal_scalar_bit_for_bit(tmp_path):
+    """cd_sin/cd_cos within 2 ulp of libm (NaN, inf, signed zeros, huge arguments included); the
+    lane versions, compiled with the host's vector instructions, equal the scalar ones compiled
+    with the plain flags, bit for bit; fmax/fmin follow C99 (NaN loses)."""
+    scal = _lib(tmp_path, "scal", SCALAR_C, build.CFLAGS)
+    vect = _lib(tmp_path, "vect", VECTOR_C, build.SIMD_FLAGS)
+    rng = np.random.default_rng(7)
+    special = [0.0, -0.0, np.pi, -np.pi, np.pi / 2, 2 * np.pi, np.pi / 4, 3 * np.pi / 4, 1e5, -1e5, 1.00001e5,
+               1e300, np.inf, -np.inf, np.nan, 5e-324, -5e-324, 1e-9, 7.450580596923828125e-9, 710.0]
+    x = np.concatenate([rng.uniform(-8, 8, 400_000), rng.uniform(-1e5, 1e5, 100_000),
+                        np.exp(rng.uniform(-700, 14, 100_000)) * rng.choice([-1, 1], 100_000), special * 8])
+    n = len(x) - len(x) % 8
+    x = np.ascontiguousarray(x[:n])
+    y = np.ascontiguousarray(rng.permutation(x))
+    out_s, out_v = np.zeros((n, 4)), np.zeros((n, 4))
+    P = lambda a: a.ctypes.data_as(ctypes.c_void_p)  # noqa: E731
+    scal.scal(P(x), P(y), P(out_s), ctypes.c_long(n))
+    vect.vect(P(x), P(y), P(out_v), ctypes.c_long(n))
+    assert vect.lanes() in (4, 8)
+    assert np.array_equal(out_s.view(np.int64), out_v.view(np.int64))
+    with np.errstate(invalid="ignore"):
+        refs = (np.sin(x), np.cos(x))
+    for got, ref in zip((out_s[:, 0], out_s[:, 1]), refs):
+        fin = np.isfinite(ref)
+        assert np.array_equal(np.isnan(got), np.isnan(ref))
+        ulp = np.abs(got[fin] - ref[fin]) / np.spacing(np.abs(ref[fin]))
+        assert ulp.max() <= 2.0
+        zero = ref == 0
+        assert np.array_equal(np.signbit(got[zero]), np.signbit(ref[zero]))
+    both = ~np.isnan(x) & ~np.isnan(y)
+    assert np.array_equal(out_s[both, 2], np.maximum(x, y)[both])
+    assert np.array_equal(out_s[both, 3], np.minimum(x, y)[both])
+    assert np.array_equal(out_s[:, 2], np.fmax(x, y), equal_nan=True)
+    assert np.array_equal(out_s[:, 3], np.fmin(x, y), equal_nan=True)
+
+
+def _same(a, b):
+    """Equal bit for bit (NaN payloads and signed zeros included)."""
+    a, b = np.ascontiguousarray(a), np.ascontiguousarray(b)
+    if a.dtype == float and b.dtype == float:
+        return a.shape == b.shape and np.array_equal(a.view(np.int64), b.view(np.int64))
+    return a.shape == b.shape and np.array_equal(a, b)
+
+
+def _check_members(batch, singles):
+    for i, one in enumerate(singles):
+        mine = batch.signals[i]
+        assert mine.success == one.success and mine.message == one.message, i
+        assert set(mine.signals) == set(one.signals)
+        for name, v in one.signals.items():
+            assert _same(mine.signals[name], v), (i, name)
+        row = batch.metrics.iloc[i]
+        for k, v in one.metrics.items():
+            assert _same(row[k], v), (i, k, row[k], v)
+
+
+@pytest.mark.parametrize("scenario, params", [
+    # flexible grasps, wall contact; member 2 diverges mid-run (absurd grasp stiffness)
+    ("mic_flexible_contact", {"Kp": [30.0, 3000.0, 300.0, 1000.0, 100.0], "arm1.k": [200.0, 200.0, 1e9, 150.0, 200.0]}),
+    # rigid grasps, contact and torque saturation
+    ("mic_rigid_contact", {"Kd": [60.0, 600.0, 300.0], "m_obj": [1.0, 1.2, 0.8]}),
+    # closed internal-force loop (grasp forces measured), per-member gains of that loop
+    ("mic_internal_closed", {"Kt": [0.5, 2.0, 4.0], "Kti": [20.0, 5.0, 0.0]}),
+    ("aoc_flexible_contact", {"Kp": [300.0, 3000.0], "wall_K": [2e4, 1e5]}),
+    ("oic_flexible_contact", {"Kp": [300.0, 3000.0], "wall_D": [10.0, 500.0]}),
+])
+def test_batch_members_equal_single_runs_bit_for_bit(three_arm, scenario, params):
+    """MuJoCo-rollout style: every signal, metric and message of every member of a SIMD batch is
+    the single run's, bit for bit (including members that fail and the spare lanes of the last
+    block, which must not leak into real members)."""
+    b = coopdyn.rollout(scenario, system=three_arm, params=params, record=7, threads=2)
+    n = len(b)
+    system, kw = scenario_args(scenario, system=three_arm, record_every=7)
+    singles = []
+    for i in range(n):
+        over = {k: v[i] for k, v in params.items()}
+        plant = {k: v for k, v in over.items() if k in three_arm.param_names}
+        gains = {k: v for k, v in over.items() if k in ("Kp", "Kd", "m_des")}
+        internal = {k: v for k, v in over.items() if k in ("Kt", "Kti")}
+        wall = {{"wall_K": "stiffness", "wall_D": "damping"}[k]: v for k, v in over.items() if k.startswith("wall")}
+        mkw = dict(kw)
+        mkw["gains"] = {**(kw["gains"] or {}), **gains}
+        if internal:
+            mkw["internal"] = {**kw["internal"], **internal}
+        if wall:
+            mkw["obstacle"] = {**kw["obstacle"], **wall}
+        singles.append(run(three_arm.with_params(plant) if plant else three_arm, raise_on_failure=False, **mkw))
+    if scenario == "mic_flexible_contact":
+        assert [r.success for r in singles] == [True, True, False, True, True]
+    _check_members(b, singles)
+    lean = coopdyn.rollout(scenario, system=three_arm, params=params, record="metrics", threads=1)
+    scalar = coopdyn.rollout(scenario, system=three_arm, params=params, record="metrics", engine="scalar")
+    assert lean.metrics.equals(scalar.metrics)
+
+
+def test_per_member_initial_states_and_many_lanes(three_arm):
+    """Members start from their own consistent states (object twist per member); 11 members fill
+    one block and part of another; each equals its single run."""
+    q, qd = zip(*[three_arm.consistent_state(three_arm.initial_state()[0][-3:], (0.02 * i, -0.01 * i, 0.05 * i))
+                  for i in range(11)])
+    q, qd = np.array(q), np.array(qd)
+    b = coopdyn.rollout("mic_rigid_contact", system=three_arm, initial=(q, qd), params={"Kp": 1000.0},
+                        record=50, overrides={"duration": 5.0})
+    assert len(b) == 11 and b.metrics["success"].all()
+    system, kw = scenario_args("mic_rigid_contact", system=three_arm, record_every=50, duration=5.0)
+    kw["gains"] = {**(kw["gains"] or {}), "Kp": 1000.0}
+    singles = [run(three_arm, initial=(q[i], qd[i]), **kw) for i in range(11)]
+    _check_members(b, singles)
+    assert not np.array_equal(b.signals[0].qd[0], b.signals[5].qd[0])
+    with pytest.raises(coopdyn.StateError, match="initial"):
+        coopdyn.rollout("mic_rigid_contact", system=three_arm, initial=(q[:, :4], qd))
+    with pytest.raises(coopdyn.StateError, match="cannot broadcast"):
+        coopdyn.rollout("mic_rigid_contact", system=three_arm, initial=(q, qd), params={"Kp": [1.0, 2.0]})
+    bad = q[0].copy()
+    bad[0] += 0.1  # violates arm 1's rigid grasp: refused for that member only
+    r = coopdyn.rollout("mic_rigid_contact", system=three_arm, initial=(np.stack([q[0], bad]), qd[:2]),
+                        overrides={"duration": 0.5})
+    assert r.metrics["success"].tolist() == [True, False]
+    assert "rigid grasp constraints" in r.metrics.loc[1, "message"]
