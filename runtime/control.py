@@ -306,15 +306,23 @@ def plan_run(system, controller: str = "mic", *, duration: float = 40.0, dt: flo
         raise StateError(f"wrench: expected (fx, fy, mz), got {wrench!r}")
     pdict = dict(zip(system.manifest["path_param_names"], pp))
     mpar = np.array([2.0, 2.0, n_steps * dt, pdict["t0"] + 0.5 * pdict["T"]])  # settle, tail, end, inflection
+    skey = ("system", id(system))
+    if _cache is None or skey not in _cache:
+        fixed = {"params": system.param_dict(), "inputs_hash": system.inputs_hash,
+                 "spec_hash": system.spec.content_hash(), "torque_limits": system.torque_limits.tolist(),
+                 "links": [[i + 1, j + 1] for i, j in system.links]}
+        if _cache is not None:
+            _cache[skey] = (system, fixed)  # the system is kept so its id is not reused
+    else:
+        fixed = _cache[skey][1]
     attrs = {"system": system.name, "controller": controller, "grasps": mode, "dt": dt, "control_dt": control_dt,
              "duration": duration, "record_every": record_every, "gains": {**DEFAULT_GAINS, **dict(gains or {})},
              "internal": {k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in dict(internal or {}).items()},
              "ctrl_params": dict(zip(system.manifest["ctrl_param_names"], cp.tolist())),
              "path_params": dict(zip(system.manifest["path_param_names"], pp.tolist())),
              "wall_params": dict(zip(system.manifest["wall_param_names"], wp.tolist())) if obstacle else None,
-             "params": system.param_dict(), "inputs_hash": system.inputs_hash,
-             "spec_hash": system.spec.content_hash(), "torque_limits": system.torque_limits.tolist(),
-             "links": [[i + 1, j + 1] for i, j in system.links], **(attrs or {})}
+             **{k: (dict(v) if isinstance(v, dict) else list(v) if isinstance(v, list) else v)
+                for k, v in fixed.items()}, **(attrs or {})}
     return RunPlan(system, controller, mode, dt, control_dt, duration, n_steps, n_sub, record_every, sing_tol,
                    y0, qref, cp, pp, wp, w, mpar, measure, attrs)
 

@@ -208,7 +208,7 @@ def run_sweep(path, out=None, *, confirm=False, threads=None, progress=True, sch
         _parquet(csv_p)
         return out
     new_file = not csv_p.exists()
-    chunk = int(d.get("chunk", 16))
+    chunk = int(d.get("chunk", 64))
     system = load_system(load_scenario(d["scenario"])["system"])
     t0 = time.perf_counter()
     chunks = [todo[c0:c0 + chunk] for c0 in range(0, len(todo), chunk)]

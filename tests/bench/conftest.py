@@ -1,5 +1,5 @@
 """Bench reporting: after the pytest-benchmark tables, print the derived per-call numbers, one
-line "name: key = value" for every extra_info key starting with "us_per" (set by the tests only
+line "name: key = value" for every extra_info key starting with "us_per" or "mb_" (set by the tests only
 when timing is enabled, so plain `pytest` prints nothing)."""
 import pytest
 
@@ -22,7 +22,7 @@ def _collect_derived(request):
 
 def pytest_terminal_summary(terminalreporter, exitstatus, config):
     rows = [(name, key, value) for name, info in config.stash.get(_derived, [])
-            for key, value in info.items() if key.startswith("us_per")]
+            for key, value in info.items() if key.startswith(("us_per", "mb_"))]
     if not rows:
         return
     terminalreporter.write_sep("-", "derived per-call numbers (extra_info us_per_*)")

@@ -243,17 +243,54 @@ def test_generate(benchmark, system, tmp_path_factory):
                                 n_instructions_total=sum(k["n_instructions"] for k in man["kernels"]))
 
 
+@pytest.mark.parametrize("engine, members", [("simd", 256), ("scalar", 64)])
 @pytest.mark.parametrize("threads", [1, 2])
-def test_batch_rollout(benchmark, system, threads):
-    """16 members of the 40 s MIC flexible scenario (Kp 30..3000) with metrics only: per
-    trajectory-step cost and thread scaling (issue 4; the compiled loop per member, metrics from
-    its full-rate record in NumPy)."""
+def test_batch_rollout(benchmark, system, threads, engine, members):
+    """Issue 4's throughput: a batch of the 40 s MIC flexible scenario at 1 ms (Kp 30..3000),
+    metrics only, controller, contact and saturation included; per trajectory-step cost, for the
+    SIMD engine (lanes of structure-of-arrays kernels) and the one-member-per-thread engine."""
     _skip_unless_benchmarking(benchmark)
-    kps = np.geomspace(30.0, 3000.0, 16)
+    kps = np.geomspace(30.0, 3000.0, members)
     b = benchmark.pedantic(coopdyn.rollout, args=("mic_flexible_contact",),
-                           kwargs=dict(system=system, params={"Kp": kps}, threads=threads), rounds=3, iterations=1)
-    assert b.metrics["success"].all() and len(b) == 16
+                           kwargs=dict(system=system, params={"Kp": kps}, threads=threads, engine=engine),
+                           rounds=3, iterations=1)
+    assert b.metrics["success"].all() and len(b) == members
     assert np.all(np.diff(b.metrics["contact_force_steady"].to_numpy()) > 0)  # stiffer, harder press
     med = _median(benchmark)
     if med is not None:
-        benchmark.extra_info["us_per_trajectory_step"] = med / (16 * N_STEPS) * 1e6
+        benchmark.extra_info["us_per_trajectory_step"] = med / (members * (N_STEPS + 1)) * 1e6
+        benchmark.extra_info["lanes"] = system.batch_function("FFF", "mic")[1]
+
+
+PEAK_SCRIPT = """
+import resource, sys, time, coopdyn
+from coopdyn.sweep import run_sweep
+s = coopdyn.load_system(); s.batch_function("FFF", "mic")
+base = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+t = time.perf_counter()
+run_sweep(sys.argv[1], sys.argv[2], confirm=True, progress=False, threads=2)
+print(base, resource.getrusage(resource.RUSAGE_SELF).ru_maxrss, time.perf_counter() - t)
+"""
+
+
+@pytest.mark.parametrize("members", [1000, 10000, 100000])
+def test_sweep_peak_memory(benchmark, members, tmp_path):
+    """Peak resident memory of a metrics-only sweep (Latin hypercube over Kp, Kd) in a fresh
+    process, against the same process before the sweep. Metrics-only memory does not depend on
+    the duration (nothing is kept per sample), so the members run 0.5 s of the 40 s scenario."""
+    _skip_unless_benchmarking(benchmark)
+    sweep = tmp_path / "peak.toml"
+    sweep.write_text(f'name = "peak"\nscenario = "mic_flexible_contact"\nset = {{duration = 0.5}}\n'
+                     f'[lhs]\nn = {members}\nseed = 1\nKp = {{ low = 30.0, high = 3000.0, log = true }}\n'
+                     f'Kd = {{ low = 60.0, high = 600.0 }}\n')
+    out = {}
+
+    def go():
+        r = subprocess.run([sys.executable, "-c", PEAK_SCRIPT, str(sweep), str(tmp_path / f"out{len(out)}")],
+                           capture_output=True, text=True, check=True)
+        out["v"] = [float(v) for v in r.stdout.split()]
+    benchmark.pedantic(go, rounds=1, iterations=1)
+    base_kb, peak_kb, secs = out["v"]
+    assert peak_kb > base_kb > 0
+    benchmark.extra_info.update(us_per_member_setup_and_run=secs / members * 1e6,
+                                mb_peak_rss=peak_kb / 1024, mb_rss_before_sweep=base_kb / 1024)
