@@ -113,7 +113,7 @@ def generate(spec: SystemSpec, out_root: Path) -> Path:
         subs = {"@PRE@": pre, "@SYS@": spec.name, "@NA@": n, "@NQ@": 2 * n + 3, "@NZ@": K.nz_of(mode),
                 "@NL@": len(links), "@NP@": len(param_names(n)),
                 "@RIGID@": ", ".join("1" if m == "R" else "0" for m in mode),
-                "@NREC@": sum(sz for _, sz in layout), "@NPLANT@": n_plant, "@NMET@": len(K.METRIC_NAMES),
+                "@NREC@": sum(sz for _, sz in layout), "@NPLANT@": n_plant, "@NMET@": len(K.metric_names(n)),
                 "@NCP@": len(C.ctrl_param_names(len(links))), "@NPP@": len(PATH_PARAMS), "@NWP@": len(WALL_PARAMS),
                 "@WORK_W@": max(work["w"], 1), "@WORK_IW@": work["iw"],
                 "@WORK_ARG@": max(work["arg"], 9), "@WORK_RES@": max(work["res"], 9)}
@@ -155,7 +155,7 @@ def generate(spec: SystemSpec, out_root: Path) -> Path:
         "path_param_names": list(PATH_PARAMS),
         "wall_param_names": list(WALL_PARAMS),
         "record_layout": [[nm, sz] for nm, sz in layout],
-        "metric_names": list(K.METRIC_NAMES),
+        "metric_names": K.metric_names(n),
         "modes": modes,
         "kernels": entries,
         "tools": stamp.tool_versions(),

@@ -289,7 +289,14 @@ METRIC_NAMES = ("pos_err_max", "pos_err_rms", "phi_err_max", "y_err_steady", "ph
                 "ee_err_rms", "contact_force_peak", "contact_force_steady", "contact_start", "internal_err_max",
                 "internal_err_rms", "internal_err_peak_time", "internal_err_max_post_impact",
                 "err_max_inflection", "grasp_force_peak", "torque_peak", "saturation_time_max",
-                "constraint_residual_max")
+                "constraint_residual_max", "vel_err_steady_max", "omega_err_steady_max", "energy_max",
+                "energy_final")
+
+
+def metric_names(n):
+    """METRIC_NAMES, then per arm its peak torque and its longest joint saturation time."""
+    return list(METRIC_NAMES) + [f"torque_peak_arm{i + 1}" for i in range(n)] + \
+        [f"saturation_time_arm{i + 1}" for i in range(n)]
 
 
 def record_layout(n, nl):

@@ -2,7 +2,7 @@
 parameters and initial state, in compiled code.
 
     batch = coopdyn.rollout("mic_flexible_contact", params={"Kp": [30.0, 300.0, 3000.0]})
-    batch.metrics            # pandas DataFrame: one row per member, its parameters and METRICS
+    batch.metrics            # pandas DataFrame: one row per member, its parameters and metrics
     batch.signals            # with record="full" or an int k: one RunResult per member
 
 Engines: "simd" (default) steps CD_LANES members at once in SIMD lanes (structure-of-arrays
@@ -26,7 +26,7 @@ import numpy as np
 
 from .control import execute, finish, plan_run, record_rows
 from .errors import CoopdynError, SimulationError, StateError
-from .metrics import METRICS
+from .metrics import metric_names, stability
 from .scenario import load_scenario, scenario_args
 from .system import load_system
 
@@ -41,8 +41,9 @@ _lp = ctypes.POINTER(ctypes.c_longlong)
 
 @dataclass
 class Batch:
-    """Result of `rollout`: `metrics` (DataFrame, one row per member: parameters, METRICS,
-    success, message), `signals` (list of RunResult or None per member, when recorded)."""
+    """Result of `rollout`: `metrics` (DataFrame, one row per member: parameters, the metrics of
+    coopdyn.metrics.metric_names(n_arms), success, message), `signals` (list of RunResult per
+    member, when recorded; None for a member refused before running)."""
     metrics: object
     signals: list | None
     params: dict
@@ -161,9 +162,10 @@ def rollout(scenario, *, params: dict | None = None, initial=None, record="metri
                                                                                  ini[1][i % len(ini[1])]),
                                 _cache=cache, **mkw)
         except CoopdynError as e:
-            rows[i] = {**{k: float("nan") for k in METRICS}, "success": False, "message": str(e)}
+            rows[i] = {"success": False, "message": str(e)}
 
     todo = [i for i in range(n) if plans[i] is not None]
+    columns = metric_names(system.n_arms)
     results = [None] * n
     if todo:
         plans[todo[0]].system.kernels(plans[todo[0]].mode)  # compile once, before the threads
@@ -176,8 +178,7 @@ def rollout(scenario, *, params: dict | None = None, initial=None, record="metri
         with ThreadPoolExecutor(max_workers=threads) as ex:
             for i, r in zip(todo, ex.map(one, todo)):
                 results[i] = r
-                rows[i] = {**{k: r.metrics.get(k, float("nan")) for k in METRICS},
-                           "success": r.success, "message": r.message}
+                rows[i] = {**r.metrics, "success": r.success, "message": r.message}
     else:
         groups = {}
         for i in todo:
@@ -186,6 +187,8 @@ def rollout(scenario, *, params: dict | None = None, initial=None, record="metri
                               []).append(i)
         for members in groups.values():
             _run_group([plans[i] for i in members], members, keep, threads, rows, results)
+    rows = [{**{k: row.get(k, float("nan")) for k in columns}, "success": row["success"], "message": row["message"]}
+            for row in rows]
 
     import pandas as pd
     table = pd.DataFrame([{**{k: float(cols[k][i]) for k in cols}, **rows[i]} for i in range(n)])
@@ -239,8 +242,8 @@ def _run_group(plans, members, keep, threads, rows, results):
             r = finish(p, rec_t[j] if keep else None, rec[j] if keep else None, info[j], sat_time[j], metrics[j],
                        raise_on_failure=False)
             results[i] = r if keep else None
-            rows[i] = {**{k: r.metrics.get(k, float("nan")) for k in METRICS}, "success": r.success,
-                       "message": r.message}
+            rows[i] = {**r.metrics, "success": r.success, "message": r.message}
         else:
             met = dict(zip(names, metrics[j].tolist()))
-            rows[i] = {**{k: met.get(k, float("nan")) for k in METRICS}, "success": True, "message": "completed"}
+            met["stable"] = stability(met, True)
+            rows[i] = {**met, "success": True, "message": "completed"}

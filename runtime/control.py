@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from .errors import SimulationError, StateError
+from .metrics import stability
 from .result import save_arrays
 from .simulate import STATUS
 
@@ -32,7 +33,7 @@ _lp = ctypes.POINTER(ctypes.c_longlong)
 class RunResult:
     """Signals of a controlled run, time first (names, shapes and units: RUN_SIGNALS), plus
     `saturation_time` (2n,) s per joint, success/message, attrs (scenario, gains, params,
-    kernel stamp) and `metrics` (coopdyn.metrics.METRICS, accumulated in the compiled loop)."""
+    kernel stamp) and `metrics` (coopdyn.metrics.metric_names, accumulated in the compiled loop)."""
     signals: dict
     success: bool = True
     message: str = "completed"
@@ -401,6 +402,7 @@ def finish(plan: RunPlan, rec_t, rec, info, sat_time, metrics, *, raise_on_failu
                                 "signal_shapes": {nm: list(v.shape[1:]) for nm, v in sig.items()}})
     res.signals["saturation_time"] = sat_time
     res.metrics.update(dict(zip(system.manifest["metric_names"], np.asarray(metrics, dtype=float).tolist())))
+    res.metrics["stable"] = stability(res.metrics, status == 0)
     if status:
         where = f" (arm {arm + 1})" if arm >= 0 else ""
         res.success = False

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 
+# In the compiled loop's output order (the manifest's metric_names).
 METRICS = {
     "pos_err_max": "m, max |object position error|",
     "pos_err_rms": "m, RMS object position error",
@@ -14,22 +15,67 @@ METRICS = {
     "contact_force_peak": "N, peak |wall force|",
     "contact_force_steady": "N, mean |wall force| over the last 2 s",
     "contact_start": "s, first time in contact (NaN if never)",
-    "err_max_inflection": "m, max object position error within 2 s of the path's inflection point",
     "internal_err_max": "N, max |internal force error| after the first 2 s",
-    "internal_err_max_post_impact": "N, the same without the first 0.1 s of contact (the impact's one-sample spikes)",
     "internal_err_rms": "N, RMS internal force error after the first 2 s",
     "internal_err_peak_time": "s, when the internal force error peaks (after 2 s)",
+    "internal_err_max_post_impact": "N, the same without the first 0.1 s of contact (the impact's one-sample spikes)",
+    "err_max_inflection": "m, max object position error within 2 s of the path's inflection point",
     "grasp_force_peak": "N, peak |grasp force| over arms",
     "torque_peak": "N m, peak |applied torque|",
     "saturation_time_max": "s, longest time any joint spent saturated",
     "constraint_residual_max": "m, max rigid-grasp residual",
+    "vel_err_steady_max": "m/s, max |object velocity error| (desired - real) over the last 2 s",
+    "omega_err_steady_max": "deg/s, max |object angular velocity error| over the last 2 s",
+    "energy_max": "J, max total mechanical energy (arms, object, grasp springs, wall)",
+    "energy_final": "J, total mechanical energy at the last sample",
 }
+PER_ARM = {
+    "torque_peak_arm{i}": "N m, peak |applied torque| of arm i's joints",
+    "saturation_time_arm{i}": "s, longest time one of arm i's joints spent saturated",
+}
+# A run is `stable` (1.0) if it completed and settled: over its last 2 s the object's velocity error
+# stays below STABLE_VEL and its angular velocity error below STABLE_OMEGA; 0.0 if it failed or kept
+# moving (an oscillation, a chattering saturation); NaN if it was refused before running.
+STABLE_VEL, STABLE_OMEGA = 0.01, 1.0  # m/s, deg/s
+DERIVED = {"stable": f"1 completed and settled (|v error| < {STABLE_VEL} m/s, |omega error| < {STABLE_OMEGA} "
+                     f"deg/s over the last 2 s), 0 failed or not settled, NaN refused"}
+
+
+def metric_names(n_arms: int) -> list:
+    """Every metric column of a system with n_arms arms: the compiled ones in their output order
+    (the manifest's metric_names), then the derived ones (DERIVED)."""
+    per = [k.format(i=i + 1) for k in PER_ARM for i in range(n_arms)]
+    return list(METRICS) + per + list(DERIVED)
+
+
+def describe(name: str) -> str:
+    """Unit and meaning of a metric column."""
+    if name in METRICS:
+        return METRICS[name]
+    if name in DERIVED:
+        return DERIVED[name]
+    for k, v in PER_ARM.items():
+        stem = k.split("{")[0]
+        if name.startswith(stem) and name[len(stem):].isdigit():
+            return v.replace("arm i", f"arm {name[len(stem):]}")
+    raise KeyError(name)
+
+
+def stability(metrics: dict, success: bool) -> float:
+    """The `stable` flag (DERIVED) from a run's compiled metrics and outcome."""
+    if not success:
+        return 0.0
+    return float(metrics.get("vel_err_steady_max", np.inf) < STABLE_VEL
+                 and metrics.get("omega_err_steady_max", np.inf) < STABLE_OMEGA)
 
 
 def run_metrics(r, settle: float = 2.0, tail: float = 2.0) -> dict:
-    """METRICS of a RunResult (a dict of floats)."""
+    """Every metric of a RunResult (metric_names; a dict of floats), from its recorded signals."""
     t = r.t
     e = r.pose_des - r.pose
+    dv = r.vel_des - r.qd[:, -3:]
+    n = r.ee_pos.shape[1]
+    sat = list(r.attrs.get("saturation_time", [0.0] * (2 * n)))
     pe = np.linalg.norm(e[:, :2], axis=1)
     ee = np.linalg.norm(r.ee_pos_des - r.ee_pos, axis=2)
     fc = np.linalg.norm(r.f_contact, axis=1)
@@ -61,4 +107,11 @@ def run_metrics(r, settle: float = 2.0, tail: float = 2.0) -> dict:
         "torque_peak": float(np.abs(r.tau).max()),
         "saturation_time_max": float(np.max(r.attrs.get("saturation_time", [0.0]))),
         "constraint_residual_max": float(r.constraint_residual.max()),
+        "vel_err_steady_max": float(np.linalg.norm(dv[late, :2], axis=1).max()),
+        "omega_err_steady_max": float(np.degrees(np.abs(dv[late, 2]).max())),
+        "energy_max": float(r.energy.max()), "energy_final": float(r.energy[-1]),
+        **{f"torque_peak_arm{i + 1}": float(np.abs(r.tau[:, 2 * i:2 * i + 2]).max()) for i in range(n)},
+        **{f"saturation_time_arm{i + 1}": float(max(sat[2 * i:2 * i + 2])) for i in range(n)},
+        "stable": stability({"vel_err_steady_max": float(np.linalg.norm(dv[late, :2], axis=1).max()),
+                             "omega_err_steady_max": float(np.degrees(np.abs(dv[late, 2]).max()))}, r.success),
     }

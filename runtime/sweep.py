@@ -31,7 +31,7 @@ import numpy as np
 
 from .batch import GAIN_PARAMS, INTERNAL_PARAMS, WALL_PARAMS, rollout
 from .errors import CoopdynError, SpecError
-from .metrics import METRICS
+from .metrics import metric_names
 from .scenario import load_scenario
 from .system import load_system
 
@@ -180,7 +180,9 @@ def run_sweep(path, out=None, *, confirm=False, threads=None, progress=True, sch
     meta_p, csv_p = out / "sweep.json", out / "members.csv"
     h = _hash(d)
     names = list(d["members"])
-    header = ["member", *names, *METRICS, "success", "message"]
+    system = load_system(load_scenario(d["scenario"])["system"])
+    columns = metric_names(system.n_arms)
+    header = ["member", *names, *columns, "success", "message"]
     done = set()
     if meta_p.exists():
         try:
@@ -209,7 +211,6 @@ def run_sweep(path, out=None, *, confirm=False, threads=None, progress=True, sch
         return out
     new_file = not csv_p.exists()
     chunk = int(d.get("chunk", 64))
-    system = load_system(load_scenario(d["scenario"])["system"])
     t0 = time.perf_counter()
     chunks = [todo[c0:c0 + chunk] for c0 in range(0, len(todo), chunk)]
     params_of = lambda idx: {k: d["members"][k][idx].tolist() for k in names}  # noqa: E731
@@ -240,7 +241,7 @@ def run_sweep(path, out=None, *, confirm=False, threads=None, progress=True, sch
             for idx, rows in results:
                 for i, row in zip(idx, rows):
                     w.writerow([i, *[repr(float(d["members"][k][i])) for k in names],
-                                *[repr(float(row[k])) for k in METRICS], bool(row["success"]), row["message"]])
+                                *[repr(float(row[k])) for k in columns], bool(row["success"]), row["message"]])
                 f.flush()
                 written += len(idx)
                 if progress:

@@ -29,11 +29,14 @@ def test_batch_members_equal_single_runs_bit_for_bit(three_arm):
 @pytest.mark.parametrize("scenario", ["mic_rigid_contact", "mic_flexible_contact", "aoc_flexible_contact"])
 def test_compiled_metrics_equal_the_numpy_definition(three_arm, scenario):
     """The loop's streaming accumulators against coopdyn.metrics.run_metrics on the recorded run."""
-    from coopdyn.metrics import METRICS, run_metrics
+    from coopdyn.metrics import describe, metric_names, run_metrics
     r = coopdyn.run_scenario(scenario, system=three_arm)
     ref = run_metrics(r)
-    assert set(r.metrics) == set(METRICS)
-    for k in METRICS:
+    names = metric_names(three_arm.n_arms)
+    assert set(r.metrics) == set(names) == set(ref)
+    assert list(three_arm.manifest["metric_names"]) == names[:-1]  # compiled order, then "stable"
+    assert all(describe(k) for k in names)
+    for k in names:
         a, b = r.metrics[k], ref[k]
         assert (np.isnan(a) and np.isnan(b)) or a == pytest.approx(b, rel=1e-10, abs=1e-13), (k, a, b)
     lean = coopdyn.run_scenario(scenario, system=three_arm, store=False)

@@ -1,5 +1,5 @@
 /* coopdyn generated file: DO NOT EDIT. SIMD batch loops of system 'three_arm', grasps FRF.
- * inputs hash c520cd6f46001c45; `make generate` rebuilds it from derive/ and the system file. */
+ * inputs hash f94282159499564b; `make generate` rebuilds it from derive/ and the system file. */
 /* Lane (SIMD) versions of the kernels, printed by derive/simd.py from the same CasADi functions as
  * the scalar file; compiled with the host's vector instructions (coopdyn.build.SIMD_FLAGS). */
 #define CD_VECTOR
@@ -9701,14 +9701,15 @@ static long long three_arm_FRF_blame_divergence(const casadi_real* s2, long long
  * record rows of a controlled run; mpar = (settle, tail, t_end, t_inflection) in s. */
 typedef struct {
   casadi_real pe_max, pe_sq, phi_max, y_late, phi_late, ee_max, ee_sq, fc_max, fc_late, t_on;
-  casadi_real ie_max, ie_sq, ie_t, ieq_max, infl, fg_max, tau_max, res_max;
+  casadi_real ie_max, ie_sq, ie_t, ieq_max, infl, fg_max, tau_max, res_max, v_late, w_late, e_max, e_last;
+  casadi_real tau_arm[3];
   long long n, late, after, ieq_n, infl_n;
 } three_arm_FRF_acc;
 
 static void three_arm_FRF_acc_init(three_arm_FRF_acc* a)
 {
   memset(a, 0, sizeof *a);
-  a->t_on = NAN; a->ie_max = -1; a->ie_t = NAN; a->infl = -1;
+  a->t_on = NAN; a->ie_max = -1; a->ie_t = NAN; a->infl = -1; a->e_max = -INFINITY; a->e_last = NAN;
 }
 
 /* one record row (layout: manifest "record_layout") at time t */
@@ -9718,7 +9719,7 @@ static void three_arm_FRF_acc_row(three_arm_FRF_acc* a, const casadi_real* row0,
   const casadi_real *mq = row0, *mf = row0 + 2 * NQ, *mt = mf + 2 * NA, *mres = mt + NL + 1;
   const casadi_real *mee = mres + 1, *mfc = mee + 2 * NA, *mpen = mfc + 4;
   const casadi_real *pose_des = row0 + 40, *ee_des = pose_des + 9, *t_des = ee_des + 2 * NA;
-  const casadi_real *tau = t_des + 2 * NL + 2 * NA;
+  const casadi_real *tau = t_des + 2 * NL + 2 * NA, *mqd = row0 + NQ, *vel_des = pose_des + 3, energy = mt[NL];
   casadi_real ex = pose_des[0] - mq[NQ - 3], ey = pose_des[1] - mq[NQ - 2], ephi = pose_des[2] - mq[NQ - 1];
   casadi_real pe = sqrt(ex * ex + ey * ey), fc = sqrt(mfc[0] * mfc[0] + mfc[1] * mfc[1]);
   int late = t >= mpar[2] - mpar[1], after = t >= mpar[0], i, j;
@@ -9727,7 +9728,15 @@ static void three_arm_FRF_acc_row(three_arm_FRF_acc* a, const casadi_real* row0,
   a->pe_sq += pe * pe;
   if (fabs(ephi) > a->phi_max) a->phi_max = fabs(ephi);
   if (fc > a->fc_max) a->fc_max = fc;
-  if (late) { ++a->late; a->y_late += ey; a->phi_late += ephi; a->fc_late += fc; }
+  if (late) {
+    casadi_real dvx = vel_des[0] - mqd[NQ - 3], dvy = vel_des[1] - mqd[NQ - 2], dv = sqrt(dvx * dvx + dvy * dvy);
+    casadi_real dw = fabs(vel_des[2] - mqd[NQ - 1]);
+    ++a->late; a->y_late += ey; a->phi_late += ephi; a->fc_late += fc;
+    if (dv > a->v_late) a->v_late = dv;
+    if (dw > a->w_late) a->w_late = dw;
+  }
+  if (energy > a->e_max) a->e_max = energy;
+  a->e_last = energy;
   for (i = 0; i < NA; ++i) {
     casadi_real dx = ee_des[2 * i] - mee[2 * i], dy = ee_des[2 * i + 1] - mee[2 * i + 1];
     casadi_real e = sqrt(dx * dx + dy * dy), g = sqrt(mf[2 * i] * mf[2 * i] + mf[2 * i + 1] * mf[2 * i + 1]);
@@ -9749,7 +9758,10 @@ static void three_arm_FRF_acc_row(three_arm_FRF_acc* a, const casadi_real* row0,
     if (quiet) { ++a->ieq_n; if (ie > a->ieq_max) a->ieq_max = ie; }
   }
   if (fabs(t - (mpar[3])) <= 2.0) { ++a->infl_n; if (pe > a->infl) a->infl = pe; }
-  for (i = 0; i < 2 * NA; ++i) if (fabs(tau[i]) > a->tau_max) a->tau_max = fabs(tau[i]);
+  for (i = 0; i < 2 * NA; ++i) {
+    if (fabs(tau[i]) > a->tau_max) a->tau_max = fabs(tau[i]);
+    if (fabs(tau[i]) > a->tau_arm[i / 2]) a->tau_arm[i / 2] = fabs(tau[i]);
+  }
   if (*mres > a->res_max) a->res_max = *mres;
 }
 
@@ -9766,6 +9778,12 @@ static void three_arm_FRF_acc_finish(const three_arm_FRF_acc* a, const casadi_re
   metrics[10] = a->after ? a->ie_max : 0.0; metrics[11] = a->after ? sqrt(a->ie_sq / (a->after * NL)) : 0.0;
   metrics[12] = a->ie_t; metrics[13] = a->ieq_max; metrics[14] = a->infl_n ? a->infl : NAN; metrics[15] = a->fg_max;
   metrics[16] = a->tau_max; metrics[17] = st; metrics[18] = a->res_max;
+  metrics[19] = a->late ? a->v_late : NAN; metrics[20] = a->late ? deg * a->w_late : NAN;
+  metrics[21] = a->n ? a->e_max : NAN; metrics[22] = a->e_last;
+  for (i = 0; i < NA; ++i) {
+    metrics[23 + i] = a->tau_arm[i];
+    metrics[23 + NA + i] = sat_time[2 * i] > sat_time[2 * i + 1] ? sat_time[2 * i] : sat_time[2 * i + 1];
+  }
 }
 /* ---------------------------------------------------------------------------------------------
  * Batch of controlled runs of three_arm_FRF with the mic law (template derive/templates/batch_loop.c).
@@ -9787,7 +9805,7 @@ CASADI_SYMBOL_EXPORT int three_arm_FRF_mic_batch(
     casadi_real* y_final, long long* info, casadi_real* metrics)
 {
   enum { W = CD_LANES, NA = 3, NQ = 9, NY = 2 * 7, NL = 3, NREC = 79, NPLANT = 40,
-         NP = 55, NCP = 15, NPP = 7, NWP = 8, NMET = 19 };
+         NP = 55, NCP = 15, NPP = 7, NWP = 8, NMET = 29 };
   long long m0, n_failed = 0;
   for (m0 = 0; m0 < n_mem; m0 += W) {
     cdv y[NY], y_new[NY], qref[2 * NA], q[NQ], qd[NQ], s2[NA], tau[2 * NA], tau_cmd[2 * NA];
@@ -9936,7 +9954,7 @@ CASADI_SYMBOL_EXPORT int three_arm_FRF_aoc_batch(
     casadi_real* y_final, long long* info, casadi_real* metrics)
 {
   enum { W = CD_LANES, NA = 3, NQ = 9, NY = 2 * 7, NL = 3, NREC = 79, NPLANT = 40,
-         NP = 55, NCP = 15, NPP = 7, NWP = 8, NMET = 19 };
+         NP = 55, NCP = 15, NPP = 7, NWP = 8, NMET = 29 };
   long long m0, n_failed = 0;
   for (m0 = 0; m0 < n_mem; m0 += W) {
     cdv y[NY], y_new[NY], qref[2 * NA], q[NQ], qd[NQ], s2[NA], tau[2 * NA], tau_cmd[2 * NA];
@@ -10085,7 +10103,7 @@ CASADI_SYMBOL_EXPORT int three_arm_FRF_oic_batch(
     casadi_real* y_final, long long* info, casadi_real* metrics)
 {
   enum { W = CD_LANES, NA = 3, NQ = 9, NY = 2 * 7, NL = 3, NREC = 79, NPLANT = 40,
-         NP = 55, NCP = 15, NPP = 7, NWP = 8, NMET = 19 };
+         NP = 55, NCP = 15, NPP = 7, NWP = 8, NMET = 29 };
   long long m0, n_failed = 0;
   for (m0 = 0; m0 < n_mem; m0 += W) {
     cdv y[NY], y_new[NY], qref[2 * NA], q[NQ], qd[NQ], s2[NA], tau[2 * NA], tau_cmd[2 * NA];

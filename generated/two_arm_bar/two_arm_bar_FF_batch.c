@@ -1,5 +1,5 @@
 /* coopdyn generated file: DO NOT EDIT. SIMD batch loops of system 'two_arm_bar', grasps FF.
- * inputs hash 7a3c00b85dfb8aac; `make generate` rebuilds it from derive/ and the system file. */
+ * inputs hash 2a26b4d8f3e3e797; `make generate` rebuilds it from derive/ and the system file. */
 /* Lane (SIMD) versions of the kernels, printed by derive/simd.py from the same CasADi functions as
  * the scalar file; compiled with the host's vector instructions (coopdyn.build.SIMD_FLAGS). */
 #define CD_VECTOR
@@ -5834,14 +5834,15 @@ static long long two_arm_bar_FF_blame_divergence(const casadi_real* s2, long lon
  * record rows of a controlled run; mpar = (settle, tail, t_end, t_inflection) in s. */
 typedef struct {
   casadi_real pe_max, pe_sq, phi_max, y_late, phi_late, ee_max, ee_sq, fc_max, fc_late, t_on;
-  casadi_real ie_max, ie_sq, ie_t, ieq_max, infl, fg_max, tau_max, res_max;
+  casadi_real ie_max, ie_sq, ie_t, ieq_max, infl, fg_max, tau_max, res_max, v_late, w_late, e_max, e_last;
+  casadi_real tau_arm[2];
   long long n, late, after, ieq_n, infl_n;
 } two_arm_bar_FF_acc;
 
 static void two_arm_bar_FF_acc_init(two_arm_bar_FF_acc* a)
 {
   memset(a, 0, sizeof *a);
-  a->t_on = NAN; a->ie_max = -1; a->ie_t = NAN; a->infl = -1;
+  a->t_on = NAN; a->ie_max = -1; a->ie_t = NAN; a->infl = -1; a->e_max = -INFINITY; a->e_last = NAN;
 }
 
 /* one record row (layout: manifest "record_layout") at time t */
@@ -5851,7 +5852,7 @@ static void two_arm_bar_FF_acc_row(two_arm_bar_FF_acc* a, const casadi_real* row
   const casadi_real *mq = row0, *mf = row0 + 2 * NQ, *mt = mf + 2 * NA, *mres = mt + NL + 1;
   const casadi_real *mee = mres + 1, *mfc = mee + 2 * NA, *mpen = mfc + 4;
   const casadi_real *pose_des = row0 + 30, *ee_des = pose_des + 9, *t_des = ee_des + 2 * NA;
-  const casadi_real *tau = t_des + 2 * NL + 2 * NA;
+  const casadi_real *tau = t_des + 2 * NL + 2 * NA, *mqd = row0 + NQ, *vel_des = pose_des + 3, energy = mt[NL];
   casadi_real ex = pose_des[0] - mq[NQ - 3], ey = pose_des[1] - mq[NQ - 2], ephi = pose_des[2] - mq[NQ - 1];
   casadi_real pe = sqrt(ex * ex + ey * ey), fc = sqrt(mfc[0] * mfc[0] + mfc[1] * mfc[1]);
   int late = t >= mpar[2] - mpar[1], after = t >= mpar[0], i, j;
@@ -5860,7 +5861,15 @@ static void two_arm_bar_FF_acc_row(two_arm_bar_FF_acc* a, const casadi_real* row
   a->pe_sq += pe * pe;
   if (fabs(ephi) > a->phi_max) a->phi_max = fabs(ephi);
   if (fc > a->fc_max) a->fc_max = fc;
-  if (late) { ++a->late; a->y_late += ey; a->phi_late += ephi; a->fc_late += fc; }
+  if (late) {
+    casadi_real dvx = vel_des[0] - mqd[NQ - 3], dvy = vel_des[1] - mqd[NQ - 2], dv = sqrt(dvx * dvx + dvy * dvy);
+    casadi_real dw = fabs(vel_des[2] - mqd[NQ - 1]);
+    ++a->late; a->y_late += ey; a->phi_late += ephi; a->fc_late += fc;
+    if (dv > a->v_late) a->v_late = dv;
+    if (dw > a->w_late) a->w_late = dw;
+  }
+  if (energy > a->e_max) a->e_max = energy;
+  a->e_last = energy;
   for (i = 0; i < NA; ++i) {
     casadi_real dx = ee_des[2 * i] - mee[2 * i], dy = ee_des[2 * i + 1] - mee[2 * i + 1];
     casadi_real e = sqrt(dx * dx + dy * dy), g = sqrt(mf[2 * i] * mf[2 * i] + mf[2 * i + 1] * mf[2 * i + 1]);
@@ -5882,7 +5891,10 @@ static void two_arm_bar_FF_acc_row(two_arm_bar_FF_acc* a, const casadi_real* row
     if (quiet) { ++a->ieq_n; if (ie > a->ieq_max) a->ieq_max = ie; }
   }
   if (fabs(t - (mpar[3])) <= 2.0) { ++a->infl_n; if (pe > a->infl) a->infl = pe; }
-  for (i = 0; i < 2 * NA; ++i) if (fabs(tau[i]) > a->tau_max) a->tau_max = fabs(tau[i]);
+  for (i = 0; i < 2 * NA; ++i) {
+    if (fabs(tau[i]) > a->tau_max) a->tau_max = fabs(tau[i]);
+    if (fabs(tau[i]) > a->tau_arm[i / 2]) a->tau_arm[i / 2] = fabs(tau[i]);
+  }
   if (*mres > a->res_max) a->res_max = *mres;
 }
 
@@ -5899,6 +5911,12 @@ static void two_arm_bar_FF_acc_finish(const two_arm_bar_FF_acc* a, const casadi_
   metrics[10] = a->after ? a->ie_max : 0.0; metrics[11] = a->after ? sqrt(a->ie_sq / (a->after * NL)) : 0.0;
   metrics[12] = a->ie_t; metrics[13] = a->ieq_max; metrics[14] = a->infl_n ? a->infl : NAN; metrics[15] = a->fg_max;
   metrics[16] = a->tau_max; metrics[17] = st; metrics[18] = a->res_max;
+  metrics[19] = a->late ? a->v_late : NAN; metrics[20] = a->late ? deg * a->w_late : NAN;
+  metrics[21] = a->n ? a->e_max : NAN; metrics[22] = a->e_last;
+  for (i = 0; i < NA; ++i) {
+    metrics[23 + i] = a->tau_arm[i];
+    metrics[23 + NA + i] = sat_time[2 * i] > sat_time[2 * i + 1] ? sat_time[2 * i] : sat_time[2 * i + 1];
+  }
 }
 /* ---------------------------------------------------------------------------------------------
  * Batch of controlled runs of two_arm_bar_FF with the mic law (template derive/templates/batch_loop.c).
@@ -5920,7 +5938,7 @@ CASADI_SYMBOL_EXPORT int two_arm_bar_FF_mic_batch(
     casadi_real* y_final, long long* info, casadi_real* metrics)
 {
   enum { W = CD_LANES, NA = 2, NQ = 7, NY = 2 * 7, NL = 1, NREC = 57, NPLANT = 30,
-         NP = 38, NCP = 11, NPP = 7, NWP = 8, NMET = 19 };
+         NP = 38, NCP = 11, NPP = 7, NWP = 8, NMET = 27 };
   long long m0, n_failed = 0;
   for (m0 = 0; m0 < n_mem; m0 += W) {
     cdv y[NY], y_new[NY], qref[2 * NA], q[NQ], qd[NQ], s2[NA], tau[2 * NA], tau_cmd[2 * NA];
@@ -6069,7 +6087,7 @@ CASADI_SYMBOL_EXPORT int two_arm_bar_FF_aoc_batch(
     casadi_real* y_final, long long* info, casadi_real* metrics)
 {
   enum { W = CD_LANES, NA = 2, NQ = 7, NY = 2 * 7, NL = 1, NREC = 57, NPLANT = 30,
-         NP = 38, NCP = 11, NPP = 7, NWP = 8, NMET = 19 };
+         NP = 38, NCP = 11, NPP = 7, NWP = 8, NMET = 27 };
   long long m0, n_failed = 0;
   for (m0 = 0; m0 < n_mem; m0 += W) {
     cdv y[NY], y_new[NY], qref[2 * NA], q[NQ], qd[NQ], s2[NA], tau[2 * NA], tau_cmd[2 * NA];
@@ -6218,7 +6236,7 @@ CASADI_SYMBOL_EXPORT int two_arm_bar_FF_oic_batch(
     casadi_real* y_final, long long* info, casadi_real* metrics)
 {
   enum { W = CD_LANES, NA = 2, NQ = 7, NY = 2 * 7, NL = 1, NREC = 57, NPLANT = 30,
-         NP = 38, NCP = 11, NPP = 7, NWP = 8, NMET = 19 };
+         NP = 38, NCP = 11, NPP = 7, NWP = 8, NMET = 27 };
   long long m0, n_failed = 0;
   for (m0 = 0; m0 < n_mem; m0 += W) {
     cdv y[NY], y_new[NY], qref[2 * NA], q[NQ], qd[NQ], s2[NA], tau[2 * NA], tau_cmd[2 * NA];
