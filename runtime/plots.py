@@ -248,3 +248,52 @@ def sweep_pareto(df, objectives=("ee_err_max", "contact_force_peak", "internal_e
     if path:
         fig.savefig(path, dpi=90); plt.close(fig)
     return fig
+
+
+STABILITY_CLASSES = (("settled", "#4c9f70"), ("not settled", "#f2c14e"), ("failed", "#d1495b"),
+                     ("refused", "#9e9e9e"))
+
+
+def stability_class(df):
+    """Per member (array of str): "settled" (completed, stable = 1), "not settled" (completed but
+    still moving at the end: an oscillation, a chattering saturation), "failed" (diverged, hit a
+    singularity or left the workspace) or "refused" (its parameters were refused before running)."""
+    ok = df["success"].astype(bool).to_numpy()
+    stable = df["stable"].to_numpy(dtype=float) if "stable" in df else np.full(len(df), np.nan)
+    ran = df["message"].astype(str).str.startswith("stopped at").to_numpy() | ok
+    return np.where(ok & (stable == 1), "settled", np.where(ok, "not settled", np.where(ran, "failed", "refused")))
+
+
+def stability_maps(tables, x, y, path=None, fixed=None, ncols=3):
+    """Stability maps: one panel per table ({title: members DataFrame}), each member of the x-y
+    grid coloured by stability_class. fixed: {param: value} selects a slice of larger grids
+    (e.g. {"m_des": 10.0}). Axes are logarithmic where a parameter spans more than 10x."""
+    plt = _plt()
+    from matplotlib.patches import Patch
+    colors = dict(STABILITY_CLASSES)
+    n = len(tables)
+    ncols = min(ncols, n)
+    nrows = -(-n // ncols)
+    fig, axes = plt.subplots(nrows, ncols, figsize=(4.2 * ncols, 3.6 * nrows), constrained_layout=True,
+                             squeeze=False)
+    for a, (title, df) in zip(axes.ravel(), tables.items()):
+        for k, v in (fixed or {}).items():
+            if k in df:
+                df = df[np.isclose(df[k], v)]
+        cls = stability_class(df)
+        for name, c in STABILITY_CLASSES:
+            sel = cls == name
+            if sel.any():
+                a.scatter(df.loc[sel, x], df.loc[sel, y], s=90, marker="s", c=c, edgecolors="k", linewidths=0.3)
+        for ax_set, p in ((a.set_xscale, x), (a.set_yscale, y)):
+            vals = df[p].to_numpy(dtype=float)
+            if len(vals) and vals.min() > 0 and vals.max() > 10 * vals.min():
+                ax_set("log")
+        a.set_xlabel(x); a.set_ylabel(y); a.set_title(title, fontsize=10); a.grid(alpha=0.2)
+    for a in axes.ravel()[n:]:
+        a.axis("off")
+    fig.legend(handles=[Patch(color=c, label=nm) for nm, c in STABILITY_CLASSES], loc="outside lower center",
+               ncols=len(STABILITY_CLASSES), fontsize=9)
+    if path:
+        fig.savefig(path, dpi=90); plt.close(fig)
+    return fig

@@ -214,11 +214,18 @@ def main(argv=None) -> int:
     from .plots import sweep_heatmap, sweep_lines, sweep_pareto, pareto_front
     from .sweep import bundled_sweeps, read_sweep, run_sweep
     L.append("\n## Gain-study sweeps (Kp x m_des x Kd grids)\n")
-    L.append("`coopdyn sweep gain_study_{rigid,one_flexible,flexible}`: Kp 30..3000 (4 values, log), m_des 10..100 "
-             "(3, log), Kd 60..600 (3, log), 36 members each, otherwise as the scenario.\n")
+    L.append("`coopdyn sweep gain_study_{rigid,one_flexible,flexible}`: Kp 30..3000 (8 values, log), m_des 10..100 "
+             "(3, log), Kd 6..600 (8, log), 192 members each, otherwise as the scenario.\n")
+    tables = {}
+    t_sw = time.perf_counter()
+    with tempfile.TemporaryDirectory() as tmp:  # always recomputed: the report is never stale
+        for nm in [f"gain_study_{g}" for g in ("rigid", "one_flexible", "flexible")] + \
+                  [f"gain_study_{law}_{g}" for law in ("aoc", "oic") for g in ("rigid", "one_flexible", "flexible")] + \
+                  ["internal_gain_rigid", "internal_gain_flexible"]:
+            tables[nm] = read_sweep(run_sweep(bundled_sweeps()[nm], Path(tmp) / nm, progress=False))
+    t_sw = time.perf_counter() - t_sw
     for g in ("rigid", "one_flexible", "flexible"):
-        with tempfile.TemporaryDirectory() as tmp:  # always recomputed: the report is never stale
-            df = read_sweep(run_sweep(bundled_sweeps()[f"gain_study_{g}"], Path(tmp) / g, progress=False))
+        df = tables[f"gain_study_{g}"]
         sweep_lines(df, "Kp", ["contact_force_steady", "phi_err_max", "internal_err_max_post_impact"], by="Kd",
                     path=figdir / f"sweep_{g}_kp.png")
         sweep_heatmap(df, "Kp", "Kd", "contact_force_peak", path=figdir / f"sweep_{g}_kp_kd_contact.png")
@@ -230,6 +237,72 @@ def main(argv=None) -> int:
                  f"{len(front)} members on the Pareto front of end-effector error, contact force and inner-force "
                  f"error. Figures: [metrics vs Kp](figures/sweep_{g}_kp.png), "
                  f"[Kp x Kd contact peak](figures/sweep_{g}_kp_kd_contact.png), [Pareto](figures/sweep_{g}_pareto.png).\n")
+
+    # stability maps: where each controller stops settling (issue 4)
+    from .plots import stability_class, stability_maps
+    L.append("\n## Stability maps\n")
+    n_members = sum(len(v) for v in tables.values())
+    L.append(f"The sweeps above and below ({n_members} members of 40 s at 1 ms) ran in {t_sw:.0f} s with the SIMD batch "
+             "engine. Each member is classed as *settled* (completed, and over its last 2 s the object's velocity "
+             "error stays under 0.01 m/s and its angular velocity error under 1 deg/s: the `stable` metric), *not "
+             "settled* (completed but still oscillating or chattering in saturation), *failed* (diverged or met a "
+             "singularity) or *refused* (gains outside a proven stability region, before running).\n")
+    maps = {}
+    for law in ("mic", "aoc", "oic"):
+        for g in ("rigid", "one_flexible", "flexible"):
+            maps[f"{law.upper()}, {g.replace('_', '-')}"] = tables[f"gain_study_{g}" if law == "mic" else f"gain_study_{law}_{g}"]
+    stability_maps(maps, "Kp", "Kd", fixed={"m_des": 10.0}, path=figdir / "stability_kp_kd.png")
+    L.append("![Kp x Kd stability maps, m_des = 10](figures/stability_kp_kd.png)\n")
+    L.append("| controller | " + " | ".join(f"{g} settled" for g in ("rigid", "one-flexible", "flexible")) + " |\n|---|---|---|---|\n")
+    counts = {}
+    for law in ("MIC", "AOC", "OIC"):
+        cells = []
+        for g in ("rigid", "one-flexible", "flexible"):
+            df = maps[f"{law}, {g}"]
+            df = df[np.isclose(df["m_des"], 10.0)] if "m_des" in df else df
+            c = stability_class(df)
+            counts[(law, g)] = (int((c == "settled").sum()), len(c))
+            cells.append(f"{counts[(law, g)][0]}/{len(c)}")
+        L.append(f"| {law} | " + " | ".join(cells) + " |\n")
+    mic_all = all(counts[("MIC", g)][0] == counts[("MIC", g)][1] for g in ("rigid", "one-flexible", "flexible"))
+    others_lose = all(counts[(law, "flexible")][0] < counts[(law, "flexible")][1] for law in ("AOC", "OIC"))
+    L.append(f"\nMIC settles at every (Kp, Kd) of the grid with every grasp set: {_v(mic_all)}. AOC and OIC stop "
+             f"settling with flexible grasps at high Kp and low Kd (the lower right of their maps): {_v(others_lose)}. "
+             "This is the paper's qualitative claim that MIC, which imposes the impedance on every end-effector, "
+             "tolerates compliant grasps where the object-level laws do not; the boundary is ours to report, the "
+             "paper gives none.\n")
+    L.append("\n| flexible grasps: settled members | " + " | ".join(f"m_des = {m:g}" for m in (10, 31.6, 100)) + " |\n|---|---|---|---|\n")
+    by_m = {}
+    for law in ("aoc", "oic"):
+        df = tables[f"gain_study_{law}_flexible"]
+        cells = []
+        for mv in sorted(df["m_des"].unique()):
+            c = stability_class(df[np.isclose(df["m_des"], mv)])
+            by_m[(law, mv)] = (c == "settled").mean()
+            cells.append(f"{int((c == 'settled').sum())}/{len(c)}")
+        L.append(f"| {law.upper()} | " + " | ".join(cells) + " |\n")
+    ms = sorted({m for _, m in by_m})
+    heavier = all(by_m[(law, ms[-1])] > by_m[(law, ms[0])] for law in ("aoc", "oic"))
+    L.append(f"\nThe paper (after its ref. [18]) says a larger desired mass cures OIC's instability with a flexible "
+             f"object: a larger m_des settles a larger share of the Kp x Kd grid for both object-level laws: "
+             f"{_v(heavier)}. At fixed Kp and Kd a larger m_des also lowers the damping ratio Kd / (2 sqrt(m_des Kp)), "
+             "so this grid does not isolate the effect [18] describes (a heavier target at the same damping ratio). "
+             "[All maps, m_des = 100](figures/stability_kp_kd_mdes100.png).\n")
+    stability_maps(maps, "Kp", "Kd", fixed={"m_des": 100.0}, path=figdir / "stability_kp_kd_mdes100.png")
+    fig = stability_maps({"internal loop, rigid grasps": tables["internal_gain_rigid"],
+                          "internal loop, flexible grasps": tables["internal_gain_flexible"]}, "Kt", "Kti", ncols=2)
+    kt = np.linspace(0.1, 1.0, 50)
+    fig.axes[0].plot(kt, 2 * (1 - kt) / 1e-3, "k--", lw=1)
+    fig.axes[0].set_ylim(5, 1e4)
+    fig.savefig(figdir / "stability_internal.png", dpi=90)
+    import matplotlib.pyplot as plt
+    plt.close(fig)
+    ri = stability_class(tables["internal_gain_rigid"])
+    L.append(f"\n![Internal-force loop gains](figures/stability_internal.png)\n\nInternal-force loop (P+I, Kt x Kti): "
+             f"with rigid grasps {int((ri == 'refused').sum())} of {len(ri)} gain pairs lie outside Kt < 1, "
+             f"Kti Tc < 2(1 - Kt) (dashed) and are refused; the {int((ri == 'settled').sum())} inside all settle. With "
+             f"flexible grasps {int((stability_class(tables['internal_gain_flexible']) == 'settled').sum())} of "
+             f"{len(tables['internal_gain_flexible'])} settle.\n")
 
     L.append("\n## All scenarios\n\n| scenario | completed | " + " | ".join(
         ("pos err max [mm]", "ee err max [mm]", "contact peak [N]", "inner err max [N]", "torque peak [N m]", "saturated [s]")) + " |\n|---|---|---|---|---|---|---|---|\n")

@@ -58,3 +58,26 @@ def test_bad_batch_parameters():
         coopdyn.rollout("mic_flexible", params={"Kp": [1.0, 2.0], "Kd": [1.0, 2.0, 3.0]})
     with pytest.raises(coopdyn.StateError, match="record"):
         coopdyn.rollout("mic_flexible", params={"Kp": 1.0}, record="some")
+
+
+def test_stability_flag_separates_a_limit_cycle_from_a_settled_run(three_arm):
+    """AOC with flexible grasps, Kp 3000 and Kd 6 (damping ratio 0.02 on a 120 N/m spring chain)
+    keeps moving at metres per second in saturation: not settled. MIC at the same gains settles.
+    A member refused before running has no flag (NaN); one that diverges has 0."""
+    from coopdyn.plots import stability_class, stability_maps
+    b = coopdyn.rollout("mic_flexible_contact", system=three_arm, params={"Kp": 3000.0, "Kd": 6.0},
+                        overrides={"controller": "aoc"})
+    m = coopdyn.rollout("mic_flexible_contact", system=three_arm, params={"Kp": 3000.0, "Kd": 6.0})
+    assert b.metrics.loc[0, "success"] and b.metrics.loc[0, "stable"] == 0.0
+    assert b.metrics.loc[0, "vel_err_steady_max"] > 0.5
+    assert m.metrics.loc[0, "stable"] == 1.0 and m.metrics.loc[0, "vel_err_steady_max"] < 1e-3
+    bad = coopdyn.rollout("mic_flexible", system=three_arm, params={"arm1.k": [1e9, 150.0]})
+    refused = coopdyn.rollout("mic_internal_closed", system=three_arm, params={"Kt": [0.5, 1.2]},
+                              overrides={"grasps": "RRR", "duration": 0.2})
+    assert bad.metrics["stable"].tolist() == [0.0, 1.0]
+    assert np.isnan(refused.metrics.loc[1, "stable"]) and "unstable" in refused.metrics.loc[1, "message"]
+    import pandas as pd
+    table = pd.concat([b.metrics, m.metrics, bad.metrics, refused.metrics], ignore_index=True)
+    assert stability_class(table).tolist() == ["not settled", "settled", "failed", "settled", "settled", "refused"]
+    fig = stability_maps({"all": table.assign(Kp=np.arange(6.0) + 1, Kd=1.0)}, "Kp", "Kd")
+    assert len(fig.axes[0].collections) == 4  # one scatter per class present
