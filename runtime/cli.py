@@ -125,7 +125,7 @@ def _cmd_build(a):
     from .system import load_system
     t0 = time.perf_counter()
     s = load_system(a.system, generated=a.generated)
-    s.build("all" if a.all else [s.mode()])
+    s.build("all" if a.all else [s.mode()], batch=a.batch)
     print(f"built kernels of {s.name} in {time.perf_counter() - t0:.1f} s")
     return 0
 
@@ -197,6 +197,7 @@ def main(argv=None) -> int:
     p = sub.add_parser("build", help="compile a system's kernels now (otherwise done on first use)")
     common(p)
     p.add_argument("--all", action="store_true", help="every grasp mode, not only the file's")
+    p.add_argument("--batch", action="store_true", help="also the SIMD batch loops (coopdyn.rollout, sweeps)")
     p.set_defaults(fn=_cmd_build)
 
     p = sub.add_parser("generate", help="generate kernels for your own system files (needs coopdyn[derive])")

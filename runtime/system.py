@@ -190,8 +190,9 @@ class System:
                         for k, v in ks.items()} | {"_lib": lib}
         return mk[mode]
 
-    def build(self, modes="all", threads=2) -> "System":
-        """Compile the kernels of `modes` ("all" or a list of mode strings) now, in parallel."""
+    def build(self, modes="all", threads=2, batch=False) -> "System":
+        """Compile the kernels of `modes` ("all" or a list of mode strings) now, in parallel;
+        batch=True also compiles their SIMD batch loops (coopdyn.rollout)."""
         modes = sorted(self.manifest["modes"]) if modes == "all" else list(modes)
         folder = self._shared["folder"]
         sources = [[folder / f for f in self.manifest["modes"][m]["sources"]] for m in modes]
@@ -199,6 +200,8 @@ class System:
         with ThreadPoolExecutor(max_workers=threads) as ex:
             list(ex.map(build._object, [Path(f) for f in shared]))  # common parts first, once
             list(ex.map(build.compile_source, sources))
+            if batch:
+                list(ex.map(lambda m: self.batch_function(m, self.manifest["controllers"][0]), modes))
         for m in modes:
             self._mode_kernels(m)
         return self
