@@ -95,9 +95,9 @@ def rollout(scenario, *, params: dict | None = None, initial=None, record="metri
 
     params: {name: scalar or (N,) array}. initial: None (the scenario's start) or (q0, qd0), each
     (nq,) or (N, nq) full coordinates (system.coordinate_names), made consistent per member.
-    record: "metrics" (no samples kept: memory per member does not grow with the duration; the
-    metrics are accumulated in the compiled loop at every step), "full" (every sample) or an int
-    k (every k-th step, metrics over those samples). threads: worker threads (default: the CPU
+    record: "metrics" (no samples kept: memory per member does not grow with the duration),
+    "full" (every step) or an int k (every k-th step). Whatever is recorded, the metrics are
+    accumulated in the compiled loop at every control period and the last step. threads: worker threads (default: the CPU
     count). overrides: scenario fields fixed for every member (as run_scenario's keywords, e.g.
     controller="aoc"); a member's own parameters win inside the gains/internal/obstacle tables.
     A member that is refused, diverges, hits a singularity or leaves the workspace is marked failed
@@ -119,7 +119,7 @@ def rollout(scenario, *, params: dict | None = None, initial=None, record="metri
                          f"internal {', '.join(INTERNAL_PARAMS + tdes_names)}, obstacle {', '.join(WALL_PARAMS)}, "
                          f"or a plant parameter ({', '.join(system.param_names[:4])}, ...)")
     if record == "metrics":
-        every, keep = 1, False
+        every, keep = None, False
     elif record == "full":
         every, keep = 1, True
     elif isinstance(record, int) and not isinstance(record, bool) and record >= 1:

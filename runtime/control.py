@@ -347,9 +347,10 @@ def run(system, controller: str = "mic", *, duration: float = 40.0, dt: float = 
     t_des (2n-3,) N, optionally t_des_after from t_switch s. path: L, A [m], t0, T [s] of the S path
     from the initial pose. obstacle: normal, point, contact_point (object frame), stiffness, damping;
     None = no wall. control_dt: controller period (multiple of dt, default dt); record_every:
-    record every k-th step (default: every control period). store=False keeps no samples at all:
-    the result then has only `metrics` (accumulated in the compiled loop over the samples that
-    record_every would have recorded) and memory does not grow with the duration.
+    record every k-th step (default: every control period). `metrics` are accumulated in the
+    compiled loop at every control period and the last step, whatever record_every is.
+    store=False keeps no samples at all: the result then has only `metrics`, and memory does not
+    grow with the duration.
     """
     plan = plan_run(system, controller, duration=duration, dt=dt, control_dt=control_dt, grasps=grasps,
                     gains=gains, internal=internal, path=path, obstacle=obstacle, initial=initial, wrench=wrench,

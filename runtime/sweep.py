@@ -12,9 +12,14 @@ batches, written incrementally and resumable.
     # n = 64
     # seed = 1
     # Kp = { low = 30.0, high = 3000.0, log = true }
+    # [series]                             # optional: decimated time series of every member
+    # every = 100                          # keep every 100th step
+    # signals = ["pose", "pose_des", "f_contact", "internal"]   # default: every signal
 
 Output folder: members.csv (one row per finished member, appended as they finish), sweep.json
-(the definition and its hash), members.parquet once complete. Rerun: finished members are not
+(the definition and its hash), members.parquet once complete, and with [series]
+series/member_<i>.npz (t and the chosen signals, time first; coopdyn.sweep.read_series) written
+before the member's row. Rerun: finished members are not
 recomputed; a complete sweep does nothing; a folder written by another sweep is refused.
 """
 from __future__ import annotations
@@ -36,7 +41,7 @@ from .scenario import load_scenario
 from .system import load_system
 
 MAX_MEMBERS = 10_000  # larger sweeps need confirm=True (--yes)
-TOP = ("name", "description", "scenario", "set", "grid", "list", "lhs", "chunk", "threads")
+TOP = ("name", "description", "scenario", "set", "grid", "list", "lhs", "chunk", "threads", "series")
 
 
 def _range(spec, where, problems, n_default=None):
@@ -98,6 +103,23 @@ def load_sweep(path) -> dict:
     scen = d.get("scenario")
     if isinstance(scen, str) and scen.endswith(".toml") and not Path(scen).is_absolute():
         scen = str(path.parent / scen)
+    series = d.get("series")
+    if series is not None:
+        from .control import RUN_SIGNALS
+        if not isinstance(series, dict) or [k for k in series if k not in ("every", "signals")]:
+            problems.append(f"field 'series': expected a table {{every, signals}}, found {series!r}")
+        else:
+            ev, sigs = series.get("every"), series.get("signals", list(RUN_SIGNALS))
+            if not (isinstance(ev, int) and not isinstance(ev, bool) and ev >= 1):
+                problems.append(f"field 'series.every': expected an integer >= 1 (steps), found {ev!r}")
+            known = list(RUN_SIGNALS) + ["saturation_time"]
+            if not (isinstance(sigs, list) and sigs and all(isinstance(x, str) for x in sigs)):
+                problems.append(f"field 'series.signals': expected a list of signal names, found {sigs!r}")
+            elif [x for x in sigs if x not in known]:
+                problems.append(f"field 'series.signals': unknown {[x for x in sigs if x not in known]} "
+                                f"(known: {', '.join(known)})")
+            else:
+                d["series"] = {"every": ev, "signals": sorted(set(sigs) | {"t"})}
     members = {}
     if len(kinds) == 1:
         kind, table = kinds[0], d[kinds[0]]
@@ -133,7 +155,8 @@ def load_sweep(path) -> dict:
                 bad_set = [k for k in d["set"] if k not in SCENARIO_FIELDS or k in ("name", "base", "system")]
                 if bad_set:
                     problems.append(f"field 'set': {bad_set} are not scenario fields that a sweep may fix")
-            allowed |= set(load_system(sc["system"]).param_names)
+            sys_ = load_system(sc["system"])
+            allowed |= set(sys_.param_names) | {f"t_des{j + 1}" for j in range(len(sys_.links))}
         except CoopdynError as e:
             problems.append(f"field 'scenario': {e}")
     bad = [k for k in members if k not in allowed]
@@ -151,17 +174,33 @@ def load_sweep(path) -> dict:
 
 def _hash(d: dict) -> str:
     sc = load_scenario(d["scenario"])
-    body = {"scenario": d["scenario"], "set": d.get("set"),
+    body = {"scenario": d["scenario"], "set": d.get("set"), "series": d.get("series"),
             "members": {k: np.asarray(v).tolist() for k, v in d["members"].items()},
             "scenario_text": Path(sc["_source"]).read_text(),
             "kernels": load_system(sc["system"]).inputs_hash}  # new code never resumes old results
     return hashlib.sha256(json.dumps(body, sort_keys=True).encode()).hexdigest()[:16]
 
 
-def _chunk_rows(scenario, params, threads, fixed=None):
-    """Run one chunk of members (a Dask task or a local call); returns the metrics rows."""
-    b = rollout(scenario, params=params, threads=threads, overrides=fixed)
-    return b.metrics.to_dict("records")
+def _chunk_rows(scenario, params, threads, fixed=None, series=None, system=None):
+    """Run one chunk of members (a Dask task or a local call); returns the metrics rows and, with
+    series = {every, signals}, each member's decimated signals (None for one refused)."""
+    b = rollout(scenario, params=params, threads=threads, overrides=fixed, system=system,
+                record=series["every"] if series else "metrics")
+    rows = b.metrics.to_dict("records")
+    if not series:
+        return rows, None
+    ser = [None if r is None else {k: np.asarray(r.signals[k]) for k in series["signals"]} for r in b.signals]
+    return rows, ser
+
+
+def read_series(out, member: int) -> dict:
+    """The decimated time series of one member of a sweep run with [series]: {name: array}, time first."""
+    p = Path(out) / "series" / f"member_{int(member):06d}.npz"
+    if not p.is_file():
+        raise CoopdynError(f"{p}: no series for member {member} (the sweep has no [series], or the member "
+                           f"was refused before running or has not run yet)")
+    with np.load(p) as z:
+        return {k: z[k] for k in z.files}
 
 
 def run_sweep(path, out=None, *, confirm=False, threads=None, progress=True, scheduler=None) -> Path:
@@ -216,6 +255,7 @@ def run_sweep(path, out=None, *, confirm=False, threads=None, progress=True, sch
     params_of = lambda idx: {k: d["members"][k][idx].tolist() for k in names}  # noqa: E731
     th = threads or d.get("threads")
     fixed = d.get("set") or None
+    series = d.get("series")
     if scheduler:
         try:
             from dask.distributed import Client, as_completed
@@ -225,21 +265,25 @@ def run_sweep(path, out=None, *, confirm=False, threads=None, progress=True, sch
             client = Client(scheduler, timeout=30)
         except (OSError, TimeoutError) as e:
             raise CoopdynError(f"cannot reach the Dask scheduler at {scheduler}: {e}") from None
-        futures = {client.submit(_chunk_rows, d["scenario"], params_of(idx), th, fixed, pure=False): idx
+        futures = {client.submit(_chunk_rows, d["scenario"], params_of(idx), th, fixed, series, pure=False): idx
                    for idx in chunks}
-        results = ((futures[fu], fu.result()) for fu in as_completed(futures))
+        results = ((futures[fu], *fu.result()) for fu in as_completed(futures))
     else:
-        results = ((idx, [dict(r) for r in rollout(d["scenario"], system=system, threads=th, overrides=fixed,
-                                                   params=params_of(idx)).metrics.to_dict("records")])
-                   for idx in chunks)
+        results = ((idx, *_chunk_rows(d["scenario"], params_of(idx), th, fixed, series, system)) for idx in chunks)
+    if series:
+        (out / "series").mkdir(exist_ok=True)
     written = 0
     try:
         with csv_p.open("a", newline="") as f:
             w = csv.writer(f)
             if new_file:
                 w.writerow(header)
-            for idx, rows in results:
-                for i, row in zip(idx, rows):
+            for idx, rows, ser in results:
+                for j, (i, row) in enumerate(zip(idx, rows)):
+                    if ser and ser[j] is not None:
+                        tmp = out / "series" / f".member_{i:06d}.tmp.npz"
+                        np.savez_compressed(tmp, **ser[j])
+                        tmp.replace(out / "series" / f"member_{i:06d}.npz")
                     w.writerow([i, *[repr(float(d["members"][k][i])) for k in names],
                                 *[repr(float(row[k])) for k in columns], bool(row["success"]), row["message"]])
                 f.flush()

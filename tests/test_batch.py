@@ -81,3 +81,27 @@ def test_stability_flag_separates_a_limit_cycle_from_a_settled_run(three_arm):
     assert stability_class(table).tolist() == ["not settled", "settled", "failed", "settled", "settled", "refused"]
     fig = stability_maps({"all": table.assign(Kp=np.arange(6.0) + 1, Kd=1.0)}, "Kp", "Kd")
     assert len(fig.axes[0].collections) == 4  # one scatter per class present
+
+
+def test_metrics_do_not_depend_on_what_is_recorded(three_arm):
+    """Metrics accumulate at every control period whatever record_every is: recording every 10th
+    step, every step or nothing gives the same numbers bit for bit; with a 2 ms controller on a
+    1 ms plant they equal the NumPy definition on a record of every control period."""
+    from coopdyn.metrics import run_metrics
+    kw = dict(system=three_arm, duration=6.0)
+    a = coopdyn.run_scenario("mic_flexible_contact", record_every=1, **kw)
+    b = coopdyn.run_scenario("mic_flexible_contact", record_every=10, **kw)
+    c = coopdyn.run_scenario("mic_flexible_contact", store=False, **kw)
+    assert len(b) == 601 and len(a) == 6001
+    same = lambda x, y: x.keys() == y.keys() and all(  # noqa: E731
+        np.array_equal(x[k], y[k], equal_nan=True) for k in x)
+    assert same(a.metrics, b.metrics) and same(a.metrics, c.metrics)
+    d = coopdyn.run_scenario("mic_flexible_contact", control_dt=2e-3, record_every=2, **kw)
+    e = coopdyn.run_scenario("mic_flexible_contact", control_dt=2e-3, record_every=5, **kw)
+    assert same(d.metrics, e.metrics) and not same(a.metrics, d.metrics)
+    ref = run_metrics(d)
+    for k, v in d.metrics.items():
+        assert (np.isnan(v) and np.isnan(ref[k])) or v == pytest.approx(ref[k], rel=1e-10, abs=1e-13), k
+    batch = coopdyn.rollout("mic_flexible_contact", system=three_arm, params={"Kp": [3000.0, 300.0]},
+                            record=10, overrides={"duration": 6.0, "control_dt": 2e-3})
+    assert all(batch.metrics.loc[0, k] == v or np.isnan(v) for k, v in d.metrics.items())

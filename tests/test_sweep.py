@@ -128,3 +128,26 @@ def test_sweep_set_fixes_scenario_fields_for_every_member(tmp_path, three_arm):
     assert not np.allclose(df["internal_err_max"], mic["internal_err_max"])  # the override took effect
     with pytest.raises(coopdyn.SpecError, match="field 'set'"):
         load_sweep(_write(tmp_path, GRID.replace('scenario = "mic_flexible"', 'scenario = "mic_flexible"\nset = { base = "x" }'), "bad.toml"))
+
+
+def test_sweep_writes_decimated_series_beside_the_table(tmp_path, three_arm):
+    """[series] keeps every k-th step of the chosen signals per member, equal to the single run's
+    record at that rate; the metrics in the table are the full-rate ones (as without series)."""
+    from coopdyn.sweep import read_series
+    text = GRID.replace('scenario = "mic_flexible"', 'scenario = "mic_flexible"\nset = { duration = 2.0 }') + \
+        '[series]\nevery = 250\nsignals = ["pose", "f_grasp"]\n'
+    out = run_sweep(_write(tmp_path, text), tmp_path / "o", progress=False)
+    table = read_sweep(out)
+    s = read_series(out, 4)
+    assert sorted(s) == ["f_grasp", "pose", "t"] and s["t"].tolist() == [0.0, 0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0]
+    one = coopdyn.run_scenario("mic_flexible", system=three_arm, duration=2.0, record_every=250,
+                               gains={"Kp": table.loc[4, "Kp"], "m_des": table.loc[4, "m_des"]})
+    assert np.array_equal(s["pose"], one.pose) and np.array_equal(s["f_grasp"], one.f_grasp)
+    plain = read_sweep(run_sweep(_write(tmp_path, text.split("[series]")[0], "plain.toml"), tmp_path / "p",
+                                 progress=False))
+    cols = [c for c in table.columns if c not in ("message",)]
+    assert table[cols].equals(plain[cols])
+    with pytest.raises(coopdyn.SpecError, match="series.signals"):
+        load_sweep(_write(tmp_path, text.replace('"f_grasp"', '"f_grip"'), "bad.toml"))
+    with pytest.raises(coopdyn.CoopdynError, match="no series"):
+        read_series(tmp_path / "p", 0)

@@ -28,7 +28,7 @@ CASADI_SYMBOL_EXPORT int @PRE@_@LAW@_batch(
     cdv P[NP], CP[NCP], PP[NPP], WP[NWP], WX[3], tv, dtv = cd_splat(dt);
     casadi_real sat[2 * NA][W], t_ctrl = dt * (casadi_real)n_sub, rowbuf[NREC];
     long long mem[W], r[W], k = 0, any_meas = 0;
-    int active[W], n_active = 0, l, i;
+    int active[W], n_active = 0, l, i, rec_now, met_now;
     @PRE@_acc acc[W];
     for (l = 0; l < W; ++l) {
       long long m = m0 + l < n_mem ? m0 + l : n_mem - 1;  /* the last block's spare lanes repeat a member */
@@ -99,13 +99,15 @@ CASADI_SYMBOL_EXPORT int @PRE@_@LAW@_batch(
         }
         if (!n_active) break;
       }
-      if (k % every == 0 || k == n_steps) {
+      rec_now = k % every == 0 || k == n_steps;
+      met_now = metrics && (k % n_sub == 0 || k == n_steps);
+      if (rec_now || met_now) {
         { const cdv* a[6] = {y, qref, tau, WX, P, WP}; cdv* o[1] = {row}; @PRE@_crecord_v(a, o); }
         for (l = 0; l < W; ++l) {
           long long m = mem[l];
           casadi_real *rw, *rw0;
           if (!active[l]) continue;
-          rw = rw0 = rec ? rec + (m * rec_rows + r[l]) * NREC : rowbuf;
+          rw = rw0 = rec && rec_now ? rec + (m * rec_rows + r[l]) * NREC : rowbuf;
           for (i = 0; i < NPLANT; ++i) *rw++ = row[i][l];
           for (i = 0; i < 3; ++i) *rw++ = pose_des[i][l];
           for (i = 0; i < 3; ++i) *rw++ = path_v[i][l];
@@ -116,9 +118,11 @@ CASADI_SYMBOL_EXPORT int @PRE@_@LAW@_batch(
           for (i = 0; i < 2 * NA; ++i) *rw++ = tau_cmd[i][l];
           for (i = 0; i < 2 * NA; ++i) *rw++ = tau[i][l];
           for (i = 0; i < 2 * NA; ++i) *rw++ = sat[i][l];
-          if (rec) rec_t[m * rec_rows + r[l]] = t;
-          ++r[l];
-          if (metrics) @PRE@_acc_row(&acc[l], rw0, t, mpar + 4 * m);
+          if (rec_now) {
+            if (rec) rec_t[m * rec_rows + r[l]] = t;
+            ++r[l];
+          }
+          if (met_now) @PRE@_acc_row(&acc[l], rw0, t, mpar + 4 * m);
         }
       }
       if (k == n_steps) {

@@ -10,8 +10,9 @@
  * Every `every` steps (and at the last) one record row of @NREC@ values goes to rec + r * @NREC@
  * (layout: manifest "record_layout") and the time to rec_t[r].
  * sat_time (2n): seconds each joint spent saturated. info as in @PRE@_simulate.
- * metrics (NULL or @NMET@ values, manifest "metric_names"): summary metrics accumulated over the
- * recorded samples (docs: coopdyn.metrics), mpar = (settle, tail, t_end, t_inflection) in s.
+ * metrics (NULL or @NMET@ values, manifest "metric_names"): summary metrics accumulated at every
+ * control sample and the last step, whatever `every` is (docs: coopdyn.metrics), mpar = (settle,
+ * tail, t_end, t_inflection) in s.
  * rec NULL: nothing is stored per sample (metrics only; memory independent of the duration).
  * ------------------------------------------------------------------------------------------- */
 CASADI_SYMBOL_EXPORT int @PRE@_@LAW@_run(
@@ -26,7 +27,7 @@ CASADI_SYMBOL_EXPORT int @PRE@_@LAW@_run(
   casadi_real sat[2 * NA], wall_f[2], wall_w[3], wall_p[2], wall_d, f_meas[2 * NA];
   casadi_real t_int[NL], t_cmd[NL], t_des[NL], t_meas[NL], t_err[NL], F_cmd[2 * NA], pose_des[3];
   casadi_real ee_des[2 * NA], path_x[3], path_v[3], path_a[3], dt_v = dt, t_ctrl = dt * (casadi_real)n_sub;
-  int any_sat = 0;
+  int any_sat = 0, rec_now, met_now;
   casadi_real w[@WORK_W@];
   casadi_int iw[@WORK_IW@ + 1];
   const casadi_real* arg[@WORK_ARG@];
@@ -78,8 +79,10 @@ CASADI_SYMBOL_EXPORT int @PRE@_@LAW@_run(
       /* tension integral: conditional integration (no wind-up while any joint is saturated) */
       if (measure_forces && !any_sat) for (i = 0; i < NL; ++i) t_int[i] += t_err[i] * t_ctrl;
     }
-    if (k % every == 0 || k == n_steps) {
-      casadi_real* row = rec ? rec + r * NREC : rowbuf;
+    rec_now = k % every == 0 || k == n_steps;
+    met_now = metrics && (k % n_sub == 0 || k == n_steps);
+    if (rec_now || met_now) {
+      casadi_real* row = rec && rec_now ? rec + r * NREC : rowbuf;
       casadi_real* row0 = row;
       arg[0] = y; arg[1] = qref; arg[2] = tau; arg[3] = w_ext; arg[4] = p; arg[5] = wp;
       out[0] = row;
@@ -94,9 +97,11 @@ CASADI_SYMBOL_EXPORT int @PRE@_@LAW@_run(
       for (i = 0; i < 2 * NA; ++i) *row++ = tau_cmd[i];
       for (i = 0; i < 2 * NA; ++i) *row++ = tau[i];
       for (i = 0; i < 2 * NA; ++i) *row++ = sat[i];
-      if (rec) rec_t[r] = t;
-      ++r;
-      if (metrics) @PRE@_acc_row(&acc, row0, t, mpar);
+      if (rec_now) {
+        if (rec) rec_t[r] = t;
+        ++r;
+      }
+      if (met_now) @PRE@_acc_row(&acc, row0, t, mpar);
     }
     if (k == n_steps) break;
     for (i = 0; i < 2 * NA; ++i) if (sat[i] > 0) sat_time[i] += dt;

@@ -1,5 +1,5 @@
 /* coopdyn generated file: DO NOT EDIT. SIMD batch loops of system 'three_arm', grasps FRF.
- * inputs hash f94282159499564b; `make generate` rebuilds it from derive/ and the system file. */
+ * inputs hash d27bde471ee8d3e7; `make generate` rebuilds it from derive/ and the system file. */
 /* Lane (SIMD) versions of the kernels, printed by derive/simd.py from the same CasADi functions as
  * the scalar file; compiled with the host's vector instructions (coopdyn.build.SIMD_FLAGS). */
 #define CD_VECTOR
@@ -9815,7 +9815,7 @@ CASADI_SYMBOL_EXPORT int three_arm_FRF_mic_batch(
     cdv P[NP], CP[NCP], PP[NPP], WP[NWP], WX[3], tv, dtv = cd_splat(dt);
     casadi_real sat[2 * NA][W], t_ctrl = dt * (casadi_real)n_sub, rowbuf[NREC];
     long long mem[W], r[W], k = 0, any_meas = 0;
-    int active[W], n_active = 0, l, i;
+    int active[W], n_active = 0, l, i, rec_now, met_now;
     three_arm_FRF_acc acc[W];
     for (l = 0; l < W; ++l) {
       long long m = m0 + l < n_mem ? m0 + l : n_mem - 1;  /* the last block's spare lanes repeat a member */
@@ -9886,13 +9886,15 @@ CASADI_SYMBOL_EXPORT int three_arm_FRF_mic_batch(
         }
         if (!n_active) break;
       }
-      if (k % every == 0 || k == n_steps) {
+      rec_now = k % every == 0 || k == n_steps;
+      met_now = metrics && (k % n_sub == 0 || k == n_steps);
+      if (rec_now || met_now) {
         { const cdv* a[6] = {y, qref, tau, WX, P, WP}; cdv* o[1] = {row}; three_arm_FRF_crecord_v(a, o); }
         for (l = 0; l < W; ++l) {
           long long m = mem[l];
           casadi_real *rw, *rw0;
           if (!active[l]) continue;
-          rw = rw0 = rec ? rec + (m * rec_rows + r[l]) * NREC : rowbuf;
+          rw = rw0 = rec && rec_now ? rec + (m * rec_rows + r[l]) * NREC : rowbuf;
           for (i = 0; i < NPLANT; ++i) *rw++ = row[i][l];
           for (i = 0; i < 3; ++i) *rw++ = pose_des[i][l];
           for (i = 0; i < 3; ++i) *rw++ = path_v[i][l];
@@ -9903,9 +9905,11 @@ CASADI_SYMBOL_EXPORT int three_arm_FRF_mic_batch(
           for (i = 0; i < 2 * NA; ++i) *rw++ = tau_cmd[i][l];
           for (i = 0; i < 2 * NA; ++i) *rw++ = tau[i][l];
           for (i = 0; i < 2 * NA; ++i) *rw++ = sat[i][l];
-          if (rec) rec_t[m * rec_rows + r[l]] = t;
-          ++r[l];
-          if (metrics) three_arm_FRF_acc_row(&acc[l], rw0, t, mpar + 4 * m);
+          if (rec_now) {
+            if (rec) rec_t[m * rec_rows + r[l]] = t;
+            ++r[l];
+          }
+          if (met_now) three_arm_FRF_acc_row(&acc[l], rw0, t, mpar + 4 * m);
         }
       }
       if (k == n_steps) {
@@ -9964,7 +9968,7 @@ CASADI_SYMBOL_EXPORT int three_arm_FRF_aoc_batch(
     cdv P[NP], CP[NCP], PP[NPP], WP[NWP], WX[3], tv, dtv = cd_splat(dt);
     casadi_real sat[2 * NA][W], t_ctrl = dt * (casadi_real)n_sub, rowbuf[NREC];
     long long mem[W], r[W], k = 0, any_meas = 0;
-    int active[W], n_active = 0, l, i;
+    int active[W], n_active = 0, l, i, rec_now, met_now;
     three_arm_FRF_acc acc[W];
     for (l = 0; l < W; ++l) {
       long long m = m0 + l < n_mem ? m0 + l : n_mem - 1;  /* the last block's spare lanes repeat a member */
@@ -10035,13 +10039,15 @@ CASADI_SYMBOL_EXPORT int three_arm_FRF_aoc_batch(
         }
         if (!n_active) break;
       }
-      if (k % every == 0 || k == n_steps) {
+      rec_now = k % every == 0 || k == n_steps;
+      met_now = metrics && (k % n_sub == 0 || k == n_steps);
+      if (rec_now || met_now) {
         { const cdv* a[6] = {y, qref, tau, WX, P, WP}; cdv* o[1] = {row}; three_arm_FRF_crecord_v(a, o); }
         for (l = 0; l < W; ++l) {
           long long m = mem[l];
           casadi_real *rw, *rw0;
           if (!active[l]) continue;
-          rw = rw0 = rec ? rec + (m * rec_rows + r[l]) * NREC : rowbuf;
+          rw = rw0 = rec && rec_now ? rec + (m * rec_rows + r[l]) * NREC : rowbuf;
           for (i = 0; i < NPLANT; ++i) *rw++ = row[i][l];
           for (i = 0; i < 3; ++i) *rw++ = pose_des[i][l];
           for (i = 0; i < 3; ++i) *rw++ = path_v[i][l];
@@ -10052,9 +10058,11 @@ CASADI_SYMBOL_EXPORT int three_arm_FRF_aoc_batch(
           for (i = 0; i < 2 * NA; ++i) *rw++ = tau_cmd[i][l];
           for (i = 0; i < 2 * NA; ++i) *rw++ = tau[i][l];
           for (i = 0; i < 2 * NA; ++i) *rw++ = sat[i][l];
-          if (rec) rec_t[m * rec_rows + r[l]] = t;
-          ++r[l];
-          if (metrics) three_arm_FRF_acc_row(&acc[l], rw0, t, mpar + 4 * m);
+          if (rec_now) {
+            if (rec) rec_t[m * rec_rows + r[l]] = t;
+            ++r[l];
+          }
+          if (met_now) three_arm_FRF_acc_row(&acc[l], rw0, t, mpar + 4 * m);
         }
       }
       if (k == n_steps) {
@@ -10113,7 +10121,7 @@ CASADI_SYMBOL_EXPORT int three_arm_FRF_oic_batch(
     cdv P[NP], CP[NCP], PP[NPP], WP[NWP], WX[3], tv, dtv = cd_splat(dt);
     casadi_real sat[2 * NA][W], t_ctrl = dt * (casadi_real)n_sub, rowbuf[NREC];
     long long mem[W], r[W], k = 0, any_meas = 0;
-    int active[W], n_active = 0, l, i;
+    int active[W], n_active = 0, l, i, rec_now, met_now;
     three_arm_FRF_acc acc[W];
     for (l = 0; l < W; ++l) {
       long long m = m0 + l < n_mem ? m0 + l : n_mem - 1;  /* the last block's spare lanes repeat a member */
@@ -10184,13 +10192,15 @@ CASADI_SYMBOL_EXPORT int three_arm_FRF_oic_batch(
         }
         if (!n_active) break;
       }
-      if (k % every == 0 || k == n_steps) {
+      rec_now = k % every == 0 || k == n_steps;
+      met_now = metrics && (k % n_sub == 0 || k == n_steps);
+      if (rec_now || met_now) {
         { const cdv* a[6] = {y, qref, tau, WX, P, WP}; cdv* o[1] = {row}; three_arm_FRF_crecord_v(a, o); }
         for (l = 0; l < W; ++l) {
           long long m = mem[l];
           casadi_real *rw, *rw0;
           if (!active[l]) continue;
-          rw = rw0 = rec ? rec + (m * rec_rows + r[l]) * NREC : rowbuf;
+          rw = rw0 = rec && rec_now ? rec + (m * rec_rows + r[l]) * NREC : rowbuf;
           for (i = 0; i < NPLANT; ++i) *rw++ = row[i][l];
           for (i = 0; i < 3; ++i) *rw++ = pose_des[i][l];
           for (i = 0; i < 3; ++i) *rw++ = path_v[i][l];
@@ -10201,9 +10211,11 @@ CASADI_SYMBOL_EXPORT int three_arm_FRF_oic_batch(
           for (i = 0; i < 2 * NA; ++i) *rw++ = tau_cmd[i][l];
           for (i = 0; i < 2 * NA; ++i) *rw++ = tau[i][l];
           for (i = 0; i < 2 * NA; ++i) *rw++ = sat[i][l];
-          if (rec) rec_t[m * rec_rows + r[l]] = t;
-          ++r[l];
-          if (metrics) three_arm_FRF_acc_row(&acc[l], rw0, t, mpar + 4 * m);
+          if (rec_now) {
+            if (rec) rec_t[m * rec_rows + r[l]] = t;
+            ++r[l];
+          }
+          if (met_now) three_arm_FRF_acc_row(&acc[l], rw0, t, mpar + 4 * m);
         }
       }
       if (k == n_steps) {
