@@ -167,3 +167,31 @@ def test_per_member_initial_states_and_many_lanes(three_arm):
                         overrides={"duration": 0.5})
     assert r.metrics["success"].tolist() == [True, False]
     assert "rigid grasp constraints" in r.metrics.loc[1, "message"]
+
+
+@pytest.mark.parametrize("flags", [("-DCD_LANES=2",), ("-DCD_LANES=4", "-march=native")],
+                         ids=["2-lanes-sse2", "4-lanes-native"])
+def test_other_lane_widths_give_the_same_members(monkeypatch, flags):
+    """The batch file is width-agnostic: built for 2 lanes with the x86-64 baseline (SSE2) or 4
+    lanes with the host's instructions, every member still equals its single run bit for bit."""
+    monkeypatch.setattr(build, "SIMD_FLAGS", build.CFLAGS + ("-fno-math-errno",) + flags)
+    system = coopdyn.load_system("three_arm")
+    system._shared.pop("batch", None)
+    try:
+        _check_widths(system, flags)
+    finally:
+        system._shared.pop("batch", None)  # later tests get the default build again
+
+
+def _check_widths(system, flags):
+    params = {"Kp": [30.0, 3000.0, 300.0], "arm1.k": [200.0, 1e9, 150.0]}
+    b = coopdyn.rollout("mic_flexible_contact", system=system, params=params, record=50,
+                        overrides={"duration": 8.0})
+    assert system.batch_function("FFF", "mic")[1] == int(flags[0].split("=")[1])
+    s = coopdyn.rollout("mic_flexible_contact", system=system, params=params, record=50, engine="scalar",
+                        overrides={"duration": 8.0})
+    assert b.metrics["success"].tolist() == [True, False, True]
+    for mine, one in zip(b.signals, s.signals):
+        for name, v in one.signals.items():
+            assert _same(mine.signals[name], v), name
+    assert b.metrics.equals(s.metrics)
