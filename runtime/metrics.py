@@ -26,7 +26,7 @@ METRICS = {
     "constraint_residual_max": "m, max rigid-grasp residual",
     "vel_err_steady_max": "m/s, max |object velocity error| (desired - real) over the last 2 s",
     "omega_err_steady_max": "deg/s, max |object angular velocity error| over the last 2 s",
-    "energy_max": "J, max total mechanical energy (arms, object, grasp springs, wall)",
+    "energy_max": "J, max total mechanical energy (kinetic, gravity and grasp springs; the wall is outside it)",
     "energy_final": "J, total mechanical energy at the last sample",
 }
 PER_ARM = {

@@ -105,3 +105,12 @@ def test_metrics_do_not_depend_on_what_is_recorded(three_arm):
     batch = coopdyn.rollout("mic_flexible_contact", system=three_arm, params={"Kp": [3000.0, 300.0]},
                             record=10, overrides={"duration": 6.0, "control_dt": 2e-3})
     assert all(batch.metrics.loc[0, k] == v or np.isnan(v) for k, v in d.metrics.items())
+
+
+def test_every_metric_is_documented():
+    from pathlib import Path
+    import re
+    from coopdyn.metrics import metric_names
+    doc = (Path(__file__).resolve().parent.parent / "docs" / "batch.md").read_text()
+    for name in metric_names(4):
+        assert f"`{re.sub(r'arm[0-9]+$', 'arm<i>', name)}`" in doc, name
