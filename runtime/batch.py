@@ -4,6 +4,7 @@ parameters and initial state, in compiled code.
     batch = coopdyn.rollout("mic_flexible_contact", params={"Kp": [30.0, 300.0, 3000.0]})
     batch.metrics            # pandas DataFrame: one row per member, its parameters and metrics
     batch.signals            # with record="full" or an int k: one RunResult per member
+    batch.signal("pose")     # the same stacked batch first: (N, T, 3), NaN after a member stopped
 
 Engines: "simd" (default) steps CD_LANES members at once in SIMD lanes (structure-of-arrays
 kernels printed by derive/simd.py; 8 lanes with AVX-512, else 4) and spreads lane blocks over
@@ -50,6 +51,32 @@ class Batch:
 
     def __len__(self):
         return len(self.metrics)
+
+    def signal(self, name: str) -> np.ndarray:
+        """One recorded signal of every member, batch first: (N, T, ...) where a single run's is
+        (T, ...), T the longest record. Samples after a member stopped, and every sample of a member
+        refused before running, are NaN. Needs record="full" or an int k."""
+        if self.signals is None:
+            raise StateError("batch.signal: nothing was recorded; roll out with record='full' or an integer k")
+        ran = [r for r in self.signals if r is not None]
+        if not ran:
+            raise StateError("batch.signal: every member was refused before running")
+        if name not in ran[0].signals:
+            raise StateError(f"batch.signal: no signal '{name}'; signals: {', '.join(ran[0].signals)}")
+        shape = np.asarray(ran[0].signals[name]).shape
+        if name == "saturation_time":  # per run, not per sample: (N, 2n)
+            t, out = None, np.full((len(self.signals),) + shape, np.nan)
+        else:
+            t = max(len(r) for r in ran)
+            out = np.full((len(self.signals), t) + shape[1:], np.nan)
+        for i, r in enumerate(self.signals):
+            if r is not None:
+                v = np.asarray(r.signals[name], dtype=float)
+                if t is None:
+                    out[i] = v
+                else:
+                    out[i, :len(v)] = v
+        return out
 
 
 def _members(params: dict, n_initial: int) -> tuple[int, dict]:

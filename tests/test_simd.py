@@ -195,3 +195,18 @@ def _check_widths(system, flags):
         for name, v in one.signals.items():
             assert _same(mine.signals[name], v), name
     assert b.metrics.equals(s.metrics)
+
+
+def test_stacked_signals_are_batch_first_and_padded(three_arm):
+    b = coopdyn.rollout("mic_flexible_contact", system=three_arm, record=100,
+                        params={"arm1.k": [200.0, 1e9, 150.0]}, overrides={"duration": 8.0})
+    pose = b.signal("pose")
+    assert pose.shape == (3, 81, 3)
+    assert np.array_equal(pose[0], b.signals[0].pose) and np.array_equal(pose[2], b.signals[2].pose)
+    n1 = len(b.signals[1])
+    assert n1 < 81 and np.array_equal(pose[1, :n1], b.signals[1].pose) and np.isnan(pose[1, n1:]).all()
+    assert b.signal("f_grasp").shape == (3, 81, 3, 2) and b.signal("saturation_time").shape == (3, 6)
+    with pytest.raises(coopdyn.StateError, match="no signal"):
+        b.signal("posture")
+    with pytest.raises(coopdyn.StateError, match="nothing was recorded"):
+        coopdyn.rollout("mic_flexible", system=three_arm, params={"Kp": 1.0}, overrides={"duration": 0.1}).signal("pose")
