@@ -289,6 +289,28 @@ def main(argv=None) -> int:
              "so this grid does not isolate the effect [18] describes (a heavier target at the same damping ratio). "
              "[All maps, m_des = 100](figures/stability_kp_kd_mdes100.png).\n")
     stability_maps(maps, "Kp", "Kd", fixed={"m_des": 100.0}, path=figdir / "stability_kp_kd_mdes100.png")
+    # the same question at equal damping ratio: Kd = 2 zeta sqrt(m_des Kp)
+    from .batch import rollout
+    kp, zetas, mds = np.geomspace(30.0, 3000.0, 8), np.array([0.05, 0.1, 0.2, 0.5]), (10.0, 31.6, 100.0)
+    K, Z = np.meshgrid(kp, zetas, indexing="ij")
+    L.append("\n| flexible grasps, Kp 30..3000 x zeta (0.05, 0.1, 0.2, 0.5): settled | "
+             + " | ".join(f"m_des = {m:g}" for m in mds) + " |\n|---|---|---|---|\n")
+    frac = {}
+    for law in ("aoc", "oic"):
+        cells = []
+        for mv in mds:
+            b = rollout("mic_flexible_contact", params={"Kp": K.ravel(), "Kd": (2 * Z * np.sqrt(mv * K)).ravel(),
+                                                        "m_des": mv}, overrides={"controller": law})
+            c = stability_class(b.metrics)
+            frac[(law, mv)] = int((c == "settled").sum())
+            cells.append(f"{frac[(law, mv)]}/{len(c)}")
+        L.append(f"| {law.upper()} | " + " | ".join(cells) + " |\n")
+    mono = all(frac[(law, mds[0])] <= frac[(law, mds[1])] <= frac[(law, mds[2])] and frac[(law, mds[0])] < frac[(law, mds[2])]
+               for law in ("aoc", "oic"))
+    L.append(f"\nAt equal damping ratio (Kd = 2 zeta sqrt(m_des Kp)) a heavier target settles more members for both "
+             f"object-level laws: {_v(mono)}, but the gain is {min(frac[(law, mds[2])] - frac[(law, mds[0])] for law in ('aoc', 'oic'))}"
+             f" to {max(frac[(law, mds[2])] - frac[(law, mds[0])] for law in ('aoc', 'oic'))} members of 32: with these "
+             "120 N/m grasp springs the stiffness Kp, not the target mass, decides where the object-level laws stop settling.\n")
     fig = stability_maps({"internal loop, rigid grasps": tables["internal_gain_rigid"],
                           "internal loop, flexible grasps": tables["internal_gain_flexible"]}, "Kt", "Kti", ncols=2)
     kt = np.linspace(0.1, 1.0, 50)
