@@ -30,8 +30,9 @@ def patch_scalar(code: str) -> str:
     body = re.sub(r"\bcos\(", "cd_cos(", body)
     for fn in ("fmax", "fmin"):
         old = f"return {fn}(x, y);"
-        if body.count(old) > 1:
-            raise RuntimeError(f"unexpected CasADi output: several '{old}'")
+        if f"casadi_real casadi_{fn}(" in body and body.count(old) != 1:  # the lanes would use cd_v{fn}
+            raise RuntimeError(f"unexpected CasADi output: casadi_{fn} does not 'return {fn}(x, y);' once "
+                               f"(derive/simd.py must learn the new form)")
         body = body.replace(old, f"return cd_{fn}(x, y);")
     head, sep, tail = body.partition("#include <math.h>\n")
     if not sep:

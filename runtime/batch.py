@@ -25,7 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .control import execute, finish, plan_run, record_rows
+from .control import RUN_FINALS, execute, finish, plan_run, record_rows
 from .errors import CoopdynError, SimulationError, StateError
 from .metrics import metric_names, stability
 from .scenario import load_scenario, scenario_args
@@ -64,7 +64,7 @@ class Batch:
         if name not in ran[0].signals:
             raise StateError(f"batch.signal: no signal '{name}'; signals: {', '.join(ran[0].signals)}")
         shape = np.asarray(ran[0].signals[name]).shape
-        if name == "saturation_time":  # per run, not per sample: (N, 2n)
+        if name in RUN_FINALS:  # per run, not per sample: (N, ...)
             t, out = None, np.full((len(self.signals),) + shape, np.nan)
         else:
             t = max(len(r) for r in ran)
@@ -193,6 +193,13 @@ def rollout(scenario, *, params: dict | None = None, initial=None, record="metri
 
     todo = [i for i in range(n) if plans[i] is not None]
     columns = metric_names(system.n_arms)
+    if keep and todo:
+        need = sum(record_rows(plans[i]) for i in todo) * (sum(sz for _, sz in system.manifest["record_layout"]) + 1) * 8
+        if need > MAX_RECORD_BYTES:
+            raise StateError(f"record: keeping every {plans[todo[0]].record_every}-th step of {len(todo)} members "
+                             f"needs {need / 2**30:.1f} GiB (limit coopdyn.batch.MAX_RECORD_BYTES = "
+                             f"{MAX_RECORD_BYTES / 2**30:.0f} GiB); record every k-th step with a larger k, "
+                             f"or record='metrics'")
     results = [None] * n
     if todo:
         plans[todo[0]].system.kernels(plans[todo[0]].mode)  # compile once, before the threads
@@ -233,10 +240,6 @@ def _run_group(plans, members, keep, threads, rows, results):
     man = system.manifest
     n_met, n_rec_row = len(man["metric_names"]), sum(sz for _, sz in man["record_layout"])
     rows_per = record_rows(p0) if keep else 1
-    if keep and m * rows_per * n_rec_row * 8 > MAX_RECORD_BYTES:
-        raise StateError(f"record: keeping every {p0.record_every}-th sample of {m} members needs "
-                         f"{m * rows_per * n_rec_row * 8 / 2**30:.1f} GiB (limit {MAX_RECORD_BYTES / 2**30:.0f}); "
-                         f"record every k-th step with a larger k, or record='metrics'")
     stack = lambda get: np.ascontiguousarray(np.stack([np.asarray(get(p), dtype=float) for p in plans]))  # noqa: E731
     y0, qref, cp, pp = stack(lambda p: p.y0), stack(lambda p: p.qref), stack(lambda p: p.cp), stack(lambda p: p.pp)
     wp, w, mpar = stack(lambda p: p.wp), stack(lambda p: p.w), stack(lambda p: p.mpar)
@@ -267,7 +270,7 @@ def _run_group(plans, members, keep, threads, rows, results):
     for j, (i, p) in enumerate(zip(members, plans)):
         if keep or info[j, 1]:
             r = finish(p, rec_t[j] if keep else None, rec[j] if keep else None, info[j], sat_time[j], metrics[j],
-                       raise_on_failure=False)
+                       y_final[j], raise_on_failure=False)
             results[i] = r if keep else None
             rows[i] = {**r.metrics, "success": r.success, "message": r.message}
         else:

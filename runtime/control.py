@@ -95,6 +95,11 @@ RUN_SIGNALS = {
     "saturated": "(T, 2n) 1 where the command exceeded the limit", "energy": "(T,) J",
     "constraint_residual": "(T,) m",
 }
+# Per run, not per sample (no time axis): also in RunResult.signals.
+RUN_FINALS = {
+    "saturation_time": "(2n,) s each joint spent saturated",
+    "y_final": "(2 nz,) the minimal state (z, zdot) where the run stopped (its end, or the last good step)",
+}
 
 
 def _num(d, key, where, default=None, positive=False, nonneg=False):
@@ -378,30 +383,33 @@ def execute(plan: RunPlan, *, store: bool = True, raise_on_failure: bool = True)
       ctypes.c_longlong(plan.measure), rec_t.ctypes.data_as(_dp), rec.ctypes.data_as(_dp) if store else None,
       sat_time.ctypes.data_as(_dp), y_final.ctypes.data_as(_dp), info.ctypes.data_as(_lp),
       plan.mpar.ctypes.data_as(_dp), metrics_out.ctypes.data_as(_dp))
-    return finish(plan, rec_t if store else None, rec if store else None, info, sat_time, metrics_out,
+    return finish(plan, rec_t if store else None, rec if store else None, info, sat_time, metrics_out, y_final,
                   raise_on_failure=raise_on_failure)
 
 
-def finish(plan: RunPlan, rec_t, rec, info, sat_time, metrics, *, raise_on_failure: bool = True) -> RunResult:
+def finish(plan: RunPlan, rec_t, rec, info, sat_time, metrics, y_final, *,
+           raise_on_failure: bool = True) -> RunResult:
     """The RunResult of a finished compiled run: rec_t (R,) and rec (R, NREC) as the loop wrote
-    them (None when nothing was stored), info (4,), sat_time (2n,), metrics (NMET,)."""
+    them (None when nothing was stored; the signals are views into them, so give each run its
+    own), info (4,), sat_time (2n,), metrics (NMET,), y_final (2 nz,)."""
     system, n = plan.system, plan.system.n_arms
     layout = [(nm, sz) for nm, sz in system.manifest["record_layout"]]
     r, status, arm, k = (int(v) for v in info)
     if rec is None:
         r, rec, rec_t = 0, np.zeros((0, sum(sz for _, sz in layout))), np.zeros(0)
-    sig = {"t": rec_t[:r].copy()}
+    sig = {"t": rec_t[:r]}
     off = 0
     shapes = {"ee_pos": (n, 2), "ee_pos_des": (n, 2), "f_grasp": (n, 2)}
     for nm, sz in layout:
-        block = rec[:r, off:off + sz]
+        block = rec[:r, off:off + sz]  # views: no second copy of the record
         off += sz
-        sig[nm] = block.reshape((r,) + shapes[nm]) if nm in shapes else (block[:, 0] if sz == 1 else block.copy())
+        sig[nm] = block.reshape((r,) + shapes[nm]) if nm in shapes else (block[:, 0] if sz == 1 else block)
     sig["pose"] = sig["q"][:, -3:]
     sat_time = np.array(sat_time, dtype=float)
     res = RunResult(sig, attrs={**plan.attrs, "saturation_time": sat_time.tolist(),
                                 "signal_shapes": {nm: list(v.shape[1:]) for nm, v in sig.items()}})
     res.signals["saturation_time"] = sat_time
+    res.signals["y_final"] = np.array(y_final, dtype=float)
     res.metrics.update(dict(zip(system.manifest["metric_names"], np.asarray(metrics, dtype=float).tolist())))
     res.metrics["stable"] = stability(res.metrics, status == 0)
     if status:

@@ -105,14 +105,14 @@ def load_sweep(path) -> dict:
         scen = str(path.parent / scen)
     series = d.get("series")
     if series is not None:
-        from .control import RUN_SIGNALS
+        from .control import RUN_FINALS, RUN_SIGNALS
         if not isinstance(series, dict) or [k for k in series if k not in ("every", "signals")]:
             problems.append(f"field 'series': expected a table {{every, signals}}, found {series!r}")
         else:
             ev, sigs = series.get("every"), series.get("signals", list(RUN_SIGNALS))
             if not (isinstance(ev, int) and not isinstance(ev, bool) and ev >= 1):
                 problems.append(f"field 'series.every': expected an integer >= 1 (steps), found {ev!r}")
-            known = list(RUN_SIGNALS) + ["saturation_time"]
+            known = list(RUN_SIGNALS) + list(RUN_FINALS)
             if not (isinstance(sigs, list) and sigs and all(isinstance(x, str) for x in sigs)):
                 problems.append(f"field 'series.signals': expected a list of signal names, found {sigs!r}")
             elif [x for x in sigs if x not in known]:

@@ -104,7 +104,7 @@ def test_metrics_do_not_depend_on_what_is_recorded(three_arm):
         assert (np.isnan(v) and np.isnan(ref[k])) or v == pytest.approx(ref[k], rel=1e-10, abs=1e-13), k
     batch = coopdyn.rollout("mic_flexible_contact", system=three_arm, params={"Kp": [3000.0, 300.0]},
                             record=10, overrides={"duration": 6.0, "control_dt": 2e-3})
-    assert all(batch.metrics.loc[0, k] == v or np.isnan(v) for k, v in d.metrics.items())
+    assert same(batch.metrics.loc[0, list(d.metrics)].to_dict(), d.metrics)
 
 
 def test_every_metric_is_documented():

@@ -61,7 +61,13 @@ def test_math_helpers_are_accurate_and_lanes_equal_scalar_bit_for_bit(tmp_path):
                         np.exp(rng.uniform(-700, 14, 100_000)) * rng.choice([-1, 1], 100_000), special * 8])
     n = len(x) - len(x) % 8
     x = np.ascontiguousarray(x[:n])
-    y = np.ascontiguousarray(rng.permutation(x))
+    y = rng.permutation(x)
+    # fmax/fmin: ties, signed zeros, NaN on either side and infinities, in every lane position
+    pairs = [(0.0, -0.0), (-0.0, 0.0), (1.0, 1.0), (np.nan, 1.0), (1.0, np.nan), (np.nan, np.nan),
+             (-np.inf, np.inf), (np.inf, -np.inf), (-0.0, -0.0), (2.0, 3.0)]
+    for j, (a, b) in enumerate(pairs * 8):
+        x[j], y[j] = a, b
+    y = np.ascontiguousarray(y)
     out_s, out_v = np.zeros((n, 4)), np.zeros((n, 4))
     P = lambda a: a.ctypes.data_as(ctypes.c_void_p)  # noqa: E731
     scal.scal(P(x), P(y), P(out_s), ctypes.c_long(n))
@@ -109,6 +115,8 @@ def _check_members(batch, singles):
     ("mic_flexible_contact", {"Kp": [30.0, 3000.0, 300.0, 1000.0, 100.0], "arm1.k": [200.0, 200.0, 1e9, 150.0, 200.0]}),
     # rigid grasps, contact and torque saturation
     ("mic_rigid_contact", {"Kd": [60.0, 600.0, 300.0], "m_obj": [1.0, 1.2, 0.8]}),
+    # rigid grasps dragged into arm 3's elbow singularity by absurd gravity at different steps
+    ("mic_rigid_contact", {"gravity_y": [0.0, -100.0, -400.0, -2000.0, -9.81]}),
     # closed internal-force loop (grasp forces measured), per-member gains of that loop
     ("mic_internal_closed", {"Kt": [0.5, 2.0, 4.0], "Kti": [20.0, 5.0, 0.0]}),
     ("aoc_flexible_contact", {"Kp": [300.0, 3000.0], "wall_K": [2e4, 1e5]}),
@@ -137,6 +145,9 @@ def test_batch_members_equal_single_runs_bit_for_bit(three_arm, scenario, params
         singles.append(run(three_arm.with_params(plant) if plant else three_arm, raise_on_failure=False, **mkw))
     if scenario == "mic_flexible_contact":
         assert [r.success for r in singles] == [True, True, False, True, True]
+    if "gravity_y" in params:
+        assert [r.success for r in singles] == [True, False, False, False, True]
+        assert all("(arm 3)" in r.message for r in singles[1:4])
     _check_members(b, singles)
     lean = coopdyn.rollout(scenario, system=three_arm, params=params, record="metrics", threads=1)
     scalar = coopdyn.rollout(scenario, system=three_arm, params=params, record="metrics", engine="scalar")
@@ -210,3 +221,65 @@ def test_stacked_signals_are_batch_first_and_padded(three_arm):
         b.signal("posture")
     with pytest.raises(coopdyn.StateError, match="nothing was recorded"):
         coopdyn.rollout("mic_flexible", system=three_arm, params={"Kp": 1.0}, overrides={"duration": 0.1}).signal("pose")
+
+
+def test_heterogeneous_plans_in_one_batch_call(three_arm):
+    """Members whose every per-member input differs (external wrench, path timing and so the metric
+    windows, open vs closed tension loop, an infinite gain that makes the first command NaN) in one
+    C batch call: each equals its single run, so no member reads another's row."""
+    from coopdyn.batch import _run_group
+    from coopdyn.control import execute, plan_run
+    system, kw = scenario_args("mic_flexible_contact", system=three_arm, record_every=20, duration=4.0)
+    kw_closed = dict(kw, internal={"mode": "closed", "Kt": 1.0, "Kti": 10.0})
+    kw_open = dict(kw, internal={"mode": "open"})
+    plans = [plan_run(three_arm, **kw_closed, wrench=(1.0, 0.0, 0.0)),
+             plan_run(three_arm, **{**kw_open, "path": {**kw["path"], "T": 3.0}}, wrench=(0.0, -2.0, 0.1)),
+             plan_run(three_arm, **{**kw_closed, "path": {**kw["path"], "t0": 1.0}}, wrench=(0.0, 0.0, 0.0)),
+             plan_run(three_arm, **kw_open, wrench=(-1.0, 1.0, 0.0))]
+    plans[3].cp = plans[3].cp.copy()
+    plans[3].cp[three_arm.manifest["ctrl_param_names"].index("Kp")] = np.inf
+    assert [p.measure for p in plans] == [1, 0, 1, 0] and len({p.mpar[3] for p in plans}) == 3
+    singles = [execute(p, raise_on_failure=False) for p in plans]
+    assert [r.success for r in singles] == [True, True, True, False] and "NaN" in singles[3].message
+    rows, results = [None] * 4, [None] * 4
+    _run_group(plans, list(range(4)), True, 2, rows, results)
+    for mine, one in zip(results, singles):
+        assert mine.message == one.message
+        for name, v in one.signals.items():
+            assert _same(mine.signals[name], v), name
+        for k, v in one.metrics.items():
+            assert _same(mine.metrics[k], v), k
+    # rigid grasps: a start whose grasp points are out of the arms' reach stops at the first state
+    # check (status 3, naming the arm), next to a member that runs
+    system, kw = scenario_args("mic_rigid_contact", system=three_arm, record_every=20, duration=1.0)
+    plans = [plan_run(three_arm, **kw) for _ in range(3)]
+    for p, dx in zip(plans[1:], (3.0, -0.6)):
+        p.y0 = p.y0.copy()
+        p.y0[0] += dx
+    singles = [execute(p, raise_on_failure=False) for p in plans]
+    assert singles[0].success and all("left the reach" in r.message and "(arm " in r.message for r in singles[1:]), [r.message for r in singles]
+    rows, results = [None] * 3, [None] * 3
+    _run_group(plans, [0, 1, 2], True, 1, rows, results)
+    for mine, one in zip(results, singles):
+        assert mine.message == one.message
+        for name, v in one.signals.items():
+            assert _same(mine.signals[name], v), name
+
+
+def test_two_arm_system_batches(two_arm):
+    """The other bundled system (two dissimilar arms, one virtual link): batches of every law with
+    rigid and flexible grasps equal their single runs."""
+    for grasps in ("FF", "RF"):
+        for law in ("mic", "aoc", "oic"):
+            over = {"controller": law, "grasps": grasps, "duration": 3.0, "path": {"L": 0.0, "A": 0.0},
+                    "obstacle": {"enabled": False},
+                    "internal": {"mode": "closed", "Kt": 0.5, "Kti": 5.0, "t_des": [-5.0]}}
+            params = {"Kp": [300.0, 3000.0, 30.0], "m_obj": [1.0, 2.0, 0.5]}
+            b = coopdyn.rollout("mic_flexible", system=two_arm, params=params, record=25, overrides=over)
+            s = coopdyn.rollout("mic_flexible", system=two_arm, params=params, record=25, overrides=over,
+                                engine="scalar")
+            assert b.metrics["success"].all(), b.metrics["message"].tolist()
+            assert b.metrics.equals(s.metrics)
+            for mine, one in zip(b.signals, s.signals):
+                for name, v in one.signals.items():
+                    assert _same(mine.signals[name], v), (grasps, law, name)

@@ -10,9 +10,13 @@
  * ------------------------------------------------------------------------------------------- */
 #ifndef CD_MATH_H
 #define CD_MATH_H
+#include <float.h>
 #include <math.h>
 #include <stdint.h>
 #include <string.h>
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD != 0
+#error "coopdyn's kernels need double arithmetic evaluated in double (SSE2), not in x87 extended precision"
+#endif
 
 #define CD_TRIG_MAX 1.0e5
 #define CD_2_PI 6.36619772367581382433e-01

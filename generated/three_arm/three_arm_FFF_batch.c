@@ -1,5 +1,5 @@
 /* coopdyn generated file: DO NOT EDIT. SIMD batch loops of system 'three_arm', grasps FFF.
- * inputs hash d27bde471ee8d3e7; `make generate` rebuilds it from derive/ and the system file. */
+ * inputs hash 4e61d1f299196870; `make generate` rebuilds it from derive/ and the system file. */
 /* Lane (SIMD) versions of the kernels, printed by derive/simd.py from the same CasADi functions as
  * the scalar file; compiled with the host's vector instructions (coopdyn.build.SIMD_FLAGS). */
 #define CD_VECTOR
@@ -16,9 +16,13 @@
  * ------------------------------------------------------------------------------------------- */
 #ifndef CD_MATH_H
 #define CD_MATH_H
+#include <float.h>
 #include <math.h>
 #include <stdint.h>
 #include <string.h>
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD != 0
+#error "coopdyn's kernels need double arithmetic evaluated in double (SSE2), not in x87 extended precision"
+#endif
 
 #define CD_TRIG_MAX 1.0e5
 #define CD_2_PI 6.36619772367581382433e-01
