@@ -43,7 +43,8 @@ _lp = ctypes.POINTER(ctypes.c_longlong)
 @dataclass
 class Batch:
     """Result of `rollout`: `metrics` (DataFrame, one row per member: parameters, the metrics of
-    coopdyn.metrics.metric_names(n_arms), success, message), `signals` (list of RunResult per
+    coopdyn.metrics.metric_names(n_arms), stopped_at (s, NaN unless the run failed), success,
+    message), `signals` (list of RunResult per
     member, when recorded; None for a member refused before running)."""
     metrics: object
     signals: list | None
@@ -212,7 +213,8 @@ def rollout(scenario, *, params: dict | None = None, initial=None, record="metri
         with ThreadPoolExecutor(max_workers=threads) as ex:
             for i, r in zip(todo, ex.map(one, todo)):
                 results[i] = r
-                rows[i] = {**r.metrics, "success": r.success, "message": r.message}
+                rows[i] = {**r.metrics, "success": r.success, "message": r.message,
+                           "stopped_at": r.attrs.get("stopped_at", float("nan"))}
     else:
         groups = {}
         for i in todo:
@@ -221,7 +223,8 @@ def rollout(scenario, *, params: dict | None = None, initial=None, record="metri
                               []).append(i)
         for members in groups.values():
             _run_group([plans[i] for i in members], members, keep, threads, rows, results)
-    rows = [{**{k: row.get(k, float("nan")) for k in columns}, "success": row["success"], "message": row["message"]}
+    rows = [{**{k: row.get(k, float("nan")) for k in columns}, "stopped_at": row.get("stopped_at", float("nan")),
+             "success": row["success"], "message": row["message"]}
             for row in rows]
 
     import pandas as pd
@@ -272,7 +275,8 @@ def _run_group(plans, members, keep, threads, rows, results):
             r = finish(p, rec_t[j] if keep else None, rec[j] if keep else None, info[j], sat_time[j], metrics[j],
                        y_final[j], raise_on_failure=False)
             results[i] = r if keep else None
-            rows[i] = {**r.metrics, "success": r.success, "message": r.message}
+            rows[i] = {**r.metrics, "success": r.success, "message": r.message,
+                       "stopped_at": r.attrs.get("stopped_at", float("nan"))}
         else:
             met = dict(zip(names, metrics[j].tolist()))
             met["stable"] = stability(met, True)

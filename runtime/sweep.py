@@ -221,7 +221,7 @@ def run_sweep(path, out=None, *, confirm=False, threads=None, progress=True, sch
     names = list(d["members"])
     system = load_system(load_scenario(d["scenario"])["system"])
     columns = metric_names(system.n_arms)
-    header = ["member", *names, *columns, "success", "message"]
+    header = ["member", *names, *columns, "stopped_at", "success", "message"]
     done = set()
     if meta_p.exists():
         try:
@@ -285,7 +285,8 @@ def run_sweep(path, out=None, *, confirm=False, threads=None, progress=True, sch
                         np.savez_compressed(tmp, **ser[j])
                         tmp.replace(out / "series" / f"member_{i:06d}.npz")
                     w.writerow([i, *[repr(float(d["members"][k][i])) for k in names],
-                                *[repr(float(row[k])) for k in columns], bool(row["success"]), row["message"]])
+                                *[repr(float(row[k])) for k in columns + ["stopped_at"]], bool(row["success"]),
+                                row["message"]])
                 f.flush()
                 written += len(idx)
                 if progress:

@@ -49,6 +49,8 @@ def test_failing_member_is_marked_and_the_others_go_on(three_arm):
     ok = b.metrics["success"].tolist()
     assert ok == [True, False, True]
     assert "stopped at t =" in b.metrics.loc[1, "message"]
+    assert 0 < b.metrics.loc[1, "stopped_at"] < 10.0 and np.isnan(b.metrics.loc[[0, 2], "stopped_at"]).all()
+    assert f"t = {b.metrics.loc[1, 'stopped_at']:.6g} s" in b.metrics.loc[1, "message"]
 
 
 def test_bad_batch_parameters():
