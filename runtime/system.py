@@ -200,8 +200,12 @@ class System:
         with ThreadPoolExecutor(max_workers=threads) as ex:
             list(ex.map(build._object, [Path(f) for f in shared]))  # common parts first, once
             list(ex.map(build.compile_source, sources))
-            if batch:
-                list(ex.map(lambda m: self.batch_function(m, self.manifest["controllers"][0]), modes))
+            if batch:  # compiled in parallel (load_library would serialise them), loaded below
+                bsrc = [[folder / f for f in self.manifest["modes"][m]["batch"]["sources"]] for m in modes]
+                list(ex.map(lambda src: build.compile_source(src, build.SIMD_FLAGS), bsrc))
+        if batch:
+            for m in modes:
+                self.batch_function(m, self.manifest["controllers"][0])
         for m in modes:
             self._mode_kernels(m)
         return self
