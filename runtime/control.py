@@ -342,7 +342,7 @@ def run(system, controller: str = "mic", *, duration: float = 40.0, dt: float = 
         grasps=None, gains: dict | None = None, internal: dict | None = None, path: dict | None = None,
         obstacle: dict | None = None, initial=None, wrench=(0.0, 0.0, 0.0), record_every: int | None = None,
         sing_tol: float = 1e-3, raise_on_failure: bool = True, attrs: dict | None = None,
-        store: bool = True) -> RunResult:
+        store: bool = True, metrics: bool = True) -> RunResult:
     """Closed-loop run in compiled code; see RUN_SIGNALS for what is recorded.
 
     controller: "mic", "aoc" or "oic". gains: m_des, Kp, Kd (translational; those not given keep the
@@ -355,16 +355,17 @@ def run(system, controller: str = "mic", *, duration: float = 40.0, dt: float = 
     record every k-th step (default: every control period). `metrics` are accumulated in the
     compiled loop at every control period and the last step, whatever record_every is.
     store=False keeps no samples at all: the result then has only `metrics`, and memory does not
-    grow with the duration.
+    grow with the duration. metrics=False skips them (result.metrics is empty): the loop then
+    builds record rows only at recorded steps, which is faster when recording sparsely.
     """
     plan = plan_run(system, controller, duration=duration, dt=dt, control_dt=control_dt, grasps=grasps,
                     gains=gains, internal=internal, path=path, obstacle=obstacle, initial=initial, wrench=wrench,
                     record_every=record_every, sing_tol=sing_tol, attrs=attrs)
-    return execute(plan, store=store, raise_on_failure=raise_on_failure)
+    return execute(plan, store=store, raise_on_failure=raise_on_failure, metrics=metrics)
 
 
-def execute(plan: RunPlan, *, store: bool = True, raise_on_failure: bool = True) -> RunResult:
-    """Run a RunPlan with the scalar compiled loop."""
+def execute(plan: RunPlan, *, store: bool = True, raise_on_failure: bool = True, metrics: bool = True) -> RunResult:
+    """Run a RunPlan with the scalar compiled loop (metrics=False: no metrics, see run)."""
     system, n = plan.system, plan.system.n_arms
     nrec_row = sum(sz for _, sz in system.manifest["record_layout"])
     n_rec = record_rows(plan) if store else 1
@@ -382,16 +383,16 @@ def execute(plan: RunPlan, *, store: bool = True, raise_on_failure: bool = True)
       ctypes.c_longlong(plan.n_sub), ctypes.c_longlong(plan.record_every), ctypes.c_double(plan.sing_tol),
       ctypes.c_longlong(plan.measure), rec_t.ctypes.data_as(_dp), rec.ctypes.data_as(_dp) if store else None,
       sat_time.ctypes.data_as(_dp), y_final.ctypes.data_as(_dp), info.ctypes.data_as(_lp),
-      plan.mpar.ctypes.data_as(_dp), metrics_out.ctypes.data_as(_dp))
-    return finish(plan, rec_t if store else None, rec if store else None, info, sat_time, metrics_out, y_final,
-                  raise_on_failure=raise_on_failure)
+      plan.mpar.ctypes.data_as(_dp), metrics_out.ctypes.data_as(_dp) if metrics else None)
+    return finish(plan, rec_t if store else None, rec if store else None, info, sat_time,
+                  metrics_out if metrics else None, y_final, raise_on_failure=raise_on_failure)
 
 
 def finish(plan: RunPlan, rec_t, rec, info, sat_time, metrics, y_final, *,
            raise_on_failure: bool = True) -> RunResult:
     """The RunResult of a finished compiled run: rec_t (R,) and rec (R, NREC) as the loop wrote
     them (None when nothing was stored; the signals are views into them, so give each run its
-    own), info (4,), sat_time (2n,), metrics (NMET,), y_final (2 nz,)."""
+    own), info (4,), sat_time (2n,), metrics (NMET,) or None, y_final (2 nz,)."""
     system, n = plan.system, plan.system.n_arms
     layout = [(nm, sz) for nm, sz in system.manifest["record_layout"]]
     r, status, arm, k = (int(v) for v in info)
@@ -410,8 +411,9 @@ def finish(plan: RunPlan, rec_t, rec, info, sat_time, metrics, y_final, *,
                                 "signal_shapes": {nm: list(v.shape[1:]) for nm, v in sig.items()}})
     res.signals["saturation_time"] = sat_time
     res.signals["y_final"] = np.array(y_final, dtype=float)
-    res.metrics.update(dict(zip(system.manifest["metric_names"], np.asarray(metrics, dtype=float).tolist())))
-    res.metrics["stable"] = stability(res.metrics, status == 0)
+    if metrics is not None:
+        res.metrics.update(dict(zip(system.manifest["metric_names"], np.asarray(metrics, dtype=float).tolist())))
+        res.metrics["stable"] = stability(res.metrics, status == 0)
     if status:
         where = f" (arm {arm + 1})" if arm >= 0 else ""
         res.success = False

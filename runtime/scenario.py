@@ -156,9 +156,10 @@ def scenario_args(name_or_path, *, system=None, record_every=None, **overrides):
                "description": sc.get("description", ""), "notes": sc.get("notes", "")})
 
 
-def run_scenario(name_or_path, *, system=None, record_every=None, raise_on_failure=True, store=True, **overrides):
+def run_scenario(name_or_path, *, system=None, record_every=None, raise_on_failure=True, store=True, metrics=True,
+                 **overrides):
     """Run a scenario (bundled name or path). Keyword overrides replace top-level fields or merge
     into its tables (gains, internal, path, obstacle). system: a loaded System to reuse (its
     parameters are used), or a system file/name overriding the scenario's. Returns a RunResult."""
     system, kw = scenario_args(name_or_path, system=system, record_every=record_every, **overrides)
-    return run(system, raise_on_failure=raise_on_failure, store=store, **kw)
+    return run(system, raise_on_failure=raise_on_failure, store=store, metrics=metrics, **kw)

@@ -116,3 +116,12 @@ def test_every_metric_is_documented():
     doc = (Path(__file__).resolve().parent.parent / "docs" / "batch.md").read_text()
     for name in metric_names(4):
         assert f"`{re.sub(r'arm[0-9]+$', 'arm<i>', name)}`" in doc, name
+
+
+def test_runs_without_metrics_are_the_same_runs(three_arm):
+    """metrics=False only skips the accumulators: the trajectory is bit for bit the same."""
+    a = coopdyn.run_scenario("mic_rigid_contact", system=three_arm, record_every=500, duration=5.0)
+    b = coopdyn.run_scenario("mic_rigid_contact", system=three_arm, record_every=500, duration=5.0, metrics=False)
+    assert b.metrics == {} and len(a.metrics) > 20
+    for name, v in a.signals.items():
+        assert np.array_equal(v, b.signals[name]), name

@@ -128,12 +128,14 @@ def test_rk4_step_in_loop(benchmark, system, state, mode, record_every):
 CONTROLLED = ["mic_flexible_contact", "mic_rigid_contact", "aoc_flexible_contact", "oic_flexible_contact"]
 
 
-@pytest.mark.parametrize("record_every", [1, N_STEPS], ids=["record_all", "record_2"])
+@pytest.mark.parametrize("record_every, metrics", [(1, True), (N_STEPS, True), (N_STEPS, False)],
+                         ids=["record_all", "record_2", "record_2_no_metrics"])
 @pytest.mark.parametrize("scenario", CONTROLLED)
-def test_controlled_run(benchmark, system, scenario, record_every):
+def test_controlled_run(benchmark, system, scenario, record_every, metrics):
     """A bundled 40 s scenario through coopdyn.run_scenario: the compiled closed loop (controller at
     1 kHz, penalty wall, saturation, RK4) plus the Python-side setup (scenario file, parameter
-    checks, check_path: see test_run_setup_overhead) and unpacking of the recorded rows."""
+    checks, check_path: see test_run_setup_overhead) and unpacking of the recorded rows. Metrics
+    accumulate at every control period (a record row per step) unless metrics=False."""
     sc = coopdyn.load_scenario(scenario)
     controller, mode = sc["controller"], system.mode(sc.get("grasps"))
     duration, dt = float(sc["duration"]), float(sc.get("dt", 1e-3))
@@ -141,7 +143,8 @@ def test_controlled_run(benchmark, system, scenario, record_every):
     assert n_steps == N_STEPS  # the per-step number below divides by 40000 steps
 
     def run(every):
-        return coopdyn.run_scenario(scenario, system=system, record_every=every, raise_on_failure=False)
+        return coopdyn.run_scenario(scenario, system=system, record_every=every, raise_on_failure=False,
+                                    metrics=metrics)
 
     res = benchmark(run, record_every)
     assert res.success, res.message
