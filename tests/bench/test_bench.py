@@ -265,14 +265,22 @@ def test_batch_rollout(benchmark, system, threads, engine, members):
         benchmark.extra_info["lanes"] = system.batch_function("FFF", "mic")[1]
 
 
+# Peak RSS from /proc/self/status VmHWM: this process's own high-water mark (ru_maxrss would start
+# at the forking parent's size, since it survives execve).
 PEAK_SCRIPT = """
 import resource, sys, time, coopdyn
 from coopdyn.sweep import run_sweep
+def hwm():
+    try:
+        with open("/proc/self/status") as f:
+            return next(int(l.split()[1]) for l in f if l.startswith("VmHWM:"))
+    except (OSError, StopIteration):
+        return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
 s = coopdyn.load_system(); s.batch_function("FFF", "mic")
-base = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+base = hwm()
 t = time.perf_counter()
 run_sweep(sys.argv[1], sys.argv[2], confirm=True, progress=False, threads=2)
-print(base, resource.getrusage(resource.RUSAGE_SELF).ru_maxrss, time.perf_counter() - t)
+print(base, hwm(), time.perf_counter() - t)
 """
 
 
