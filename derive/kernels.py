@@ -290,7 +290,7 @@ METRIC_NAMES = ("pos_err_max", "pos_err_rms", "phi_err_max", "y_err_steady", "ph
                 "internal_err_rms", "internal_err_peak_time", "internal_err_max_post_impact",
                 "err_max_inflection", "grasp_force_peak", "torque_peak", "saturation_time_max",
                 "constraint_residual_max", "vel_err_steady_max", "omega_err_steady_max", "energy_max",
-                "energy_final")
+                "energy_final", "phi_err_rms")
 
 
 def metric_names(n):

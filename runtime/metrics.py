@@ -28,6 +28,7 @@ METRICS = {
     "omega_err_steady_max": "deg/s, max |object angular velocity error| over the last 2 s",
     "energy_max": "J, max total mechanical energy (kinetic, gravity and grasp springs; the wall is outside it)",
     "energy_final": "J, total mechanical energy at the last sample",
+    "phi_err_rms": "deg, RMS object orientation error",
 }
 PER_ARM = {
     "torque_peak_arm{i}": "N m, peak |applied torque| of arm i's joints",
@@ -97,6 +98,7 @@ def run_metrics(r, settle: float = 2.0, tail: float = 2.0) -> dict:
         "err_max_inflection": float(pe[near].max()) if near.any() else float("nan"),
         "pos_err_max": float(pe.max()), "pos_err_rms": float(np.sqrt(np.mean(pe ** 2))),
         "phi_err_max": float(np.degrees(np.abs(e[:, 2]).max())),
+        "phi_err_rms": float(np.degrees(np.sqrt(np.mean(e[:, 2] ** 2)))),
         "y_err_steady": float(e[late, 1].mean()), "phi_err_steady": float(np.degrees(e[late, 2].mean())),
         "ee_err_max": float(ee.max()), "ee_err_rms": float(np.sqrt(np.mean(ee ** 2))),
         "contact_force_peak": float(fc.max()), "contact_force_steady": float(fc[late].mean()),

@@ -47,7 +47,7 @@ static long long @PRE@_blame_divergence(const casadi_real* s2, long long* bad)
  * record rows of a controlled run; mpar = (settle, tail, t_end, t_inflection) in s. */
 typedef struct {
   casadi_real pe_max, pe_sq, phi_max, y_late, phi_late, ee_max, ee_sq, fc_max, fc_late, t_on;
-  casadi_real ie_max, ie_sq, ie_t, ieq_max, infl, fg_max, tau_max, res_max, v_late, w_late, e_max, e_last;
+  casadi_real ie_max, ie_sq, ie_t, ieq_max, infl, fg_max, tau_max, res_max, v_late, w_late, e_max, e_last, phi_sq;
   casadi_real tau_arm[@NA@];
   long long n, late, after, ieq_n, infl_n;
 } @PRE@_acc;
@@ -73,6 +73,7 @@ static void @PRE@_acc_row(@PRE@_acc* a, const casadi_real* row0, casadi_real t, 
   if (pe > a->pe_max) a->pe_max = pe;
   a->pe_sq += pe * pe;
   if (fabs(ephi) > a->phi_max) a->phi_max = fabs(ephi);
+  a->phi_sq += ephi * ephi;
   if (fc > a->fc_max) a->fc_max = fc;
   if (late) {
     casadi_real dvx = vel_des[0] - mqd[NQ - 3], dvy = vel_des[1] - mqd[NQ - 2], dv = sqrt(dvx * dvx + dvy * dvy);
@@ -125,9 +126,9 @@ static void @PRE@_acc_finish(const @PRE@_acc* a, const casadi_real* sat_time, ca
   metrics[12] = a->ie_t; metrics[13] = a->ieq_max; metrics[14] = a->infl_n ? a->infl : NAN; metrics[15] = a->fg_max;
   metrics[16] = a->tau_max; metrics[17] = st; metrics[18] = a->res_max;
   metrics[19] = a->late ? a->v_late : NAN; metrics[20] = a->late ? deg * a->w_late : NAN;
-  metrics[21] = a->n ? a->e_max : NAN; metrics[22] = a->e_last;
+  metrics[21] = a->n ? a->e_max : NAN; metrics[22] = a->e_last; metrics[23] = a->n ? deg * sqrt(a->phi_sq / a->n) : NAN;
   for (i = 0; i < NA; ++i) {
-    metrics[23 + i] = a->tau_arm[i];
-    metrics[23 + NA + i] = sat_time[2 * i] > sat_time[2 * i + 1] ? sat_time[2 * i] : sat_time[2 * i + 1];
+    metrics[24 + i] = a->tau_arm[i];
+    metrics[24 + NA + i] = sat_time[2 * i] > sat_time[2 * i + 1] ? sat_time[2 * i] : sat_time[2 * i + 1];
   }
 }

@@ -1,5 +1,5 @@
 /* coopdyn generated file: DO NOT EDIT. SIMD batch loops of system 'three_arm', grasps FFR.
- * inputs hash 4e61d1f299196870; `make generate` rebuilds it from derive/ and the system file. */
+ * inputs hash d94a3ab4e84696b6; `make generate` rebuilds it from derive/ and the system file. */
 /* Lane (SIMD) versions of the kernels, printed by derive/simd.py from the same CasADi functions as
  * the scalar file; compiled with the host's vector instructions (coopdyn.build.SIMD_FLAGS). */
 #define CD_VECTOR
@@ -9705,7 +9705,7 @@ static long long three_arm_FFR_blame_divergence(const casadi_real* s2, long long
  * record rows of a controlled run; mpar = (settle, tail, t_end, t_inflection) in s. */
 typedef struct {
   casadi_real pe_max, pe_sq, phi_max, y_late, phi_late, ee_max, ee_sq, fc_max, fc_late, t_on;
-  casadi_real ie_max, ie_sq, ie_t, ieq_max, infl, fg_max, tau_max, res_max, v_late, w_late, e_max, e_last;
+  casadi_real ie_max, ie_sq, ie_t, ieq_max, infl, fg_max, tau_max, res_max, v_late, w_late, e_max, e_last, phi_sq;
   casadi_real tau_arm[3];
   long long n, late, after, ieq_n, infl_n;
 } three_arm_FFR_acc;
@@ -9731,6 +9731,7 @@ static void three_arm_FFR_acc_row(three_arm_FFR_acc* a, const casadi_real* row0,
   if (pe > a->pe_max) a->pe_max = pe;
   a->pe_sq += pe * pe;
   if (fabs(ephi) > a->phi_max) a->phi_max = fabs(ephi);
+  a->phi_sq += ephi * ephi;
   if (fc > a->fc_max) a->fc_max = fc;
   if (late) {
     casadi_real dvx = vel_des[0] - mqd[NQ - 3], dvy = vel_des[1] - mqd[NQ - 2], dv = sqrt(dvx * dvx + dvy * dvy);
@@ -9783,10 +9784,10 @@ static void three_arm_FFR_acc_finish(const three_arm_FFR_acc* a, const casadi_re
   metrics[12] = a->ie_t; metrics[13] = a->ieq_max; metrics[14] = a->infl_n ? a->infl : NAN; metrics[15] = a->fg_max;
   metrics[16] = a->tau_max; metrics[17] = st; metrics[18] = a->res_max;
   metrics[19] = a->late ? a->v_late : NAN; metrics[20] = a->late ? deg * a->w_late : NAN;
-  metrics[21] = a->n ? a->e_max : NAN; metrics[22] = a->e_last;
+  metrics[21] = a->n ? a->e_max : NAN; metrics[22] = a->e_last; metrics[23] = a->n ? deg * sqrt(a->phi_sq / a->n) : NAN;
   for (i = 0; i < NA; ++i) {
-    metrics[23 + i] = a->tau_arm[i];
-    metrics[23 + NA + i] = sat_time[2 * i] > sat_time[2 * i + 1] ? sat_time[2 * i] : sat_time[2 * i + 1];
+    metrics[24 + i] = a->tau_arm[i];
+    metrics[24 + NA + i] = sat_time[2 * i] > sat_time[2 * i + 1] ? sat_time[2 * i] : sat_time[2 * i + 1];
   }
 }
 /* ---------------------------------------------------------------------------------------------
@@ -9809,7 +9810,7 @@ CASADI_SYMBOL_EXPORT int three_arm_FFR_mic_batch(
     casadi_real* y_final, long long* info, casadi_real* metrics)
 {
   enum { W = CD_LANES, NA = 3, NQ = 9, NY = 2 * 7, NL = 3, NREC = 79, NPLANT = 40,
-         NP = 55, NCP = 15, NPP = 7, NWP = 8, NMET = 29 };
+         NP = 55, NCP = 15, NPP = 7, NWP = 8, NMET = 30 };
   long long m0, n_failed = 0;
   for (m0 = 0; m0 < n_mem; m0 += W) {
     cdv y[NY], y_new[NY], qref[2 * NA], q[NQ], qd[NQ], s2[NA], tau[2 * NA], tau_cmd[2 * NA];
@@ -9962,7 +9963,7 @@ CASADI_SYMBOL_EXPORT int three_arm_FFR_aoc_batch(
     casadi_real* y_final, long long* info, casadi_real* metrics)
 {
   enum { W = CD_LANES, NA = 3, NQ = 9, NY = 2 * 7, NL = 3, NREC = 79, NPLANT = 40,
-         NP = 55, NCP = 15, NPP = 7, NWP = 8, NMET = 29 };
+         NP = 55, NCP = 15, NPP = 7, NWP = 8, NMET = 30 };
   long long m0, n_failed = 0;
   for (m0 = 0; m0 < n_mem; m0 += W) {
     cdv y[NY], y_new[NY], qref[2 * NA], q[NQ], qd[NQ], s2[NA], tau[2 * NA], tau_cmd[2 * NA];
@@ -10115,7 +10116,7 @@ CASADI_SYMBOL_EXPORT int three_arm_FFR_oic_batch(
     casadi_real* y_final, long long* info, casadi_real* metrics)
 {
   enum { W = CD_LANES, NA = 3, NQ = 9, NY = 2 * 7, NL = 3, NREC = 79, NPLANT = 40,
-         NP = 55, NCP = 15, NPP = 7, NWP = 8, NMET = 29 };
+         NP = 55, NCP = 15, NPP = 7, NWP = 8, NMET = 30 };
   long long m0, n_failed = 0;
   for (m0 = 0; m0 < n_mem; m0 += W) {
     cdv y[NY], y_new[NY], qref[2 * NA], q[NQ], qd[NQ], s2[NA], tau[2 * NA], tau_cmd[2 * NA];
