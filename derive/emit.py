@@ -103,7 +103,15 @@ def generate(spec: SystemSpec, out_root: Path) -> Path:
     tdir = DERIVE_DIR / "templates"
     common_t, template = (tdir / "run_common.c").read_text(), (tdir / "loop.c").read_text()
     ctemplate, btemplate = (tdir / "control_loop.c").read_text(), (tdir / "batch_loop.c").read_text()
-    ctrl_v = "".join(simd.vector_kernel(k.fn, f"{k.name}_v") for k in ctrl if k.fn.is_a("SXFunction"))
+    # lane versions of the task and law kernels: one file shared by every mode's batch library,
+    # as <sys>_control.c is for the scalar ones
+    ctrl_sx = [k for k in ctrl if k.fn.is_a("SXFunction")]
+    ctrl_batch_file = f"{spec.name}_control_batch.c"
+    (tmp / ctrl_batch_file).write_text(
+        _stamp(h, f"SIMD lane versions of the task and law kernels of system '{spec.name}'.") + BATCH_PREAMBLE
+        + "".join(simd.vector_kernel(k.fn, f"{k.name}_v", static=False) for k in ctrl_sx))
+    ctrl_v = (f"/* Lane kernels of {ctrl_batch_file} (linked into the same library). */\n"
+              + "".join(simd.vector_prototype(f"{k.name}_v", static=False) + ";\n" for k in ctrl_sx))
     modes = {}
     for mode in modes_for(spec):
         ks = K.mode_kernels(spec.name, n, links, mode) + K.contact_mode_kernels(spec.name, n, links, mode)
@@ -138,7 +146,7 @@ def generate(spec: SystemSpec, out_root: Path) -> Path:
         modes[mode] = {"file": fname, "sources": [fname, ctrl_file], "nz": K.nz_of(mode),
                        "flexible_arms": K.flex_arms(mode), "simulate": f"{pre}_simulate",
                        "run": {law: f"{pre}_{law}_run" for law in C.CONTROLLERS},
-                       "batch": {"sources": [bname], "lanes": f"{pre}_batch_lanes",
+                       "batch": {"sources": [bname, ctrl_batch_file], "lanes": f"{pre}_batch_lanes",
                                  "run": {law: f"{pre}_{law}_batch" for law in C.CONTROLLERS}}}
 
     manifest = {

@@ -48,14 +48,18 @@ def _const(v: float) -> str:
     return f"cd_splat({float(v)!r})"
 
 
-def vector_kernel(fn: ca.Function, cname: str) -> str:
-    """`static void cname(const cdv* const* arg, cdv* const* res)`: fn over CD_LANES members.
+def vector_prototype(cname: str, static: bool = True) -> str:
+    return f"{'static ' if static else ''}void {cname}(const cdv* const* arg, cdv* const* res)"
+
+
+def vector_kernel(fn: ca.Function, cname: str, static: bool = True) -> str:
+    """`[static] void cname(const cdv* const* arg, cdv* const* res)`: fn over CD_LANES members.
     arg[i] points at fn's input i as nnz vectors (entry j of every lane is arg[i][j]); every
     argument must be given (CasADi's NULL-means-zero is not supported here)."""
     if not fn.is_a("SXFunction"):
         raise TypeError(f"{fn.name()}: only SX functions can be printed for SIMD lanes")
     n_w = max(int(fn.sz_w()), 1)
-    lines = [f"static void {cname}(const cdv* const* arg, cdv* const* res)", "{"]
+    lines = [vector_prototype(cname, static), "{"]
     for k in range(0, n_w, 16):
         lines.append("  cdv " + ", ".join(f"a{i}" for i in range(k, min(n_w, k + 16))) + ";")
     for k in range(fn.n_instructions()):

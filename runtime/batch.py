@@ -25,11 +25,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .control import RUN_FINALS, execute, finish, plan_run, record_rows
-from .errors import CoopdynError, SimulationError, StateError
-from .metrics import metric_names, stability
-from .scenario import load_scenario, scenario_args
-from .system import load_system
+from .control import RUN_FINALS, execute, finish, metrics_of, plan_run, record_rows
+from .errors import CoopdynError, StateError
+from .metrics import metric_names
+from .scenario import scenario_args
 
 GAIN_PARAMS = ("m_des", "Kp", "Kd", "rho")
 INTERNAL_PARAMS = ("Kt", "Kti")
@@ -132,20 +131,6 @@ def rollout(scenario, *, params: dict | None = None, initial=None, record="metri
     with its reason (and time); the others go on. Returns a Batch; batch.signals[i] is member i's
     RunResult (signals time first, (T, ...)) when samples are recorded.
     """
-    sc = load_scenario(scenario)
-    system = system or load_system(sc["system"])
-    nq = 2 * system.n_arms + 3
-    ini = _initial(initial, nq)
-    n, cols = _members(dict(params or {}), 0 if ini is None else ini[0].shape[0])
-    plant_names = set(system.param_names)
-    nl = len(system.links)
-    tdes_names = tuple(f"t_des{j + 1}" for j in range(nl))
-    known = set(GAIN_PARAMS) | set(INTERNAL_PARAMS) | set(tdes_names) | set(WALL_PARAMS) | plant_names
-    unknown = [k for k in cols if k not in known]
-    if unknown:
-        raise StateError(f"params: unknown parameter(s) {unknown}; known: gains {', '.join(GAIN_PARAMS)}, "
-                         f"internal {', '.join(INTERNAL_PARAMS + tdes_names)}, obstacle {', '.join(WALL_PARAMS)}, "
-                         f"or a plant parameter ({', '.join(system.param_names[:4])}, ...)")
     if record == "metrics":
         every, keep = None, False
     elif record == "full":
@@ -159,11 +144,22 @@ def rollout(scenario, *, params: dict | None = None, initial=None, record="metri
         raise StateError(f"threads: expected an integer >= 1, got {threads!r}")
     if engine not in ENGINES:
         raise StateError(f"engine: expected one of {', '.join(ENGINES)}, got {engine!r}")
-
     system, kw = scenario_args(scenario, system=system, record_every=every, **dict(overrides or {}))
+    nq = 2 * system.n_arms + 3
+    ini = _initial(initial, nq)
+    n, cols = _members(dict(params or {}), 0 if ini is None else ini[0].shape[0])
+    plant_names = set(system.param_names)
+    nl = len(system.links)
+    tdes_names = tuple(f"t_des{j + 1}" for j in range(nl))
+    known = set(GAIN_PARAMS) | set(INTERNAL_PARAMS) | set(tdes_names) | set(WALL_PARAMS) | plant_names
+    unknown = [k for k in cols if k not in known]
+    if unknown:
+        raise StateError(f"params: unknown parameter(s) {unknown}; known: gains {', '.join(GAIN_PARAMS)}, "
+                         f"internal {', '.join(INTERNAL_PARAMS + tdes_names)}, obstacle {', '.join(WALL_PARAMS)}, "
+                         f"or a plant parameter ({', '.join(system.param_names[:4])}, ...)")
     if any(k in cols for k in WALL_PARAMS) and not kw["obstacle"]:
         raise StateError(f"params: {[k for k in WALL_PARAMS if k in cols]} vary the obstacle, but scenario "
-                         f"'{sc['name']}' has none")
+                         f"'{kw['attrs']['scenario']}' has none")
     plans, rows = [None] * n, [None] * n
     systems, cache = {}, {}
     for i in range(n):
@@ -202,19 +198,10 @@ def rollout(scenario, *, params: dict | None = None, initial=None, record="metri
                              f"{MAX_RECORD_BYTES / 2**30:.0f} GiB); record every k-th step with a larger k, "
                              f"or record='metrics'")
     results = [None] * n
-    if todo:
-        plans[todo[0]].system.kernels(plans[todo[0]].mode)  # compile once, before the threads
     if engine == "scalar":
-        def one(i):
-            try:
-                return execute(plans[i], store=keep, raise_on_failure=False)
-            except SimulationError as e:  # pragma: no cover - raise_on_failure=False
-                return e.result
         with ThreadPoolExecutor(max_workers=threads) as ex:
-            for i, r in zip(todo, ex.map(one, todo)):
-                results[i] = r
-                rows[i] = {**r.metrics, "success": r.success, "message": r.message,
-                           "stopped_at": r.attrs.get("stopped_at", float("nan"))}
+            for i, r in zip(todo, ex.map(lambda i: execute(plans[i], store=keep, raise_on_failure=False), todo)):
+                results[i], rows[i] = r, _row(r)
     else:
         groups = {}
         for i in todo:
@@ -269,15 +256,17 @@ def _run_group(plans, members, keep, threads, rows, results):
     bounds = [(a, min(m, a + per * lanes)) for a in range(0, m, per * lanes)]
     with ThreadPoolExecutor(max_workers=threads) as ex:
         list(ex.map(chunk, bounds))
-    names = man["metric_names"]
     for j, (i, p) in enumerate(zip(members, plans)):
         if keep or info[j, 1]:
             r = finish(p, rec_t[j] if keep else None, rec[j] if keep else None, info[j], sat_time[j], metrics[j],
                        y_final[j], raise_on_failure=False)
             results[i] = r if keep else None
-            rows[i] = {**r.metrics, "success": r.success, "message": r.message,
-                       "stopped_at": r.attrs.get("stopped_at", float("nan"))}
-        else:
-            met = dict(zip(names, metrics[j].tolist()))
-            met["stable"] = stability(met, True)
-            rows[i] = {**met, "success": True, "message": "completed"}
+            rows[i] = _row(r)
+        else:  # a completed metrics-only member: its row without building a RunResult
+            rows[i] = {**metrics_of(system, metrics[j], True), "success": True, "message": "completed"}
+
+
+def _row(r) -> dict:
+    """A member's table row from its RunResult (metrics, outcome, when it stopped)."""
+    return {**r.metrics, "success": r.success, "message": r.message,
+            "stopped_at": r.attrs.get("stopped_at", float("nan"))}

@@ -388,6 +388,13 @@ def execute(plan: RunPlan, *, store: bool = True, raise_on_failure: bool = True,
                   metrics_out if metrics else None, y_final, raise_on_failure=raise_on_failure)
 
 
+def metrics_of(system, metrics, success: bool) -> dict:
+    """{name: value} of the compiled loop's metric vector (manifest metric_names) plus `stable`."""
+    out = dict(zip(system.manifest["metric_names"], np.asarray(metrics, dtype=float).tolist()))
+    out["stable"] = stability(out, success)
+    return out
+
+
 def finish(plan: RunPlan, rec_t, rec, info, sat_time, metrics, y_final, *,
            raise_on_failure: bool = True) -> RunResult:
     """The RunResult of a finished compiled run: rec_t (R,) and rec (R, NREC) as the loop wrote
@@ -412,8 +419,7 @@ def finish(plan: RunPlan, rec_t, rec, info, sat_time, metrics, y_final, *,
     res.signals["saturation_time"] = sat_time
     res.signals["y_final"] = np.array(y_final, dtype=float)
     if metrics is not None:
-        res.metrics.update(dict(zip(system.manifest["metric_names"], np.asarray(metrics, dtype=float).tolist())))
-        res.metrics["stable"] = stability(res.metrics, status == 0)
+        res.metrics.update(metrics_of(system, metrics, status == 0))
     if status:
         where = f" (arm {arm + 1})" if arm >= 0 else ""
         res.success = False

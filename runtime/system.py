@@ -202,6 +202,8 @@ class System:
             list(ex.map(build.compile_source, sources))
             if batch:  # compiled in parallel (load_library would serialise them), loaded below
                 bsrc = [[folder / f for f in self.manifest["modes"][m]["batch"]["sources"]] for m in modes]
+                bshared = sorted({str(f) for src in bsrc for f in src[1:]})
+                list(ex.map(lambda f: build._object(Path(f), build.SIMD_FLAGS), bshared))
                 list(ex.map(lambda src: build.compile_source(src, build.SIMD_FLAGS), bsrc))
         if batch:
             for m in modes:
