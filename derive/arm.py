@@ -1,43 +1,62 @@
-"""Lagrangian dynamics of one planar 2-link revolute arm, derived in SymPy.
+"""Lagrangian dynamics of one planar serial arm with n revolute links, derived in SymPy.
 
-The arm is written in terms of the cosines and sines of its two *absolute* link angles,
-(c1, s1) of a1 = theta1 and (c12, s12) of a12 = theta1 + theta2, instead of the angles themselves.
-Every result is then a polynomial in these trig values, the joint rates and the parameters, so the
-kernels need no transcendental function once the trig values are known; a rigid arm gets them
-from closed-form inverse kinematics with one square root and no atan2.
+The arm is written in terms of the cosines and sines of its *absolute* link angles
+a_j = theta_1 + ... + theta_j, (c_j, s_j) for j = 1..n (named c1, s1, c12, s12, c123, ... as the
+angle sums they stand for), instead of the angles themselves. Every result is then a polynomial
+in these trig values, the joint rates and the parameters, so the kernels need no transcendental
+function once the trig values are known; a rigid arm gets them from closed-form inverse
+kinematics with one square root and no atan2.
 
 Derivatives with respect to the joint angles use the chain rule on the trig variables:
-    d/dtheta1 = D(a1) + D(a12),   d/dtheta2 = D(a12),   D(a) = -s(a) d/dc(a) + c(a) d/ds(a).
+    d/dtheta_k = sum_{j >= k} D(a_j),   D(a) = -s(a) d/dc(a) + c(a) d/ds(a),
+since theta_k (relative) turns every link from k on. For n = 2 this is exactly the 2-link
+derivation of the paper's arms (same symbols, same expressions).
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import sympy as sp
+
+from coopdyn.spec import arm_dyn_names
 
 
 @dataclass(frozen=True)
 class ArmModel:
-    """SymPy expressions of one arm. Inputs: `trig` (c1, s1, c12, s12), `rates` (w1, w2),
-    `params` (the ARM_PARAMS used here) and `gravity` (gx, gy). Outputs are SymPy matrices."""
+    """SymPy expressions of one n-link arm. Inputs: `trig` (c1, s1, c12, s12, ...: 2n),
+    `rates` (w1..wn), `params` (arm_dyn_names(n)) and `gravity` (gx, gy). Outputs are SymPy
+    matrices; joint damping and rotor inertia are added in model.py (they are not in T, V)."""
+    n: int
     trig: tuple
     rates: tuple
     params: dict
     gravity: tuple
-    ee: sp.Matrix        # (2, 1) end-effector position
-    J: sp.Matrix         # (2, 2) d ee / d theta
+    ee: sp.Matrix        # (2, 1) end-effector (tip of the last link) position
+    J: sp.Matrix         # (2, n) d ee / d theta
     Jdq: sp.Matrix       # (2, 1) Jdot qdot
-    H: sp.Matrix         # (2, 2) mass matrix
-    C: sp.Matrix         # (2, 1) velocity and gravity terms: H qdd + C = tau + J^T f_ee
+    H: sp.Matrix         # (n, n) mass matrix
+    C: sp.Matrix         # (n, 1) velocity and gravity terms: H qdd + C = tau + J^T f_ee
     T: sp.Expr           # kinetic energy
     V: sp.Expr           # gravitational potential energy
 
 
-def derive_arm() -> ArmModel:
-    c1, s1, c12, s12 = sp.symbols("c1 s1 c12 s12", real=True)
-    w1, w2 = sp.symbols("w1 w2", real=True)
-    names = ("base_x", "base_y", "l1", "l2", "m1", "m2", "I1", "I2", "com1_a", "com1_p", "com2_a", "com2_p")
-    P = {n: sp.Symbol(n, real=True) for n in names}
+def trig_names(n: int) -> list[str]:
+    """c1, s1, c12, s12, c123, s123, ... (absolute angle of link j = sum of the first j joints)."""
+    out = []
+    for j in range(1, n + 1):
+        tag = "".join(str(k) for k in range(1, j + 1)) if n <= 9 else f"_{j}"
+        out += [f"c{tag}", f"s{tag}"]
+    return out
+
+
+@lru_cache(maxsize=None)
+def derive_arm(n: int = 2) -> ArmModel:
+    tr = sp.symbols(" ".join(trig_names(n)), real=True)
+    cs = [(tr[2 * j], tr[2 * j + 1]) for j in range(n)]
+    w = sp.symbols(" ".join(f"w{j}" for j in range(1, n + 1)), real=True)
+    w = tuple(w) if n > 1 else (w,)
+    P = {nm: sp.Symbol(nm, real=True) for nm in arm_dyn_names(n)}
     gx, gy = sp.symbols("gravity_x gravity_y", real=True)
 
     def R(c, s):
@@ -46,40 +65,45 @@ def derive_arm() -> ArmModel:
     def D(expr, c, s):
         return -s * sp.diff(expr, c) + c * sp.diff(expr, s)
 
-    def d_theta1(e):
-        return D(e, c1, s1) + D(e, c12, s12)
-
-    def d_theta2(e):
-        return D(e, c12, s12)
+    def d_theta(e, k):  # derivative with respect to joint k (0-based)
+        return sum((D(e, *cs[j]) for j in range(k + 1, n)), D(e, *cs[k]))
 
     base = sp.Matrix([P["base_x"], P["base_y"]])
-    u1 = sp.Matrix([c1, s1])
-    u12 = sp.Matrix([c12, s12])
-    r1 = base + R(c1, s1) * sp.Matrix([P["com1_a"], P["com1_p"]])
-    r2 = base + P["l1"] * u1 + R(c12, s12) * sp.Matrix([P["com2_a"], P["com2_p"]])
-    ee = base + P["l1"] * u1 + P["l2"] * u12
-    rates = sp.Matrix([w1, w2])
+    u = [sp.Matrix([c, s]) for c, s in cs]
+    l = [P[f"l{j + 1}"] for j in range(n)]
+    coms, joint = [], base
+    for j in range(n):
+        coms.append(joint + R(*cs[j]) * sp.Matrix([P[f"com{j + 1}_a"], P[f"com{j + 1}_p"]]))
+        joint = joint + l[j] * u[j]
+    ee = joint
+    rates = sp.Matrix(w)
 
-    def velocity(r):  # dr/dt = sum_j dr/dtheta_j * w_j
-        return d_theta1(r) * w1 + d_theta2(r) * w2
+    def velocity(r):  # dr/dt = sum_k dr/dtheta_k * w_k
+        return sum((d_theta(r, k) * w[k] for k in range(1, n)), d_theta(r, 0) * w[0])
 
-    v1, v2 = velocity(r1), velocity(r2)
-    om1, om2 = w1, w1 + w2
-    T = sp.Rational(1, 2) * (P["m1"] * (v1.T * v1)[0] + P["I1"] * om1 ** 2
-                             + P["m2"] * (v2.T * v2)[0] + P["I2"] * om2 ** 2)
-    T = sp.expand(T)
+    T = 0
+    om = 0
+    for j in range(n):
+        v = velocity(coms[j])
+        om = om + w[j]
+        T = T + P[f"m{j + 1}"] * (v.T * v)[0] + P[f"I{j + 1}"] * om ** 2
+    T = sp.expand(sp.Rational(1, 2) * T)
     g = sp.Matrix([gx, gy])
-    V = sp.expand(-(P["m1"] * (g.T * r1)[0] + P["m2"] * (g.T * r2)[0]))
+    V = sp.expand(-sum((P[f"m{j + 1}"] * (g.T * coms[j])[0] for j in range(n)), 0))
 
-    H = sp.Matrix(2, 2, lambda a, b: sp.expand(sp.diff(T, rates[a], rates[b])))
+    H = sp.Matrix(n, n, lambda a, b: sp.expand(sp.diff(T, rates[a], rates[b])))
     p_mom = H * rates                                   # dT/dqdot (T is quadratic in the rates)
-    dTdq = sp.Matrix([d_theta1(T), d_theta2(T)])
-    dVdq = sp.Matrix([d_theta1(V), d_theta2(V)])
-    dpdt_vel = sp.Matrix([d_theta1(p_mom[a]) * w1 + d_theta2(p_mom[a]) * w2 for a in range(2)])
+
+    def ddt(e):  # time derivative through the angles (e has no rate-dependence to track here)
+        return sum((d_theta(e, k) * w[k] for k in range(1, n)), d_theta(e, 0) * w[0])
+
+    dTdq = sp.Matrix([d_theta(T, k) for k in range(n)])
+    dVdq = sp.Matrix([d_theta(V, k) for k in range(n)])
+    dpdt_vel = sp.Matrix([ddt(p_mom[a]) for a in range(n)])
     C = (dpdt_vel - dTdq + dVdq).applyfunc(sp.expand)
 
-    J = sp.Matrix.hstack(d_theta1(ee), d_theta2(ee))
+    J = sp.Matrix.hstack(*[d_theta(ee, k) for k in range(n)])
     Jq = J * rates
-    Jdq = (sp.Matrix([d_theta1(Jq[a]) * w1 + d_theta2(Jq[a]) * w2 for a in range(2)])).applyfunc(sp.expand)
-    return ArmModel(trig=(c1, s1, c12, s12), rates=(w1, w2), params=P, gravity=(gx, gy),
+    Jdq = (sp.Matrix([ddt(Jq[a]) for a in range(2)])).applyfunc(sp.expand)
+    return ArmModel(n=n, trig=tuple(tr), rates=tuple(w), params=P, gravity=(gx, gy),
                     ee=ee, J=J, Jdq=Jdq, H=H, C=C, T=T, V=V)

@@ -41,7 +41,13 @@ BATCH_PREAMBLE = (
 
 def modes_for(spec: SystemSpec) -> list[str]:
     own = "".join("R" if g == "rigid" else "F" for g in spec.grasps)
-    return stamp.modes_for(spec.n_arms, own)
+    return stamp.modes_for(spec.n_arms, own, [a.can_be_rigid for a in spec.arms])
+
+
+def laws_apply(spec: SystemSpec) -> bool:
+    """The built-in laws (derive/control.py) are written for 2-link arms on point grasps; other
+    systems get the plant kernels and the joint-PD loop only."""
+    return all(a.n_links == 2 and a.grasp.kind == "point" for a in spec.arms)
 
 
 def inputs_hash(spec: SystemSpec) -> str:
@@ -80,6 +86,9 @@ def _kernel_entry(k: K.Kernel, file: str) -> dict:
 def generate(spec: SystemSpec, out_root: Path) -> Path:
     """Write generated/<spec.name>/ and return that directory. Deterministic."""
     n, links = spec.n_arms, spec.links
+    arms = spec.structure()["arms"]
+    laws = laws_apply(spec)
+    controllers = list(C.CONTROLLERS) if laws else []
     h = inputs_hash(spec)
     out = Path(out_root) / spec.name
     tmp = Path(out_root) / f".{spec.name}.tmp"
@@ -87,17 +96,18 @@ def generate(spec: SystemSpec, out_root: Path) -> Path:
     tmp.mkdir(parents=True)
     entries = []
 
-    common = K.common_kernels(spec.name, n, links)
+    common = K.common_kernels(spec.name, arms, links)
     fname = f"{spec.name}.c"
     (tmp / fname).write_text(_stamp(h, f"Common kernels of system '{spec.name}'.") + _codegen(common, fname))
     entries += [_kernel_entry(k, fname) for k in common]
 
-    ctrl = K.control_kernels(spec.name, n, links)
+    ctrl = K.control_kernels(spec.name, n, links) if laws else []
     ctrl_file = f"{spec.name}_control.c"
-    (tmp / ctrl_file).write_text(_stamp(h, f"Task environment and controllers of system '{spec.name}'.")
-                                 + _codegen(ctrl, ctrl_file))
+    if laws:
+        (tmp / ctrl_file).write_text(_stamp(h, f"Task environment and controllers of system '{spec.name}'.")
+                                     + _codegen(ctrl, ctrl_file))
     entries += [_kernel_entry(k, ctrl_file) for k in ctrl]
-    layout = K.record_layout(n, len(links))
+    layout = K.record_layout(arms, len(links))
     n_plant = sum(sz for nm, sz in layout[:len(K.RECORD_PLANT)])
 
     tdir = DERIVE_DIR / "templates"
@@ -107,19 +117,24 @@ def generate(spec: SystemSpec, out_root: Path) -> Path:
     # as <sys>_control.c is for the scalar ones
     ctrl_sx = [k for k in ctrl if k.fn.is_a("SXFunction")]
     ctrl_batch_file = f"{spec.name}_control_batch.c"
-    (tmp / ctrl_batch_file).write_text(
+    if laws:
+        (tmp / ctrl_batch_file).write_text(
         _stamp(h, f"SIMD lane versions of the task and law kernels of system '{spec.name}'.") + BATCH_PREAMBLE
         + "".join(simd.vector_kernel(k.fn, f"{k.name}_v", static=False) for k in ctrl_sx))
     ctrl_v = (f"/* Lane kernels of {ctrl_batch_file} (linked into the same library). */\n"
               + "".join(simd.vector_prototype(f"{k.name}_v", static=False) + ";\n" for k in ctrl_sx))
+    P = K.M.Params(arms)
     modes = {}
     for mode in modes_for(spec):
-        ks = K.mode_kernels(spec.name, n, links, mode) + K.contact_mode_kernels(spec.name, n, links, mode)
+        ks = K.mode_kernels(spec.name, arms, links, mode) + K.contact_mode_kernels(spec.name, arms, links, mode)
         pre = f"{spec.name}_{mode}"
         fname = f"{pre}.c"
         work = {key: max(getattr(k.fn, f"sz_{key}")() for k in ks + ctrl) for key in ("arg", "res", "iw", "w")}
-        subs = {"@PRE@": pre, "@SYS@": spec.name, "@NA@": n, "@NQ@": 2 * n + 3, "@NZ@": K.nz_of(mode),
-                "@NL@": len(links), "@NP@": len(param_names(n)),
+        subs = {"@PRE@": pre, "@SYS@": spec.name, "@NA@": n, "@NQ@": P.nq, "@NZ@": K.nz_of(mode, P),
+                "@NJ@": P.nj, "@NF@": P.nw,
+                "@ARMOF@": ", ".join(str(i) for i, a in enumerate(P.arms) for _ in range(a.n)),
+                "@WOFF@": ", ".join(str(a.w_off) for a in P.arms),
+                "@NL@": len(links) + len(P.welds), "@NP@": len(param_names(arms)),
                 "@RIGID@": ", ".join("1" if m == "R" else "0" for m in mode),
                 "@NREC@": sum(sz for _, sz in layout), "@NPLANT@": n_plant, "@NMET@": len(K.metric_names(n)),
                 "@NCP@": len(C.ctrl_param_names(len(links))), "@NPP@": len(PATH_PARAMS), "@NWP@": len(WALL_PARAMS),
@@ -127,14 +142,22 @@ def generate(spec: SystemSpec, out_root: Path) -> Path:
                 "@WORK_ARG@": max(work["arg"], 9), "@WORK_RES@": max(work["res"], 9)}
         protos = "".join(f"int {k.name}(const casadi_real** arg, casadi_real** res, casadi_int* iw, "
                          f"casadi_real* w, int mem);\n" for k in ctrl)
-        loops = common_t + template + "\n/* Kernels of " + ctrl_file + " (compiled into the same library). */\n" + protos
-        for law in C.CONTROLLERS:
+        loops = common_t + template
+        if laws:
+            loops += "\n/* Kernels of " + ctrl_file + " (compiled into the same library). */\n" + protos
+        for law in controllers:
             loops += ctemplate.replace("@LAW@", law)
         for key, val in subs.items():
             loops = loops.replace(key, str(val))
         (tmp / fname).write_text(_stamp(h, f"Kernels of system '{spec.name}', grasps {mode}.")
                                  + _codegen(ks, fname) + "\n" + loops)
         entries += [_kernel_entry(k, fname) for k in ks]
+        nz = K.nz_of(mode, P)
+        flex = K.flex_arms(mode)
+        if not laws:
+            modes[mode] = {"file": fname, "sources": [fname], "nz": nz, "flexible_arms": flex,
+                           "simulate": f"{pre}_simulate", "run": {}, "batch": None}
+            continue
         bname = f"{pre}_batch.c"
         batch = BATCH_PREAMBLE + "".join(simd.vector_kernel(k.fn, f"{k.name}_v") for k in ks
                                          if k.name.split("_")[-1] in BATCH_KERNELS) + ctrl_v + common_t
@@ -143,8 +166,8 @@ def generate(spec: SystemSpec, out_root: Path) -> Path:
         for key, val in subs.items():
             batch = batch.replace(key, str(val))
         (tmp / bname).write_text(_stamp(h, f"SIMD batch loops of system '{spec.name}', grasps {mode}.") + batch)
-        modes[mode] = {"file": fname, "sources": [fname, ctrl_file], "nz": K.nz_of(mode),
-                       "flexible_arms": K.flex_arms(mode), "simulate": f"{pre}_simulate",
+        modes[mode] = {"file": fname, "sources": [fname, ctrl_file], "nz": nz,
+                       "flexible_arms": flex, "simulate": f"{pre}_simulate",
                        "run": {law: f"{pre}_{law}_run" for law in C.CONTROLLERS},
                        "batch": {"sources": [bname, ctrl_batch_file], "lanes": f"{pre}_batch_lanes",
                                  "run": {law: f"{pre}_{law}_batch" for law in C.CONTROLLERS}}}
@@ -156,9 +179,9 @@ def generate(spec: SystemSpec, out_root: Path) -> Path:
         "structure": spec.structure(),
         "structure_hash": spec.structure_hash(),
         "system_file": Path(spec.source).name,
-        "param_names": list(param_names(n)),
-        "coordinate_names": coordinate_names(n),
-        "controllers": list(C.CONTROLLERS),
+        "param_names": list(param_names(arms)),
+        "coordinate_names": coordinate_names([a["n_links"] for a in arms]),
+        "controllers": controllers,
         "ctrl_param_names": list(C.ctrl_param_names(len(links))),
         "path_param_names": list(PATH_PARAMS),
         "wall_param_names": list(WALL_PARAMS),
@@ -169,10 +192,13 @@ def generate(spec: SystemSpec, out_root: Path) -> Path:
         "tools": stamp.tool_versions(),
         "conventions": {
             "matrices": "row-major flattened",
-            "q": "theta_i1 (absolute), theta_i2 (relative) per arm, then x, y, phi",
-            "y": "minimal state (z, zdot), z = (x, y, phi, joints of flexible arms)",
-            "f": "force of end-effector i on the object, world frame, (fx, fy) per arm",
-            "t": "internal forces of the virtual links, tension positive",
+            "q": "theta_i1 (absolute), theta_ij (relative to link j-1) per arm, then x, y, phi",
+            "y": "minimal state (z, zdot), z = (x, y, phi, independent joints of rigid arms, joints of "
+                 "flexible arms)",
+            "f": "wrench of end-effector i on the object, world frame: (fx, fy) per point grasp, "
+                 "(fx, fy, m) per weld",
+            "t": "internal forces: virtual-link tensions (positive pulling apart), then one internal "
+                 "moment per weld",
         },
     }
     (tmp / "manifest.json").write_text(json.dumps(manifest, indent=1, sort_keys=True) + "\n")
@@ -181,5 +207,8 @@ def generate(spec: SystemSpec, out_root: Path) -> Path:
     return out
 
 
-def coordinate_names(n: int) -> list[str]:
-    return [f"theta_{i + 1}{j + 1}" for i in range(n) for j in range(2)] + ["x", "y", "phi"]
+def coordinate_names(links) -> list[str]:
+    """theta_11, theta_12, ..., then x, y, phi; links: the number of 2-link arms or links per arm."""
+    if isinstance(links, int):
+        links = [2] * links
+    return [f"theta_{i + 1}{j + 1}" for i, n in enumerate(links) for j in range(n)] + ["x", "y", "phi"]

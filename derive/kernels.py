@@ -34,46 +34,73 @@ def flex_arms(mode):
     return [i for i, m in enumerate(mode) if m == "F"]
 
 
-def nz_of(mode):
-    return 3 + 2 * len(flex_arms(mode))
+def z_layout(P, mode):
+    """Offsets in z of each arm's coordinates: rigid arms' independent joints after the pose, then
+    the flexible arms' joints, arm order within each group. Returns (nz, {arm: offset})."""
+    off, k = {}, 3
+    for i, a in enumerate(P.arms):
+        if mode[i] == "R" and a.independent:
+            off[i] = k
+            k += len(a.independent)
+    for i, a in enumerate(P.arms):
+        if mode[i] == "F":
+            off[i] = k
+            k += a.n
+    return k, off
+
+
+def nz_of(mode, P=None):
+    if P is None:
+        P = M.Params(len(mode))
+    return z_layout(P, mode)[0]
 
 
 def _wrap_near(angle, ref):
     return ref + (angle - ref) - 2 * math.pi * ca.floor((angle - ref + math.pi) / (2 * math.pi))
 
 
+def _arm_angles(P, i, q):
+    return [q[P.arms[i].q_off + j] for j in range(P.arms[i].n)]
+
+
 def _full_state(P, q, qd):
     """Object and arm states from full coordinates (trig of the given angles)."""
-    n = P.n
-    obj = M.Object(P, q[2 * n:2 * n + 3], qd[2 * n:2 * n + 3])
-    arms = [M.ArmState(M.trig_of_angles(q[2 * i], q[2 * i + 1]), qd[2 * i:2 * i + 2]).evaluate(P, i)
-            for i in range(n)]
+    obj = M.Object(P, q[P.nj:P.nj + 3], qd[P.nj:P.nj + 3])
+    arms = []
+    for i in range(P.n):
+        th = _arm_angles(P, i, q)
+        arms.append(M.ArmState(M.trig_of_angles(*th), P.joints(i, qd), psi=sum(th[1:], th[0])).evaluate(P, i))
     return obj, arms
 
 
 def _minimal_state(P, mode, y):
     """Object and arm states from the minimal state; rigid arms by closed-form IK.
 
-    Also returns, per arm, (c2, s2) of the elbow and the joint angles (rigid arms: from atan2,
-    in (-pi, pi]; flexible arms: from the state).
+    Also returns, per arm, (c2, s2) of the recovered elbow and the joint angles (recovered
+    joints of rigid arms: from atan2, in (-pi, pi]; the others: from the state).
     """
-    n, nz = P.n, nz_of(mode)
+    nz, off = z_layout(P, mode)
     z, zd = y[:nz], y[nz:]
     obj = M.Object(P, z[0:3], zd[0:3])
     arms, elbow, angles = [], [], []
-    fl = {i: k for k, i in enumerate(flex_arms(mode))}
-    for i in range(n):
+    for i, ai in enumerate(P.arms):
         if mode[i] == "R":
-            trig, c2, s2 = M.ik_trig(P, i, obj.s_pt[i])
-            J0 = M.ArmState(trig, ca.SX.zeros(2)).evaluate(P, i).J
-            Jinv, _ = M.inv2(J0)
-            a = M.ArmState(trig, Jinv @ obj.s_vel[i]).evaluate(P, i)
-            th = ca.vertcat(ca.atan2(trig[1], trig[0]), ca.atan2(s2, c2))
+            th = [None] * ai.n
+            for c, j in enumerate(ai.independent):
+                th[j] = z[off[i] + c]
+            psi = obj.phi + P.arm(i, "angle") if ai.kind == "weld" else None
+            trig, c2, s2, rel_angle = M.chain_ik(P, i, obj.s_pt[i], th, psi)
+            for j in ai.dependent:
+                th[j] = rel_angle(j)
+            thd_ind = ca.vertcat(*[zd[off[i] + c] for c in range(len(ai.independent))]) \
+                if ai.independent else None
+            a = M.ArmState(trig, M.rigid_velocity(P, i, obj, trig, thd_ind)).evaluate(P, i)
         else:
-            k = fl[i]
-            th = z[3 + 2 * k:5 + 2 * k]
-            a = M.ArmState(M.trig_of_angles(th[0], th[1]), zd[3 + 2 * k:5 + 2 * k]).evaluate(P, i)
-            c2, s2 = ca.cos(th[1]), ca.sin(th[1])
+            k = off[i]
+            th = [z[k + j] for j in range(ai.n)]
+            a = M.ArmState(M.trig_of_angles(*th), zd[k:k + ai.n], psi=sum(th[1:], th[0])).evaluate(P, i)
+            je = ai.dependent[1] if len(ai.dependent) > 1 else ai.n - 1
+            c2, s2 = ca.cos(th[je]), ca.sin(th[je])
         arms.append(a)
         elbow.append((c2, s2))
         angles.append(th)
@@ -89,67 +116,92 @@ def _rk4(f, y, dt, *args):
     return y + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
 
 
-def _continuous_angles(mode, angles, qref):
-    """Joint angles (2n): rigid arms' atan2 angles shifted to lie within pi of qref."""
-    return M.stack([_wrap_near(angles[i][j], qref[2 * i + j]) if mode[i] == "R" else angles[i][j]
-                    for i in range(len(mode)) for j in range(2)])
+def _continuous_angles(P, mode, angles, qref):
+    """Joint angles (nj): recovered angles of rigid arms shifted to lie within pi of qref."""
+    out = []
+    for i, ai in enumerate(P.arms):
+        for j in range(ai.n):
+            v = angles[i][j]
+            if mode[i] == "R" and j in ai.dependent:
+                v = _wrap_near(v, qref[ai.q_off + j])
+            out.append(v)
+    return M.stack(out)
 
 
 def _gaps(P, mode, ang, obj):
-    """|FK(angles) - grasp point| per arm, and their max over the rigid arms (the residual)."""
+    """|FK(angles) - grasp point| per arm (m), and the max over the rigid arms of it and, for rigid
+    welds, of |angle gap| (rad): the constraint residual."""
     res, dists = ca.SX(0), []
-    for i in range(P.n):
-        tr = M.trig_of_angles(ang[2 * i], ang[2 * i + 1])
-        ee = ca.vertcat(P.arm(i, "base_x") + P.arm(i, "l1") * tr[0] + P.arm(i, "l2") * tr[2],
-                        P.arm(i, "base_y") + P.arm(i, "l1") * tr[1] + P.arm(i, "l2") * tr[3])
-        gap = ee - obj.s_pt[i]
+    for i, ai in enumerate(P.arms):
+        th = _arm_angles(P, i, ang)
+        tr = M.trig_of_angles(*th)
+        x, y = P.arm(i, "base_x"), P.arm(i, "base_y")
+        for j in range(ai.n):
+            x = x + P.arm(i, f"l{j + 1}") * tr[2 * j]
+            y = y + P.arm(i, f"l{j + 1}") * tr[2 * j + 1]
+        gap = ca.vertcat(x, y) - obj.s_pt[i]
         dists.append(ca.sqrt(ca.dot(gap, gap)))
         if mode[i] == "R":
             res = ca.fmax(res, dists[-1])
+            if ai.kind == "weld":
+                tw = sum(th[1:], th[0]) - obj.phi - P.arm(i, "angle")
+                res = ca.fmax(res, ca.fabs(tw - 2 * math.pi * ca.floor((tw + math.pi) / (2 * math.pi))))
     return res, dists
 
 
 def _zdd(mode, dyn):
-    return ca.vertcat(dyn["zdd_o"], *[dyn["qdd"][i] for i in flex_arms(mode)])
+    return dyn["zdd"]
 
 
-def common_kernels(sys_name, n, links):
-    P = M.Params(n)
-    nq = 2 * n + 3
+def common_kernels(sys_name, structure, links):
+    P = M.Params(structure)
+    nq, nw, ni = P.nq, P.nw, len(links) + len(P.welds)
     q, qd = ca.SX.sym("q", nq), ca.SX.sym("qd", nq)
     ks = []
 
-    th, thd = ca.SX.sym("th", 2), ca.SX.sym("thd", 2)
-    ap, g = ca.SX.sym("ap", M._N_DYN), ca.SX.sym("g", 2)
-    ee, J, Jdq, H, C, _, _ = M.arm_terms()(M.trig_of_angles(th[0], th[1]), thd, ap, g)
-    ks.append(Kernel(f"{sys_name}_arm", _finish(
-        f"{sys_name}_arm", [th, thd, ap, g], [ee, M.row_major(J), Jdq, M.row_major(H), C],
-        ["th", "thd", "arm_params", "gravity"], ["ee", "J", "Jdq", "H", "C"]),
-        "One arm: end-effector (2), Jacobian J (2x2), Jdot*qdot (2), mass matrix H (2x2), "
-        "velocity+gravity terms C (2) with H qdd + C = tau - J^T f. arm_params = the first 12 "
-        "ARM_PARAMS of that arm."))
+    for n in sorted({a.n for a in P.arms}):
+        th, thd = ca.SX.sym("th", n), ca.SX.sym("thd", n)
+        ap, g = ca.SX.sym("ap", M.n_dyn(n) + 2 * n), ca.SX.sym("g", 2)
+        ee, J, Jdq, H, C, _, _ = M.arm_terms(n)(M.trig_of_angles(*ca.vertsplit(th)), thd, ap[:M.n_dyn(n)], g)
+        b, Ir = ap[M.n_dyn(n):M.n_dyn(n) + n], ap[M.n_dyn(n) + n:]
+        H = H + ca.diag(Ir)
+        C = C + b * thd
+        nm = f"{sys_name}_arm" + ("" if n == 2 else str(n))
+        ks.append(Kernel(nm, _finish(
+            nm, [th, thd, ap, g], [ee, M.row_major(J), Jdq, M.row_major(H), C],
+            ["th", "thd", "arm_params", "gravity"], ["ee", "J", "Jdq", "H", "C"]),
+            f"One {n}-link arm: end-effector (2), Jacobian J (2x{n}), Jdot*qdot (2), mass matrix H ({n}x{n}, "
+            f"rotor inertias included), velocity+gravity+joint-damping terms C ({n}) with H qdd + C = tau - J^T f. "
+            f"arm_params = the arm's base, l, m, I, com ({M.n_dyn(n)}), then b ({n}) and Ir ({n})."))
 
     obj, arms = _full_state(P, q, qd)
-    gap = M.stack([arms[i].ee - obj.s_pt[i] for i in range(n)])
+    rows = []
+    for i, ai in enumerate(P.arms):
+        rows.append(arms[i].ee - obj.s_pt[i])
+        if ai.kind == "weld":
+            rows.append(arms[i].psi - obj.phi - P.arm(i, "angle"))
+    gap = M.stack(rows)
     A = ca.jacobian(gap, q)
     Adq = ca.jtimes(A @ qd, q, qd)
     ks.append(Kernel(f"{sys_name}_constraints", _finish(
         f"{sys_name}_constraints", [q, qd, P.p], [gap, M.row_major(A), Adq],
         ["q", "qd", "p"], ["phi", "A", "Adot_qd"]),
-        f"Grasp constraints of all arms as if rigid: phi = p_i - s_i ({2 * n}), A = dphi/dq "
-        f"({2 * n}x{nq}), Adot*qdot ({2 * n}); arm i owns rows 2i, 2i+1."))
+        f"Grasp constraints of all arms as if rigid: phi ({nw}) = p_i - s_i per arm, and for a weld "
+        f"psi_i - phi - angle_i; A = dphi/dq ({nw}x{nq}), Adot*qdot ({nw}); arm by arm."))
 
     Mfull = ca.SX.zeros(nq, nq)
     cfull = []
     for i, a in enumerate(arms):
-        Mfull[2 * i:2 * i + 2, 2 * i:2 * i + 2] = a.H
+        o, n = P.arms[i].q_off, P.arms[i].n
+        Mfull[o:o + n, o:o + n] = a.H
         cfull.append(a.C)
     m_o, I_o = P.g("m_obj"), P.g("I_obj")
-    Mfull[2 * n:, 2 * n:] = ca.diag(ca.vertcat(m_o, m_o, I_o))
+    Mfull[P.nj:, P.nj:] = ca.diag(ca.vertcat(m_o, m_o, I_o))
     cfull.append(ca.vertcat(-m_o * P.gravity, 0))
     ks.append(Kernel(f"{sys_name}_mass", _finish(
         f"{sys_name}_mass", [q, qd, P.p], [M.row_major(Mfull), M.stack(cfull)], ["q", "qd", "p"], ["M", "c"]),
-        f"Unconstrained full-coordinate dynamics M qdd + c = (tau, w): M ({nq}x{nq}), c ({nq})."))
+        f"Unconstrained full-coordinate dynamics M qdd + c = (tau, w): M ({nq}x{nq}), c ({nq}); joint "
+        f"damping is in c, rotor inertia in M."))
 
     phi = ca.SX.sym("phi")
     o2 = M.Object(P, ca.vertcat(0, 0, phi), ca.SX.zeros(3))
@@ -158,17 +210,18 @@ def common_kernels(sys_name, n, links):
         f"{sys_name}_grasp_map", [phi, P.p], [M.row_major(G), M.row_major(E), M.row_major(Eb),
                                             M.row_major(ca.vertcat(G, Eb))],
         ["phi", "p"], ["G", "E", "E_bar", "W"]),
-        f"Grasp matrix G (3x{2 * n}), virtual-linkage map E ({2 * n}x{len(links)}), "
-        f"E_bar = (E^T E)^-1 E^T, W = [G; E_bar] ({2 * n}x{2 * n})."))
+        f"Grasp matrix G (3x{nw}), virtual-linkage map E ({nw}x{ni}), "
+        f"E_bar = (E^T E)^-1 E^T, W = [G; E_bar] ({nw}x{nw})."))
     return ks
 
 
-def mode_kernels(sys_name, n, links, mode):
-    P = M.Params(n)
-    nq, nz = 2 * n + 3, nz_of(mode)
+def mode_kernels(sys_name, structure, links, mode):
+    P = M.Params(structure)
+    nq, nz, nj, nw = P.nq, nz_of(mode, P), P.nj, P.nw
+    ni = len(links) + len(P.welds)
     pre = f"{sys_name}_{mode}"
     q, qd = ca.SX.sym("q", nq), ca.SX.sym("qd", nq)
-    tau, w = ca.SX.sym("tau", 2 * n), ca.SX.sym("w", 3)
+    tau, w = ca.SX.sym("tau", nj), ca.SX.sym("w", 3)
     ks = []
 
     obj, arms = _full_state(P, q, qd)
@@ -181,9 +234,9 @@ def mode_kernels(sys_name, n, links, mode):
         f"{pre}_fd", [q, qd, tau, w, P.p],
         [qdd, f, Eb @ f, M.row_major(dyn["K"]), dyn["V"], E, pw],
         ["q", "qd", "tau", "w", "p"], ["qdd", "f", "t", "K", "V", "energy", "power"]),
-        f"Forward dynamics from full coordinates (grasps {mode}): qdd ({nq}), grasp forces f ({2 * n}, "
-        f"end-effector on object), internal forces t ({len(links)}, tension > 0), reduced K ({nz}x{nz}) "
-        f"and V ({nz}) with K zdd = V, energy, power."))
+        f"Forward dynamics from full coordinates (grasps {mode}): qdd ({nq}), grasp wrenches f ({nw}, "
+        f"end-effector on object), internal forces t ({ni}, tension > 0, then weld moments), reduced K "
+        f"({nz}x{nz}) and V ({nz}) with K zdd = V, energy, power."))
 
     y = ca.SX.sym("y", 2 * nz)
     obj, arms, elbow, angles = _minimal_state(P, mode, y)
@@ -198,16 +251,16 @@ def mode_kernels(sys_name, n, links, mode):
                                             ["y", "tau", "w", "p", "dt"], ["y_next"]),
                      "One classical RK4 step of the minimal state, tau and w held constant."))
 
-    qref = ca.SX.sym("qref", 2 * n)
-    ang = _continuous_angles(mode, angles, qref)
+    qref = ca.SX.sym("qref", nj)
+    ang = _continuous_angles(P, mode, angles, qref)
     q_full = ca.vertcat(ang, y[0:3])
     qd_full = ca.vertcat(*[a.qd for a in arms], y[nz:nz + 3])
-    sing = M.stack([elbow[i][1] for i in range(n)])
+    sing = M.stack([elbow[i][1] for i in range(P.n)])
     ks.append(Kernel(f"{pre}_state", _finish(
         f"{pre}_state", [y, qref, P.p], [q_full, qd_full, sing], ["y", "qref", "p"], ["q", "qd", "s2"]),
-        f"Full coordinates q, qd ({nq}) from the minimal state; rigid-arm angles by IK, shifted by "
-        f"multiples of 2 pi to lie within pi of qref ({2 * n}); s2 = sin(theta_i2) per arm ({n}): "
-        f"0 at an elbow singularity, NaN when a grasp point is out of reach."))
+        f"Full coordinates q, qd ({nq}) from the minimal state; recovered angles of rigid arms by IK, shifted "
+        f"by multiples of 2 pi to lie within pi of qref ({nj}); s2 = sine of each arm's recovered elbow "
+        f"({P.n}): 0 at a singularity, NaN when a grasp point is out of reach."))
 
     Eb = M.internal_map(P, obj, links)[2]
     f = M.stack(dyn["f"])
@@ -219,9 +272,9 @@ def mode_kernels(sys_name, n, links, mode):
         [q_full, qd_full, qdd_full, f, Eb @ f, res, E, pw, M.stack(stretch)],
         ["y", "qref", "tau", "w", "p"],
         ["q", "qd", "qdd", "f", "t", "residual", "energy", "power", "gap"]),
-        f"Everything recorded per sample: q, qd, qdd ({nq}), grasp forces ({2 * n}), internal forces "
-        f"({len(links)}), rigid-grasp residual (max over rigid arms of |FK(q_i) - s_i|, m), energy (J), "
-        f"power of torques, wrench and dampers (W), |p_i - s_i| per arm ({n})."))
+        f"Everything recorded per sample: q, qd, qdd ({nq}), grasp wrenches ({nw}), internal forces "
+        f"({ni}), rigid-grasp residual (max over rigid arms of |FK(q_i) - s_i| in m and, for welds, of the "
+        f"angle gap in rad), energy (J), power of torques, wrench and dampers (W), |p_i - s_i| per arm ({P.n})."))
     return ks
 
 
@@ -276,12 +329,12 @@ def control_kernels(sys_name, n, links):
     return ks
 
 
-RECORD_PLANT = (("q", "nq"), ("qd", "nq"), ("f_grasp", "2n"), ("internal", "nl"), ("energy", "1"),
+RECORD_PLANT = (("q", "nq"), ("qd", "nq"), ("f_grasp", "nw"), ("internal", "ni"), ("energy", "1"),
                 ("constraint_residual", "1"), ("ee_pos", "2n"), ("f_contact", "2"), ("contact_point", "2"),
                 ("penetration", "1"))
-RECORD_CTRL = (("pose_des", "3"), ("vel_des", "3"), ("acc_des", "3"), ("ee_pos_des", "2n"), ("internal_des", "nl"),
-               ("internal_meas", "nl"), ("tau_cmd", "2n"),
-               ("tau", "2n"), ("saturated", "2n"))
+RECORD_CTRL = (("pose_des", "3"), ("vel_des", "3"), ("acc_des", "3"), ("ee_pos_des", "2n"), ("internal_des", "ni"),
+               ("internal_meas", "ni"), ("tau_cmd", "nj"),
+               ("tau", "nj"), ("saturated", "nj"))
 
 
 # The summary metrics the compiled loop accumulates, in its output order (coopdyn.metrics defines them).
@@ -299,18 +352,21 @@ def metric_names(n):
         [f"saturation_time_arm{i + 1}" for i in range(n)]
 
 
-def record_layout(n, nl):
-    size = {"nq": 2 * n + 3, "2n": 2 * n, "nl": nl, "1": 1, "2": 2, "3": 3}
+def record_layout(structure, nl):
+    """(name, size) of each signal of a controlled run's record row. structure: the number of
+    2-link point-grasp arms or SystemSpec.structure()["arms"]; nl: virtual links."""
+    P = M.Params(structure)
+    size = {"nq": P.nq, "nj": P.nj, "nw": P.nw, "2n": 2 * P.n, "ni": nl + len(P.welds), "1": 1, "2": 2, "3": 3}
     return [(name, size[s]) for name, s in RECORD_PLANT + RECORD_CTRL]
 
 
-def contact_mode_kernels(sys_name, n, links, mode):
+def contact_mode_kernels(sys_name, structure, links, mode):
     from .task import WALL_PARAMS, wall_wrench
-    P = M.Params(n)
-    nz = nz_of(mode)
+    P = M.Params(structure)
+    nz = nz_of(mode, P)
     pre = f"{sys_name}_{mode}"
     y = ca.SX.sym("y", 2 * nz)
-    tau, w = ca.SX.sym("tau", 2 * n), ca.SX.sym("w", 3)
+    tau, w = ca.SX.sym("tau", P.nj), ca.SX.sym("w", 3)
     wp = ca.SX.sym("wp", len(WALL_PARAMS))
     ks = []
 
@@ -327,15 +383,15 @@ def contact_mode_kernels(sys_name, n, links, mode):
                                              ["y", "tau", "w", "p", "wall", "dt"], ["y_next"]),
                      "RK4 step with the wall force inside every stage; tau and w held."))
 
-    qref = ca.SX.sym("qref", 2 * n)
+    qref = ca.SX.sym("qref", P.nj)
     obj, arms, elbow, angles = _minimal_state(P, mode, y)
     F, wr, pc, delta = wall_wrench(ca.vertcat(obj.x, obj.y, obj.phi), obj.twist, wp)
     dyn = M.dynamics(P, mode, obj, arms, tau, w + wr)
     ks.append(Kernel(f"{pre}_fmeas", _finish(f"{pre}_fmeas", [y, tau, w, P.p, wp], [M.stack(dyn["f"])],
                                              ["y", "tau", "w", "p", "wall"], ["f"]),
-                     f"Grasp forces ({2 * n}) at state y under torques tau with the wall in the dynamics: "
+                     f"Grasp wrenches ({P.nw}) at state y under torques tau with the wall in the dynamics: "
                      "what a force sensor at each grasp reads (the controller's measurement)."))
-    ang = _continuous_angles(mode, angles, qref)
+    ang = _continuous_angles(P, mode, angles, qref)
     f = M.stack(dyn["f"])
     Eb = M.internal_map(P, obj, links)[2]
     E, _ = M.energy_power(P, mode, obj, arms, tau, w + wr)

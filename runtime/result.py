@@ -11,18 +11,23 @@ import numpy as np
 from .errors import CoopdynError
 
 SIGNALS = {
-    # name: (unit, description); shapes for T samples, n arms, 2n-3 virtual links
+    # name: (unit, description); shapes for T samples, n arms, nq = n_joints + 3 coordinates,
+    # ni = 2n-3 virtual links + one internal moment per weld grasp
     "t": ("s", "(T,) sample times"),
-    "q": ("rad, m", "(T, 2n+3) coordinates theta_11..theta_n2, x, y, phi"),
-    "qd": ("rad/s, m/s", "(T, 2n+3) coordinate rates"),
-    "qdd": ("rad/s^2, m/s^2", "(T, 2n+3) accelerations under the torques applied over the step"),
-    "tau": ("N m", "(T, 2n) joint torques applied from this sample to the next"),
+    "q": ("rad, m", "(T, nq) coordinates theta_11, theta_12, ..., x, y, phi"),
+    "qd": ("rad/s, m/s", "(T, nq) coordinate rates"),
+    "qdd": ("rad/s^2, m/s^2", "(T, nq) accelerations under the torques applied over the step"),
+    "tau": ("N m", "(T, n_joints) joint torques applied from this sample to the next"),
     "grasp_forces": ("N", "(T, n, 2) force of each end-effector on the object, world frame"),
-    "internal_forces": ("N", "(T, 2n-3) virtual-link tensions (positive: pulling the grasps apart)"),
-    "constraint_residual": ("m", "(T,) max over rigid grasps of |end-effector - grasp point|"),
+    "internal_forces": ("N, N m", "(T, ni) virtual-link tensions (positive: pulling the grasps apart), "
+                                  "then the internal moment of each weld"),
+    "constraint_residual": ("m, rad", "(T,) max over rigid grasps of |end-effector - grasp point| "
+                                      "(and of a weld's angle gap)"),
     "grasp_gap": ("m", "(T, n) |end-effector - grasp point| per arm (spring stretch if flexible)"),
-    "energy": ("J", "(T,) kinetic + gravitational + grasp-spring energy"),
-    "power": ("W", "(T,) power of torques, external wrench and grasp dampers (= dE/dt)"),
+    "energy": ("J", "(T,) kinetic (rotors included) + gravitational + grasp-spring energy"),
+    "power": ("W", "(T,) power of torques, external wrench, grasp dampers and joint dampers (= dE/dt)"),
+    "grasp_wrenches": ("N, N m", "(T, n, 3) force and moment of each end-effector on the object "
+                                 "(moment 0 for point grasps)"),
 }
 
 
@@ -60,9 +65,15 @@ class SimulationResult:
     grasp_gap: np.ndarray
     energy: np.ndarray
     power: np.ndarray
+    grasp_wrenches: np.ndarray = None
     success: bool = True
     message: str = "completed"
     attrs: dict = field(default_factory=dict)
+
+    def __post_init__(self):
+        if self.grasp_wrenches is None:  # files written before weld grasps existed
+            f = np.asarray(self.grasp_forces)
+            self.grasp_wrenches = np.concatenate([f, np.zeros(f.shape[:-1] + (1,))], axis=-1)
 
     def __len__(self):
         return len(self.t)
@@ -97,12 +108,14 @@ class SimulationResult:
             scalar = lambda k: np.asarray(raw[k]).reshape(-1)[0]  # noqa: E731
             sig = {}
             for k in SIGNALS:
+                if k not in raw:
+                    continue
                 a = get(k)
                 sig[k] = a.reshape(-1) if k in ("t", "constraint_residual", "energy", "power") else a
             return cls(**sig, success=bool(scalar("success")), message=str(scalar("message")),
                        attrs=json.loads(str(scalar("attrs_json"))))
         with np.load(path) as z:
-            sig = {k: z[k] for k in SIGNALS}
+            sig = {k: z[k] for k in SIGNALS if k in z.files}
             return cls(**sig, success=bool(z["success"]), message=str(z["message"]),
                        attrs=json.loads(str(z["attrs_json"])))
 
@@ -123,12 +136,14 @@ class SimulationResult:
         a.plot(t, np.degrees(self.q[:, -1]), label="phi [deg]")
         a.set_title("object pose"); a.legend()
         a = ax[0, 1]
-        for j in range(2 * n):
+        nj = self.q.shape[1] - 3
+        for j in range(nj):
             a.plot(t, np.degrees(self.q[:, j]), label=names[j])
         a.set_title("joint angles [deg]"); a.legend(fontsize=7, ncol=2)
         a = ax[0, 2]
-        for j in range(2 * n):
-            a.plot(t, self.tau[:, j], label=f"tau_{j // 2 + 1}{j % 2 + 1}")
+        for j in range(nj):
+            a.plot(t, self.tau[:, j], label="tau" + names[j][len("theta"):] if names[j].startswith("theta")
+                   else f"tau{j}")
         a.set_title("joint torques [N m]"); a.legend(fontsize=7, ncol=2)
         a = ax[1, 0]
         for i in range(n):

@@ -21,8 +21,8 @@ DEFAULT_KP = 400.0   # N m / rad
 DEFAULT_KD = 40.0    # N m s / rad
 _dp = ctypes.POINTER(ctypes.c_double)
 STATUS = {1: "the state became NaN or Inf (the integration diverged)",
-          2: "a rigid arm reached its elbow singularity (|sin theta_i2| below sing_tol, or the step "
-             "diverged with the arm nearly stretched or folded)",
+          2: "a rigid arm reached the singularity of its recovered joints (|sine of the elbow| below "
+             "sing_tol, or the step diverged with the sub-chain nearly stretched or folded)",
           3: "a rigid grasp point left the reach of its arm"}
 
 
@@ -41,20 +41,21 @@ def simulate(system, duration: float = 10.0, dt: float = 1e-3, *, torques=None, 
              raise_on_failure: bool = True) -> SimulationResult:
     """Simulate `system` for `duration` s with RK4 steps of `dt` s.
 
-    torques: None for the built-in joint PD (kp, kd: scalars or (2n,), tau_bias (2n,), q_hold (2n,)
-        joint angles to hold, default the initial ones), or a callable torques(t, q, qd) -> tau (2n,)
+    torques: None for the built-in joint PD (kp, kd: scalars or (n_joints,), tau_bias (n_joints,),
+        q_hold (n_joints,) joint angles to hold, default the initial ones), or a callable
+        torques(t, q, qd) -> tau (n_joints,)
         (slow path: Python runs every step). Torques are clipped to the system's torque limits
         (the callback's only if clip_torques, the default).
     grasps: 'rigid'/'flexible' per arm or a string like "RFR"; None = the system file's.
-    initial: (q, qd) of shape (2n+3,) each, consistent with the rigid grasps; default
+    initial: (q, qd) of shape (nq,) each, consistent with the rigid grasps; default
         system.initial_state().
     wrench: constant (fx, fy, mz) on the object. record_every: keep every k-th sample (and the last).
-    sing_tol: stop when |sin theta_i2| of a rigid arm falls below it.
+    sing_tol: stop when |sine| of a rigid arm's recovered elbow falls below it.
     Returns a SimulationResult (time first). A run that diverges or hits a singularity raises
     SimulationError carrying the partial result, or with raise_on_failure=False returns it with
     success=False.
     """
-    n = system.n_arms
+    nj = system.nj
     mode = system.mode(grasps)
     if not (isinstance(duration, numbers.Real) and duration > 0 and math.isfinite(duration)):
         raise StateError(f"argument 'duration': expected a positive number of seconds, got {duration!r}")
@@ -81,9 +82,9 @@ def simulate(system, duration: float = 10.0, dt: float = 1e-3, *, torques=None, 
         "q0": q0.tolist(), "qd0": qd0.tolist(),
     }
     if torques is None:
-        kp_, kd_ = _arr(kp, 2 * n, "kp"), _arr(kd, 2 * n, "kd")
-        tb = _arr(tau_bias, 2 * n, "tau_bias")
-        qh = _arr(q0[:2 * n] if q_hold is None else q_hold, 2 * n, "q_hold")
+        kp_, kd_ = _arr(kp, nj, "kp"), _arr(kd, nj, "kd")
+        tb = _arr(tau_bias, nj, "tau_bias")
+        qh = _arr(q0[:nj] if q_hold is None else q_hold, nj, "q_hold")
         attrs["controller"] = {"type": "joint PD", "kp": kp_.tolist(), "kd": kd_.tolist(),
                                "tau_bias": tb.tolist(), "q_hold": qh.tolist()}
         sig, info, y_last = _run_compiled(system, mode, y0, q0, w, tb, kp_, kd_, qh, dt, n_steps,
@@ -98,7 +99,11 @@ def simulate(system, duration: float = 10.0, dt: float = 1e-3, *, torques=None, 
     res = SimulationResult(**sig, attrs=attrs)
     if status:
         t_stop = k * dt
-        where = f" (arm {arm + 1})" if arm >= 0 else ""
+        where = ""
+        if arm >= 0:
+            a = system.spec.arms[arm]
+            dep = ", ".join(f"theta_{arm + 1}{j + 1}" for j in a.dependent_joints)
+            where = f" (arm {arm + 1}, recovered joints {dep})" if status in (2, 3) else f" (arm {arm + 1})"
         res.success = False
         why = STATUS[status] if status != 4 else f"the torques callback raised {cause!r}"
         res.message = (f"stopped at t = {t_stop:.6g} s (step {k}){where}: {why}; "
@@ -111,43 +116,53 @@ def simulate(system, duration: float = 10.0, dt: float = 1e-3, *, torques=None, 
     return res
 
 
-def _buffers(n, nq, nl, nrec):
+def _buffers(system, nrec):
+    n, nq, ni = system.n_arms, system.nq, system.nw - 3
     return {"t": np.zeros(nrec), "q": np.zeros((nrec, nq)), "qd": np.zeros((nrec, nq)),
-            "qdd": np.zeros((nrec, nq)), "tau": np.zeros((nrec, 2 * n)),
-            "grasp_forces": np.zeros((nrec, n, 2)), "internal_forces": np.zeros((nrec, nl)),
+            "qdd": np.zeros((nrec, nq)), "tau": np.zeros((nrec, system.nj)),
+            "grasp_forces": np.zeros((nrec, system.nw)), "internal_forces": np.zeros((nrec, ni)),
             "constraint_residual": np.zeros(nrec), "energy": np.zeros(nrec), "power": np.zeros(nrec),
             "grasp_gap": np.zeros((nrec, n))}
 
 
-def _trim(b, r):
-    return {k: v[:r].copy() for k, v in b.items()}
+def _trim(b, r, system):
+    out = {k: v[:r].copy() for k, v in b.items()}
+    raw = out["grasp_forces"]  # the stacked wrenches (nw per row) as the kernels write them
+    wr = np.zeros((r, system.n_arms, 3))
+    k = 0
+    for i, a in enumerate(system.spec.arms):
+        m = a.grasp.n_constraints
+        wr[:, i, :m] = raw[:, k:k + m]
+        k += m
+    out["grasp_wrenches"] = wr
+    out["grasp_forces"] = wr[:, :, :2].copy()
+    return out
 
 
 def _run_compiled(system, mode, y0, q0, w, tb, kp, kd, qh, dt, n_steps, every, sing_tol):
-    n, nq, nl = system.n_arms, system.nq, len(system.links)
     nrec = n_steps // every + 2
-    b = _buffers(n, nq, nl, nrec)
+    b = _buffers(system, nrec)
     y_final = np.zeros_like(y0)
     info = np.zeros(4, dtype=np.int64)
     f = system.c_function(mode, "simulate")
     f.restype = ctypes.c_int
     P = lambda a: np.ascontiguousarray(a).ctypes.data_as(_dp)  # noqa: E731
-    qref = np.ascontiguousarray(q0[:2 * n])
+    qref = np.ascontiguousarray(q0[:system.nj])
     f(P(y0), P(qref), P(system.params), P(w), P(tb), P(kp), P(kd), P(qh), P(system.torque_limits),
       ctypes.c_double(dt), ctypes.c_longlong(n_steps), ctypes.c_longlong(every), ctypes.c_double(sing_tol),
       P(b["t"]), P(b["q"]), P(b["qd"]), P(b["qdd"]), P(b["tau"]), P(b["grasp_forces"]),
       P(b["internal_forces"]), P(b["constraint_residual"]), P(b["energy"]), P(b["power"]),
       P(b["grasp_gap"]), P(y_final), info.ctypes.data_as(ctypes.POINTER(ctypes.c_longlong)))
-    return _trim(b, int(info[0])), [int(v) for v in info], y_final
+    return _trim(b, int(info[0]), system), [int(v) for v in info], y_final
 
 
 def _run_python(system, mode, y0, q0, w, torques, dt, n_steps, every, sing_tol, clip):
-    n, nq, nl = system.n_arms, system.nq, len(system.links)
+    n, nj = system.n_arms, system.nj
     ks = system.kernels(mode)
     p = system.params
     lim = system.torque_limits
-    b = _buffers(n, nq, nl, n_steps // every + 2)
-    y, qref = y0.copy(), q0[:2 * n].copy()
+    b = _buffers(system, n_steps // every + 2)
+    y, qref = y0.copy(), q0[:nj].copy()
     r = status = 0
     arm = -1
     rigid = [m == "R" for m in mode]
@@ -163,12 +178,12 @@ def _run_python(system, mode, y0, q0, w, torques, dt, n_steps, every, sing_tol, 
             status = 1
         if status:
             break
-        qref = q[:2 * n].copy()
+        qref = q[:nj].copy()
         t = k * dt
         try:
             tau = np.asarray(torques(t, q.copy(), qd.copy()), dtype=float).reshape(-1)
-            if tau.size != 2 * n or not np.all(np.isfinite(tau)):
-                raise StateError(f"the torques callback returned {tau!r} at t = {t}: expected {2 * n} finite values")
+            if tau.size != nj or not np.all(np.isfinite(tau)):
+                raise StateError(f"the torques callback returned {tau!r} at t = {t}: expected {nj} finite values")
         except Exception as e:  # the user's code: keep what was computed, report where it failed
             status, failure[0] = 4, e
             break
@@ -192,4 +207,4 @@ def _run_python(system, mode, y0, q0, w, torques, dt, n_steps, every, sing_tol, 
                 status, arm = 2, min(near)[1]
             break
         y = y_new
-    return _trim(b, r), [r, status, arm, k, failure[0]], y
+    return _trim(b, r, system), [r, status, arm, k, failure[0]], y

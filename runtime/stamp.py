@@ -45,10 +45,15 @@ def inputs_hash(name: str, structure: dict, modes: list[str], derive_dir: Path, 
     return h.hexdigest()[:16]
 
 
-def modes_for(n_arms: int, own_mode: str) -> list[str]:
+def modes_for(n_arms: int, own_mode: str, can_rigid=None) -> list[str]:
     """Grasp-mode variants generated: every rigid/flexible combination for up to 4 arms; beyond
-    that the file's own mode plus all-rigid and all-flexible (2^n variants would build slowly)."""
+    that the file's own mode plus all-rigid and all-flexible (2^n variants would build slowly).
+    can_rigid: per arm, False where a rigid grasp would over-constrain the arm (those arms are
+    flexible in every mode)."""
     import itertools
+    ok = list(can_rigid) if can_rigid is not None else [True] * n_arms
+    fix = lambda m: "".join(c if ok[i] else "F" for i, c in enumerate(m))  # noqa: E731
     if n_arms <= 4:
-        return ["".join(m) for m in itertools.product("RF", repeat=n_arms)]
-    return sorted({own_mode, "R" * n_arms, "F" * n_arms})
+        return sorted({fix("".join(m)) for m in itertools.product("RF", repeat=n_arms)},
+                      key=lambda m: [ "RF".index(c) for c in m])
+    return sorted({fix(own_mode), fix("R" * n_arms), "F" * n_arms})

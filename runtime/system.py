@@ -1,14 +1,17 @@
 """`System`: an immutable cooperative-manipulation model bound to its compiled kernels.
 
-Coordinates (NOTES.md): q = (theta_11, theta_12, ..., theta_n1, theta_n2, x, y, phi), shape (2n+3,);
-theta_i1 absolute, theta_i2 relative, radians; (x, y, phi) the object's centre-of-mass pose.
-Torques tau, shape (2n,), in joint order. The wrench (fx, fy, mz) acts on the object at its centre
-of mass, world frame. Grasp forces f, shape (n, 2): the force end-effector i exerts on the object,
-world frame, N. Internal forces t, shape (2n-3,): virtual-link tensions, positive pulling apart.
+Coordinates (docs/model.md): q = (theta_11, theta_12, ..., theta_1n1, theta_21, ..., x, y, phi),
+shape (nq,) = (n_joints + 3,); theta_i1 absolute, theta_ij (j >= 2) relative to link j-1, radians;
+(x, y, phi) the object's centre-of-mass pose. Torques tau, shape (n_joints,), in joint order. The
+wrench (fx, fy, mz) acts on the object at its centre of mass, world frame. Grasp forces f, shape
+(n, 2): the force end-effector i exerts on the object, world frame, N; grasp wrenches, shape (n, 3):
+that force and the moment (N m, zero for a point grasp). Internal forces t, shape (2n-3 + n_weld,):
+virtual-link tensions (positive pulling apart), then one internal moment per weld grasp.
 """
 from __future__ import annotations
 
 import math
+import re
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from importlib import resources
@@ -19,10 +22,11 @@ import numpy as np
 from . import build, geometry, stamp
 from .errors import KernelError, SpecError, StateError
 from .kernels import bind
-from .spec import SystemSpec, load_spec, param_names
+from .spec import SystemSpec, arm_dyn_names, load_spec, param_names
 
 DEFAULT_SYSTEM = "three_arm"
-_POSITIVE = ("l1", "l2", "m1", "m2", "I1", "I2", "m_obj", "I_obj")
+_POSITIVE = re.compile(r"^(l\d+|m\d+|I\d+|m_obj|I_obj)$")
+_NONNEG = re.compile(r"^(k|d|k_rot|d_rot|b\d+|Ir\d+)$")
 
 
 def bundled_systems() -> dict[str, Path]:
@@ -51,7 +55,7 @@ def load_system(system=None, *, generated=None) -> "System":
     return System(spec, generated=generated)
 
 
-def _mode_of(grasps, default: tuple[str, ...], n: int) -> str:
+def _mode_of(grasps, default: tuple[str, ...], n: int, arms=None) -> str:
     if grasps is None:
         grasps = default
     if isinstance(grasps, str):
@@ -61,19 +65,26 @@ def _mode_of(grasps, default: tuple[str, ...], n: int) -> str:
     if len(grasps) != n or any(g not in ("rigid", "flexible") for g in grasps):
         raise StateError(f"argument 'grasps': expected {n} entries of 'rigid'/'flexible' (or a string like "
                          f"{'R' * n!r}), got {grasps!r}")
-    return "".join("R" if g == "rigid" else "F" for g in grasps)
+    mode = "".join("R" if g == "rigid" else "F" for g in grasps)
+    for i, a in enumerate(arms or ()):
+        if mode[i] == "R" and not a.can_be_rigid:
+            raise StateError(f"argument 'grasps': arm {i + 1} has {a.n_links} joints and a {a.grasp.kind} grasp "
+                             f"({a.grasp.n_constraints} constraint equations): it cannot be rigid (over-"
+                             f"constrained); give 'F' for it")
+    return mode
 
 
 @dataclass(frozen=True)
 class Dynamics:
     """Everything one forward-dynamics evaluation gives (shapes for n arms, nz independent coords)."""
-    qdd: np.ndarray        # (2n+3,)
-    f: np.ndarray          # (n, 2) grasp forces, end-effector on object
-    t: np.ndarray          # (2n-3,) internal forces, tension positive
+    qdd: np.ndarray        # (nq,)
+    f: np.ndarray          # (n, 2) grasp forces, end-effector on object, N
+    t: np.ndarray          # (2n-3 + n_weld,) internal forces: tensions (N), then weld moments (N m)
     K: np.ndarray          # (nz, nz) reduced mass matrix, K zdd = V
     V: np.ndarray          # (nz,)
     energy: float          # J
-    power: float           # W, of torques, wrench and grasp dampers
+    power: float           # W, of torques, wrench, grasp dampers and joint dampers
+    wrench: np.ndarray = None  # (n, 3) grasp wrenches: force (N) and moment (N m) on the object
 
 
 class System:
@@ -87,8 +98,11 @@ class System:
         self.spec = spec
         self.name = spec.name
         self.n_arms = n = spec.n_arms
-        self.nq = 2 * n + 3
-        self.param_names = param_names(n)
+        self.nj = spec.n_joints
+        self.nq = self.nj + 3
+        self.nw = spec.n_wrench
+        self.joint_offsets = spec.joint_offsets
+        self.param_names = param_names(spec.arms)
         p = spec.param_vector() if params is None else np.asarray(params, dtype=float).copy()
         p.setflags(write=False)
         self._p = p
@@ -140,12 +154,12 @@ class System:
             short = k.split(".")[-1]
             if not math.isfinite(v):
                 bad.append(f"{k}: expected a finite number, got {v}")
-            elif short in _POSITIVE and v <= 0:
+            elif _POSITIVE.match(short) and v <= 0:
                 bad.append(f"{k}: expected a number > 0, got {v}")
-            elif short in ("k", "d") and v < 0:
+            elif _NONNEG.match(short) and v < 0:
                 bad.append(f"{k}: expected a number >= 0, got {v}")
             elif short == "elbow" and v not in (-1.0, 1.0):
-                bad.append(f"{k}: expected +1 or -1 (sign of sin theta_i2), got {v}")
+                bad.append(f"{k}: expected +1 or -1 (sign of the recovered elbow's sine), got {v}")
             p[idx[k]] = v
         if bad:
             raise StateError("with_params: " + "; ".join(bad))
@@ -214,7 +228,7 @@ class System:
 
     def mode(self, grasps=None) -> str:
         """Mode string (one letter per arm, R rigid / F flexible) of a `grasps` argument."""
-        mode = _mode_of(grasps, self.grasps, self.n_arms)
+        mode = _mode_of(grasps, self.grasps, self.n_arms, self.spec.arms)
         for i, m in enumerate(mode):
             if m == "F" and self._p[self.param_names.index(f"arm{i + 1}.k")] <= 0:
                 raise StateError(f"arm {i + 1} is flexible but its grasp stiffness is not set: give "
@@ -231,38 +245,91 @@ class System:
             raise SpecError(self.spec.source, [str(e)]) from None
         return self.consistent_state(pose)
 
-    def consistent_state(self, pose, twist=(0.0, 0.0, 0.0)) -> tuple[np.ndarray, np.ndarray]:
-        """q, qd (2n+3,) with the object at `pose` (x, y, phi) moving with `twist` (vx, vy, omega),
-        every end-effector exactly on its grasp point and moving with it (elbow branches and angle
-        ranges of the system file)."""
+    def consistent_state(self, pose, twist=(0.0, 0.0, 0.0), joints=None,
+                         joint_rates=None) -> tuple[np.ndarray, np.ndarray]:
+        """A state on the grasp constraints: the object at `pose`, moving with `twist`.
+
+        Parameters
+        ----------
+        pose : array_like, shape (3,)
+            Object pose (x, y, phi), m and rad.
+        twist : array_like, shape (3,)
+            Object velocity (vx, vy, omega), m/s and rad/s.
+        joints : sequence, optional
+            Per arm, the values (rad) of its independent joints (`ArmSpec.independent_joints`;
+            None or an empty entry keeps the system file's initial values). A flat list is taken
+            for a single redundant arm system only when its length matches all of them together.
+        joint_rates : sequence, optional
+            Per arm, the rates (rad/s) of its independent joints (default 0).
+
+        Returns
+        -------
+        q, qd : ndarray, shape (nq,)
+            Every end-effector exactly on its grasp point (and angle, for welds) and moving with
+            it; recovered joints on the system file's elbow branches and angle ranges.
+
+        Raises
+        ------
+        StateError
+            Wrong sizes, or a grasp point out of reach (naming the arm).
+        """
         pose = np.asarray(pose, dtype=float).reshape(-1)
         twist = np.asarray(twist, dtype=float).reshape(-1)
         if pose.size != 3 or twist.size != 3:
             raise StateError(f"consistent_state: 'pose' and 'twist' need 3 values each, got {pose.size} and "
                              f"{twist.size}")
+        ind = [a.independent_joints for a in self.spec.arms]
+        joints = self._per_arm(joints, ind, "joints")
+        rates = self._per_arm(joint_rates, ind, "joint_rates")
         P = self.param_dict()
-        arms = []
-        for i in range(self.n_arms):
-            a = f"arm{i + 1}."
-            arms.append(((P[a + "base_x"], P[a + "base_y"]), (P[a + "l1"], P[a + "l2"]),
-                         (P[a + "grasp_x"], P[a + "grasp_y"]), P[a + "elbow"], self.spec.arms[i].initial_joints))
+        arms = [geometry.arm_geometry(a, {k.split(".", 1)[1]: v for k, v in P.items()
+                                          if k.startswith(f"arm{i + 1}.")})
+                for i, a in enumerate(self.spec.arms)]
         try:
-            th = geometry.ik_all(arms, pose)
+            th = geometry.ik_all(arms, pose, joints)
         except ValueError as e:
             raise StateError(str(e)) from None
         q = np.r_[th, pose]
         A = self.constraints(q)[1]
         qd = np.zeros(self.nq)
-        qd[2 * self.n_arms:] = twist
-        for i in range(self.n_arms):
-            Ai = A[2 * i:2 * i + 2]
-            Jq = Ai[:, 2 * i:2 * i + 2]
-            qd[2 * i:2 * i + 2] = np.linalg.solve(Jq, -Ai[:, 2 * self.n_arms:] @ twist)
+        qd[self.nj:] = twist
+        w_off = 0
+        for i, a in enumerate(self.spec.arms):
+            o, m = self.joint_offsets[i], a.grasp.n_constraints
+            Ai = A[w_off:w_off + m]
+            w_off += m
+            if not a.can_be_rigid:
+                continue
+            dep = [o + j for j in a.dependent_joints]
+            idx = [o + j for j in a.independent_joints]
+            if rates[i] is not None:
+                qd[idx] = rates[i]
+            rhs = -Ai[:, self.nj:] @ twist - Ai[:, idx] @ qd[idx]
+            qd[dep] = np.linalg.solve(Ai[:, dep], rhs)
         return q, qd
 
+    def _per_arm(self, vals, ind, name):
+        if vals is None:
+            return [None] * self.n_arms
+        vals = list(vals)
+        if len(vals) != self.n_arms:
+            raise StateError(f"consistent_state: argument '{name}': expected one entry per arm ({self.n_arms}), "
+                             f"each with the values of that arm's independent joints, got {len(vals)} entries")
+        out = []
+        for i, (v, ix) in enumerate(zip(vals, ind)):
+            if v is None or (np.size(v) == 0 and not ix):
+                out.append(None)
+                continue
+            v = np.asarray(v, dtype=float).reshape(-1)
+            if v.size != len(ix) or not np.all(np.isfinite(v)):
+                raise StateError(f"consistent_state: argument '{name}[{i}]': arm {i + 1} has {len(ix)} independent "
+                                 f"joint(s) {[j + 1 for j in ix]}, expected {len(ix)} finite values, got {v.tolist()}")
+            out.append(v)
+        return out
+
     def check_state(self, q, qd, mode: str, tol: float | None = 1e-6):
-        """q, qd as float arrays (2n+3,), refused (StateError, residual per arm) if a rigid grasp
-        of `mode` is violated by more than tol (m, m/s)."""
+        """q, qd as float arrays (nq,), refused (StateError, residual per arm) if a rigid grasp
+        of `mode` is violated by more than tol (m, m/s; rad, rad/s for a weld's angle)."""
         return self._check_state(q, qd, mode, tol)
 
     def _check_state(self, q, qd, mode, tol):
@@ -272,13 +339,18 @@ class System:
             phi, A, _ = self.constraints(q)
             vel = A @ qd
             bad = []
+            w_off = 0
             for i, m in enumerate(mode):
+                nc = self.spec.arms[i].grasp.n_constraints
+                rows = slice(w_off, w_off + nc)
+                w_off += nc
                 if m != "R":
                     continue
-                pr = float(np.linalg.norm(phi[2 * i:2 * i + 2]))
-                vr = float(np.linalg.norm(vel[2 * i:2 * i + 2]))
+                pr = float(np.max(np.abs(phi[rows])))
+                vr = float(np.max(np.abs(vel[rows])))
                 if pr > tol or vr > tol:
-                    bad.append(f"arm {i + 1}: position residual {pr:.3e} m, velocity residual {vr:.3e} m/s")
+                    u = " (m or rad)" if nc == 3 else ""
+                    bad.append(f"arm {i + 1}: position residual {pr:.3e} m, velocity residual {vr:.3e} m/s{u}")
             if bad:
                 raise StateError("the state violates the rigid grasp constraints (tolerance "
                                  f"{tol:g}): " + "; ".join(bad) + ". Build states with "
@@ -286,83 +358,153 @@ class System:
         return q, qd
 
     # -- dynamics -------------------------------------------------------------------------------
-    def dynamics(self, q, qd, tau=None, wrench=(0.0, 0.0, 0.0), grasps=None, constraint_tol=1e-6) -> Dynamics:
-        """Reduced forward dynamics at a full-coordinate state; see `Dynamics` for the fields.
+    def wrench_rows(self, f) -> np.ndarray:
+        """The stacked grasp wrench (nw,) of the kernels as (n, 3): force and moment per arm
+        (moment 0 for a point grasp)."""
+        out = np.zeros((self.n_arms, 3))
+        k = 0
+        for i, a in enumerate(self.spec.arms):
+            m = a.grasp.n_constraints
+            out[i, :m] = f[k:k + m]
+            k += m
+        return out
 
-        q, qd: (2n+3,); tau: (2n,) N m (default zeros); wrench: (3,). A state whose rigid grasps are
-        violated by more than constraint_tol (m, m/s) is refused; None skips the check.
+    def dynamics(self, q, qd, tau=None, wrench=(0.0, 0.0, 0.0), grasps=None, constraint_tol=1e-6) -> Dynamics:
+        """Reduced forward dynamics at a full-coordinate state.
+
+        Parameters
+        ----------
+        q, qd : array_like, shape (nq,)
+            Full coordinates and rates (joints of every arm, then x, y, phi).
+        tau : array_like, shape (n_joints,), optional
+            Joint torques, N m (default zeros).
+        wrench : array_like, shape (3,)
+            External (fx, fy, mz) on the object at its centre of mass, world frame.
+        grasps : str or sequence, optional
+            'rigid'/'flexible' per arm or a mode string like "RFR" (default: the file's).
+        constraint_tol : float or None
+            A state whose rigid grasps are violated by more than this (m, m/s) is refused;
+            None skips the check.
+
+        Returns
+        -------
+        Dynamics
+            qdd (nq,), f (n, 2), t (2n-3 + n_weld,), K (nz, nz), V (nz,), energy, power, wrench (n, 3).
+
+        Raises
+        ------
+        StateError
+            Wrong sizes, non-finite values, or a state off the rigid grasps.
         """
         mode = self.mode(grasps)
         q, qd = self._check_state(q, qd, mode, constraint_tol)
-        tau = np.zeros(2 * self.n_arms) if tau is None else _vec(tau, 2 * self.n_arms, "tau")
+        tau = np.zeros(self.nj) if tau is None else _vec(tau, self.nj, "tau")
         w = _vec(wrench, 3, "wrench")
         qdd, f, t, K, V, E, P = self._mode_kernels(mode)["fd"](q, qd, tau, w, self._p)
         nz = V.size
-        return Dynamics(qdd, f.reshape(self.n_arms, 2), t, K.reshape(nz, nz), V, float(E[0]), float(P[0]))
+        wr = self.wrench_rows(f)
+        return Dynamics(qdd, wr[:, :2].copy(), t, K.reshape(nz, nz), V, float(E[0]), float(P[0]), wr)
 
     def forward_dynamics(self, q, qd, tau=None, wrench=(0.0, 0.0, 0.0), grasps=None, constraint_tol=1e-6):
-        """Accelerations qdd, shape (2n+3,): independent and recovered dependent ones."""
+        """Accelerations qdd, shape (nq,): independent and recovered dependent ones (arguments
+        as `dynamics`)."""
         return self.dynamics(q, qd, tau, wrench, grasps, constraint_tol).qdd
 
     def grasp_forces(self, q, qd, tau=None, wrench=(0.0, 0.0, 0.0), grasps=None, constraint_tol=1e-6):
-        """Force of each end-effector on the object, world frame, shape (n, 2), N."""
+        """Force of each end-effector on the object, world frame, shape (n, 2), N (arguments as
+        `dynamics`)."""
         return self.dynamics(q, qd, tau, wrench, grasps, constraint_tol).f
 
+    def grasp_wrenches(self, q, qd, tau=None, wrench=(0.0, 0.0, 0.0), grasps=None, constraint_tol=1e-6):
+        """Wrench of each end-effector on the object, shape (n, 3): (fx, fy) in N, world frame,
+        and the moment in N m (0 for a point grasp). Arguments as `dynamics`."""
+        return self.dynamics(q, qd, tau, wrench, grasps, constraint_tol).wrench
+
     def reduced_equations(self, q, qd, tau=None, wrench=(0.0, 0.0, 0.0), grasps=None, constraint_tol=1e-6):
-        """K (nz, nz) and V (nz,) of K zdd = V, z = (x, y, phi, joints of the flexible arms)."""
+        """K (nz, nz) and V (nz,) of K zdd = V, z = (x, y, phi, independent joints of the rigid
+        arms, joints of the flexible arms)."""
         d = self.dynamics(q, qd, tau, wrench, grasps, constraint_tol)
         return d.K, d.V
 
     def energy(self, q, qd, grasps=None) -> float:
-        """Kinetic + gravitational + grasp-spring energy, J."""
+        """Kinetic (rotors included) + gravitational + grasp-spring energy, J."""
         return self.dynamics(q, qd, None, (0, 0, 0), grasps, None).energy
 
     def internal_forces(self, q, f) -> np.ndarray:
-        """Virtual-link tensions t = E_bar f, shape (2n-3,), N; f is (n, 2) or (2n,)."""
+        """Internal forces t = E_bar w, shape (2n-3 + n_weld,): virtual-link tensions (N), then one
+        internal moment per weld (N m).
+
+        f: grasp wrenches (n, 3), the stacked wrench (nw,), or, for point grasps only, the forces
+        (n, 2) / (2n,).
+        """
         q = _vec(q, self.nq, "q")
-        f = _vec(f, 2 * self.n_arms, "f")
+        arr = np.asarray(f, dtype=float)
+        if arr.shape == (self.n_arms, 3):
+            rows = [arr[i, :a.grasp.n_constraints] for i, a in enumerate(self.spec.arms)]
+            arr = np.concatenate(rows)
+        elif arr.size == 2 * self.n_arms and self.nw != 2 * self.n_arms:
+            raise StateError(f"argument 'f': this system has weld grasps: give the wrenches, shape ({self.n_arms}, 3) "
+                             f"or ({self.nw},), got shape {arr.shape}")
+        f = _vec(arr, self.nw, "f")
         return self.grasp_map(q[-1])[2] @ f
 
     # -- primitives -----------------------------------------------------------------------------
     def arm_terms(self, i: int, q, qd=None) -> dict:
-        """Arm i (0-based) at q (2n+3,) or its own (2,) joints: ee (2,), J (2,2), Jdq (2,), H (2,2), C (2,)."""
+        """Arm i (0-based) at q (nq,) or its own joints (n_i,): ee (2,), J (2, n_i), Jdq (2,),
+        H (n_i, n_i), C (n_i,) with H qdd + C = tau - J^T f (rotor inertia in H, joint damping in C)."""
         if not 0 <= i < self.n_arms:
             raise StateError(f"argument 'i': arm index 0..{self.n_arms - 1}, got {i}")
+        n, o = self.spec.arms[i].n_links, self.joint_offsets[i]
         q = np.asarray(q, dtype=float).reshape(-1)
         qd = np.zeros_like(q) if qd is None else np.asarray(qd, dtype=float).reshape(-1)
-        th = q[2 * i:2 * i + 2] if q.size == self.nq else _vec(q, 2, "q")
-        thd = qd[2 * i:2 * i + 2] if qd.size == self.nq else _vec(qd, 2, "qd")
-        k = self.param_names.index(f"arm{i + 1}.base_x")
+        th = q[o:o + n] if q.size == self.nq else _vec(q, n, "q")
+        thd = qd[o:o + n] if qd.size == self.nq else _vec(qd, n, "qd")
+        P = self.param_dict()
+        a = f"arm{i + 1}."
+        dyn = [P[a + nm] for nm in arm_dyn_names(n)]
+        ap = np.array(dyn + [P[f"{a}b{j + 1}"] for j in range(n)] + [P[f"{a}Ir{j + 1}"] for j in range(n)])
         g = self._p[self.param_names.index("gravity_x"):][:2]
-        ee, J, Jdq, H, C = self._common("arm")(th, thd, self._p[k:k + 12], g)
-        return {"ee": ee, "J": J.reshape(2, 2), "Jdq": Jdq, "H": H.reshape(2, 2), "C": C}
+        ee, J, Jdq, H, C = self._common("arm" + ("" if n == 2 else str(n)))(th, thd, ap, g)
+        return {"ee": ee, "J": J.reshape(2, n), "Jdq": Jdq, "H": H.reshape(n, n), "C": C}
 
     def constraints(self, q, qd=None):
-        """Grasp constraints of every arm as if rigid: phi (2n,), A (2n, 2n+3), Adot qd (2n,)."""
+        """Grasp constraints of every arm as if rigid: phi (nw,), A (nw, nq), Adot qd (nw,);
+        2 rows per point grasp (tip minus grasp point, m), 3 per weld (and the angle gap, rad)."""
         q = _vec(q, self.nq, "q")
         qd = np.zeros(self.nq) if qd is None else _vec(qd, self.nq, "qd")
         phi, A, Adq = self._common("constraints")(q, qd, self._p)
-        return phi, A.reshape(2 * self.n_arms, self.nq), Adq
+        return phi, A.reshape(self.nw, self.nq), Adq
 
     def mass_matrix(self, q, qd=None):
-        """Unconstrained M (2n+3, 2n+3) and c (2n+3,) with M qdd + c = (tau, wrench) + constraint forces."""
+        """Unconstrained M (nq, nq) and c (nq,) with M qdd + c = (tau, wrench) + constraint forces."""
         q = _vec(q, self.nq, "q")
         qd = np.zeros(self.nq) if qd is None else _vec(qd, self.nq, "qd")
         M, c = self._common("mass")(q, qd, self._p)
         return M.reshape(self.nq, self.nq), c
 
     def grasp_map(self, phi: float):
-        """G (3, 2n), E (2n, 2n-3), E_bar (2n-3, 2n), W (2n, 2n) at object orientation phi."""
-        n, nl = self.n_arms, len(self.links)
+        """G (3, nw), E (nw, ni), E_bar (ni, nw), W (nw, nw) at object orientation phi; nw = 2 per
+        point grasp + 3 per weld, ni = nw - 3 (docs/model.md, "Internal forces")."""
+        nw = self.nw
         G, E, Eb, W = self._common("grasp_map")([float(phi)], self._p)
-        return G.reshape(3, 2 * n), E.reshape(2 * n, nl), Eb.reshape(nl, 2 * n), W.reshape(2 * n, 2 * n)
+        return G.reshape(3, nw), E.reshape(nw, nw - 3), Eb.reshape(nw - 3, nw), W.reshape(nw, nw)
 
     # -- minimal state ----------------------------------------------------------------------------
+    def z_indices(self, mode: str) -> list[int]:
+        """Indices in q of z = (x, y, phi, independent joints of the rigid arms, joints of the
+        flexible arms), the independent coordinates of `mode`."""
+        idx = [self.nj, self.nj + 1, self.nj + 2]
+        for i, a in enumerate(self.spec.arms):
+            if mode[i] == "R":
+                idx += [self.joint_offsets[i] + j for j in a.independent_joints]
+        for i, a in enumerate(self.spec.arms):
+            if mode[i] == "F":
+                idx += [self.joint_offsets[i] + j for j in range(a.n_links)]
+        return idx
+
     def to_minimal(self, q, qd, mode: str) -> np.ndarray:
-        """Minimal state y = (z, zdot), z = (x, y, phi, joints of the flexible arms)."""
-        n = self.n_arms
-        idx = [2 * n, 2 * n + 1, 2 * n + 2] + [j for i, m in enumerate(mode) if m == "F"
-                                               for j in (2 * i, 2 * i + 1)]
+        """Minimal state y = (z, zdot), shape (2 nz,), z as `z_indices`."""
+        idx = self.z_indices(mode)
         return np.r_[np.asarray(q)[idx], np.asarray(qd)[idx]]
 
     def __repr__(self):

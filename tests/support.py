@@ -3,6 +3,8 @@ from __future__ import annotations
 
 import itertools
 
+import numpy as np
+
 import reference_model as ref
 
 MODES3 = ["".join(m) for m in itertools.product("RF", repeat=3)]
@@ -36,11 +38,15 @@ def random_state(system, mode, rng, flex_offset=0.01):
     q0, _ = system.initial_state()
     pose = q0[-3:] + rng.normal(0, [0.02, 0.02, 0.05])
     twist = rng.normal(0, [0.2, 0.2, 0.5])
-    q, qd = system.consistent_state(pose, twist)
+    joints = [q0[o + np.asarray(a.independent_joints, dtype=int)] + rng.normal(0, 0.05, len(a.independent_joints))
+              for a, o in zip(system.spec.arms, system.joint_offsets)]
+    rates = [rng.normal(0, 0.2, len(a.independent_joints)) for a in system.spec.arms]
+    q, qd = system.consistent_state(pose, twist, joints=joints, joint_rates=rates)
     for i, m in enumerate(mode):
         if m == "F":
-            q[2 * i:2 * i + 2] += rng.normal(0, flex_offset, 2)
-            qd[2 * i:2 * i + 2] += rng.normal(0, 0.1, 2)
+            o, n = system.joint_offsets[i], system.spec.arms[i].n_links
+            q[o:o + n] += rng.normal(0, flex_offset, n)
+            qd[o:o + n] += rng.normal(0, 0.1, n)
     return q, qd
 
 
@@ -53,4 +59,16 @@ def perturbed(system, rng):
         new[f"arm{i + 1}.com1_p"] = float(rng.normal(0, 0.05))
         new[f"arm{i + 1}.com2_p"] = float(rng.normal(0, 0.05))
         new[f"arm{i + 1}.com2_a"] = P[f"arm{i + 1}.com2_a"] * 0.8
+    return system.with_params(new)
+
+
+def perturbed_general(system, rng):
+    """`perturbed`, plus joint damping and rotor inertia on every joint and off-axis centres of
+    mass on every link."""
+    new = {"gravity_x": 1.3, "gravity_y": -9.81}
+    for i, a in enumerate(system.spec.arms):
+        for j in range(a.n_links):
+            new[f"arm{i + 1}.com{j + 1}_p"] = float(rng.normal(0, 0.05))
+            new[f"arm{i + 1}.b{j + 1}"] = float(rng.uniform(0.1, 1.0))
+            new[f"arm{i + 1}.Ir{j + 1}"] = float(rng.uniform(0.01, 0.1))
     return system.with_params(new)

@@ -16,6 +16,7 @@ from coopdyn.errors import KernelError
 
 casadi = pytest.importorskip("casadi")
 from coopdyn_derive import kernels as K  # noqa: E402
+from coopdyn.spec import arm_dyn_names  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -25,17 +26,29 @@ def _random_inputs(kernel, system, rng):
     q0, _ = system.initial_state()
     for name, size in kernel.inputs:
         if name == "p" or name == "arm_params":
-            base = system.params if name == "p" else system.params[:12]
-            v = base * (1 + rng.normal(0, 0.05, base.size))
             if name == "p":
-                for i in range(system.n_arms):  # keep the elbow signs exact
-                    k = system.param_names.index(f"arm{i + 1}.elbow")
-                    v[k] = system.params[k]
+                base = system.params
+            else:  # the arm kernel of this size: base, l, m, I, com, then b and Ir
+                n = (size - 2) // 7
+                i = next(j for j, a in enumerate(system.spec.arms) if a.n_links == n)
+                P = system.param_dict()
+                names = list(arm_dyn_names(n)) + [f"b{j + 1}" for j in range(n)] + [f"Ir{j + 1}" for j in range(n)]
+                base = np.array([P[f"arm{i + 1}.{nm}"] for nm in names])
+            v = base * (1 + rng.normal(0, 0.05, base.size))
+            zero = base == 0  # damping, rotor inertia, gravity, offsets: exercised with small values
+            v[zero] = rng.uniform(0.01, 0.1, int(zero.sum()))
+            if name == "p":
+                for i in range(system.n_arms):  # keep the elbow signs and weld angles exact
+                    for key in ("elbow", "angle"):
+                        nm = f"arm{i + 1}.{key}"
+                        if nm in system.param_names:
+                            k = system.param_names.index(nm)
+                            v[k] = system.params[k]
         elif name == "y":
-            v = np.r_[q0[-3:], rng.normal(0, 0.3, size - 3)]
+            mode = kernel.name[len(system.manifest["system"]) + 1:].split("_")[0]
             nz = size // 2
-            v[:nz][3:] = rng.normal(0, 1, nz - 3) + 1.0
-            v[nz:] = rng.normal(0, 0.2, nz)
+            z0 = q0[system.z_indices(mode)]
+            v = np.r_[z0 + rng.normal(0, 0.05, nz), rng.normal(0, 0.2, nz)]
         elif name in ("q",):
             v = q0 + rng.normal(0, 0.2, size)
         elif name == "qref":
@@ -56,21 +69,30 @@ def _random_inputs(kernel, system, rng):
     return vals
 
 
-@pytest.mark.parametrize("system_name", ["three_arm", "two_arm_bar"])
-def test_every_generated_kernel_matches_its_symbolic_expression(system_name, request):
-    system = request.getfixturevalue("three_arm" if system_name == "three_arm" else "two_arm")
+CODEGEN_MODES = {"three_arm": None, "two_arm_bar": None, "three_arm_3r": ["RRR", "RFF", "FFF"],
+                 "two_arm_weld": ["RR", "RF", "FF"], "four_arm": ["RFRF", "RRRR", "FFFF"]}
+
+
+@pytest.mark.parametrize("system_name", sorted(CODEGEN_MODES))
+def test_every_generated_kernel_matches_its_symbolic_expression(system_name, bundled):
+    system = bundled(system_name)
     man = system.manifest
     n, links = system.n_arms, system.links
-    symbolic = {k.name: k.fn for k in K.common_kernels(man["system"], n, links)
-                + K.control_kernels(man["system"], n, links)}
-    for mode in man["modes"]:
-        symbolic.update({k.name: k.fn for k in K.mode_kernels(man["system"], n, links, mode)
-                         + K.contact_mode_kernels(man["system"], n, links, mode)})
+    arms = system.spec.structure()["arms"]
+    modes = CODEGEN_MODES[system_name] or list(man["modes"])
+    symbolic = {k.name: k.fn for k in K.common_kernels(man["system"], arms, links)
+                + (K.control_kernels(man["system"], n, links) if man["controllers"] else [])}
+    for mode in modes:
+        symbolic.update({k.name: k.fn for k in K.mode_kernels(man["system"], arms, links, mode)
+                         + K.contact_mode_kernels(man["system"], arms, links, mode)})
     compiled = dict(system._shared["common"])
-    for mode in man["modes"]:
+    for mode in modes:
         mk = system._mode_kernels(mode)
         compiled.update({v.name: v for k, v in mk.items() if k != "_lib"})
-    assert set(symbolic) == set(compiled) == {e["name"] for e in man["kernels"]}
+    assert set(symbolic) == set(compiled)
+    want_names = {e["name"] for e in man["kernels"]
+                  if not any(f"_{m}_" in e["name"] for m in man["modes"] if m not in modes)}
+    assert set(compiled) == want_names
     rng = np.random.default_rng(11)
     checked = finite = total = 0
     for name, kern in compiled.items():

@@ -137,7 +137,7 @@ def test_singularity_stops_with_time_arm_and_partial_result(three_arm, tmp_path)
         coopdyn.simulate(three_arm, 20.0, 1e-3, kp=0.0, kd=0.0, wrench=(-30.0, -30.0, 0.0))
     res = ei.value.result
     msg = str(ei.value)
-    assert "(arm 3)" in msg and "t = 0.5" in msg and "singularity" in msg
+    assert "(arm 3, recovered joints theta_31, theta_32)" in msg and "t = 0.5" in msg and "singularity" in msg
     assert not res.success and 0 < len(res) < 20001
     assert res.attrs["stopped_at"] == pytest.approx(res.t[-1] + 1e-3, abs=1.1e-3)
     # the kept samples are valid up to the stop

@@ -17,16 +17,16 @@ CASADI_SYMBOL_EXPORT int @PRE@_@LAW@_batch(
     long long rec_rows, casadi_real* rec_t, casadi_real* rec, casadi_real* sat_time,
     casadi_real* y_final, long long* info, casadi_real* metrics)
 {
-  enum { W = CD_LANES, NA = @NA@, NQ = @NQ@, NY = 2 * @NZ@, NL = @NL@, NREC = @NREC@, NPLANT = @NPLANT@,
+  enum { W = CD_LANES, NA = @NA@, NJ = @NJ@, NF = @NF@, NQ = @NQ@, NY = 2 * @NZ@, NL = @NL@, NREC = @NREC@, NPLANT = @NPLANT@,
          NP = @NP@, NCP = @NCP@, NPP = @NPP@, NWP = @NWP@, NMET = @NMET@ };
   long long m0, n_failed = 0;
   for (m0 = 0; m0 < n_mem; m0 += W) {
-    cdv y[NY], y_new[NY], qref[2 * NA], q[NQ], qd[NQ], s2[NA], tau[2 * NA], tau_cmd[2 * NA];
-    cdv wall_f[2], wall_w[3], wall_p[2], wall_d[1], f_meas[2 * NA];
-    cdv t_int[NL], t_cmd[NL], t_des[NL], t_meas[NL], t_err[NL], F_cmd[2 * NA], pose_des[3];
+    cdv y[NY], y_new[NY], qref[NJ], q[NQ], qd[NQ], s2[NA], tau[NJ], tau_cmd[NJ];
+    cdv wall_f[2], wall_w[3], wall_p[2], wall_d[1], f_meas[NF];
+    cdv t_int[NL], t_cmd[NL], t_des[NL], t_meas[NL], t_err[NL], F_cmd[NF], pose_des[3];
     cdv ee_des[2 * NA], path_x[3], path_v[3], path_a[3], row[NPLANT];
     cdv P[NP], CP[NCP], PP[NPP], WP[NWP], WX[3], tv, dtv = cd_splat(dt);
-    casadi_real sat[2 * NA][W], t_ctrl = dt * (casadi_real)n_sub, rowbuf[NREC];
+    casadi_real sat[NJ][W], t_ctrl = dt * (casadi_real)n_sub, rowbuf[NREC];
     long long mem[W], r[W], k = 0, any_meas = 0;
     int active[W], n_active = 0, l, i, rec_now, met_now;
     @PRE@_acc acc[W];
@@ -35,9 +35,9 @@ CASADI_SYMBOL_EXPORT int @PRE@_@LAW@_batch(
       mem[l] = m; active[l] = m0 + l < n_mem; n_active += active[l]; r[l] = 0;
       @PRE@_acc_init(&acc[l]);
       for (i = 0; i < NY; ++i) y[i][l] = y0[m * NY + i];
-      for (i = 0; i < 2 * NA; ++i) {
-        qref[i][l] = qref0[m * 2 * NA + i]; tau[i][l] = 0; tau_cmd[i][l] = 0; sat[i][l] = 0;
-        if (active[l]) sat_time[m * 2 * NA + i] = 0;
+      for (i = 0; i < NJ; ++i) {
+        qref[i][l] = qref0[m * NJ + i]; tau[i][l] = 0; tau_cmd[i][l] = 0; sat[i][l] = 0;
+        if (active[l]) sat_time[m * NJ + i] = 0;
       }
       for (i = 0; i < NL; ++i) t_int[i][l] = 0;
       for (i = 0; i < NP; ++i) P[i][l] = p[m * NP + i];
@@ -51,7 +51,7 @@ CASADI_SYMBOL_EXPORT int @PRE@_@LAW@_batch(
       long long m_ = mem[L]; int i_; \
       for (i_ = 0; i_ < NY; ++i_) y_final[m_ * NY + i_] = y[i_][L]; \
       info[m_ * 4] = r[L]; info[m_ * 4 + 1] = (ST); info[m_ * 4 + 2] = (BAD); info[m_ * 4 + 3] = k; \
-      if (metrics) @PRE@_acc_finish(&acc[L], sat_time + m_ * 2 * NA, metrics + m_ * NMET); \
+      if (metrics) @PRE@_acc_finish(&acc[L], sat_time + m_ * NJ, metrics + m_ * NMET); \
       if (ST) ++n_failed; \
       active[L] = 0; --n_active; } while (0)
     for (k = 0; n_active > 0; ++k) {
@@ -68,16 +68,16 @@ CASADI_SYMBOL_EXPORT int @PRE@_@LAW@_batch(
         if (st) @PRE@_FINISH(l, st, bad);
       }
       if (!n_active) break;
-      for (i = 0; i < 2 * NA; ++i) qref[i] = q[i];
+      for (i = 0; i < NJ; ++i) qref[i] = q[i];
       if (k % n_sub == 0) {
-        { const cdv* a[3] = {q + 2 * NA, qd + 2 * NA, WP}; cdv* o[4] = {wall_f, wall_w, wall_p, wall_d};
+        { const cdv* a[3] = {q + NJ, qd + NJ, WP}; cdv* o[4] = {wall_f, wall_w, wall_p, wall_d};
           @SYS@_wall_v(a, o); }
         if (any_meas) {
           const cdv* a[5] = {y, tau, WX, P, WP}; cdv* o[1] = {f_meas};
           @PRE@_fmeas_v(a, o);
-          for (l = 0; l < W; ++l) if (!measure[mem[l]]) for (i = 0; i < 2 * NA; ++i) f_meas[i][l] = 0;
+          for (l = 0; l < W; ++l) if (!measure[mem[l]]) for (i = 0; i < NF; ++i) f_meas[i][l] = 0;
         } else {
-          for (i = 0; i < 2 * NA; ++i) f_meas[i] = cd_splat(0.0);
+          for (i = 0; i < NF; ++i) f_meas[i] = cd_splat(0.0);
         }
         { const cdv* a[9] = {&tv, q, qd, wall_w, f_meas, t_int, P, CP, PP};
           cdv* o[8] = {tau_cmd, t_cmd, t_des, t_meas, t_err, F_cmd, pose_des, ee_des};
@@ -87,10 +87,10 @@ CASADI_SYMBOL_EXPORT int @PRE@_@LAW@_batch(
           long long m = mem[l];
           int bad_cmd = 0, any_sat = 0;
           if (!active[l]) continue;
-          for (i = 0; i < 2 * NA; ++i) if (!isfinite(tau_cmd[i][l])) bad_cmd = 1;  /* before clipping hides it */
+          for (i = 0; i < NJ; ++i) if (!isfinite(tau_cmd[i][l])) bad_cmd = 1;  /* before clipping hides it */
           if (bad_cmd) { @PRE@_FINISH(l, 1, -1); continue; }
-          for (i = 0; i < 2 * NA; ++i) {
-            casadi_real c = tau_cmd[i][l], tm = tau_max[m * 2 * NA + i];
+          for (i = 0; i < NJ; ++i) {
+            casadi_real c = tau_cmd[i][l], tm = tau_max[m * NJ + i];
             sat[i][l] = (c > tm || c < -tm) ? 1.0 : 0.0;
             any_sat |= sat[i][l] > 0;
             tau[i][l] = c > tm ? tm : (c < -tm ? -tm : c);
@@ -115,9 +115,9 @@ CASADI_SYMBOL_EXPORT int @PRE@_@LAW@_batch(
           for (i = 0; i < 2 * NA; ++i) *rw++ = ee_des[i][l];
           for (i = 0; i < NL; ++i) *rw++ = t_des[i][l];
           for (i = 0; i < NL; ++i) *rw++ = measure[m] ? t_meas[i][l] : NAN;
-          for (i = 0; i < 2 * NA; ++i) *rw++ = tau_cmd[i][l];
-          for (i = 0; i < 2 * NA; ++i) *rw++ = tau[i][l];
-          for (i = 0; i < 2 * NA; ++i) *rw++ = sat[i][l];
+          for (i = 0; i < NJ; ++i) *rw++ = tau_cmd[i][l];
+          for (i = 0; i < NJ; ++i) *rw++ = tau[i][l];
+          for (i = 0; i < NJ; ++i) *rw++ = sat[i][l];
           if (rec_now) {
             if (rec) rec_t[m * rec_rows + r[l]] = t;
             ++r[l];
@@ -130,7 +130,7 @@ CASADI_SYMBOL_EXPORT int @PRE@_@LAW@_batch(
         break;
       }
       for (l = 0; l < W; ++l)
-        if (active[l]) for (i = 0; i < 2 * NA; ++i) if (sat[i][l] > 0) sat_time[mem[l] * 2 * NA + i] += dt;
+        if (active[l]) for (i = 0; i < NJ; ++i) if (sat[i][l] > 0) sat_time[mem[l] * NJ + i] += dt;
       { const cdv* a[6] = {y, tau, WX, P, WP, &dtv}; cdv* o[1] = {y_new}; @PRE@_cstep_v(a, o); }
       for (l = 0; l < W; ++l) {
         int bad_y = 0;

@@ -22,10 +22,10 @@ CASADI_SYMBOL_EXPORT int @PRE@_@LAW@_run(
     long long measure_forces, casadi_real* rec_t, casadi_real* rec, casadi_real* sat_time,
     casadi_real* y_final, long long* info, const casadi_real* mpar, casadi_real* metrics)
 {
-  enum { NA = @NA@, NQ = @NQ@, NY = 2 * @NZ@, NL = @NL@, NREC = @NREC@, NPLANT = @NPLANT@ };
-  casadi_real y[NY], y_new[NY], qref[2 * NA], q[NQ], qd[NQ], s2[NA], tau[2 * NA], tau_cmd[2 * NA];
-  casadi_real sat[2 * NA], wall_f[2], wall_w[3], wall_p[2], wall_d, f_meas[2 * NA];
-  casadi_real t_int[NL], t_cmd[NL], t_des[NL], t_meas[NL], t_err[NL], F_cmd[2 * NA], pose_des[3];
+  enum { NA = @NA@, NJ = @NJ@, NF = @NF@, NQ = @NQ@, NY = 2 * @NZ@, NL = @NL@, NREC = @NREC@, NPLANT = @NPLANT@ };
+  casadi_real y[NY], y_new[NY], qref[NJ], q[NQ], qd[NQ], s2[NA], tau[NJ], tau_cmd[NJ];
+  casadi_real sat[NJ], wall_f[2], wall_w[3], wall_p[2], wall_d, f_meas[NF];
+  casadi_real t_int[NL], t_cmd[NL], t_des[NL], t_meas[NL], t_err[NL], F_cmd[NF], pose_des[3];
   casadi_real ee_des[2 * NA], path_x[3], path_v[3], path_a[3], dt_v = dt, t_ctrl = dt * (casadi_real)n_sub;
   int any_sat = 0, rec_now, met_now;
   casadi_real w[@WORK_W@];
@@ -37,7 +37,7 @@ CASADI_SYMBOL_EXPORT int @PRE@_@LAW@_run(
   casadi_real rowbuf[NREC];
   @PRE@_acc acc;
   for (i = 0; i < NY; ++i) y[i] = y0[i];
-  for (i = 0; i < 2 * NA; ++i) { qref[i] = qref0[i]; tau[i] = 0; tau_cmd[i] = 0; sat[i] = 0; sat_time[i] = 0; }
+  for (i = 0; i < NJ; ++i) { qref[i] = qref0[i]; tau[i] = 0; tau_cmd[i] = 0; sat[i] = 0; sat_time[i] = 0; }
   for (i = 0; i < NL; ++i) t_int[i] = 0;
   @PRE@_acc_init(&acc);
   for (k = 0; ; ++k) {
@@ -47,9 +47,9 @@ CASADI_SYMBOL_EXPORT int @PRE@_@LAW@_run(
     @PRE@_state(arg, out, iw, w, 0);
     status = @PRE@_check_state(q, qd, s2, sing_tol, &bad);
     if (status) break;
-    for (i = 0; i < 2 * NA; ++i) qref[i] = q[i];
+    for (i = 0; i < NJ; ++i) qref[i] = q[i];
     if (k % n_sub == 0) {
-      arg[0] = q + 2 * NA; arg[1] = qd + 2 * NA; arg[2] = wp;
+      arg[0] = q + NJ; arg[1] = qd + NJ; arg[2] = wp;
       out[0] = wall_f; out[1] = wall_w; out[2] = wall_p; out[3] = &wall_d;
       @SYS@_wall(arg, out, iw, w, 0);
       if (measure_forces) {
@@ -57,7 +57,7 @@ CASADI_SYMBOL_EXPORT int @PRE@_@LAW@_run(
         out[0] = f_meas;
         @PRE@_fmeas(arg, out, iw, w, 0);
       } else {
-        for (i = 0; i < 2 * NA; ++i) f_meas[i] = 0;
+        for (i = 0; i < NF; ++i) f_meas[i] = 0;
       }
       arg[0] = &t; arg[1] = q; arg[2] = qd; arg[3] = wall_w; arg[4] = f_meas; arg[5] = t_int;
       arg[6] = p; arg[7] = cp; arg[8] = pp;
@@ -67,10 +67,10 @@ CASADI_SYMBOL_EXPORT int @PRE@_@LAW@_run(
       arg[0] = &t; arg[1] = pp;
       out[0] = path_x; out[1] = path_v; out[2] = path_a;
       @SYS@_path(arg, out, iw, w, 0);
-      for (i = 0; i < 2 * NA; ++i) if (!isfinite(tau_cmd[i])) status = 1;  /* before clipping hides it */
+      for (i = 0; i < NJ; ++i) if (!isfinite(tau_cmd[i])) status = 1;  /* before clipping hides it */
       if (status) break;
       any_sat = 0;
-      for (i = 0; i < 2 * NA; ++i) {
+      for (i = 0; i < NJ; ++i) {
         casadi_real c = tau_cmd[i];
         sat[i] = (c > tau_max[i] || c < -tau_max[i]) ? 1.0 : 0.0;
         any_sat |= sat[i] > 0;
@@ -94,9 +94,9 @@ CASADI_SYMBOL_EXPORT int @PRE@_@LAW@_run(
       for (i = 0; i < 2 * NA; ++i) *row++ = ee_des[i];
       for (i = 0; i < NL; ++i) *row++ = t_des[i];
       for (i = 0; i < NL; ++i) *row++ = measure_forces ? t_meas[i] : NAN;
-      for (i = 0; i < 2 * NA; ++i) *row++ = tau_cmd[i];
-      for (i = 0; i < 2 * NA; ++i) *row++ = tau[i];
-      for (i = 0; i < 2 * NA; ++i) *row++ = sat[i];
+      for (i = 0; i < NJ; ++i) *row++ = tau_cmd[i];
+      for (i = 0; i < NJ; ++i) *row++ = tau[i];
+      for (i = 0; i < NJ; ++i) *row++ = sat[i];
       if (rec_now) {
         if (rec) rec_t[r] = t;
         ++r;
@@ -104,7 +104,7 @@ CASADI_SYMBOL_EXPORT int @PRE@_@LAW@_run(
       if (met_now) @PRE@_acc_row(&acc, row0, t, mpar);
     }
     if (k == n_steps) break;
-    for (i = 0; i < 2 * NA; ++i) if (sat[i] > 0) sat_time[i] += dt;
+    for (i = 0; i < NJ; ++i) if (sat[i] > 0) sat_time[i] += dt;
     arg[0] = y; arg[1] = tau; arg[2] = w_ext; arg[3] = p; arg[4] = wp; arg[5] = &dt_v;
     out[0] = y_new;
     @PRE@_cstep(arg, out, iw, w, 0);

@@ -21,8 +21,8 @@ CASADI_SYMBOL_EXPORT int @PRE@_simulate(
     casadi_real* rec_energy, casadi_real* rec_power, casadi_real* rec_gap,
     casadi_real* y_final, long long* info)
 {
-  enum { NA = @NA@, NQ = @NQ@, NY = 2 * @NZ@, NL = @NL@ };
-  casadi_real y[NY], y_new[NY], qref[2 * NA], q[NQ], qd[NQ], s2[NA], tau[2 * NA];
+  enum { NA = @NA@, NJ = @NJ@, NF = @NF@, NQ = @NQ@, NY = 2 * @NZ@, NL = @NL@ };
+  casadi_real y[NY], y_new[NY], qref[NJ], q[NQ], qd[NQ], s2[NA], tau[NJ];
   casadi_real dt_v = dt;
   casadi_real w[@WORK_W@];
   casadi_int iw[@WORK_IW@ + 1];
@@ -31,14 +31,14 @@ CASADI_SYMBOL_EXPORT int @PRE@_simulate(
   long long k, r = 0, status = 0, bad = -1;
   int i;
   for (i = 0; i < NY; ++i) y[i] = y0[i];
-  for (i = 0; i < 2 * NA; ++i) qref[i] = qref0[i];
+  for (i = 0; i < NJ; ++i) qref[i] = qref0[i];
   for (k = 0; ; ++k) {
     arg[0] = y; arg[1] = qref; arg[2] = p;
     out[0] = q; out[1] = qd; out[2] = s2;
     @PRE@_state(arg, out, iw, w, 0);
     status = @PRE@_check_state(q, qd, s2, sing_tol, &bad);
     if (status) break;
-    for (i = 0; i < 2 * NA; ++i) {
+    for (i = 0; i < NJ; ++i) {
       casadi_real t = tau_bias[i] + kp[i] * remainder(q_hold[i] - q[i], 2.0 * M_PI) - kd[i] * qd[i];
       tau[i] = t > tau_max[i] ? tau_max[i] : (t < -tau_max[i] ? -tau_max[i] : t);
       qref[i] = q[i];
@@ -46,11 +46,11 @@ CASADI_SYMBOL_EXPORT int @PRE@_simulate(
     if (k % every == 0 || k == n_steps) {
       arg[0] = y; arg[1] = qref; arg[2] = tau; arg[3] = w_ext; arg[4] = p;
       out[0] = rec_q + r * NQ; out[1] = rec_qd + r * NQ; out[2] = rec_qdd + r * NQ;
-      out[3] = rec_f + r * 2 * NA; out[4] = rec_int + r * NL; out[5] = rec_res + r;
+      out[3] = rec_f + r * NF; out[4] = rec_int + r * NL; out[5] = rec_res + r;
       out[6] = rec_energy + r; out[7] = rec_power + r; out[8] = rec_gap + r * NA;
       @PRE@_outputs(arg, out, iw, w, 0);
       rec_t[r] = (casadi_real)k * dt;
-      for (i = 0; i < 2 * NA; ++i) rec_tau[r * 2 * NA + i] = tau[i];
+      for (i = 0; i < NJ; ++i) rec_tau[r * NJ + i] = tau[i];
       ++r;
     }
     if (k == n_steps) break;

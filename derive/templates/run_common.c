@@ -12,6 +12,8 @@
 #define @PRE@_NP @NP@
 
 static const int @PRE@_rigid[@NA@] = {@RIGID@};
+static const int @PRE@_arm_of[@NJ@] = {@ARMOF@};     /* arm of each joint */
+static const int @PRE@_wrench_of[@NA@] = {@WOFF@};  /* offset of each arm's grasp wrench */
 
 /* Status of a recovered state: 3 a rigid grasp point out of reach (s2 NaN), 2 a rigid arm within
  * sing_tol of its elbow singularity, 1 a non-finite coordinate, 0 fine; *bad = the arm. */
@@ -61,11 +63,11 @@ static void @PRE@_acc_init(@PRE@_acc* a)
 /* one record row (layout: manifest "record_layout") at time t */
 static void @PRE@_acc_row(@PRE@_acc* a, const casadi_real* row0, casadi_real t, const casadi_real* mpar)
 {
-  enum { NA = @NA@, NQ = @NQ@, NL = @NL@ };
-  const casadi_real *mq = row0, *mf = row0 + 2 * NQ, *mt = mf + 2 * NA, *mres = mt + NL + 1;
+  enum { NA = @NA@, NQ = @NQ@, NL = @NL@, NJ = @NJ@, NF = @NF@ };
+  const casadi_real *mq = row0, *mf = row0 + 2 * NQ, *mt = mf + NF, *mres = mt + NL + 1;
   const casadi_real *mee = mres + 1, *mfc = mee + 2 * NA, *mpen = mfc + 4;
   const casadi_real *pose_des = row0 + @NPLANT@, *ee_des = pose_des + 9, *t_des = ee_des + 2 * NA;
-  const casadi_real *tau = t_des + 2 * NL + 2 * NA, *mqd = row0 + NQ, *vel_des = pose_des + 3, energy = mt[NL];
+  const casadi_real *tau = t_des + 2 * NL + NJ, *mqd = row0 + NQ, *vel_des = pose_des + 3, energy = mt[NL];
   casadi_real ex = pose_des[0] - mq[NQ - 3], ey = pose_des[1] - mq[NQ - 2], ephi = pose_des[2] - mq[NQ - 1];
   casadi_real pe = sqrt(ex * ex + ey * ey), fc = sqrt(mfc[0] * mfc[0] + mfc[1] * mfc[1]);
   int late = t >= mpar[2] - mpar[1], after = t >= mpar[0], i, j;
@@ -86,7 +88,8 @@ static void @PRE@_acc_row(@PRE@_acc* a, const casadi_real* row0, casadi_real t, 
   a->e_last = energy;
   for (i = 0; i < NA; ++i) {
     casadi_real dx = ee_des[2 * i] - mee[2 * i], dy = ee_des[2 * i + 1] - mee[2 * i + 1];
-    casadi_real e = sqrt(dx * dx + dy * dy), g = sqrt(mf[2 * i] * mf[2 * i] + mf[2 * i + 1] * mf[2 * i + 1]);
+    const casadi_real* fi = mf + @PRE@_wrench_of[i];
+    casadi_real e = sqrt(dx * dx + dy * dy), g = sqrt(fi[0] * fi[0] + fi[1] * fi[1]);
     if (e > a->ee_max) a->ee_max = e;
     a->ee_sq += e * e;
     if (g > a->fg_max) a->fg_max = g;
@@ -105,19 +108,19 @@ static void @PRE@_acc_row(@PRE@_acc* a, const casadi_real* row0, casadi_real t, 
     if (quiet) { ++a->ieq_n; if (ie > a->ieq_max) a->ieq_max = ie; }
   }
   if (fabs(t - (mpar[3])) <= 2.0) { ++a->infl_n; if (pe > a->infl) a->infl = pe; }
-  for (i = 0; i < 2 * NA; ++i) {
+  for (i = 0; i < NJ; ++i) {
     if (fabs(tau[i]) > a->tau_max) a->tau_max = fabs(tau[i]);
-    if (fabs(tau[i]) > a->tau_arm[i / 2]) a->tau_arm[i / 2] = fabs(tau[i]);
+    if (fabs(tau[i]) > a->tau_arm[@PRE@_arm_of[i]]) a->tau_arm[@PRE@_arm_of[i]] = fabs(tau[i]);
   }
   if (*mres > a->res_max) a->res_max = *mres;
 }
 
 static void @PRE@_acc_finish(const @PRE@_acc* a, const casadi_real* sat_time, casadi_real* metrics)
 {
-  enum { NA = @NA@, NL = @NL@ };
+  enum { NA = @NA@, NL = @NL@, NJ = @NJ@ };
   casadi_real deg = 180.0 / M_PI, st = 0;
   int i;
-  for (i = 0; i < 2 * NA; ++i) if (sat_time[i] > st) st = sat_time[i];
+  for (i = 0; i < NJ; ++i) if (sat_time[i] > st) st = sat_time[i];
   metrics[0] = a->pe_max; metrics[1] = a->n ? sqrt(a->pe_sq / a->n) : NAN; metrics[2] = deg * a->phi_max;
   metrics[3] = a->late ? a->y_late / a->late : NAN; metrics[4] = a->late ? deg * a->phi_late / a->late : NAN;
   metrics[5] = a->ee_max; metrics[6] = a->n ? sqrt(a->ee_sq / (a->n * NA)) : NAN;
@@ -127,8 +130,7 @@ static void @PRE@_acc_finish(const @PRE@_acc* a, const casadi_real* sat_time, ca
   metrics[16] = a->tau_max; metrics[17] = st; metrics[18] = a->res_max;
   metrics[19] = a->late ? a->v_late : NAN; metrics[20] = a->late ? deg * a->w_late : NAN;
   metrics[21] = a->n ? a->e_max : NAN; metrics[22] = a->e_last; metrics[23] = a->n ? deg * sqrt(a->phi_sq / a->n) : NAN;
-  for (i = 0; i < NA; ++i) {
-    metrics[24 + i] = a->tau_arm[i];
-    metrics[24 + NA + i] = sat_time[2 * i] > sat_time[2 * i + 1] ? sat_time[2 * i] : sat_time[2 * i + 1];
-  }
+  for (i = 0; i < NA; ++i) metrics[24 + i] = a->tau_arm[i], metrics[24 + NA + i] = 0;
+  for (i = 0; i < NJ; ++i)
+    if (sat_time[i] > metrics[24 + NA + @PRE@_arm_of[i]]) metrics[24 + NA + @PRE@_arm_of[i]] = sat_time[i];
 }
