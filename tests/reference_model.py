@@ -615,22 +615,21 @@ def rigid_row_mask(S, types=None):
 
 # ----------------------------------------------------------------------------- kinematics
 def _chain(a, th):
-    """Absolute link angles psi (..., n) and joint origins o_0..o_n (list of (..., 2))."""
+    """Absolute link angles psi (..., n) and joint origins o (..., n + 1, 2), o_0 = base."""
     psi = np.cumsum(th, axis=-1)
-    o = [np.broadcast_to(a['base'], psi.shape[:-1] + (2,))]
-    for j in range(a['l'].size):
-        o.append(o[-1] + a['l'][j] * _u(psi[..., j]))
-    return psi, o
+    steps = a['l'][:, None] * _u(psi)                                   # (..., n, 2)
+    base = np.broadcast_to(a['base'], psi.shape[:-1] + (1, 2))
+    return psi, np.concatenate([base, base + np.cumsum(steps, axis=-2)], axis=-2)
 
 
 def _chain_rates(a, th, thd):
-    """Link angular velocities omega (..., n) and joint-origin velocities od_0..od_n."""
+    """Link angles psi (..., n), angular velocities omega (..., n) and joint-origin velocities
+    od (..., n + 1, 2), od_0 = 0, od_{j+1} = od_j + omega_j l_j perp(u(psi_j))."""
     psi = np.cumsum(th, axis=-1)
     om = np.cumsum(thd, axis=-1)
-    od = [np.zeros(np.broadcast_shapes(psi.shape[:-1], om.shape[:-1]) + (2,))]
-    for j in range(a['l'].size):
-        od.append(od[-1] + om[..., j, None] * a['l'][j] * _perp(_u(psi[..., j])))
-    return psi, om, od
+    steps = om[..., None] * a['l'][:, None] * _perp(_u(psi))             # (..., n, 2)
+    zero = np.zeros(steps.shape[:-2] + (1, 2))
+    return psi, om, np.concatenate([zero, np.cumsum(steps, axis=-2)], axis=-2)
 
 
 def _obj(q):
@@ -643,8 +642,7 @@ def link_positions(S, q):
     out = []
     for a, sl in zip(S['arms'], arm_slices(S)):
         psi, o = _chain(a, q[..., sl])
-        out.append(np.stack([o[j] + _rot(psi[..., j], a['com'][j]) for j in range(a['l'].size)],
-                            axis=-2))
+        out.append(o[..., :-1, :] + _rot(psi, a['com']))
     return out
 
 
@@ -659,16 +657,14 @@ def link_velocities(S, q, qd):
     out = []
     for a, sl in zip(S['arms'], arm_slices(S)):
         psi, om, od = _chain_rates(a, q[..., sl], qd[..., sl])
-        v = [od[j] + om[..., j, None] * _perp(_rot(psi[..., j], a['com'][j]))
-             for j in range(a['l'].size)]
-        out.append((np.stack(v, axis=-2), om))
+        out.append((od[..., :-1, :] + om[..., None] * _perp(_rot(psi, a['com'])), om))
     return out
 
 
 def tip_positions(S, q):
     """End-effector (last-link tip) positions, (..., n, 2)."""
     q = np.asarray(q)
-    return np.stack([_chain(a, q[..., sl])[1][-1] for a, sl in zip(S['arms'], arm_slices(S))],
+    return np.stack([_chain(a, q[..., sl])[1][..., -1, :] for a, sl in zip(S['arms'], arm_slices(S))],
                     axis=-2)
 
 
@@ -710,7 +706,7 @@ def grasp_residual_rate(S, q, qd):
     for a, sl in zip(S['arms'], arm_slices(S)):
         _, om, od = _chain_rates(a, q[..., sl], qd[..., sl])
         sd = vo + phd[..., None] * _perp(_rot(ph, a['grasp_point']))
-        parts.append(od[-1] - sd)
+        parts.append(od[..., -1, :] - sd)
         if a['kind'] == 'weld':
             parts.append((om[..., -1] - phd)[..., None])
     return np.concatenate(parts, axis=-1)
