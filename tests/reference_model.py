@@ -91,6 +91,7 @@ States
                             elbow_signs=None) -> (q, qd)
     system_initial_state(S, twist=(0, 0, 0)) -> (q, qd)
     elbow_signs_of(S, q) -> tuple of +-1
+    closed_row_mask(S) -> bool (R,)       rows closed by system_consistent_state
 """
 from itertools import combinations
 
@@ -992,6 +993,15 @@ def system_internal_forces(S, phi_angle, wrenches):
 # ----------------------------------------------------------------------------- states
 def _n_state_constraints(a):
     return 3 if (a['kind'] == 'weld' and a['l'].size >= 3) else 2
+
+
+def closed_row_mask(S):
+    """Boolean mask (R,) of the grasp rows that ``system_consistent_state`` closes: all rows
+    except the angle row of a (flexible) weld on a 2-link arm."""
+    mask = np.ones(n_grasp_rows(S), bool)
+    for a, sl in zip(S['arms'], grasp_row_slices(S)):
+        mask[sl.start + _n_state_constraints(a):sl.stop] = False
+    return mask
 
 
 def _dependent(a):

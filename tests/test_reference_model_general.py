@@ -80,14 +80,14 @@ FOUR = dict(
     name="test_four", object=dict(mass=2.0, inertia=0.12),
     initial=dict(phi_deg=0.0, position=[0.0, 0.0]),
     internal_forces=dict(links=[[1, 2], [2, 3], [3, 4], [4, 1], [1, 3]]),
-    arms=[_arm([1.2, 0.3], [0.6, 0.6], [3.0, 2.0], [0.1, 0.06], [150.0, 60.0],
+    arms=[_arm([1.2, 0.3], [0.6, 0.6], [3.0, 2.0], [0.1, 0.06], [160.7, 75.5],
                dict(point=[0.3, 0.0], type="rigid", stiffness=300.0, damping=20.0)),
-          _arm([-0.3, 1.2], [0.6, 0.6], [3.0, 2.0], [0.1, 0.06], [240.0, 60.0],
-               dict(point=[0.0, 0.3], type="flexible", kind="weld", angle_deg=-90.0,
+          _arm([-0.3, 1.2], [0.6, 0.6], [3.0, 2.0], [0.1, 0.06], [-109.3, 75.5],
+               dict(point=[0.0, 0.3], type="flexible", kind="weld", angle_deg=-33.8,
                     stiffness=300.0, damping=20.0, rot_stiffness=10.0, rot_damping=1.0)),
-          _arm([-1.2, -0.3], [0.6, 0.6], [3.0, 2.0], [0.1, 0.06], [-30.0, 60.0],
+          _arm([-1.2, -0.3], [0.6, 0.6], [3.0, 2.0], [0.1, 0.06], [-19.3, 75.5],
                dict(point=[-0.3, 0.0], type="rigid", stiffness=300.0, damping=20.0)),
-          _arm([0.3, -1.2], [0.6, 0.6], [3.0, 2.0], [0.1, 0.06], [60.0, 60.0],
+          _arm([0.3, -1.2], [0.6, 0.6], [3.0, 2.0], [0.1, 0.06], [70.7, 75.5],
                dict(point=[0.0, -0.3], type="flexible", stiffness=300.0, damping=20.0))])
 
 SYSTEMS = dict(three_3r=THREE_3R, two_weld=TWO_WELD, mixed=MIXED, four=FOUR)
@@ -134,9 +134,9 @@ def _cs_directional(f, x, v, h=1e-20):
 def test_initial_state_closes_and_reproduces_the_rounded_table(name):
     S = params(name)
     q, qd = rm.system_initial_state(S, twist=(0.1, -0.2, 0.3))
-    rigid = rm.rigid_row_mask(S, ('rigid',) * len(S['arms']))
-    assert np.abs(rm.grasp_residual(S, q)[rigid]).max() < 1e-12
-    assert np.abs(rm.grasp_residual_jacobian(S, q) @ qd).max() < 1e-12
+    closed = rm.closed_row_mask(S)
+    assert np.abs(rm.grasp_residual(S, q)[closed]).max() < 1e-12
+    assert np.abs((rm.grasp_residual_jacobian(S, q) @ qd)[closed]).max() < 1e-12
     assert np.allclose(qd[-3:], [0.1, -0.2, 0.3])
     for a, sl in zip(S['arms'], rm.arm_slices(S)):
         d = np.rad2deg(q[sl] - a['q0'])
@@ -156,11 +156,7 @@ def test_consistent_state_random_and_other_branch(name):
                   for a, sl in zip(S['arms'], rm.arm_slices(S))]
         rates = [rng.normal(0, 0.5, len(a['independent'])) for a in S['arms']]
         twist = rng.normal(0, 0.5, 3)
-        try:
-            q, qd = rm.system_consistent_state(S, q0[-3:], twist, joints, rates, signs)
-        except ValueError:          # the other branch may be out of reach: not for these systems
-            raise
-        assert np.abs(rm.grasp_residual(S, q)[:]).max() < 1e-12 if name != "mixed" else True
+        q, qd = rm.system_consistent_state(S, q0[-3:], twist, joints, rates, signs)
         assert np.abs(rm.grasp_residual(S, q)).max() < 1e-12
         assert np.abs(rm.grasp_residual_rate(S, q, qd)).max() < 1e-12
         assert rm.elbow_signs_of(S, q) == signs
@@ -312,7 +308,7 @@ def test_kkt_constraints_and_object_newton_euler(name, types):
         scale = 1 + np.abs(qdd).max()
         # rigid rows: A qdd + Adot qd = 0
         acc = rm.constraints_jacobian(S, q) @ qdd + rm.constraints_drift(S, q, qd)
-        assert np.abs(acc).max() < 1e-10 * scale
+        assert np.all(np.abs(acc) < 1e-10 * scale)
         # the object obeys Newton-Euler under the grasp wrenches, gravity and the wrench
         G = rm.grasp_map(S, q[-1])
         res = G @ rm.wrench_vector(S, W) + w
@@ -385,22 +381,25 @@ def test_energy_balance_along_trajectory(name, types):
     q, qd = random_state(S, rng, flex_offset=0.02)
     tau = rng.normal(0, 3, N - 3)
     w = np.array([1.0, 2.0, -0.3])
-    dt, steps = 2e-3, 60
 
-    def rhs(x):
-        return np.concatenate([x[N:], rm.forward_dynamics(S, x[:N], x[N:], tau, w)[0]])
+    def rhs(x):      # state (q, qd, work): the work of the power integrated with the same stages
+        qdd = rm.forward_dynamics(S, x[:N], x[N:2 * N], tau, w)[0]
+        return np.concatenate([x[N:2 * N], qdd, [rm.system_power(S, x[:N], x[N:2 * N], tau, w)]])
 
-    traj = [np.concatenate([q, qd])]
-    rk4(rhs, traj[0], dt, steps, traj)
-    traj = np.array(traj)
-    E = np.array([rm.system_energy(S, x[:N], x[N:]) for x in traj])
-    Pw = np.array([rm.system_power(S, x[:N], x[N:], tau, w) for x in traj])
-    Pd = np.array([rm.system_power(S, x[:N], x[N:], 0 * tau, None) for x in traj])
-    work = dt / 3 * (Pw[0] + Pw[-1] + 4 * Pw[1:-1:2].sum() + 2 * Pw[2:-1:2].sum())   # Simpson
-    assert abs(E[-1] - E[0] - work) < 1e-7 * (np.abs(E - E[0]).max() + abs(work))
+    errs = []
+    for dt in (2e-3, 1e-3):         # same horizon 0.06 s; the mismatch must be RK4 error only
+        traj = [np.concatenate([q, qd, [0.0]])]
+        rk4(rhs, traj[0], dt, int(round(0.06 / dt)), traj)
+        traj = np.array(traj)
+        E = np.array([rm.system_energy(S, x[:N], x[N:2 * N]) for x in traj])
+        errs.append(abs(E[-1] - E[0] - traj[-1, -1]))
+    assert errs[1] < 1e-6 * np.abs(E - E[0]).max(), errs
+    assert errs[1] < errs[0] / 10, errs                          # 4th-order convergence to 0
+    Pd = np.array([rm.system_power(S, x[:N], x[N:2 * N], 0 * tau, None) for x in traj])
     assert np.all(Pd <= 0) and Pd.min() < -1e-3                   # dampers dissipate
     assert np.abs(E - E[0]).max() > 1e-3                          # something happened
     assert np.abs(rm.constraints(S, traj[-1, :N])).max() < 1e-8   # rigid rows stay closed
+    assert abs(traj[-1, -1]) > 1e-2
 
 
 # ------------------------------------------------------------------ rigid = limit of stiff flexible
