@@ -4,7 +4,8 @@ Written from the conventions in /work/shared/paper/NOTES.md and issue 8 only, wi
 or any import from the project, so that tests can cross-check the symbolically derived,
 code-generated dynamics against it.  The module has two layers:
 
-* the **legacy 2-link layer** (``make_params``, ``three_arm_params``, ``kkt_forward_dynamics``, ...):
+* the **legacy 2-link layer** (``make_params``, ``three_arm_params``, ``kkt_forward_dynamics``,
+  ...):
   N 2-link arms, point grasps, no joint damping, parameters in a flat dict ``P``.  Kept unchanged
   so existing callers get the same numbers;
 * the **general layer** (parameters ``S`` from ``params_from_system`` or ``params_from_legacy``):
@@ -532,6 +533,9 @@ def params_from_system(data):
 def params_from_legacy(P, grasps=None, q0=None):
     """General parameters ``S`` equivalent to a legacy 2-link dict ``P`` (point grasps).
 
+    The values are copied (later edits of ``P`` do not reach ``S``).  Without ``q0`` the initial
+    joints are zero, so ``system_consistent_state`` needs ``elbow_signs`` (default +1).
+
     Parameters
     ----------
     P : dict
@@ -665,8 +669,8 @@ def link_velocities(S, q, qd):
 def tip_positions(S, q):
     """End-effector (last-link tip) positions, (..., n, 2)."""
     q = np.asarray(q)
-    return np.stack([_chain(a, q[..., sl])[1][..., -1, :] for a, sl in zip(S['arms'], arm_slices(S))],
-                    axis=-2)
+    return np.stack([_chain(a, q[..., sl])[1][..., -1, :]
+                     for a, sl in zip(S['arms'], arm_slices(S))], axis=-2)
 
 
 def last_link_angles(S, q):

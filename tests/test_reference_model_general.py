@@ -328,29 +328,33 @@ def test_kkt_constraints_and_object_newton_euler(name, types):
         r, rd = rm.grasp_residual(S, q), rm.grasp_residual_rate(S, q, qd)
         for a, rs, wi in zip(S['arms'], rm.grasp_row_slices(S), W):
             if a['type'] == 'flexible':
-                ref = [a['k'] * r[rs][0] + a['d'] * rd[rs][0], a['k'] * r[rs][1] + a['d'] * rd[rs][1],
-                       0.0]
+                ref = [a['k'] * r[rs][0] + a['d'] * rd[rs][0],
+                       a['k'] * r[rs][1] + a['d'] * rd[rs][1], 0.0]
                 if a['kind'] == 'weld':
                     ref[2] = a['k_rot'] * r[rs][2] + a['d_rot'] * rd[rs][2]
                 assert np.allclose(wi, ref, rtol=1e-13, atol=1e-13)
         assert np.allclose(rm.grasp_wrenches(S, q, qd, tau, w), W, rtol=0, atol=0)
 
 
-def test_weld_transmits_moment_single_arm():
-    """Sign check: one rigid weld holds a free object, torque on the last joint only: the object
-    feels +m and the last link -m; the object accelerates in the rotation the torque drives."""
+def test_weld_wrench_signs_single_arm():
+    """Physical sign check, independent of any formula: one rigid weld at the object's COM, the
+    arm made immovable by huge rotor inertias, the object at rest: an external wrench on the
+    object is resisted by the end-effector, so the grasp wrench on the object is minus the
+    applied one (force and moment)."""
     D = copy.deepcopy(TWO_WELD)
     D['arms'] = D['arms'][:1]
     D['gravity'] = [0.0, 0.0]
     D['internal_forces'] = dict(links=[])
+    D['initial'] = dict(phi_deg=0.0)                  # position: assembled from the arm
+    D['arms'][0]['grasp']['point'] = [0.0, 0.0]
+    D['arms'][0]['rotor_inertias'] = [1e7] * 3
     S = rm.params_from_system(D)
     q, qd = rm.system_initial_state(S)
-    qdd, W = rm.forward_dynamics(S, q, qd, [0.0, 0.0, 2.0])
-    assert abs(W[0, 2]) > 0.1
-    # object: I phidd = r x f + m
-    r = rm._rot(q[-1], S['arms'][0]['grasp_point'])
-    assert np.isclose(S['I_obj'] * qdd[-1], r[0] * W[0, 1] - r[1] * W[0, 0] + W[0, 2])
-    assert np.isclose(qdd[-1], qdd[:3].sum())          # the weld holds at acceleration level
+    assert np.abs(rm.grasp_residual(S, q)).max() < 1e-12
+    for wext in ([0.0, 0.0, 1.0], [2.0, -1.0, 0.0], [0.5, 1.5, -0.7]):
+        qdd, W = rm.forward_dynamics(S, q, qd, np.zeros(3), wext)
+        assert np.allclose(W[0], -np.array(wext), rtol=0, atol=1e-5)
+        assert np.isclose(qdd[-1], qdd[:3].sum(), rtol=0, atol=1e-14)  # the weld holds
 
 
 # ------------------------------------------------------------------ energy and power
@@ -482,13 +486,14 @@ def test_internal_forces_tension_and_moment():
     assert np.allclose(np.linalg.solve(Wm, Wm @ w), w)
 
 
-# ------------------------------------------------------------------ the legacy layer as a special case
+# ------------------------------------------------------------------ legacy layer as a special case
 def _legacy_cases():
     P3 = rm.three_arm_params()
     P3['gravity'] = np.array([0.5, -9.81])
     P3['com'][:, 1, 1] = [0.05, -0.03, 0.02]
     P2 = rm.make_params(bases=[(0, 0), (1.5, 0)], l=[(0.9, 0.8), (1.0, 0.7)], m=[(6, 4), (7, 3)],
-                        I=[(0.5, 0.25), (0.6, 0.15)], com=[[(.45, 0), (.35, 0)], [(.5, 0), (.3, .05)]],
+                        I=[(0.5, 0.25), (0.6, 0.15)],
+                        com=[[(.45, 0), (.35, 0)], [(.5, 0), (.3, .05)]],
                         m_obj=2.0, I_obj=0.24, grasp_points=[(-0.45, 0), (0.45, 0)], k=300.0,
                         d=20.0, gravity=(1.3, -9.81))
     return [(P3, rm.PAPER_ELBOW_SIGNS, rm.paper_initial_configuration(P3)[6:]),
@@ -525,7 +530,8 @@ def test_general_layer_equals_legacy_for_two_link_point_grasps(case):
             qdd_n, W_n = rm.forward_dynamics(S, q, qd, tau, w, mode)
             checks += [(qdd_n, qdd_o), (W_n[:, :2], f_o), (W_n[:, 2], np.zeros(n)),
                        (rm.system_energy(S, q, qd, mode), rm.total_energy(P, q, qd, g)),
-                       (rm.flexible_wrenches(S, q, qd, mode)[:, :2], rm.flexible_forces(P, q, qd, g)),
+                       (rm.flexible_wrenches(S, q, qd, mode)[:, :2],
+                        rm.flexible_forces(P, q, qd, g)),
                        (rm.system_internal_forces(S, q[-1], W_n), rm.internal_forces(P, q, f_o))]
         ph = q[-1]
         checks += [(rm.grasp_map(S, ph), rm.grasp_matrix(P, ph)),
