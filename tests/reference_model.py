@@ -497,9 +497,14 @@ def params_from_system(data):
         elif len(indep) != max(n - ncon, 0):
             errors.append(f"{tag}.independent_joints: {len(indep)} given, {max(n - ncon, 0)} "
                           f"needed")
-        for key in ('joint_damping', 'rotor_inertias'):
+        for key in ('joint_damping', 'rotor_inertias', 'link_masses', 'link_inertias'):
             if np.any(np.asarray(lists[key], float) < 0):
                 errors.append(f"{tag}.{key}: negative")
+        for key in ('stiffness', 'damping', 'rot_stiffness', 'rot_damping'):
+            if g.get(key, 0.0) < 0:
+                errors.append(f"{tag}.grasp.{key}: negative")
+        if kind == 'weld' and gtype == 'flexible' and 'rot_stiffness' not in g:
+            errors.append(f"{tag}.grasp.rot_stiffness: required for a flexible weld")
         if errors:
             continue
         arms.append(_arm(a.get('name', f"arm{ia + 1}"), a['base'], l, lists['link_masses'],

@@ -188,6 +188,9 @@ def test_params_from_system_defaults_and_errors():
     bad(lambda D: D['arms'][0].update(independent_joints=[1]))     # a 3-link weld has none
     bad(lambda D: D['arms'][0].update(joint_damping=[-1.0, 0, 0]))
     bad(lambda D: D['arms'][0]['grasp'].update(kind="glue"))
+    bad(lambda D: D['arms'][0]['grasp'].update(type="flexible", rot_damping=-1.0))
+    bad(lambda D: (D['arms'][0]['grasp'].update(type="flexible"),
+                   D['arms'][0]['grasp'].pop('rot_stiffness')))
     D4 = copy.deepcopy(FOUR)
     del D4['internal_forces']
     with pytest.raises(ValueError):
