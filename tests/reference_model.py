@@ -1115,8 +1115,9 @@ def system_consistent_state(S, pose, twist=(0.0, 0.0, 0.0), joints=None, joint_r
     Weld (n_i >= 3): the absolute angle of the link of the last dependent joint m follows from
     psi_in = phi + angle_i, so joint m's position is known; the two other dependent joints
     place it (2R), then theta_m closes the angle.  A flexible weld on a 2-link arm only closes the
-    point.  Newton steps on the residual (complex-step Jacobian over the dependent joints) then
-    polish to round-off.  Rates: A_D thetadot_D = -(A_I thetadot_I + A_obj twist).
+    point.  Each recovered joint is taken as the 2 pi representative nearest its initial
+    (table) value.  Newton steps on the residual (complex-step Jacobian over the dependent
+    joints) then polish to round-off.  Rates: A_D thetadot_D = -(A_I thetadot_I + A_obj twist).
     """
     pose, twist = np.asarray(pose, float), np.asarray(twist, float)
     N = n_coords(S)
@@ -1145,6 +1146,8 @@ def system_consistent_state(S, pose, twist=(0.0, 0.0, 0.0), joints=None, joint_r
             th = _solve_2r(a, th, j, k, nl, o_m, sign, i)
             th[m] = psi_m - np.sum(th[:m])
             dep = [j, k, m]
+        # each recovered joint: the 2 pi representative nearest the initial (table) value
+        th[dep] = a['q0'][dep] + (th[dep] - a['q0'][dep] + np.pi) % (2 * np.pi) - np.pi
         q[sl] = th
         # Newton polish on this arm's closing rows
         cols = np.arange(N)[sl][dep]

@@ -142,6 +142,19 @@ def test_initial_state_closes_and_reproduces_the_rounded_table(name):
         d = np.rad2deg(q[sl] - a['q0'])
         assert np.abs((d + 180) % 360 - 180).max() < 0.2          # tables rounded to 0.1 deg
         assert np.allclose(q[sl][list(a['independent'])], a['q0'][list(a['independent'])])
+    # plain Newton on the closed rows over the dependent joints, from the table, lands on the
+    # same configuration as the closed-form solve (same branch)
+    x = q.copy()
+    for a, sl in zip(S['arms'], rm.arm_slices(S)):
+        x[sl] = a['q0']
+    dep = [np.arange(x.size)[sl][j] for a, sl in zip(S['arms'], rm.arm_slices(S))
+           for j in range(a['l'].size) if j not in a['independent']]
+    for _ in range(30):
+        r = rm.grasp_residual(S, x)[closed]
+        x[dep] -= np.linalg.lstsq(rm.grasp_residual_jacobian(S, x)[closed][:, dep], r,
+                                  rcond=None)[0]
+    assert np.abs(rm.grasp_residual(S, x)[closed]).max() < 1e-13
+    assert np.abs(x - q).max() < 1e-10
 
 
 @pytest.mark.parametrize("name", ["three_3r", "two_weld", "mixed"])
@@ -514,7 +527,8 @@ def test_general_layer_equals_legacy_for_two_link_point_grasps(case):
         twist = rng.normal(0, 0.5, 3)
         q, qd = rm.consistent_state(P, pose + rng.normal(0, 0.01, 3), twist, signs)
         q2, qd2 = rm.system_consistent_state(S, q[-3:], twist, elbow_signs=signs)
-        assert np.abs(q2 - q).max() < 1e-12 and np.abs(qd2 - qd).max() < 1e-12
+        dq = (q2 - q + np.pi) % (2 * np.pi) - np.pi            # same angles modulo 2 pi
+        assert np.abs(dq).max() < 1e-12 and np.abs(qd2 - qd).max() < 1e-12
         if k % 2:
             q = q + rng.normal(0, 0.01, q.size)
             qd = qd + rng.normal(0, 0.1, q.size)
