@@ -11,7 +11,8 @@ code-generated dynamics against it.  The module has two layers:
 * the **general layer** (parameters ``S`` from ``params_from_system`` or ``params_from_legacy``):
   arms of any number n_i >= 2 of revolute links, gravity, viscous joint damping, rotor inertia,
   point or weld grasps, each rigid or flexible.  For 2-link point-grasp systems it reproduces the
-  legacy layer to round-off (tests/test_reference_model_selfcheck.py).
+  legacy layer to round-off (tests/test_reference_model_general.py; the legacy drift is a
+  finite difference good to ~1e-13 |qd|^2, the general one is exact).
 
 Conventions (general layer)
 ---------------------------
@@ -57,20 +58,22 @@ Public functions of the general layer (S = parameter dict, see ``params_from_sys
 ------------------------------------------------------------------------------------
 Parameters / layout
     params_from_system(data) -> S         parsed system TOML dict -> S
-    params_from_legacy(P, grasps=None) -> S   legacy 2-link dict P -> S (point grasps)
+    params_from_legacy(P, grasps=None, q0=None) -> S   legacy 2-link dict P -> S (point grasps)
     with_grasp_types(S, types) -> S        copy with grasp types replaced ('rigid'/'flexible')
     arm_slices(S) -> list of slices        joint coordinates of each arm in q
-    n_coords(S) -> N
+    n_coords(S) -> N;  n_joints(S);  n_grasp_rows(S) -> R (= 2n + n_weld)
     grasp_row_slices(S) -> list of slices  each arm's rows in the stacked residual (2 or 3)
     rigid_row_mask(S, types=None) -> bool (R,)
 Kinematics (broadcast over leading dims of q, accept complex q)
     link_positions(S, q) -> list per arm of (..., n_i, 2) link COM positions
     link_velocities(S, q, qd) -> list per arm of ((..., n_i, 2) COM velocities, (..., n_i) omegas)
     tip_positions(S, q) -> (..., n, 2);  last_link_angles(S, q) -> (..., n)
+    system_grasp_points(S, q) -> (..., n, 2)   s_i = (x, y) + R(phi) g_i
     grasp_residual(S, q) -> (..., R);  grasp_residual_rate(S, q, qd) -> (..., R)
     grasp_residual_jacobian(S, q) -> (R, N);  grasp_residual_drift(S, q, qd) -> (R,)
     constraints(S, q, types=None), constraints_jacobian(S, q, types=None),
     constraints_drift(S, q, qd, types=None)       the rigid rows of the above
+    (the Jacobian, drift and everything below take a single 1-D state)
 Dynamics
     mass_matrix(S, q) -> (N, N)           incl. rotor inertia
     bias(S, q, qd) -> (N,)                Coriolis/centrifugal + gravity, M qdd + c = Q
