@@ -75,6 +75,14 @@ MIXED = dict(
                independent_joints=[1, 3], joint_damping=[0.4, 0.3, 0.2, 0.1],
                rotor_inertias=[0.01, 0.01, 0.01, 0.01])])
 
+# the mixed system with arm 2 on a rigid weld instead: a redundant 4-link weld (joint 1 free)
+WELD4 = copy.deepcopy(MIXED)
+WELD4['name'] = "test_weld4"
+del WELD4['arms'][1]['independent_joints']
+WELD4['arms'][1]['initial_joints_deg'] = [100.0, -33.4, 60.0, 37.9]
+WELD4['arms'][1]['grasp'].update(kind="weld", angle_deg=154.5, rot_stiffness=5.0,
+                                 rot_damping=0.5)
+
 # four 2-link arms around a square plate, mixed types, one flexible weld on a 2-link arm
 FOUR = dict(
     name="test_four", object=dict(mass=2.0, inertia=0.12),
@@ -90,7 +98,7 @@ FOUR = dict(
           _arm([0.3, -1.2], [0.6, 0.6], [3.0, 2.0], [0.1, 0.06], [70.7, 75.5],
                dict(point=[0.0, -0.3], type="flexible", stiffness=300.0, damping=20.0))])
 
-SYSTEMS = dict(three_3r=THREE_3R, two_weld=TWO_WELD, mixed=MIXED, four=FOUR)
+SYSTEMS = dict(three_3r=THREE_3R, two_weld=TWO_WELD, mixed=MIXED, weld4=WELD4, four=FOUR)
 
 
 def params(name):
@@ -157,7 +165,7 @@ def test_initial_state_closes_and_reproduces_the_rounded_table(name):
     assert np.abs(x - q).max() < 1e-10
 
 
-@pytest.mark.parametrize("name", ["three_3r", "two_weld", "mixed"])
+@pytest.mark.parametrize("name", ["three_3r", "two_weld", "mixed", "weld4"])
 def test_consistent_state_random_and_other_branch(name):
     S = params(name)
     rng = np.random.default_rng(3)
@@ -310,7 +318,7 @@ def test_damping_force():
 @pytest.mark.parametrize("name,types", [("three_3r", None), ("three_3r", "RFR"),
                                         ("two_weld", None), ("two_weld", "RF"),
                                         ("two_weld", "FF"), ("mixed", None), ("mixed", "RR"),
-                                        ("four", None)])
+                                        ("weld4", None), ("weld4", "RR"), ("four", None)])
 def test_kkt_constraints_and_object_newton_euler(name, types):
     S = rm.with_grasp_types(params(name), types) if types else params(name)
     rng = np.random.default_rng(17)
@@ -375,7 +383,7 @@ def test_weld_wrench_signs_single_arm():
 
 # ------------------------------------------------------------------ energy and power
 @pytest.mark.parametrize("name,types", [("mixed", None), ("two_weld", "RF"), ("three_3r", "FRF"),
-                                        ("four", None)])
+                                        ("weld4", "FF"), ("four", None)])
 def test_energy_rate_equals_power_instantaneous(name, types):
     """dE/dt = dE/dq qd + dE/dqd qdd (complex step, exact) equals the power expression."""
     S = rm.with_grasp_types(params(name), types) if types else params(name)
