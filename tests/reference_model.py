@@ -459,6 +459,11 @@ def params_from_system(data):
         d_rot, independent`` (0-based joint indices)), ``m_obj, I_obj, gravity`` (2,),
         ``links`` (0-based pairs), ``phi0`` (rad) and ``position0`` ((2,) or None).
 
+    Notes
+    -----
+    Every function reads ``S`` when called, so ``S`` may be edited in place (e.g.
+    ``S['gravity'] = ...``, ``S['arms'][i]['com'][j, 1] = ...``, ``S['arms'][i]['type'] = ...``).
+
     Raises
     ------
     ValueError
