@@ -72,3 +72,27 @@ def perturbed_general(system, rng):
             new[f"arm{i + 1}.b{j + 1}"] = float(rng.uniform(0.1, 1.0))
             new[f"arm{i + 1}.Ir{j + 1}"] = float(rng.uniform(0.01, 0.1))
     return system.with_params(new)
+
+
+def ref_general(system):
+    """The System's spec and run-time parameters in the general reference model's dict ``S``
+    (reference_model.params_from_system, numbers overwritten by the System's parameters)."""
+    S = ref.params_from_system(system.spec.raw)
+    P = system.param_dict()
+    for i, a in enumerate(S["arms"]):
+        g = lambda k: P[f"arm{i + 1}.{k}"]  # noqa: E731
+        n = len(a["l"])
+        a["base"] = np.array([g("base_x"), g("base_y")])
+        a["l"] = np.array([g(f"l{j + 1}") for j in range(n)])
+        a["m"] = np.array([g(f"m{j + 1}") for j in range(n)])
+        a["I"] = np.array([g(f"I{j + 1}") for j in range(n)])
+        a["com"] = np.array([[g(f"com{j + 1}_a"), g(f"com{j + 1}_p")] for j in range(n)])
+        a["b"] = np.array([g(f"b{j + 1}") for j in range(n)])
+        a["Ir"] = np.array([g(f"Ir{j + 1}") for j in range(n)])
+        a["grasp_point"] = np.array([g("grasp_x"), g("grasp_y")])
+        a["k"], a["d"] = g("k"), g("d")
+        if a["kind"] == "weld":
+            a["angle"], a["k_rot"], a["d_rot"] = g("angle"), g("k_rot"), g("d_rot")
+    S["m_obj"], S["I_obj"] = P["m_obj"], P["I_obj"]
+    S["gravity"] = np.array([P["gravity_x"], P["gravity_y"]])
+    return S

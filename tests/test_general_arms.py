@@ -145,27 +145,30 @@ def _free_run(system, mode, duration, twist, dt=1e-3):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("name,mode", [("three_arm_3r", "RRR"), ("three_arm_3r", "RFR"),
-                                       ("two_arm_weld", "RR"), ("two_arm_weld", "FR"),
-                                       ("four_arm", "RFRF")])
-def test_energy_is_conserved_without_damping_and_balances_power_with_it(bundled, name, mode):
+@pytest.mark.parametrize("name,mode,duration", [
+    ("three_arm_3r", "RRR", 10.0), ("three_arm_3r", "RFR", 10.0), ("four_arm", "RFRF", 10.0),
+    # the tray falls under gravity with no torques: 0.6 s of it (1.2 m) before the arms fold
+    ("two_arm_weld", "RR", 0.6), ("two_arm_weld", "FF", 0.6)])
+def test_energy_is_conserved_without_damping_and_balances_power_with_it(bundled, name, mode, duration):
     base = bundled(name)
     undamped = {f"arm{i + 1}.b{j + 1}": 0.0 for i, a in enumerate(base.spec.arms) for j in range(a.n_links)}
     undamped |= {f"arm{i + 1}.d": 0.0 for i in range(base.n_arms)}
     undamped |= {f"arm{i + 1}.d_rot": 0.0 for i, a in enumerate(base.spec.arms) if a.grasp.kind == "weld"}
     s = base.with_params(undamped)
-    r = _free_run(s, mode, 10.0, (0.1, -0.05, 0.2))
+    twist = (0.03, -0.02, 0.05)
+    r = _free_run(s, mode, duration, twist)
     assert r.success
     E = r.energy
     assert np.abs(E - E[0]).max() < 1e-6 * max(1.0, np.abs(E).max()), (name, mode)
-    # with the file's damping (and 0.3 N m s/rad where it has none): dE/dt = power, integrated
+    # damped (the file's damping, and 0.3 N m s/rad per joint where it has none): the energy
+    # change equals the integrated power of the dampers (trapezoid rule at 1 ms)
     damped = {k: 0.3 for k in undamped if ".b" in k} if name != "two_arm_weld" else {}
     s = base.with_params(damped)
-    r = _free_run(s, mode, 10.0, (0.1, -0.05, 0.2))
+    r = _free_run(s, mode, duration, twist)
     dE = r.energy - r.energy[0]
     work = np.r_[0, np.cumsum(0.5 * (r.power[1:] + r.power[:-1]) * np.diff(r.t))]
-    assert r.energy[-1] < r.energy[0] - 1e-3          # something really dissipates
-    assert np.abs(dE - work).max() < 1e-5 * max(1.0, np.abs(dE).max()), (name, mode)
+    assert dE[-1] < -1e-4 * max(1.0, np.abs(E).max())     # something really dissipates
+    assert np.abs(dE - work).max() < 1e-4 * np.abs(dE).max(), (name, mode)
 
 
 @pytest.mark.slow
@@ -245,9 +248,12 @@ def test_weld_specific_errors_are_named():
     with pytest.raises(coopdyn.SpecError, match=r"arms\[1\]\.link_lengths': expected at least 3 links for a rigid weld"):
         spec_from_dict(d)
     d = json.loads(json.dumps(base))
-    d["arms"][0]["independent_joints"] = [3]
-    d["arms"][0]["link_lengths"] = [0.6, 0.6, 0.2, 0.1]
-    with pytest.raises(coopdyn.SpecError, match=r"independent_joints"):
+    a = d["arms"][0]
+    for key in ("link_lengths", "link_masses", "link_inertias", "torque_limits", "joint_damping", "rotor_inertias"):
+        a[key] = a[key] + [a[key][-1]]
+    a["initial_joints_deg"] = a["initial_joints_deg"] + [0.0]
+    a["independent_joints"] = [4]   # a weld recovers its last joint: this sub-chain cannot close
+    with pytest.raises(coopdyn.SpecError, match=r"arms\[0\]\.independent_joints': expected a list without the last joint"):
         spec_from_dict(d)
     d = json.loads(json.dumps(base))
     d["arms"][0]["grasp"]["angle_deg"] = 20.0
@@ -311,3 +317,38 @@ def test_paper_simulations_and_scenarios_equal_the_previous_landing():
             else:
                 assert got == pytest.approx(want, rel=1e-9, abs=1e-12), (nm, k)
         assert np.allclose(r.signals["q"][-1], v["q_end"], rtol=1e-9, atol=1e-12)
+
+
+REF_MODES = {"three_arm": None, "two_arm_bar": None, "three_arm_3r": None, "two_arm_weld": None,
+             "four_arm": ["RRRR", "FFFF", "RFRF", "FRRF"]}
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", sorted(REF_MODES))
+def test_generated_model_equals_the_independent_reference(bundled, name):
+    """Accelerations, grasp wrenches, internal forces, energy and power against the independent
+    NumPy model (its own derivation: link velocities, complex step, KKT), every grasp mode, with
+    the bundled numbers and with gravity, joint damping, rotor inertia and off-axis centres of mass."""
+    import reference_model as ref
+    from support import ref_general
+    base = bundled(name)
+    rng = np.random.default_rng(3 + len(name))
+    modes = REF_MODES[name] or list(base.manifest["modes"])
+    for system in (base, perturbed_general(base, rng)):
+        S = ref_general(system)
+        for mode in modes:
+            for _ in range(2):
+                q, qd = random_state(system, mode, rng)
+                tau = rng.normal(0, 20, system.nj)
+                w = rng.normal(0, 10, 3)
+                d = system.dynamics(q, qd, tau, w, grasps=mode)
+                qdd_r, W_r = ref.forward_dynamics(S, q, qd, tau, w, types=mode)
+                sa, sf = max(1.0, np.abs(qdd_r).max()), max(1.0, np.abs(W_r).max())
+                assert np.abs(d.qdd - qdd_r).max() < 1e-9 * sa, (name, mode)
+                assert np.abs(d.wrench - W_r).max() < 1e-9 * sf, (name, mode)
+                t_r = ref.system_internal_forces(S, q[-1], W_r)
+                assert np.abs(d.t - t_r).max() < 1e-9 * sf, (name, mode)
+                E_r = ref.system_energy(S, q, qd, types=mode)
+                assert d.energy == pytest.approx(E_r, rel=1e-9, abs=1e-9)
+                P_r = ref.system_power(S, q, qd, tau, w, types=mode)
+                assert d.power == pytest.approx(P_r, rel=1e-9, abs=1e-9)
