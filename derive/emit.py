@@ -45,9 +45,10 @@ def modes_for(spec: SystemSpec) -> list[str]:
 
 
 def laws_apply(spec: SystemSpec) -> bool:
-    """The built-in laws (derive/control.py) are written for 2-link arms on point grasps; other
-    systems get the plant kernels and the joint-PD loop only."""
-    return all(a.n_links == 2 and a.grasp.kind == "point" for a in spec.arms)
+    """The built-in laws (derive/control.py) need every arm able to hold its grasp rigidly (at
+    least as many joints as grasp equations); other systems get the plant kernels and the
+    joint-PD loop only."""
+    return all(a.can_be_rigid for a in spec.arms)
 
 
 def inputs_hash(spec: SystemSpec) -> str:
@@ -101,7 +102,7 @@ def generate(spec: SystemSpec, out_root: Path) -> Path:
     (tmp / fname).write_text(_stamp(h, f"Common kernels of system '{spec.name}'.") + _codegen(common, fname))
     entries += [_kernel_entry(k, fname) for k in common]
 
-    ctrl = K.control_kernels(spec.name, n, links) if laws else []
+    ctrl = K.control_kernels(spec.name, arms, links) if laws else []
     ctrl_file = f"{spec.name}_control.c"
     if laws:
         (tmp / ctrl_file).write_text(_stamp(h, f"Task environment and controllers of system '{spec.name}'.")
@@ -137,7 +138,7 @@ def generate(spec: SystemSpec, out_root: Path) -> Path:
                 "@NL@": len(links) + len(P.welds), "@NP@": len(param_names(arms)),
                 "@RIGID@": ", ".join("1" if m == "R" else "0" for m in mode),
                 "@NREC@": sum(sz for _, sz in layout), "@NPLANT@": n_plant, "@NMET@": len(K.metric_names(n)),
-                "@NCP@": len(C.ctrl_param_names(len(links))), "@NPP@": len(PATH_PARAMS), "@NWP@": len(WALL_PARAMS),
+                "@NCP@": len(C.ctrl_param_names(len(links) + len(P.welds), C.posture_joints(P))), "@NPP@": len(PATH_PARAMS), "@NWP@": len(WALL_PARAMS),
                 "@WORK_W@": max(work["w"], 1), "@WORK_IW@": work["iw"],
                 "@WORK_ARG@": max(work["arg"], 9), "@WORK_RES@": max(work["res"], 9)}
         protos = "".join(f"int {k.name}(const casadi_real** arg, casadi_real** res, casadi_int* iw, "
@@ -172,6 +173,7 @@ def generate(spec: SystemSpec, out_root: Path) -> Path:
                        "batch": {"sources": [bname, ctrl_batch_file], "lanes": f"{pre}_batch_lanes",
                                  "run": {law: f"{pre}_{law}_batch" for law in C.CONTROLLERS}}}
 
+    P_all = K.M.Params(arms)
     manifest = {
         "manifest_version": stamp.MANIFEST_VERSION,
         "system": spec.name,
@@ -182,7 +184,7 @@ def generate(spec: SystemSpec, out_root: Path) -> Path:
         "param_names": list(param_names(arms)),
         "coordinate_names": coordinate_names([a["n_links"] for a in arms]),
         "controllers": controllers,
-        "ctrl_param_names": list(C.ctrl_param_names(len(links))),
+        "ctrl_param_names": list(C.ctrl_param_names(len(links) + len(P_all.welds), C.posture_joints(P_all))),
         "path_param_names": list(PATH_PARAMS),
         "wall_param_names": list(WALL_PARAMS),
         "record_layout": [[nm, sz] for nm, sz in layout],

@@ -30,7 +30,7 @@ from .errors import CoopdynError, StateError
 from .metrics import metric_names
 from .scenario import scenario_args
 
-GAIN_PARAMS = ("m_des", "Kp", "Kd", "rho")
+GAIN_PARAMS = ("m_des", "Kp", "Kd", "rho", "Kp_null", "Kd_null")
 INTERNAL_PARAMS = ("Kt", "Kti")
 WALL_PARAMS = {"wall_K": "stiffness", "wall_D": "damping"}
 ENGINES = ("simd", "scalar")
@@ -145,7 +145,7 @@ def rollout(scenario, *, params: dict | None = None, initial=None, record="metri
     if engine not in ENGINES:
         raise StateError(f"engine: expected one of {', '.join(ENGINES)}, got {engine!r}")
     system, kw = scenario_args(scenario, system=system, record_every=every, **dict(overrides or {}))
-    nq = 2 * system.n_arms + 3
+    nq = system.nq
     ini = _initial(initial, nq)
     n, cols = _members(dict(params or {}), 0 if ini is None else ini[0].shape[0])
     plant_names = set(system.param_names)

@@ -20,8 +20,10 @@ from .result import save_arrays
 from .simulate import STATUS
 
 CONTROLLERS = ("mic", "aoc", "oic")
-GAIN_NAMES = ("m_des", "Kp", "Kd", "rho")
+GAIN_NAMES = ("m_des", "Kp", "Kd", "rho", "Kp_null", "Kd_null")
 DEFAULT_GAINS = {"m_des": 10.0, "Kp": 3000.0, "Kd": 600.0}  # the paper's MIC gains
+# Null-space posture impedance of redundant arms (N m/rad, N m s/rad); posture = the run's initial joints
+DEFAULT_NULL_GAINS = {"Kp_null": 50.0, "Kd_null": 20.0}
 INTERNAL_NAMES = ("mode", "Kt", "Kti", "t_des", "t_des_after", "t_switch", "t_ramp")
 PATH_NAMES = ("L", "A", "t0", "T", "start")
 WALL_NAMES = ("normal", "point", "contact_point", "stiffness", "damping")
@@ -82,22 +84,25 @@ def _json(o):
 
 RUN_SIGNALS = {
     "t": "(T,) s",
-    "q": "(T, 2n+3) rad, m", "qd": "(T, 2n+3)",
+    "q": "(T, nq) rad, m (nq = n_joints + 3)", "qd": "(T, nq)",
     "pose": "(T, 3) object pose x, y [m], phi [rad]", "pose_des": "(T, 3) desired object pose",
     "ee_pos": "(T, n, 2) end-effector positions [m]", "ee_pos_des": "(T, n, 2) desired end-effector positions",
     "f_grasp": "(T, n, 2) force of each end-effector on the object [N]",
-    "internal": "(T, 2n-3) virtual-link tensions [N]", "internal_des": "(T, 2n-3) desired tensions [N]",
-    "internal_meas": "(T, 2n-3) tensions the controller measured at its last sample (NaN with the open loop)",
+    "grasp_wrenches": "(T, n, 3) force [N] and moment [N m] of each end-effector on the object (systems "
+                      "with weld grasps only)",
+    "internal": "(T, ni) virtual-link tensions [N], then weld internal moments [N m] (ni = 2n-3 + n_weld)",
+    "internal_des": "(T, ni) desired internal forces",
+    "internal_meas": "(T, ni) internal forces the controller measured at its last sample (NaN with the open loop)",
     "vel_des": "(T, 3) desired object velocity", "acc_des": "(T, 3) desired object acceleration",
     "f_contact": "(T, 2) force of the wall on the object [N]", "contact_point": "(T, 2) where it acts [m]",
     "penetration": "(T,) depth of the contact point behind the wall [m] (> 0 in contact)",
-    "tau_cmd": "(T, 2n) commanded torques before saturation [N m]", "tau": "(T, 2n) applied torques",
-    "saturated": "(T, 2n) 1 where the command exceeded the limit", "energy": "(T,) J",
+    "tau_cmd": "(T, n_joints) commanded torques before saturation [N m]", "tau": "(T, n_joints) applied torques",
+    "saturated": "(T, n_joints) 1 where the command exceeded the limit", "energy": "(T,) J",
     "constraint_residual": "(T,) m",
 }
 # Per run, not per sample (no time axis): also in RunResult.signals.
 RUN_FINALS = {
-    "saturation_time": "(2n,) s each joint spent saturated",
+    "saturation_time": "(n_joints,) s each joint spent saturated",
     "y_final": "(2 nz,) the minimal state (z, zdot) where the run stopped (its end, or the last good step)",
 }
 
@@ -143,7 +148,8 @@ def control_params(system, gains: dict, internal: dict, control_dt: float = 1e-3
     """The controller's run-time parameter vector (manifest ctrl_param_names order)."""
     _unknown(gains, GAIN_NAMES, "gains")
     _unknown(internal, INTERNAL_NAMES, "internal")
-    nl = len(system.links)
+    nl = len(system.links) + sum(a.grasp.kind == "weld" for a in system.spec.arms)
+    names = system.manifest["ctrl_param_names"]
     P = system.param_dict()
     rho = gains.get("rho")
     rho = math.sqrt(P["I_obj"] / P["m_obj"]) if rho is None else _num(gains, "rho", "gains", positive=True)
@@ -160,7 +166,8 @@ def control_params(system, gains: dict, internal: dict, control_dt: float = 1e-3
     t_b = _floats(internal.get("t_des_after", t_a), "internal.t_des_after")
     for name, t in (("t_des", t_a), ("t_des_after", t_b)):
         if t.size != nl or not np.all(np.isfinite(t)):
-            raise StateError(f"internal.{name}: expected {nl} finite tensions [N] (one per virtual link), got {t}")
+            raise StateError(f"internal.{name}: expected {nl} finite internal forces (one tension [N] per virtual "
+                             f"link, then one moment [N m] per weld), got {t}")
     t_sw = _num(internal, "t_switch", "internal", 1e30)
     t_ramp = _num(internal, "t_ramp", "internal", 0.0, nonneg=True)
     vals = {"m_des": _num(gains, "m_des", "gains", positive=True), "Kd": _num(gains, "Kd", "gains", nonneg=True),
@@ -168,7 +175,15 @@ def control_params(system, gains: dict, internal: dict, control_dt: float = 1e-3
             "t_switch": t_sw, "t_ramp": t_ramp}
     vals.update({f"t_des_a{k + 1}": t_a[k] for k in range(nl)})
     vals.update({f"t_des_b{k + 1}": t_b[k] for k in range(nl)})
-    return np.array([vals[nm] for nm in system.manifest["ctrl_param_names"]])
+    if "Kp_null" in names:
+        for k, dv in DEFAULT_NULL_GAINS.items():
+            vals[k] = _num(gains, k, "gains", dv, nonneg=True)
+        vals.update({nm: math.nan for nm in names if nm.startswith("posture_")})  # plan_run: the initial joints
+    else:
+        extra = [k for k in DEFAULT_NULL_GAINS if k in gains]
+        if extra:
+            raise StateError(f"gains: {extra} are null-space gains of redundant arms; '{system.name}' has none")
+    return np.array([vals[nm] for nm in names])
 
 
 def path_params(system, q0, path: dict) -> np.ndarray:
@@ -203,22 +218,25 @@ def wall_params(wall) -> np.ndarray:
                      _num(wall, "damping", "obstacle", nonneg=True)])
 
 
-def check_path(system, mode, pp, duration, margin=0.02):
-    """Refuse a desired path whose grasp points leave an arm's reach or come within `margin` of its
-    elbow singularity (|sin theta_i2| < margin): names the time and the arm. Every arm is checked:
-    a flexible arm's end-effector is commanded to its grasp point too."""
+def check_path(system, mode, pp, duration, cp, margin=0.02):
+    """Refuse a desired path whose grasp points leave an arm's reach or come within `margin` of the
+    singularity of its recovered joints (|sine of the elbow| < margin; redundant arms with their
+    independent joints at the posture of cp): names the time and the arm. Every arm is checked: a
+    flexible arm's end-effector is commanded to its grasp point too."""
     n = system.n_arms
     reach = system.kernels(mode)["reach"]  # every end-effector is commanded to its grasp point, flexible or not
     n_t = reach.inputs[0][1]
     ts = np.linspace(0.0, duration, n_t)
-    s2 = reach(ts, pp, system.params)[0].reshape(n_t, n)
+    s2 = reach(ts, pp, system.params, cp)[0].reshape(n_t, n)
     bad = ~np.isfinite(s2) | (np.abs(s2) < margin)
     if bad.any():
         k, i = np.argwhere(bad)[0]
         t = ts[k]
         pose = system.kernels(mode)["path"]([t], pp)[0]
+        dep = system.spec.arms[i].dependent_joints
         what = ("out of reach" if not np.isfinite(s2[k, i])
-                else f"within |sin theta_{i + 1}2| = {abs(s2[k, i]):.3f} of its elbow singularity")
+                else f"within |sine| = {abs(s2[k, i]):.3f} of the singularity of its recovered joints "
+                     f"theta_{i + 1}{dep[0] + 1}, theta_{i + 1}{dep[1] + 1}")
         raise StateError(f"path: at t = {t:.2f} s the desired pose ({pose[0]:.3f}, {pose[1]:.3f}, "
                          f"{math.degrees(pose[2]):.1f} deg) puts arm {i + 1}'s grasp point {what}; "
                          f"shorten path.L / path.A or move the start")
@@ -240,7 +258,7 @@ class RunPlan:
     record_every: int
     sing_tol: float
     y0: np.ndarray        # (2 nz,) minimal state
-    qref: np.ndarray      # (2n,) joint angles the rigid arms' IK angles are kept near
+    qref: np.ndarray      # (n_joints,) joint angles the rigid arms' recovered angles are kept near
     cp: np.ndarray        # controller parameters (manifest ctrl_param_names)
     pp: np.ndarray        # path parameters
     wp: np.ndarray        # wall parameters
@@ -273,6 +291,10 @@ def plan_run(system, controller: str = "mic", *, duration: float = 40.0, dt: flo
     of a batch, so members with the same system, start and path check them once."""
     if controller not in CONTROLLERS:
         raise StateError(f"controller: expected one of {', '.join(CONTROLLERS)}, got {controller!r}")
+    if not system.manifest["controllers"]:
+        raise StateError(f"controller: system '{system.name}' has arms that cannot hold their grasps rigidly "
+                         f"(fewer joints than grasp equations), so no built-in law was generated for it; "
+                         f"simulate it with coopdyn.simulate (joint PD or a torques callback)")
     mode = system.mode(grasps)
     n = system.n_arms
     for nm, v in (("duration", duration), ("dt", dt)):
@@ -298,13 +320,15 @@ def plan_run(system, controller: str = "mic", *, duration: float = 40.0, dt: flo
         key = (system.params.tobytes(), mode, ini, repr(sorted(_table(path, "path", {}).items())), duration)
     if key is not None and key in _cache:
         y0, qref, pp = _cache[key]
+        cp = with_posture(system, cp, qref)
     else:
         q0, qd0 = system.initial_state() if initial is None else initial
         q0, qd0 = system.check_state(q0, qd0, mode, 1e-6)
         pp = path_params(system, q0, _table(path, "path", {}))
-        check_path(system, mode, pp, duration)
+        cp = with_posture(system, cp, q0)
+        check_path(system, mode, pp, duration, cp)
         y0 = np.ascontiguousarray(system.to_minimal(q0, qd0, mode))
-        qref = np.ascontiguousarray(q0[:2 * n])
+        qref = np.ascontiguousarray(q0[:system.nj])
         if key is not None:
             _cache[key] = (y0, qref, pp)
     w = _floats(wrench, "wrench")
@@ -316,7 +340,8 @@ def plan_run(system, controller: str = "mic", *, duration: float = 40.0, dt: flo
     if _cache is None or skey not in _cache:
         fixed = {"params": system.param_dict(), "inputs_hash": system.inputs_hash,
                  "spec_hash": system.spec.content_hash(), "torque_limits": system.torque_limits.tolist(),
-                 "links": [[i + 1, j + 1] for i, j in system.links]}
+                 "links": [[i + 1, j + 1] for i, j in system.links],
+                 "coordinate_names": list(system.coordinate_names)}
         if _cache is not None:
             _cache[skey] = (system, fixed)  # the system is kept so its id is not reused
     else:
@@ -331,6 +356,19 @@ def plan_run(system, controller: str = "mic", *, duration: float = 40.0, dt: flo
                 for k, v in fixed.items()}, **(attrs or {})}
     return RunPlan(system, controller, mode, dt, control_dt, duration, n_steps, n_sub, record_every, sing_tol,
                    y0, qref, cp, pp, wp, w, mpar, measure, attrs)
+
+
+def with_posture(system, cp, q0):
+    """cp with the null-space posture (redundant arms' joints) set to the joints of q0."""
+    names = system.manifest["ctrl_param_names"]
+    if "Kp_null" not in names:
+        return cp
+    cp = cp.copy()
+    coords = list(system.coordinate_names)
+    for k, nm in enumerate(names):
+        if nm.startswith("posture_"):
+            cp[k] = q0[coords.index("theta_" + nm[len("posture_"):])]
+    return cp
 
 
 def record_rows(plan: RunPlan) -> int:
@@ -371,7 +409,7 @@ def execute(plan: RunPlan, *, store: bool = True, raise_on_failure: bool = True,
     n_rec = record_rows(plan) if store else 1
     rec = np.zeros((n_rec, nrec_row))
     rec_t = np.zeros(n_rec)
-    sat_time = np.zeros(2 * n)
+    sat_time = np.zeros(system.nj)
     y_final = np.zeros_like(plan.y0)
     info = np.zeros(4, dtype=np.int64)
     metrics_out = np.full(len(system.manifest["metric_names"]), np.nan)
@@ -399,7 +437,7 @@ def finish(plan: RunPlan, rec_t, rec, info, sat_time, metrics, y_final, *,
            raise_on_failure: bool = True) -> RunResult:
     """The RunResult of a finished compiled run: rec_t (R,) and rec (R, NREC) as the loop wrote
     them (None when nothing was stored; the signals are views into them, so give each run its
-    own), info (4,), sat_time (2n,), metrics (NMET,) or None, y_final (2 nz,)."""
+    own), info (4,), sat_time (n_joints,), metrics (NMET,) or None, y_final (2 nz,)."""
     system, n = plan.system, plan.system.n_arms
     layout = [(nm, sz) for nm, sz in system.manifest["record_layout"]]
     r, status, arm, k = (int(v) for v in info)
@@ -407,10 +445,15 @@ def finish(plan: RunPlan, rec_t, rec, info, sat_time, metrics, y_final, *,
         r, rec, rec_t = 0, np.zeros((0, sum(sz for _, sz in layout))), np.zeros(0)
     sig = {"t": rec_t[:r]}
     off = 0
+    welds = system.nw != 2 * n
     shapes = {"ee_pos": (n, 2), "ee_pos_des": (n, 2), "f_grasp": (n, 2)}
     for nm, sz in layout:
         block = rec[:r, off:off + sz]  # views: no second copy of the record
         off += sz
+        if nm == "f_grasp" and welds:  # stacked wrenches: 2 per point grasp, 3 per weld
+            sig["grasp_wrenches"] = np.stack([system.wrench_rows(row) for row in block]) if r else np.zeros((0, n, 3))
+            sig[nm] = sig["grasp_wrenches"][:, :, :2]
+            continue
         sig[nm] = block.reshape((r,) + shapes[nm]) if nm in shapes else (block[:, 0] if sz == 1 else block)
     sig["pose"] = sig["q"][:, -3:]
     sat_time = np.array(sat_time, dtype=float)
@@ -422,6 +465,9 @@ def finish(plan: RunPlan, rec_t, rec, info, sat_time, metrics, y_final, *,
         res.metrics.update(metrics_of(system, metrics, status == 0))
     if status:
         where = f" (arm {arm + 1})" if arm >= 0 else ""
+        if arm >= 0 and status in (2, 3):
+            dep = ", ".join(f"theta_{arm + 1}{j + 1}" for j in system.spec.arms[arm].dependent_joints)
+            where = f" (arm {arm + 1}, recovered joints {dep})"
         res.success = False
         res.message = (f"stopped at t = {k * plan.dt:.6g} s (step {k}){where}: {STATUS[status]}; {r} samples kept")
         res.attrs["stopped_at"] = k * plan.dt

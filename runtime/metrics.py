@@ -76,7 +76,13 @@ def run_metrics(r, settle: float = 2.0, tail: float = 2.0) -> dict:
     e = r.pose_des - r.pose
     dv = r.vel_des - r.qd[:, -3:]
     n = r.ee_pos.shape[1]
-    sat = list(r.attrs.get("saturation_time", [0.0] * (2 * n)))
+    sat = list(r.attrs.get("saturation_time", [0.0] * r.tau.shape[1]))
+    # joints of each arm (from the coordinate names theta_ij; 2 per arm when they are not recorded)
+    names = r.attrs.get("coordinate_names") or [f"theta_{i + 1}{j + 1}" for i in range(n) for j in range(2)]
+    arm_of = [int(nm[len("theta_")]) - 1 if n < 10 else None for nm in names[:r.tau.shape[1]]]
+    if None in arm_of:
+        arm_of = [j // 2 for j in range(r.tau.shape[1])]
+    cols = [[j for j, a in enumerate(arm_of) if a == i] for i in range(n)]
     pe = np.linalg.norm(e[:, :2], axis=1)
     ee = np.linalg.norm(r.ee_pos_des - r.ee_pos, axis=2)
     fc = np.linalg.norm(r.f_contact, axis=1)
@@ -112,8 +118,8 @@ def run_metrics(r, settle: float = 2.0, tail: float = 2.0) -> dict:
         "vel_err_steady_max": float(np.linalg.norm(dv[late, :2], axis=1).max()),
         "omega_err_steady_max": float(np.degrees(np.abs(dv[late, 2]).max())),
         "energy_max": float(r.energy.max()), "energy_final": float(r.energy[-1]),
-        **{f"torque_peak_arm{i + 1}": float(np.abs(r.tau[:, 2 * i:2 * i + 2]).max()) for i in range(n)},
-        **{f"saturation_time_arm{i + 1}": float(max(sat[2 * i:2 * i + 2])) for i in range(n)},
+        **{f"torque_peak_arm{i + 1}": float(np.abs(r.tau[:, cols[i]]).max()) for i in range(n)},
+        **{f"saturation_time_arm{i + 1}": float(max(sat[j] for j in cols[i])) for i in range(n)},
         "stable": stability({"vel_err_steady_max": float(np.linalg.norm(dv[late, :2], axis=1).max()),
                              "omega_err_steady_max": float(np.degrees(np.abs(dv[late, 2]).max()))}, r.success),
     }

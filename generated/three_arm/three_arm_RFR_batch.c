@@ -1,5 +1,5 @@
 /* coopdyn generated file: DO NOT EDIT. SIMD batch loops of system 'three_arm', grasps RFR.
- * inputs hash 32c8c0e95c4a9c2b; `make generate` rebuilds it from derive/ and the system file. */
+ * inputs hash b3e5da12d18d71de; `make generate` rebuilds it from derive/ and the system file. */
 /* Lane (SIMD) versions of the kernels, printed by derive/simd.py from the same CasADi functions as
  * the scalar file; compiled with the host's vector instructions (coopdyn.build.SIMD_FLAGS). */
 #define CD_VECTOR

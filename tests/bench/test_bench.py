@@ -184,7 +184,8 @@ def test_run_setup_overhead(benchmark, system):
     mode, duration = system.mode(sc.get("grasps")), float(sc["duration"])
     q0, _ = system.initial_state()
     pp = coopdyn.control.path_params(system, q0, dict(sc["path"]))
-    ok = benchmark(coopdyn.control.check_path, system, mode, pp, duration)
+    cp = coopdyn.control.control_params(system, dict(sc["gains"]), dict(sc["internal"]))
+    ok = benchmark(coopdyn.control.check_path, system, mode, pp, duration, cp)
     assert ok is True
     n_samples = 400  # check_path's default
     benchmark.extra_info.update(grasps=mode, n_samples=n_samples, n_steps_equiv=N_STEPS)
