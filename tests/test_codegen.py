@@ -24,6 +24,8 @@ ROOT = Path(__file__).resolve().parent.parent
 def _random_inputs(kernel, system, rng):
     vals = []
     q0, _ = system.initial_state()
+    # welded arms have a small workspace around their start: smaller excursions keep them in reach
+    amp = 0.3 if any(a.grasp.kind == "weld" for a in system.spec.arms) else 1.0
     for name, size in kernel.inputs:
         if name == "p" or name == "arm_params":
             if name == "p":
@@ -48,7 +50,7 @@ def _random_inputs(kernel, system, rng):
             mode = kernel.name[len(system.manifest["system"]) + 1:].split("_")[0]
             nz = size // 2
             z0 = q0[system.z_indices(mode)]
-            v = np.r_[z0 + rng.normal(0, 0.05, nz), rng.normal(0, 0.2, nz)]
+            v = np.r_[z0 + rng.normal(0, 0.05 * amp, nz), rng.normal(0, 0.2, nz)]
         elif name in ("q",):
             v = q0 + rng.normal(0, 0.2, size)
         elif name == "qref":
@@ -58,11 +60,19 @@ def _random_inputs(kernel, system, rng):
         elif name == "t":
             v = rng.uniform(0, 30, size)
         elif name == "path":  # x0, y0, phi0, L, A, t0, T
-            v = np.r_[q0[-3:], 0.3, 0.2, 1.0, 25.0] + rng.normal(0, 0.01, 7)
+            # (a weld turns with the path's heading: a straight path for them)
+            v = np.r_[q0[-3:], 0.3 * amp, 0.2 if amp == 1.0 else 0.0, 1.0, 25.0] + rng.normal(0, 0.01 * amp, 7)
         elif name == "wall":  # normal, point, contact point, K, D
             v = np.r_[1.0, 0.0, q0[-3] + 0.1, 0.0, -0.2, 0.0, 1e5, 5e3] + rng.normal(0, 0.01, 8)
         elif name == "ctrl":
             v = np.abs(rng.normal(1, 0.3, size)) * np.r_[10, 600, 3000, 0.4, 0.5, 0.1, 1e-3, 5, 2, np.ones(size - 9)]
+            names = system.manifest["ctrl_param_names"]
+            coords = list(system.coordinate_names)
+            for k, nm in enumerate(names):  # null-space gains and a posture near the initial joints
+                if nm.startswith("posture_"):
+                    v[k] = q0[coords.index("theta_" + nm[len("posture_"):])] + rng.normal(0, 0.02)
+                elif nm in ("Kp_null", "Kd_null"):
+                    v[k] = {"Kp_null": 50.0, "Kd_null": 20.0}[nm] * (1 + rng.normal(0, 0.1))
         else:
             v = rng.normal(0, 1, size)
         vals.append(np.asarray(v, dtype=float))
@@ -81,7 +91,7 @@ def test_every_generated_kernel_matches_its_symbolic_expression(system_name, bun
     arms = system.spec.structure()["arms"]
     modes = CODEGEN_MODES[system_name] or list(man["modes"])
     symbolic = {k.name: k.fn for k in K.common_kernels(man["system"], arms, links)
-                + (K.control_kernels(man["system"], n, links) if man["controllers"] else [])}
+                + (K.control_kernels(man["system"], arms, links) if man["controllers"] else [])}
     for mode in modes:
         symbolic.update({k.name: k.fn for k in K.mode_kernels(man["system"], arms, links, mode)
                          + K.contact_mode_kernels(man["system"], arms, links, mode)})

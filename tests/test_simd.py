@@ -147,7 +147,7 @@ def test_batch_members_equal_single_runs_bit_for_bit(three_arm, scenario, params
         assert [r.success for r in singles] == [True, True, False, True, True]
     if "gravity_y" in params:
         assert [r.success for r in singles] == [True, False, False, False, True]
-        assert all("(arm 3)" in r.message for r in singles[1:4])
+        assert all("(arm 3, recovered joints theta_31, theta_32)" in r.message for r in singles[1:4])
     _check_members(b, singles)
     lean = coopdyn.rollout(scenario, system=three_arm, params=params, record="metrics", threads=1)
     scalar = coopdyn.rollout(scenario, system=three_arm, params=params, record="metrics", engine="scalar")
