@@ -82,6 +82,8 @@ def figure_forces(r):
     for i in range(min(n, 3)):
         a = ax.flat[i + 1]
         a.plot(r.t, r.f_grasp[:, i, 0], label="fx"); a.plot(r.t, r.f_grasp[:, i, 1], label="fy")
+        if "grasp_wrenches" in r.signals:
+            a.plot(r.t, r.signals["grasp_wrenches"][:, i, 2], "--", label="m [N m]")
         a.set_title(f"({'bcd'[i]}) force of end-effector {i + 1} on the object [N]"); a.legend()
     for a in ax.flat:
         a.set_xlabel("t [s]"); a.grid(alpha=0.3)
@@ -101,15 +103,30 @@ def figure_internal(r):
         a.plot(r.t, r.internal[:, j], f"C{j}:", lw=0.8, label=f"{lab}")
     a.set_title("(a) internal forces (dotted) and their errors [N]"); a.legend(fontsize=7, ncol=2)
     lim = np.asarray(r.attrs.get("torque_limits", []))
+    cols = _arm_joints(r, n)
     for i in range(min(n, 3)):
         a = ax.flat[i + 1]
-        a.plot(r.t, r.tau[:, 2 * i], label=f"tau_{i + 1}1"); a.plot(r.t, r.tau[:, 2 * i + 1], label=f"tau_{i + 1}2")
+        for c, j in enumerate(cols[i]):
+            a.plot(r.t, r.tau[:, j], label=f"tau_{i + 1}{c + 1}")
         if lim.size:
-            a.axhline(lim[2 * i], color="r", lw=0.6); a.axhline(-lim[2 * i], color="r", lw=0.6)
+            a.axhline(lim[cols[i][0]], color="r", lw=0.6); a.axhline(-lim[cols[i][0]], color="r", lw=0.6)
         a.set_title(f"({'bcd'[i]}) torques of arm {i + 1} [N m] (red: limits)"); a.legend(fontsize=8)
     for a in ax.flat:
         a.set_xlabel("t [s]"); a.grid(alpha=0.3)
     return fig
+
+
+def _arm_joints(r, n):
+    """Column indices of each arm's joints in tau/q (from the recorded coordinate names; 2 per arm
+    for results that do not carry them)."""
+    names = r.attrs.get("coordinate_names")
+    if not names:
+        return [[2 * i, 2 * i + 1] for i in range(n)]
+    cols = [[] for _ in range(n)]
+    for j, nm in enumerate(names[:-3]):
+        arm = int(nm[len("theta_"):-1]) - 1 if n < 10 else j // 2
+        cols[arm].append(j)
+    return cols
 
 
 FIGURES = {"paths": figure_paths, "errors": figure_errors, "forces": figure_forces, "internal": figure_internal}
@@ -157,12 +174,20 @@ def animate(r, system, path, fps=15, speed=4.0):
     txt = a.text(0.02, 0.96, "", transform=a.transAxes)
     g = np.array([[P[f"arm{i + 1}.grasp_x"], P[f"arm{i + 1}.grasp_y"]] for i in range(n)])
 
+    off = list(system.joint_offsets)
+    nl = [a.n_links for a in system.spec.arms]
+
     def draw(k):
         q = r.q[k]
         for i in range(n):
-            b = np.array([P[f"arm{i + 1}.base_x"], P[f"arm{i + 1}.base_y"]])
-            e = b + P[f"arm{i + 1}.l1"] * np.array([np.cos(q[2 * i]), np.sin(q[2 * i])])
-            lines[i].set_data([b[0], e[0], r.ee_pos[k, i, 0]], [b[1], e[1], r.ee_pos[k, i, 1]])
+            pts = [np.array([P[f"arm{i + 1}.base_x"], P[f"arm{i + 1}.base_y"]])]
+            ang = 0.0
+            for j in range(nl[i] - 1):  # every joint, then the recorded tip
+                ang += q[off[i] + j]
+                pts.append(pts[-1] + P[f"arm{i + 1}.l{j + 1}"] * np.array([np.cos(ang), np.sin(ang)]))
+            pts.append(r.ee_pos[k, i])
+            pts = np.array(pts)
+            lines[i].set_data(pts[:, 0], pts[:, 1])
         x, y, phi = r.pose[k]
         R = np.array([[np.cos(phi), -np.sin(phi)], [np.sin(phi), np.cos(phi)]])
         pts = np.r_[g, g[:1]] @ R.T + [x, y]

@@ -326,6 +326,8 @@ def main(argv=None) -> int:
              f"flexible grasps {int((stability_class(tables['internal_gain_flexible']) == 'settled').sum())} of "
              f"{len(tables['internal_gain_flexible'])} settle.\n")
 
+    L += beyond_the_paper(runs, m, out, figdir)
+
     L.append("\n## All scenarios\n\n| scenario | completed | " + " | ".join(
         ("pos err max [mm]", "ee err max [mm]", "contact peak [N]", "inner err max [N]", "torque peak [N m]", "saturated [s]")) + " |\n|---|---|---|---|---|---|---|---|\n")
     for name, x in m.items():
@@ -338,6 +340,39 @@ def main(argv=None) -> int:
     (out / "reproduction.md").write_text(text)
     print(f"wrote {out / 'reproduction.md'} and {len(list(figdir.glob('*.png')))} figures in {time.perf_counter() - t0:.0f} s")
     return 0
+
+
+BEYOND = {  # scenario: what it shows
+    "mic_3r_contact": "three redundant 3-link arms (rigid point grasps) on the paper's contact task",
+    "mic_weld_carry": "two 3-link arms welded to a tray carrying it against gravity",
+    "mic_four_arm_contact": "four 2-link arms, rigid and flexible grasps, a square plate into a wall",
+}
+
+
+def beyond_the_paper(runs, m, out, figdir) -> list[str]:
+    """Section on the general systems (issue 8): figures, an animation each, and their numbers."""
+    from .scenario import load_scenario
+    L = ["\n## Beyond the paper: redundant arms, welds, four arms\n",
+         "The same laws on systems the paper does not treat (docs/model.md, docs/controllers.md section 9). "
+         "No paper result to compare with: the checks are physical (grasps held to round-off, the task "
+         "tracked, the contact reached).\n",
+         "| scenario | system | tracking: pos err max [mm] | ee err max [mm] | internal err max | contact peak [N] | "
+         "constraint residual max | torque peak [N m] | settled |\n|---|---|---|---|---|---|---|---|---|\n"]
+    for name, what in BEYOND.items():
+        r, x = runs[name], m[name]
+        L.append(f"| {name} ({what}) | {r.attrs['system']} | {1000 * x['pos_err_max']:.2f} | "
+                 f"{1000 * x['ee_err_max']:.2f} | {x['internal_err_max']:.3g} | {x['contact_force_peak']:.0f} | "
+                 f"{x['constraint_residual_max']:.1e} | {x['torque_peak']:.0f} | {'yes' if x['stable'] == 1.0 else 'no'} |\n")
+    for name in BEYOND:
+        r = runs[name]
+        save_figures(r, figdir)
+        system = load_system(load_scenario(name)["system"])
+        animate(r, system, out / f"animation_{name}.gif")
+        L.append(f"\n### {name}\n\n{load_scenario(name).get('description', '')}. Animation: "
+                 f"[animation_{name}.gif](animation_{name}.gif).\n\n"
+                 f"![paths](figures/{name}_paths.png)\n![forces](figures/{name}_forces.png)\n"
+                 f"![internal forces and torques](figures/{name}_internal.png)\n")
+    return L
 
 
 if __name__ == "__main__":
