@@ -22,6 +22,7 @@ from coopdyn.spec import SystemSpec, param_names
 from . import control as C
 from . import kernels as K
 from . import simd
+from . import stepper
 from .task import PATH_PARAMS, WALL_PARAMS
 
 DERIVE_DIR = Path(__file__).resolve().parent
@@ -130,6 +131,7 @@ def generate(spec: SystemSpec, out_root: Path) -> Path:
         loops = common_t + template + "\n/* Kernels of " + ctrl_file + " (compiled into the same library). */\n" + protos
         for law in C.CONTROLLERS:
             loops += ctemplate.replace("@LAW@", law)
+        loops += stepper.scalar(ks)  # coopdyn.Stepper (derive/stepper.py)
         for key, val in subs.items():
             loops = loops.replace(key, str(val))
         (tmp / fname).write_text(_stamp(h, f"Kernels of system '{spec.name}', grasps {mode}.")
@@ -139,12 +141,17 @@ def generate(spec: SystemSpec, out_root: Path) -> Path:
         batch = BATCH_PREAMBLE + "".join(simd.vector_kernel(k.fn, f"{k.name}_v") for k in ks
                                          if k.name.split("_")[-1] in BATCH_KERNELS) + ctrl_v + common_t
         batch += "".join(btemplate.replace("@LAW@", law) for law in C.CONTROLLERS)
+        batch += stepper.lanes(ks)  # coopdyn.Stepper over lanes (derive/stepper.py)
         batch += f"\nCASADI_SYMBOL_EXPORT int {pre}_batch_lanes(void) {{ return CD_LANES; }}\n"
         for key, val in subs.items():
             batch = batch.replace(key, str(val))
         (tmp / bname).write_text(_stamp(h, f"SIMD batch loops of system '{spec.name}', grasps {mode}.") + batch)
         modes[mode] = {"file": fname, "sources": [fname, ctrl_file], "nz": K.nz_of(mode),
                        "flexible_arms": K.flex_arms(mode), "simulate": f"{pre}_simulate",
+                       "stepper": {"sizes": stepper.sizes(ks), "init": f"{pre}_stepper_init",
+                                   "step": f"{pre}_stepper_step", "observe": f"{pre}_stepper_observe",
+                                   "init_v": f"{pre}_stepper_init_v", "step_v": f"{pre}_stepper_step_v",
+                                   "observe_v": f"{pre}_stepper_observe_v"},
                        "run": {law: f"{pre}_{law}_run" for law in C.CONTROLLERS},
                        "batch": {"sources": [bname, ctrl_batch_file], "lanes": f"{pre}_batch_lanes",
                                  "run": {law: f"{pre}_{law}_batch" for law in C.CONTROLLERS}}}

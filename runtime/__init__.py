@@ -17,10 +17,11 @@ from .result import SIGNALS, SimulationResult
 from .scenario import bundled_scenarios, load_scenario, run_scenario
 from .simulate import simulate
 from .spec import SystemSpec, load_spec, param_names
+from .stepper import Stepper
 from .system import Dynamics, System, bundled_systems, load_system
 
 __version__ = "0.1.0"
-__all__ = ["load_system", "simulate", "run", "run_scenario", "rollout", "Batch", "load_scenario", "bundled_scenarios",
+__all__ = ["load_system", "simulate", "Stepper", "run", "run_scenario", "rollout", "Batch", "load_scenario", "bundled_scenarios",
            "RunResult", "RUN_SIGNALS", "System", "SystemSpec", "SimulationResult", "Dynamics", "SIGNALS",
            "load_spec", "param_names", "bundled_systems", "CoopdynError", "SpecError", "KernelError",
            "StateError", "SimulationError"]

@@ -164,15 +164,21 @@ class System:
         """A raw C function of a mode's library, e.g. c_function("RRR", "simulate")."""
         return getattr(self._mode_kernels(mode)["_lib"], f"{self._kname}_{mode}_{suffix}")
 
-    def batch_function(self, mode: str, law: str):
-        """The SIMD batch loop of a mode and law (`<system>_<mode>_<law>_batch`, compiled with
-        build.SIMD_FLAGS on first use) and its lane count (members per SIMD vector)."""
+    def batch_library(self, mode: str):
+        """The loaded SIMD library of a mode (its batch loops and the lane stepper), compiled with
+        build.SIMD_FLAGS on first use."""
         self._mode_kernels(mode)  # validates the mode
         lib = self._shared.setdefault("batch", {}).get(mode)
         if lib is None:
             files = self._shared["manifest"]["modes"][mode]["batch"]["sources"]
             lib = build.load_library([self._shared["folder"] / f for f in files], build.SIMD_FLAGS)
             self._shared["batch"][mode] = lib
+        return lib
+
+    def batch_function(self, mode: str, law: str):
+        """The SIMD batch loop of a mode and law (`<system>_<mode>_<law>_batch`, compiled with
+        build.SIMD_FLAGS on first use) and its lane count (members per SIMD vector)."""
+        lib = self.batch_library(mode)
         return getattr(lib, f"{self._kname}_{mode}_{law}_batch"), int(getattr(lib, f"{self._kname}_{mode}_batch_lanes")())
 
     def _mode_kernels(self, mode: str) -> dict:

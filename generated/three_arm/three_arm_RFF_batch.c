@@ -1,5 +1,5 @@
 /* coopdyn generated file: DO NOT EDIT. SIMD batch loops of system 'three_arm', grasps RFF.
- * inputs hash e69a5c2183cc7c41; `make generate` rebuilds it from derive/ and the system file. */
+ * inputs hash f3665caade9d1479; `make generate` rebuilds it from derive/ and the system file. */
 /* Lane (SIMD) versions of the kernels, printed by derive/simd.py from the same CasADi functions as
  * the scalar file; compiled with the host's vector instructions (coopdyn.build.SIMD_FLAGS). */
 #define CD_VECTOR
@@ -5941,6 +5941,165 @@ CASADI_SYMBOL_EXPORT int three_arm_RFF_oic_batch(
 #undef three_arm_RFF_FINISH
   }
   return (int)n_failed;
+}
+/* ---------------------------------------------------------------------------------------------
+ * Stepper context of three_arm_RFF (template derive/templates/stepper.h; coopdyn.Stepper mirrors it as a
+ * ctypes.Structure, field for field). All arrays are member-major, owned by the caller (numpy):
+ * n_mem members, each with NY = 14 minimal-state values, NR = 6 reference angles,
+ * NQ = 9 coordinates, NS = 3 elbow sines, NT = 6 torques, 3 wrench values,
+ * NP = 55 plant parameters and NWP = 8 wall parameters.
+ * status[m]: 0 running; else frozen with 1 non-finite state, 2 elbow singularity, 3 grasp out of
+ * reach (as three_arm_RFF_simulate), 5 non-finite commanded torque; bad[m] = the arm (0-based, -1 none);
+ * k[m] = RK4 steps taken; t[m] = k[m] * dt.
+ * ------------------------------------------------------------------------------------------- */
+typedef struct {
+  long long n_mem, n_sub, clip;
+  casadi_real dt, sing_tol;
+  casadi_real *t, *y, *qref, *q, *qd, *s2, *tau_in, *tau, *tau_max, *w_ext, *p, *wp;
+  long long *status, *bad, *k;
+} three_arm_RFF_stepper_t;
+
+CASADI_SYMBOL_EXPORT long long three_arm_RFF_stepper_sizes(long long* out)
+{
+  out[0] = sizeof(three_arm_RFF_stepper_t); out[1] = 14; out[2] = 6; out[3] = 9; out[4] = 3;
+  out[5] = 6; out[6] = 55; out[7] = 8; out[8] = 42; out[9] = 40;
+  return 10;
+}
+/* ---------------------------------------------------------------------------------------------
+ * Stepper of three_arm_RFF over SIMD lanes (template derive/templates/stepper_batch.c): CD_LANES members
+ * at a time through the lane kernels, each doing exactly what three_arm_RFF_stepper_step (stepper.c) does
+ * for it, so a batch member equals a single stepper bit for bit. Spare lanes of the last block
+ * repeat a member; frozen members ride along in their lanes and nothing of theirs is written.
+ * ------------------------------------------------------------------------------------------- */
+CASADI_SYMBOL_EXPORT long long three_arm_RFF_stepper_init_v(three_arm_RFF_stepper_t* c)
+{
+  enum { W = CD_LANES, NY = 14, NR = 6, NQ = 9, NS = 3, NP = 55 };
+  long long m0, n_failed = 0;
+  for (m0 = 0; m0 < c->n_mem; m0 += W) {
+    cdv y[NY], qref[NR], q[NQ], qd[NQ], s2[NS], P[NP];
+    long long mem[W];
+    int l, i;
+    for (l = 0; l < W; ++l) {
+      long long m = m0 + l < c->n_mem ? m0 + l : c->n_mem - 1;
+      mem[l] = m;
+      for (i = 0; i < NY; ++i) y[i][l] = c->y[m * NY + i];
+      for (i = 0; i < NR; ++i) qref[i][l] = c->qref[m * NR + i];
+      for (i = 0; i < NP; ++i) P[i][l] = c->p[m * NP + i];
+    }
+    { const cdv* a[3] = {y, qref, P}; cdv* o[3] = {q, qd, s2}; three_arm_RFF_state_v(a, o); }
+    for (l = 0; l < W && m0 + l < c->n_mem; ++l) {
+      long long m = mem[l], bad = -1, st;
+      casadi_real *ql = c->q + m * NQ, *qdl = c->qd + m * NQ, *s2l = c->s2 + m * NS;
+      for (i = 0; i < NQ; ++i) { ql[i] = q[i][l]; qdl[i] = qd[i][l]; }
+      for (i = 0; i < NS; ++i) s2l[i] = s2[i][l];
+      st = three_arm_RFF_check_state(ql, qdl, s2l, c->sing_tol, &bad);
+      c->status[m] = st; c->bad[m] = bad; c->k[m] = 0; c->t[m] = 0;
+      if (st) ++n_failed;
+      else for (i = 0; i < NR; ++i) c->qref[m * NR + i] = ql[i];
+    }
+  }
+  return n_failed;
+}
+
+CASADI_SYMBOL_EXPORT long long three_arm_RFF_stepper_step_v(three_arm_RFF_stepper_t* c, casadi_real* rec, long long advance)
+{
+  enum { W = CD_LANES, NY = 14, NR = 6, NQ = 9, NS = 3, NT = 6, NP = 55,
+         NWP = 8 };
+  long long m0, n_failed = 0;
+  (void)rec;  /* the outputs row has no lane kernel: coopdyn records single members only */
+  for (m0 = 0; m0 < c->n_mem; m0 += W) {
+    cdv y[NY], y_new[NY], qref[NR], q[NQ], qd[NQ], s2[NS], tau[NT], P[NP], WP[NWP], WX[3];
+    cdv dtv = cd_splat(c->dt);
+    long long mem[W], st[W], bad[W], s;
+    int active[W], ran[W], n_active = 0, l, i;
+    for (l = 0; l < W; ++l) {
+      long long m = m0 + l < c->n_mem ? m0 + l : c->n_mem - 1;
+      const casadi_real *tin = c->tau_in + m * NT, *tm = c->tau_max + m * NT;
+      int finite = 1;
+      mem[l] = m; st[l] = 0; bad[l] = -1;
+      active[l] = m0 + l < c->n_mem && !c->status[m];
+      if (m0 + l < c->n_mem && c->status[m]) ++n_failed;
+      for (i = 0; i < NT; ++i) {
+        casadi_real v = tin[i];
+        if (!isfinite(v)) finite = 0;
+        tau[i][l] = !c->clip ? v : (v > tm[i] ? tm[i] : (v < -tm[i] ? -tm[i] : v));
+      }
+      if (active[l] && !finite) { c->status[m] = 5; c->bad[m] = -1; ++n_failed; active[l] = 0; }
+      if (active[l]) {
+        ++n_active;
+        for (i = 0; i < NT; ++i) c->tau[m * NT + i] = tau[i][l];
+      }
+      ran[l] = active[l];
+      for (i = 0; i < NY; ++i) y[i][l] = c->y[m * NY + i];
+      for (i = 0; i < NR; ++i) qref[i][l] = c->qref[m * NR + i];
+      for (i = 0; i < NS; ++i) s2[i][l] = c->s2[m * NS + i];
+      for (i = 0; i < NP; ++i) P[i][l] = c->p[m * NP + i];
+      for (i = 0; i < NWP; ++i) WP[i][l] = c->wp[m * NWP + i];
+      for (i = 0; i < 3; ++i) WX[i][l] = c->w_ext[m * 3 + i];
+    }
+    if (!n_active || !advance) continue;
+    for (s = 0; s < c->n_sub && n_active; ++s) {
+      { const cdv* a[6] = {y, tau, WX, P, WP, &dtv}; cdv* o[1] = {y_new}; three_arm_RFF_cstep_v(a, o); }
+      for (l = 0; l < W; ++l) {
+        int bad_y = 0;
+        if (!active[l]) continue;
+        for (i = 0; i < NY; ++i) if (!isfinite(y_new[i][l])) bad_y = 1;
+        if (bad_y) {
+          casadi_real s2l[NS];
+          for (i = 0; i < NS; ++i) s2l[i] = s2[i][l];
+          st[l] = three_arm_RFF_blame_divergence(s2l, &bad[l]);
+          active[l] = 0; --n_active;
+        } else {
+          for (i = 0; i < NY; ++i) y[i][l] = y_new[i][l];
+          c->k[mem[l]] += 1;
+        }
+      }
+      if (!n_active) break;
+      { const cdv* a[3] = {y, qref, P}; cdv* o[3] = {q, qd, s2}; three_arm_RFF_state_v(a, o); }
+      for (l = 0; l < W; ++l) {
+        long long m = mem[l];
+        casadi_real *ql = c->q + m * NQ, *qdl = c->qd + m * NQ, *s2l = c->s2 + m * NS;
+        if (!active[l]) continue;
+        for (i = 0; i < NQ; ++i) { ql[i] = q[i][l]; qdl[i] = qd[i][l]; }
+        for (i = 0; i < NS; ++i) s2l[i] = s2[i][l];
+        st[l] = three_arm_RFF_check_state(ql, qdl, s2l, c->sing_tol, &bad[l]);
+        if (st[l]) { active[l] = 0; --n_active; }
+        else for (i = 0; i < NR; ++i) qref[i][l] = q[i][l];
+      }
+    }
+    for (l = 0; l < W; ++l) {
+      long long m = mem[l];
+      if (!ran[l]) continue;
+      for (i = 0; i < NY; ++i) c->y[m * NY + i] = y[i][l];
+      for (i = 0; i < NR; ++i) c->qref[m * NR + i] = qref[i][l];
+      c->t[m] = (casadi_real)c->k[m] * c->dt;
+      if (st[l]) { c->status[m] = st[l]; c->bad[m] = bad[l]; ++n_failed; }
+    }
+  }
+  return n_failed;
+}
+
+/* As three_arm_RFF_stepper_observe, over lanes. */
+CASADI_SYMBOL_EXPORT void three_arm_RFF_stepper_observe_v(three_arm_RFF_stepper_t* c, casadi_real* rows)
+{
+  enum { W = CD_LANES, NY = 14, NR = 6, NT = 6, NP = 55, NWP = 8, NROW = 40 };
+  long long m0;
+  for (m0 = 0; m0 < c->n_mem; m0 += W) {
+    cdv y[NY], qref[NR], tau[NT], P[NP], WP[NWP], WX[3], row[NROW];
+    int l, i;
+    for (l = 0; l < W; ++l) {
+      long long m = m0 + l < c->n_mem ? m0 + l : c->n_mem - 1;
+      for (i = 0; i < NY; ++i) y[i][l] = c->y[m * NY + i];
+      for (i = 0; i < NR; ++i) qref[i][l] = c->qref[m * NR + i];
+      for (i = 0; i < NT; ++i) tau[i][l] = c->tau[m * NT + i];
+      for (i = 0; i < NP; ++i) P[i][l] = c->p[m * NP + i];
+      for (i = 0; i < NWP; ++i) WP[i][l] = c->wp[m * NWP + i];
+      for (i = 0; i < 3; ++i) WX[i][l] = c->w_ext[m * 3 + i];
+    }
+    { const cdv* a[6] = {y, qref, tau, WX, P, WP}; cdv* o[1] = {row}; three_arm_RFF_crecord_v(a, o); }
+    for (l = 0; l < W && m0 + l < c->n_mem; ++l)
+      for (i = 0; i < NROW; ++i) rows[(m0 + l) * NROW + i] = row[i][l];
+  }
 }
 
 CASADI_SYMBOL_EXPORT int three_arm_RFF_batch_lanes(void) { return CD_LANES; }
