@@ -144,8 +144,8 @@ class Stepper:
             "t": np.zeros(N), "y": np.zeros((N, sz["NY"])), "qref": np.zeros((N, sz["NR"])),
             "q": np.zeros((N, sz["NQ"])), "qd": np.zeros((N, sz["NQ"])), "s2": np.zeros((N, sz["NS"])),
             "tau_in": np.zeros((N, sz["NT"])), "tau": np.zeros((N, sz["NT"])),
-            "tau_max": np.ascontiguousarray(np.broadcast_to(system.torque_limits, (N, sz["NT"]))),
-            "w_ext": np.zeros((N, 3)), "p": np.ascontiguousarray(np.broadcast_to(system.params, (N, sz["NP"]))),
+            "tau_max": np.broadcast_to(system.torque_limits, (N, sz["NT"])).copy(),
+            "w_ext": np.zeros((N, 3)), "p": np.broadcast_to(system.params, (N, sz["NP"])).copy(),
             "wp": np.zeros((N, sz["NWP"])),
             "status": np.zeros(N, dtype=np.int64), "bad": np.full(N, -1, dtype=np.int64),
             "k": np.zeros(N, dtype=np.int64)}
@@ -384,4 +384,4 @@ def _rows(x, n, k, name):
         raise StateError(f"argument '{name}': expected shape ({k},) or ({n}, {k}), got {np.shape(x)}")
     if not np.all(np.isfinite(a)):
         raise StateError(f"argument '{name}': contains NaN or Inf")
-    return np.ascontiguousarray(np.broadcast_to(a, (n, k)))
+    return np.broadcast_to(a, (n, k)).copy()

@@ -1,0 +1,175 @@
+"""coopdyn.Stepper: its trajectories equal the compiled simulate loop bit for bit (same dt, same
+held torques), batch members equal single steppers bit for bit, failures freeze one member only,
+and bad input gets field-named errors."""
+import numpy as np
+import pytest
+
+import coopdyn
+from coopdyn import StateError
+
+TWIST = (0.05, -0.03, 0.2)
+
+
+def _start(system):
+    q0, _ = system.initial_state()
+    return system.consistent_state(q0[-3:], TWIST)
+
+
+def _eq(a, b):
+    """Bit for bit (NaN equal to NaN)."""
+    a, b = np.asarray(a), np.asarray(b)
+    return a.shape == b.shape and np.array_equal(a.view(np.int64), b.view(np.int64))
+
+
+@pytest.mark.parametrize("mode", ["RRR", "RFR", "FFF"])
+def test_single_stepper_equals_compiled_simulate_loop(three_arm, mode):
+    q, qd = _start(three_arm)
+    r = coopdyn.simulate(three_arm, 0.3, 1e-3, grasps=mode, initial=(q, qd), kp=300.0, kd=30.0)
+    sim = coopdyn.Stepper(three_arm, grasps=mode, dt=1e-3, initial=(q, qd))
+    assert sim.engine == "scalar" and sim.q.shape == (1, three_arm.nq)
+    assert _eq(sim.q[0], r.q[0]) and _eq(sim.qd[0], r.qd[0])
+    for k in range(len(r.t) - 1):
+        assert sim.step(r.tau[k]) == 0
+        assert _eq(sim.q[0], r.q[k + 1]) and _eq(sim.qd[0], r.qd[k + 1]), f"step {k}"
+        assert sim.t[0] == r.t[k + 1]
+    assert sim.status == ["running"]
+
+
+def test_two_arm_system_and_simd_engine_for_one_member(two_arm):
+    q, qd = _start(two_arm)
+    r = coopdyn.simulate(two_arm, 0.2, 1e-3, grasps="RF", initial=(q, qd), kp=200.0, kd=20.0)
+    a = coopdyn.Stepper(two_arm, grasps="RF", initial=(q, qd))
+    b = coopdyn.Stepper(two_arm, grasps="RF", initial=(q, qd), engine="simd")
+    assert a.nt == r.tau.shape[1]
+    for k in range(len(r.t) - 1):
+        a.step(r.tau[k])
+        b.step(r.tau[k])
+    assert _eq(a.q[0], r.q[-1]) and _eq(b.q[0], r.q[-1]) and _eq(b.qd[0], r.qd[-1])
+
+
+def test_substeps_hold_the_torque(three_arm):
+    q, qd = _start(three_arm)
+    rng = np.random.default_rng(1)
+    a = coopdyn.Stepper(three_arm, grasps="RFR", initial=(q, qd), substeps=4)
+    b = coopdyn.Stepper(three_arm, grasps="RFR", initial=(q, qd))
+    for _ in range(20):
+        tau = rng.normal(0, 20, a.nt)
+        a.step(tau)
+        for _ in range(4):
+            b.step(tau)
+    assert _eq(a.q, b.q) and _eq(a.qd, b.qd) and _eq(a.t, b.t) and a.t[0] == pytest.approx(0.08)
+
+
+def test_batch_members_equal_single_steppers(three_arm):
+    """11 members (spare lanes), each its own mass, wrench and torques, one of them failing."""
+    q, qd = _start(three_arm)
+    n, mode = 11, "RFR"
+    rng = np.random.default_rng(7)
+    m_obj = np.linspace(2.0, 4.0, n)
+    wrench = np.zeros((n, 3))
+    wrench[4] = (-30.0, -30.0, 0.0)  # member 4 is pulled into arm 3's singularity
+    taus = rng.normal(0, 5, (60, n, 6))
+    taus[:, 4] = 0.0
+    batch = coopdyn.Stepper(three_arm, grasps=mode, n=n, initial=(q, qd), substeps=10, wrench=wrench)
+    batch.set_params({"m_obj": m_obj})
+    assert batch.engine == "simd"
+    singles = []
+    for m in range(n):
+        s = coopdyn.Stepper(three_arm, grasps=mode, initial=(q, qd), substeps=10, wrench=wrench[m])
+        s.set_params({"m_obj": m_obj[m]})
+        singles.append(s)
+    for k in range(len(taus)):
+        nf = batch.step(taus[k])
+        for m, s in enumerate(singles):
+            s.step(taus[k, m])
+        assert nf == sum(s.failed[0] for s in singles)
+    assert batch.failed.tolist() == [m == 4 for m in range(n)]
+    for m, s in enumerate(singles):
+        for name in ("q", "qd", "t", "tau"):
+            assert _eq(getattr(batch, name)[m], getattr(s, name)[0]), (m, name)
+        assert batch.status[m] == s.status[0]
+    assert "(arm 3)" in batch.status[4] and "singularity" in batch.status[4]
+    assert batch.t[4] < batch.t[0] == pytest.approx(0.6)
+    ob, os_ = batch.observe(), singles[3].observe()
+    for name in ob:
+        assert _eq(ob[name][3], os_[name][0]), name
+
+
+def test_frozen_member_and_nan_torque(three_arm):
+    sim = coopdyn.Stepper(three_arm, n=3)
+    tau = np.zeros((3, sim.nt))
+    tau[1, 2] = np.nan
+    assert sim.step(tau) == 1
+    q1 = sim.q[1].copy()
+    assert sim.step(np.zeros(sim.nt)) == 1  # member 1 stays frozen
+    assert _eq(sim.q[1], q1) and sim.t[1] == 0.0 and sim.t[0] == pytest.approx(2e-3)
+    assert sim.status[0] == "running" and "NaN or Inf" in sim.status[1]
+    sim.reset(members=[1])
+    assert sim.status == ["running"] * 3 and sim.t[1] == 0.0
+    sim.reset()
+    assert _eq(sim.q[0], sim.q[1]) and np.all(sim.t == 0)
+
+
+def test_torques_are_clipped(three_arm):
+    sim = coopdyn.Stepper(three_arm)
+    sim.step(np.full(sim.nt, 1e6))
+    assert _eq(sim.tau[0], three_arm.torque_limits)
+    raw = coopdyn.Stepper(three_arm, clip_torques=False)
+    raw.step(np.full(sim.nt, 1e3))
+    assert np.all(raw.tau[0] == 1e3)
+
+
+def test_observe_equals_the_record_kernel(three_arm):
+    q, qd = _start(three_arm)
+    obstacle = {"normal": [0.0, 1.0], "point": [0.0, float(q[-2]) + 0.01], "contact_point": [0.0, 0.0],
+                "stiffness": 5e4, "damping": 50.0}
+    sim = coopdyn.Stepper(three_arm, grasps="RRR", initial=(q, qd), obstacles=obstacle)
+    ks = three_arm.kernels("RRR")
+    from coopdyn.control import wall_params
+    wp = wall_params(obstacle)
+    y = three_arm.to_minimal(q, qd, "RRR")
+    qref = q[:sim.nt].copy()
+    tau = np.full(sim.nt, 3.0)
+    touched = []
+    for _ in range(30):  # the same loop through the checked Python kernel bindings
+        sim.step(tau)
+        y = ks["cstep"](y, tau, np.zeros(3), three_arm.params, wp, [1e-3])[0]
+        qq, qqd, _ = ks["state"](y, qref, three_arm.params)
+        qref = qq[:sim.nt].copy()
+        assert _eq(sim.q[0], qq) and _eq(sim.qd[0], qqd)
+        touched.append(sim.observe(["f_contact"])["f_contact"][0, 1])
+    assert max(touched) > 0  # the wall pushed the object up
+    obs = sim.observe(["f_contact", "ee_pos", "penetration"])
+    row = ks["crecord"](y, qref, tau, np.zeros(3), three_arm.params, wp)[0]
+    layout = dict((nm, (sum(s for _, s in three_arm.manifest["record_layout"][:i]), sz))
+                  for i, (nm, sz) in enumerate(three_arm.manifest["record_layout"]))
+    for nm, v in obs.items():
+        off, sz = layout[nm]
+        assert _eq(np.reshape(v[0], -1), row[off:off + sz]), nm
+
+
+def test_field_named_errors(three_arm):
+    with pytest.raises(StateError, match="'n'"):
+        coopdyn.Stepper(three_arm, n=0)
+    with pytest.raises(StateError, match="'dt'"):
+        coopdyn.Stepper(three_arm, dt=-1.0)
+    with pytest.raises(StateError, match="'substeps'"):
+        coopdyn.Stepper(three_arm, substeps=1.5)
+    with pytest.raises(StateError, match="'engine'"):
+        coopdyn.Stepper(three_arm, engine="gpu")
+    q, qd = three_arm.initial_state()
+    with pytest.raises(StateError, match=r"initial\[0\]"):
+        coopdyn.Stepper(three_arm, initial=(q[:4], qd))
+    with pytest.raises(StateError, match="initial.*member 0.*rigid grasp"):
+        coopdyn.Stepper(three_arm, initial=(q + 0.1, qd))
+    sim = coopdyn.Stepper(three_arm, n=2)
+    with pytest.raises(StateError, match=r"'tau'.*\(6,\) or \(2, 6\).*\(5,\)"):
+        sim.step(np.zeros(5))
+    with pytest.raises(StateError, match="unknown parameter 'mass'"):
+        sim.set_params({"mass": 1.0})
+    with pytest.raises(StateError, match="m_obj.*> 0"):
+        sim.set_params({"m_obj": [1.0, -1.0]})
+    with pytest.raises(StateError, match="unknown signal 'force'"):
+        sim.observe(["force"])
+    with pytest.raises(StateError, match="'members'"):
+        sim.reset(members=[5])
