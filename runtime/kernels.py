@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import ctypes
+import functools
 import threading
 
 import numpy as np
@@ -50,6 +51,14 @@ class Kernel:
             t.iw_p, t.w_p = t.iw.ctypes.data, t.w.ctypes.data
         return t
 
+    def fixed(self) -> "Fixed":
+        """This thread's preallocated call of the kernel (see `Fixed`): the fast path."""
+        t = self._tls
+        fx = getattr(t, "fixed", None)
+        if fx is None:
+            fx = t.fixed = Fixed(self)
+        return fx
+
     def __call__(self, *args):
         if len(args) != len(self.inputs):
             raise TypeError(f"{self.name} takes {len(self.inputs)} inputs "
@@ -70,6 +79,27 @@ class Kernel:
         if status != 0:
             raise KernelError(f"kernel {self.name} returned status {status}")
         return outs
+
+
+class Fixed:
+    """A kernel bound once to preallocated float64 buffers: write the inputs into `ins[i]`
+    (flat, the manifest's sizes), `call()`, read `outs[i]` (overwritten by the next call).
+    One ctypes call with constant pointers, no conversion or allocation: about 1 us plus the
+    kernel's own arithmetic. Not shared between threads (Kernel.fixed() gives one per thread)."""
+
+    __slots__ = ("ins", "outs", "call", "_keep")
+
+    def __init__(self, k: Kernel):
+        self.ins = [np.zeros(size) for _, size in k.inputs]
+        self.outs = [np.zeros(size) for _, size in k.outputs]
+        arg = (_vp * max(k._sz[0], len(self.ins), 1))(*[a.ctypes.data for a in self.ins])
+        res = (_vp * max(k._sz[1], len(self.outs), 1))(*[a.ctypes.data for a in self.outs])
+        iw = np.zeros(max(k._sz[2], 1), dtype=np.int64)
+        w = np.zeros(max(k._sz[3], 1))
+        f = ctypes.cast(k._f, ctypes.CFUNCTYPE(ctypes.c_int, _vp, _vp, _vp, _vp, ctypes.c_int))
+        self._keep = (arg, res, iw, w, f)
+        self.call = functools.partial(f, ctypes.addressof(arg), ctypes.addressof(res), iw.ctypes.data,
+                                      w.ctypes.data, 0)
 
 
 def bind(lib: ctypes.CDLL, entries: list[dict]) -> dict[str, Kernel]:

@@ -22,6 +22,7 @@ from .kernels import bind
 from .spec import SystemSpec, load_spec, param_names
 
 DEFAULT_SYSTEM = "three_arm"
+_NO_WRENCH = (0.0, 0.0, 0.0)  # the default wrench (identity-checked by the fast paths)
 _POSITIVE = ("l1", "l2", "m1", "m2", "I1", "I2", "m_obj", "I_obj")
 
 
@@ -112,6 +113,7 @@ class System:
         self.grasps = spec.grasps
         self.links = spec.links
         self.torque_limits = spec.torque_limits()
+        self._fast_modes = {}
 
     # -- parameters -------------------------------------------------------------------------
     @property
@@ -292,26 +294,106 @@ class System:
         return q, qd
 
     # -- dynamics -------------------------------------------------------------------------------
-    def dynamics(self, q, qd, tau=None, wrench=(0.0, 0.0, 0.0), grasps=None, constraint_tol=1e-6) -> Dynamics:
+    def _fast_fd(self, q, qd, tau, wrench, grasps):
+        """The fd kernel's Fixed call with its outputs filled, for float64-convertible ndarrays of
+        the exact shapes (q, qd (nq,), tau None or (NT,), wrench the default or (3,)); None if the
+        inputs need the checked path. No validation: NaN in gives NaN out."""
+        nq = self.nq
+        if type(q) is not np.ndarray or type(qd) is not np.ndarray or q.shape != (nq,) or qd.shape != (nq,):
+            return None
+        try:
+            mode = self._fast_modes[grasps]
+        except (KeyError, TypeError):
+            try:
+                mode = self.mode(grasps)
+                self._fast_modes[grasps] = mode
+            except TypeError:
+                return None
+        fx = self._mode_kernels(mode)["fd"].fixed()
+        x = fx.ins
+        if tau is None:
+            x[2].fill(0.0)
+        elif type(tau) is np.ndarray and tau.shape == x[2].shape:
+            x[2][:] = tau
+        else:
+            return None
+        if wrench is _NO_WRENCH:
+            x[3].fill(0.0)
+        elif type(wrench) is np.ndarray and wrench.shape == (3,):
+            x[3][:] = wrench
+        else:
+            return None
+        x[0][:] = q
+        x[1][:] = qd
+        x[4][:] = self._p
+        fx.call()
+        return fx
+
+    def dynamics(self, q, qd, tau=None, wrench=_NO_WRENCH, grasps=None, constraint_tol=1e-6, *,
+                 check: bool = True) -> Dynamics:
         """Reduced forward dynamics at a full-coordinate state; see `Dynamics` for the fields.
 
-        q, qd: (2n+3,); tau: (2n,) N m (default zeros); wrench: (3,). A state whose rigid grasps are
-        violated by more than constraint_tol (m, m/s) is refused; None skips the check.
+        Parameters
+        ----------
+        q, qd : array_like, shape (nq,)
+            Coordinates and velocities (rad, m; rad/s, m/s).
+        tau : array_like, shape (NT,), optional
+            Joint torques, N m (default zeros).
+        wrench : array_like, shape (3,)
+            (fx, fy, mz) on the object, N, N m.
+        grasps : str or sequence, optional
+            Grasp mode; default the system file's.
+        constraint_tol : float or None
+            A state whose rigid grasps are violated by more than this (m, m/s) is refused; None
+            skips that check.
+        check : bool
+            False takes the fast path when q, qd (and tau, wrench if given) are ndarrays of the
+            exact shapes: no conversion and no checks at all (NaN in, NaN out; the grasps are
+            not checked); other inputs go the checked way.
+
+        Notes
+        -----
+        Cost (one run of `make bench` on the reference machine): the checked path converts,
+        validates and checks the grasps, tens of us per call; the fast path is one ctypes call
+        into preallocated buffers, about 2-3 us. Both give the same numbers.
         """
-        mode = self.mode(grasps)
-        q, qd = self._check_state(q, qd, mode, constraint_tol)
-        tau = np.zeros(2 * self.n_arms) if tau is None else _vec(tau, 2 * self.n_arms, "tau")
-        w = _vec(wrench, 3, "wrench")
-        qdd, f, t, K, V, E, P = self._mode_kernels(mode)["fd"](q, qd, tau, w, self._p)
+        if not check and (fx := self._fast_fd(q, qd, tau, wrench, grasps)) is not None:
+            qdd, f, t, K, V, E, P = (o.copy() for o in fx.outs)
+        else:
+            mode = self.mode(grasps)
+            q, qd = self._check_state(q, qd, mode, constraint_tol)
+            tau = np.zeros(2 * self.n_arms) if tau is None else _vec(tau, 2 * self.n_arms, "tau")
+            w = _vec(wrench, 3, "wrench")
+            qdd, f, t, K, V, E, P = self._mode_kernels(mode)["fd"](q, qd, tau, w, self._p)
         nz = V.size
         return Dynamics(qdd, f.reshape(self.n_arms, 2), t, K.reshape(nz, nz), V, float(E[0]), float(P[0]))
 
-    def forward_dynamics(self, q, qd, tau=None, wrench=(0.0, 0.0, 0.0), grasps=None, constraint_tol=1e-6):
-        """Accelerations qdd, shape (2n+3,): independent and recovered dependent ones."""
-        return self.dynamics(q, qd, tau, wrench, grasps, constraint_tol).qdd
+    def forward_dynamics(self, q, qd, tau=None, wrench=_NO_WRENCH, grasps=None, constraint_tol=1e-6, *,
+                         check: bool = True, out=None):
+        """Accelerations qdd, shape (nq,): independent and recovered dependent ones.
 
-    def grasp_forces(self, q, qd, tau=None, wrench=(0.0, 0.0, 0.0), grasps=None, constraint_tol=1e-6):
-        """Force of each end-effector on the object, world frame, shape (n, 2), N."""
+        Arguments as `dynamics`; out: an optional float64 (nq,) array to write qdd into (and
+        return). Cost: checked path tens of us; ``check=False`` with ndarray inputs of the exact
+        shapes about 2 us (`make bench`, test_forward_dynamics_fast), the same numbers.
+        """
+        if not check and (fx := self._fast_fd(q, qd, tau, wrench, grasps)) is not None:
+            if out is None:
+                return fx.outs[0].copy()
+            out[...] = fx.outs[0]
+            return out
+        qdd = self.dynamics(q, qd, tau, wrench, grasps, constraint_tol).qdd
+        if out is None:
+            return qdd
+        out[...] = qdd
+        return out
+
+    def grasp_forces(self, q, qd, tau=None, wrench=_NO_WRENCH, grasps=None, constraint_tol=1e-6, *,
+                     check: bool = True):
+        """Force of each end-effector on the object, world frame, shape (n, 2), N.
+
+        Arguments and costs as `dynamics` (``check=False``: the fast path, about 2 us)."""
+        if not check and (fx := self._fast_fd(q, qd, tau, wrench, grasps)) is not None:
+            return fx.outs[1].reshape(self.n_arms, 2).copy()
         return self.dynamics(q, qd, tau, wrench, grasps, constraint_tol).f
 
     def reduced_equations(self, q, qd, tau=None, wrench=(0.0, 0.0, 0.0), grasps=None, constraint_tol=1e-6):
@@ -323,8 +405,20 @@ class System:
         """Kinetic + gravitational + grasp-spring energy, J."""
         return self.dynamics(q, qd, None, (0, 0, 0), grasps, None).energy
 
-    def internal_forces(self, q, f) -> np.ndarray:
-        """Virtual-link tensions t = E_bar f, shape (2n-3,), N; f is (n, 2) or (2n,)."""
+    def internal_forces(self, q, f, *, check: bool = True) -> np.ndarray:
+        """Virtual-link tensions t = E_bar f, shape (links,), N; f is (n, 2) or (2n,).
+
+        check=False with ndarrays q (nq,) and f of the right size takes the fast path (no
+        conversion or finiteness check: one ctypes call and a small matrix product, about 3 us;
+        checked path about 10-20 us, `make bench`); the same numbers.
+        """
+        if not check and type(q) is np.ndarray and type(f) is np.ndarray and q.shape == (self.nq,):
+            fx = self._common("grasp_map").fixed()
+            if f.size == fx.outs[2].size // max(len(self.links), 1):
+                fx.ins[0][0] = q[-1]
+                fx.ins[1][:] = self._p
+                fx.call()
+                return fx.outs[2].reshape(len(self.links), -1) @ f.reshape(-1)
         q = _vec(q, self.nq, "q")
         f = _vec(f, 2 * self.n_arms, "f")
         return self.grasp_map(q[-1])[2] @ f
