@@ -91,7 +91,7 @@ def simulate(system, duration: float = 10.0, dt: float = 1e-3, *, torques=None, 
     else:
         attrs["controller"] = {"type": "python callback", "name": getattr(torques, "__name__", "torques"),
                                "clipped": bool(clip_torques)}
-        sig, info, y_last = _run_python(system, mode, y0, q0, w, torques, dt, n_steps, record_every, sing_tol,
+        sig, info, y_last = _run_python(system, mode, (q0, qd0), w, torques, dt, n_steps, record_every, sing_tol,
                                         clip_torques)
     nrec, status, arm, k = info[:4]
     cause = info[4] if len(info) > 4 else None
@@ -141,55 +141,70 @@ def _run_compiled(system, mode, y0, q0, w, tb, kp, kd, qh, dt, n_steps, every, s
     return _trim(b, int(info[0])), [int(v) for v in info], y_final
 
 
-def _run_python(system, mode, y0, q0, w, torques, dt, n_steps, every, sing_tol, clip):
+def _run_python(system, mode, initial, w, torques, dt, n_steps, every, sing_tol, clip):
+    """The callback loop on a one-member Stepper: per step one Python call of `torques` and one
+    ctypes call that clips, records (outputs kernel, into the buffers' row) and takes the RK4 step."""
+    from .stepper import Stepper
     n, nq, nl = system.n_arms, system.nq, len(system.links)
-    ks = system.kernels(mode)
-    p = system.params
-    lim = system.torque_limits
-    b = _buffers(n, nq, nl, n_steps // every + 2)
-    y, qref = y0.copy(), q0[:2 * n].copy()
+    nrec = n_steps // every + 2
+    sim = Stepper(system, grasps=mode, dt=dt, initial=initial, wrench=w,
+                  sing_tol=sing_tol, clip_torques=clip, engine="scalar")
+    out_entry = next(e for e in system.manifest["kernels"] if e["name"] == f"{system._kname}_{mode}_outputs")
+    names = ("q", "qd", "qdd", "grasp_forces", "internal_forces", "constraint_residual", "energy", "power",
+             "grasp_gap")
+    sizes = [a["size"] for a in out_entry["outputs"]]
+    rows = np.zeros((nrec, sum(sizes)))
+    rec_t, rec_tau = np.zeros(nrec), np.zeros((nrec, sim.nt))
+    base, row_bytes = rows.__array_interface__["data"][0], rows.strides[0]
+    f_step, ctx = sim._f_step, sim._ctx_p
+    q, qd, action, tau_applied = sim.q[0], sim.qd[0], sim.action[0], sim.tau[0]
     r = status = 0
     arm = -1
-    rigid = [m == "R" for m in mode]
-    failure = [None]
+    failure = None
     k = 0
-    for k in range(n_steps + 1):
-        q, qd, s2 = ks["state"](y, qref, p)
-        for i in range(n):
-            if rigid[i] and (np.isnan(s2[i]) or abs(s2[i]) < sing_tol):
-                status, arm = (3 if np.isnan(s2[i]) else 2), i
+    if sim.failed[0]:
+        status, arm = int(sim._status[0]), int(sim._buf["bad"][0])
+    else:
+        for k in range(n_steps + 1):
+            t = k * dt
+            try:
+                tau = torques(t, q.copy(), qd.copy())
+            except Exception as e:  # the user's code: keep what was computed, report where it failed
+                status, failure = 4, e
                 break
-        if not status and not (np.all(np.isfinite(q)) and np.all(np.isfinite(qd))):
-            status = 1
-        if status:
-            break
-        qref = q[:2 * n].copy()
-        t = k * dt
-        try:
-            tau = np.asarray(torques(t, q.copy(), qd.copy()), dtype=float).reshape(-1)
-            if tau.size != 2 * n or not np.all(np.isfinite(tau)):
-                raise StateError(f"the torques callback returned {tau!r} at t = {t}: expected {2 * n} finite values")
-        except Exception as e:  # the user's code: keep what was computed, report where it failed
-            status, failure[0] = 4, e
-            break
-        if clip:
-            tau = np.clip(tau, -lim, lim)
-        if k % every == 0 or k == n_steps:
-            o = ks["outputs"](y, qref, tau, w, p)
-            for name, val in zip(("q", "qd", "qdd", "grasp_forces", "internal_forces", "constraint_residual",
-                                  "energy", "power", "grasp_gap"), o):
-                b[name][r] = val.reshape(b[name].shape[1:])
-            b["t"][r] = t
-            b["tau"][r] = tau
-            r += 1
-        if k == n_steps:
-            break
-        y_new = ks["step"](y, tau, w, p, [dt])[0]
-        if not np.all(np.isfinite(y_new)):
-            status = 1
-            near = [(abs(s2[i]), i) for i in range(n) if rigid[i] and abs(s2[i]) < 0.05]
-            if near:
-                status, arm = 2, min(near)[1]
-            break
-        y = y_new
-    return _trim(b, r), [r, status, arm, k, failure[0]], y
+            try:
+                action[...] = tau
+            except (ValueError, TypeError):
+                try:
+                    a = np.asarray(tau, dtype=float).reshape(-1)  # e.g. (NT, 1): accepted as before
+                except (ValueError, TypeError):
+                    a = np.zeros(0)
+                if a.size != sim.nt:
+                    status, failure = 4, StateError(f"the torques callback returned {tau!r} at t = {t}: "
+                                                    f"expected {sim.nt} finite values")
+                    break
+                action[...] = a
+            rec_now = k % every == 0 or k == n_steps
+            if f_step(ctx, base + r * row_bytes if rec_now else None, k != n_steps):
+                st = int(sim._status[0])
+                if st == 5:  # non-finite torques from the callback: refused before recording
+                    status, failure = 4, StateError(f"the torques callback returned {tau!r} at t = {t}: "
+                                                    f"expected {sim.nt} finite values")
+                    break
+                if rec_now:
+                    rec_t[r] = t
+                    rec_tau[r] = tau_applied
+                    r += 1
+                status, arm, k = st, int(sim._buf["bad"][0]), int(sim._k[0])
+                break
+            if rec_now:
+                rec_t[r] = t
+                rec_tau[r] = tau_applied
+                r += 1
+    b = {"t": rec_t[:r].copy(), "tau": rec_tau[:r].copy()}
+    shapes = _buffers(n, nq, nl, 0)
+    off = 0
+    for name, size in zip(names, sizes):
+        b[name] = rows[:r, off:off + size].reshape((r,) + shapes[name].shape[1:]).copy()
+        off += size
+    return b, [r, status, arm, k, failure], sim._buf["y"][0].copy()

@@ -173,3 +173,31 @@ def test_field_named_errors(three_arm):
         sim.observe(["force"])
     with pytest.raises(StateError, match="'members'"):
         sim.reset(members=[5])
+
+
+@pytest.mark.parametrize("mode", ["RFR", "RRR"])
+def test_callback_simulate_replaying_torques_equals_compiled_loop(three_arm, mode):
+    """simulate(torques=callback) runs on the stepper: fed the compiled run's torques it gives
+    every recorded signal of that run bit for bit."""
+    q, qd = _start(three_arm)
+    a = coopdyn.simulate(three_arm, 0.3, 1e-3, grasps=mode, initial=(q, qd), kp=300.0, kd=30.0, record_every=7)
+    full = coopdyn.simulate(three_arm, 0.3, 1e-3, grasps=mode, initial=(q, qd), kp=300.0, kd=30.0)
+    b = coopdyn.simulate(three_arm, 0.3, 1e-3, grasps=mode, initial=(q, qd), record_every=7,
+                         torques=lambda t, qq, qqd: full.tau[int(round(t / 1e-3))])
+    assert b.success and len(a) == len(b)
+    for name in ("t", "q", "qd", "qdd", "tau", "grasp_forces", "internal_forces", "constraint_residual", "energy",
+                 "power", "grasp_gap"):
+        assert _eq(getattr(a, name), getattr(b, name)), name
+
+
+def test_callback_failures(three_arm):
+    with pytest.raises(coopdyn.SimulationError, match="(arm 3).*singularity") as ei:
+        coopdyn.simulate(three_arm, 2.0, 1e-3, wrench=(-30.0, -30.0, 0.0), torques=lambda t, q, qd: np.zeros(6))
+    c = coopdyn.simulate(three_arm, 2.0, 1e-3, kp=0.0, kd=0.0, wrench=(-30.0, -30.0, 0.0), raise_on_failure=False)
+    r = ei.value.result
+    assert c.message == r.message and _eq(c.q, r.q) and r.attrs["y_last"] == c.attrs["y_last"]
+    r = coopdyn.simulate(three_arm, 0.1, 1e-3, raise_on_failure=False,
+                         torques=lambda t, q, qd: np.full(6, np.nan) if t > 0.05 else np.zeros(6))
+    assert not r.success and "expected 6 finite values" in r.message and r.t[-1] == pytest.approx(0.05)
+    r = coopdyn.simulate(three_arm, 0.1, 1e-3, raise_on_failure=False, torques=lambda t, q, qd: np.zeros(4))
+    assert not r.success and "expected 6 finite values" in r.message and len(r) == 0
