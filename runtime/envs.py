@@ -1,0 +1,336 @@
+"""Gymnasium environments on the stepper (optional extra: ``pip install coopdyn[gym]``).
+
+    env = coopdyn.envs.CooperativeCarry("mic_flexible_contact")             # action = joint torques
+    env = coopdyn.envs.CooperativeCarry("mic_flexible_contact", residual=True)   # law torques + action
+    venv = coopdyn.envs.CooperativeCarryVector(64, "mic_flexible_contact")   # 64 members, SIMD stepper
+
+One environment step is one control period of the scenario (``control_dt``, ``substeps`` RK4
+steps of ``dt``), the torques held over it. At every step the scenario's built-in law (its
+controller, gains, internal-force loop, path and wall) is sampled exactly as the compiled
+controlled run samples it; with ``residual=True`` the action is added to the law's torques, so a
+zero action reproduces ``coopdyn.run_scenario`` bit for bit.
+
+Observation (float64, shape (6 + 2 n_grasp_rows + n_links + 2,)), all "desired minus actual":
+    pose error (x, y, phi) [m, m, rad], twist error (vx, vy, omega) [m/s, rad/s], end-effector
+    position errors (2 per arm) [m], measured internal forces (tension > 0) [N], wall force on the
+    object (fx, fy) [N].
+Reward per step, minus a weighted sum of the run metrics' integrands times the control period:
+    r = -control_dt * (w_pos |e_xy|^2 + w_phi e_phi^2 + w_ee mean_i |e_ee,i|^2
+                       + w_int mean_j (t_j - t_des,j)^2 + w_tau mean_k (tau_k / tau_max,k)^2)
+    (the integrands of pos_err_rms, phi_err_rms, ee_err_rms, internal_err_rms and of a torque
+    effort term); defaults REWARD_WEIGHTS. A failure (singularity, NaN, grasp out of reach) ends
+    the episode (terminated) with reward -fail_penalty; the scenario's duration truncates it.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+try:
+    import gymnasium as gym
+    from gymnasium import spaces
+    from gymnasium.vector import AutoresetMode, VectorEnv
+    from gymnasium.vector.utils import batch_space
+except ImportError as e:  # pragma: no cover - exercised only without the extra
+    raise ImportError("coopdyn.envs needs Gymnasium: pip install 'coopdyn[gym]'") from e
+
+from .control import plan_run
+from .errors import StateError
+from .scenario import scenario_args
+from .stepper import Stepper
+
+REWARD_WEIGHTS = {"pos": 100.0, "phi": 10.0, "ee": 10.0, "internal": 1e-4, "torque": 1e-2}
+FAIL_PENALTY = 10.0
+
+
+class _Plant:
+    """The stepper of a scenario plus its built-in law, sampled per member as the compiled loop
+    samples it (wall wrench and, with the tension loop closed, the grasp-force measurement under
+    the torques still applied; conditional integration of the tension error)."""
+
+    def __init__(self, scenario, n, residual, reward_weights, fail_penalty, start_noise, system, overrides):
+        system, kw = scenario_args(scenario, system=system, **dict(overrides or {}))
+        self.plan = plan = plan_run(system, **kw)
+        self.system, self.n, self.residual = system, n, bool(residual)
+        self.weights = dict(REWARD_WEIGHTS)
+        unknown = set(reward_weights or {}) - set(REWARD_WEIGHTS)
+        if unknown:
+            raise StateError(f"argument 'reward_weights': unknown terms {sorted(unknown)}; known: "
+                             f"{', '.join(REWARD_WEIGHTS)}")
+        self.weights.update({k: float(v) for k, v in dict(reward_weights or {}).items()})
+        self.fail_penalty = float(fail_penalty)
+        self.start_noise = float(start_noise)
+        self.q0, self.qd0 = system.initial_state()
+        self.sim = Stepper(system, grasps=plan.mode, dt=plan.dt, substeps=plan.n_sub, n=n,
+                           initial=(self.q0, self.qd0), obstacles=kw["obstacle"], wrench=plan.w)
+        self.t_ctrl = plan.dt * plan.n_sub
+        self.n_ctrl = plan.n_steps // plan.n_sub
+        ks = system.kernels(plan.mode)
+        self._kernels = ks[plan.controller], ks["wall"], ks["path"], ks["fmeas"]
+        law_out = dict(ks[plan.controller].outputs)
+        self.nl = law_out["t_des"]
+        self.nt = self.sim.nt
+        self.tau_max = system.torque_limits
+        views = self.sim.observe()
+        self.n_ee = views["ee_pos"].shape[1]
+        self.obs_dim = 6 + self.n_ee + self.nl + 2
+        N = n
+        self.t_int = np.zeros((N, self.nl))
+        self.law_tau = np.zeros((N, self.nt))
+        self.t_err = np.zeros((N, self.nl))
+        self.t_des = np.zeros((N, self.nl))
+        self.pose_des = np.zeros((N, 3))
+        self.vel_des = np.zeros((N, 3))
+        self.ee_des = np.zeros((N, self.n_ee))
+        self.cmd = np.zeros((N, self.nt))
+
+    def sample_law(self, m):
+        """The law at member m's current state (the control sample of the coming period)."""
+        law, wall, path, fmeas = (k.fixed() for k in self._kernels)
+        sim, plan = self.sim, self.plan
+        q, qd = sim.q[m], sim.qd[m]
+        x = wall.ins
+        x[0][:] = q[-3:]
+        x[1][:] = qd[-3:]
+        x[2][:] = sim._buf["wp"][m]
+        wall.call()
+        x = law.ins
+        if plan.measure:
+            f = fmeas.ins
+            f[0][:] = sim._buf["y"][m]
+            f[1][:] = sim.tau[m]
+            f[2][:] = sim.wrench[m]
+            f[3][:] = sim._buf["p"][m]
+            f[4][:] = sim._buf["wp"][m]
+            fmeas.call()
+            x[4][:] = fmeas.outs[0]
+        else:
+            x[4].fill(0.0)
+        x[0][0] = sim.t[m]
+        x[1][:] = q
+        x[2][:] = qd
+        x[3][:] = wall.outs[1]
+        x[5][:] = self.t_int[m]
+        x[6][:] = sim._buf["p"][m]
+        x[7][:] = plan.cp
+        x[8][:] = plan.pp
+        law.call()
+        o = law.outs
+        self.law_tau[m] = o[0]
+        self.t_des[m] = o[2]
+        self.t_err[m] = o[4]
+        self.ee_des[m] = o[7]
+        path.ins[0][0] = sim.t[m]
+        path.ins[1][:] = plan.pp
+        path.call()
+        self.pose_des[m] = path.outs[0]
+        self.vel_des[m] = path.outs[1]
+
+    def command(self, action):
+        """Torques to apply (law + action, or the action), and the tension-error integral's step."""
+        cmd = self.cmd
+        try:
+            if self.residual:
+                np.add(self.law_tau, action, out=cmd)
+            else:
+                cmd[...] = action
+        except (ValueError, TypeError):
+            raise StateError(f"argument 'action': expected joint torques of shape {cmd.shape[1:]} per member "
+                             f"(N m), got {np.shape(action)}") from None
+        if self.plan.measure:
+            unsat = ~np.any(np.abs(cmd) > self.tau_max, axis=1)
+            if self.n == 1:
+                if unsat[0] and not self.sim._status[0]:
+                    self.t_int += self.t_err * self.t_ctrl
+            else:
+                run = unsat & (self.sim._status == 0)
+                self.t_int[run] += self.t_err[run] * self.t_ctrl
+        return cmd
+
+    def observation(self, out):
+        v = self.sim.observe(("q", "qd", "ee_pos", "internal", "f_contact"))
+        q, qd = v["q"], v["qd"]
+        np.subtract(self.pose_des, q[:, -3:], out=out[:, 0:3])
+        np.subtract(self.vel_des, qd[:, -3:], out=out[:, 3:6])
+        e = 6 + self.n_ee
+        np.subtract(self.ee_des, v["ee_pos"], out=out[:, 6:e])
+        out[:, e:e + self.nl] = v["internal"].reshape(self.n, -1)
+        out[:, e + self.nl:] = v["f_contact"]
+        if self.sim._status.any():
+            np.nan_to_num(out, copy=False, nan=0.0, posinf=0.0, neginf=0.0)
+        return v
+
+    def _reward_vectors(self):
+        w, n_arms = self.weights, self.n_ee // 2
+        wo = np.zeros(self.obs_dim)
+        wo[0:2], wo[2] = w["pos"], w["phi"]
+        wo[6:6 + self.n_ee] = w["ee"] / max(n_arms, 1)
+        self._w_obs = wo
+        self._w_int = w["internal"] / max(self.nl, 1)
+        self._w_tau = w["torque"] / self.nt / self.tau_max ** 2
+
+    def reward(self, obs, v):
+        """Reward of every member (module doc): one weighted sum of squares per term group."""
+        if not hasattr(self, "_w_obs"):
+            self._reward_vectors()
+        dt_int = v["internal"].reshape(self.n, -1) - self.t_des
+        r = (obs * obs) @ self._w_obs + (self.sim.tau * self.sim.tau) @ self._w_tau
+        if self.nl:
+            r += self._w_int * np.einsum("ij,ij->i", dt_int, dt_int)
+        r *= -self.t_ctrl
+        if self.sim._status.any():
+            r[self.sim._status != 0] = -self.fail_penalty
+            np.nan_to_num(r, copy=False, nan=-self.fail_penalty)
+        return r
+
+    def start(self, members, rng, options):
+        ini = (options or {}).get("initial")
+        if ini is not None:
+            self.sim.reset(initial=ini, members=members)
+        elif self.start_noise > 0:
+            q = np.tile(self.q0, (self.n, 1))
+            qd = np.tile(self.qd0, (self.n, 1))
+            for m in members:
+                pose = self.q0[-3:] + rng.normal(0.0, self.start_noise, 3) * np.array([1.0, 1.0, 1.0])
+                q[m], qd[m] = self.system.consistent_state(pose)
+            self.sim.reset(initial=(q, qd), members=members)
+        else:
+            self.sim.reset(members=members)
+        self.t_int[members] = 0.0
+        for m in members:
+            self.sample_law(m)
+
+
+def _spaces(p):
+    obs = spaces.Box(-np.inf, np.inf, (p.obs_dim,), np.float64)
+    act = spaces.Box(-p.tau_max.astype(np.float64), p.tau_max.astype(np.float64), dtype=np.float64)
+    return obs, act
+
+
+class CooperativeCarry(gym.Env):
+    """One cooperative system carrying its object along a scenario's path (see the module doc).
+
+    Parameters
+    ----------
+    scenario : str or path
+        A bundled scenario name or a scenario file (its system, grasps, controller, gains, path,
+        obstacle, dt, control_dt and duration are used).
+    residual : bool
+        False: the action is the joint torques (NT,) [N m]. True: the action is added to the
+        built-in law's torques.
+    reward_weights : dict, optional
+        Overrides of REWARD_WEIGHTS (pos, phi, ee, internal, torque).
+    fail_penalty : float
+        Reward of the step at which the system fails.
+    start_noise : float
+        Standard deviation of a random start-pose offset (m, m, rad; seeded by reset), 0: the
+        scenario's start.
+    system : coopdyn.System, optional
+        A loaded system to reuse (its parameters are used).
+    render_mode : None
+        No rendering.
+    **overrides
+        Scenario fields, as ``run_scenario``'s keywords (e.g. duration=2.0, controller="aoc").
+    """
+
+    metadata = {"render_modes": []}
+
+    def __init__(self, scenario="mic_flexible_contact", *, residual: bool = False, reward_weights=None,
+                 fail_penalty: float = FAIL_PENALTY, start_noise: float = 0.0, system=None, render_mode=None,
+                 **overrides):
+        if render_mode is not None:
+            raise StateError(f"argument 'render_mode': CooperativeCarry renders nothing, got {render_mode!r}")
+        self.render_mode = None
+        self._p = _Plant(scenario, 1, residual, reward_weights, fail_penalty, start_noise, system, overrides)
+        self.observation_space, self.action_space = _spaces(self._p)
+        self.sim = self._p.sim
+        self._k = 0
+
+    def _obs(self):
+        out = np.empty((1, self._p.obs_dim))
+        v = self._p.observation(out)
+        return out[0], v, out
+
+    def _info(self):
+        return {"t": float(self.sim.t[0]), "status": self.sim.status[0] if self.sim._status[0] else "running"}
+
+    def reset(self, *, seed=None, options=None):
+        super().reset(seed=seed)
+        self._p.start([0], self.np_random, options)
+        self._k = 0
+        obs, _, _ = self._obs()
+        return obs, self._info()
+
+    def step(self, action):
+        p = self._p
+        self.sim.step(p.command(action))
+        self._k += 1
+        terminated = bool(self.sim._status[0])
+        if not terminated:
+            p.sample_law(0)
+        obs, v, out = self._obs()
+        reward = float(p.reward(out, v)[0])
+        truncated = not terminated and self._k >= p.n_ctrl
+        return obs, reward, terminated, truncated, self._info()
+
+
+class CooperativeCarryVector(VectorEnv):
+    """`num_envs` members of CooperativeCarry on one batch Stepper (SIMD lanes).
+
+    Arguments as CooperativeCarry's, with `num_envs` first. Members that end (terminated or
+    truncated) are reset at the next step (``AutoresetMode.NEXT_STEP``: that step ignores their
+    action and returns their first observation with reward 0). Member i with the same actions
+    equals a CooperativeCarry bit for bit.
+    """
+
+    metadata = {"render_modes": [], "autoreset_mode": AutoresetMode.NEXT_STEP}
+
+    def __init__(self, num_envs: int, scenario="mic_flexible_contact", *, residual: bool = False,
+                 reward_weights=None, fail_penalty: float = FAIL_PENALTY, start_noise: float = 0.0, system=None,
+                 **overrides):
+        self.num_envs = int(num_envs)
+        self._p = _Plant(scenario, self.num_envs, residual, reward_weights, fail_penalty, start_noise, system,
+                         overrides)
+        self.single_observation_space, self.single_action_space = _spaces(self._p)
+        self.observation_space = batch_space(self.single_observation_space, self.num_envs)
+        self.action_space = batch_space(self.single_action_space, self.num_envs)
+        self.sim = self._p.sim
+        self._k = np.zeros(self.num_envs, dtype=np.int64)
+        self._autoreset = np.zeros(self.num_envs, dtype=bool)
+        self.render_mode = None
+
+    def _infos(self):
+        return {"t": self.sim.t.copy(), "failed": self.sim.failed.copy()}
+
+    def reset(self, *, seed=None, options=None):
+        if seed is not None:
+            self._np_random, self._np_random_seed = gym.utils.seeding.np_random(
+                seed if isinstance(seed, int) else int(seed[0]))
+        members = list(range(self.num_envs))
+        self._p.start(members, self.np_random, options)
+        self._k[:] = 0
+        self._autoreset[:] = False
+        obs = np.empty((self.num_envs, self._p.obs_dim))
+        self._p.observation(obs)
+        return obs, self._infos()
+
+    def step(self, actions):
+        p, sim = self._p, self.sim
+        cmd = p.command(actions)
+        sim.step(cmd)
+        self._k += 1
+        ar = np.flatnonzero(self._autoreset)
+        if ar.size:
+            p.start(ar, self.np_random, None)
+            self._k[ar] = 0
+        for m in np.flatnonzero(~sim.failed):
+            if not self._autoreset[m]:
+                p.sample_law(m)
+        obs = np.empty((self.num_envs, p.obs_dim))
+        v = p.observation(obs)
+        rewards = p.reward(obs, v)
+        terminated = sim.failed.copy()
+        truncated = ~terminated & (self._k >= p.n_ctrl)
+        rewards[ar] = 0.0
+        terminated[ar] = truncated[ar] = False
+        self._autoreset = terminated | truncated
+        return obs, rewards, terminated, truncated, self._infos()
