@@ -82,48 +82,58 @@ class _Plant:
         self.vel_des = np.zeros((N, 3))
         self.ee_des = np.zeros((N, self.n_ee))
         self.cmd = np.zeros((N, self.nt))
+        self._bind_law()
+
+    def _bind_law(self):
+        """Per member, the four kernel calls of a control sample bound to fixed addresses: the
+        inputs point into the stepper's buffers (q, qd, t, y, tau, parameters) and the outputs into
+        this object's arrays, so a sample is four ctypes calls and nothing else."""
+        sim, plan, N = self.sim, self.plan, self.n
+        law, wall, path, fmeas = self._kernels
+        b = sim._buf
+        nq = sim.nq
+        self._wall_w = np.zeros((N, 3))
+        self._f_meas = np.zeros((N, dict(fmeas.outputs)["f"]))
+        self._scratch = np.zeros(256 + sum(sz for _, sz in law.outputs + wall.outputs + path.outputs))
+        self._keep = [plan.cp, plan.pp]
+
+        def row(a, m, off=0):
+            return a.__array_interface__["data"][0] + m * a.strides[0] + 8 * off
+
+        scratch = [row(self._scratch, 0)]
+
+        def spare(size):
+            addr = scratch[0]
+            scratch[0] += 8 * size
+            return addr
+
+        calls = []
+        for m in range(N):
+            scratch[0] = row(self._scratch, 0)
+            src = {"t": row(b["t"], m), "q": row(b["q"], m), "qd": row(b["qd"], m), "F_c": row(self._wall_w, m),
+                   "f_meas": row(self._f_meas, m), "t_int": row(self.t_int, m), "p": row(b["p"], m),
+                   "ctrl": row(plan.cp, 0), "path": row(plan.pp, 0), "pose": row(b["q"], m, nq - 3),
+                   "twist": row(b["qd"], m, nq - 3), "wall": row(b["wp"], m), "y": row(b["y"], m),
+                   "tau": row(b["tau"], m), "w": row(b["w_ext"], m)}
+            dst = {"tau": row(self.law_tau, m), "t_des": row(self.t_des, m), "t_err": row(self.t_err, m),
+                   "ee_des": row(self.ee_des, m), "pose_des": row(self.pose_des, m), "wrench": row(self._wall_w, m),
+                   "f": row(self._f_meas, m)}
+            path_dst = {"pose": row(self.pose_des, m), "vel": row(self.vel_des, m)}
+            one = [_bound(wall, [src[nm] for nm, _ in wall.inputs],
+                          [dst.get(nm) or spare(sz) for nm, sz in wall.outputs])]
+            if plan.measure:
+                one.append(_bound(fmeas, [src[nm] for nm, _ in fmeas.inputs], [dst["f"]]))
+            one.append(_bound(law, [src[nm] for nm, _ in law.inputs],
+                              [dst.get(nm) or spare(sz) for nm, sz in law.outputs]))
+            one.append(_bound(path, [src[nm] for nm, _ in path.inputs],
+                              [path_dst.get(nm) or spare(sz) for nm, sz in path.outputs]))
+            calls.append(tuple(one))
+        self._calls = calls
 
     def sample_law(self, m):
         """The law at member m's current state (the control sample of the coming period)."""
-        law, wall, path, fmeas = (k.fixed() for k in self._kernels)
-        sim, plan = self.sim, self.plan
-        q, qd = sim.q[m], sim.qd[m]
-        x = wall.ins
-        x[0][:] = q[-3:]
-        x[1][:] = qd[-3:]
-        x[2][:] = sim._buf["wp"][m]
-        wall.call()
-        x = law.ins
-        if plan.measure:
-            f = fmeas.ins
-            f[0][:] = sim._buf["y"][m]
-            f[1][:] = sim.tau[m]
-            f[2][:] = sim.wrench[m]
-            f[3][:] = sim._buf["p"][m]
-            f[4][:] = sim._buf["wp"][m]
-            fmeas.call()
-            x[4][:] = fmeas.outs[0]
-        else:
-            x[4].fill(0.0)
-        x[0][0] = sim.t[m]
-        x[1][:] = q
-        x[2][:] = qd
-        x[3][:] = wall.outs[1]
-        x[5][:] = self.t_int[m]
-        x[6][:] = sim._buf["p"][m]
-        x[7][:] = plan.cp
-        x[8][:] = plan.pp
-        law.call()
-        o = law.outs
-        self.law_tau[m] = o[0]
-        self.t_des[m] = o[2]
-        self.t_err[m] = o[4]
-        self.ee_des[m] = o[7]
-        path.ins[0][0] = sim.t[m]
-        path.ins[1][:] = plan.pp
-        path.call()
-        self.pose_des[m] = path.outs[0]
-        self.vel_des[m] = path.outs[1]
+        for call in self._calls[m]:
+            call()
 
     def command(self, action):
         """Torques to apply (law + action, or the action), and the tension-error integral's step."""
@@ -173,9 +183,12 @@ class _Plant:
         if not hasattr(self, "_w_obs"):
             self._reward_vectors()
         dt_int = v["internal"].reshape(self.n, -1) - self.t_des
-        r = (obs * obs) @ self._w_obs + (self.sim.tau * self.sim.tau) @ self._w_tau
+        # row sums (not matrix products, whose BLAS summation order depends on the batch size):
+        # a member's reward is the same number in a batch and alone
+        tau = self.sim.tau
+        r = np.sum(obs * obs * self._w_obs, axis=1) + np.sum(tau * tau * self._w_tau, axis=1)
         if self.nl:
-            r += self._w_int * np.einsum("ij,ij->i", dt_int, dt_int)
+            r += self._w_int * np.sum(dt_int * dt_int, axis=1)
         r *= -self.t_ctrl
         if self.sim._status.any():
             r[self.sim._status != 0] = -self.fail_penalty
@@ -198,6 +211,21 @@ class _Plant:
         self.t_int[members] = 0.0
         for m in members:
             self.sample_law(m)
+
+
+def _bound(kernel, ins, outs):
+    """A call of a generated kernel with its argument and result pointers fixed (addresses)."""
+    import ctypes
+    import functools
+    vp = ctypes.c_void_p
+    arg = (vp * max(kernel._sz[0], len(ins), 1))(*ins)
+    res = (vp * max(kernel._sz[1], len(outs), 1))(*outs)
+    iw = np.zeros(max(kernel._sz[2], 1), dtype=np.int64)
+    w = np.zeros(max(kernel._sz[3], 1))
+    f = ctypes.cast(kernel._f, ctypes.CFUNCTYPE(ctypes.c_int, vp, vp, vp, vp, ctypes.c_int))
+    call = functools.partial(f, ctypes.addressof(arg), ctypes.addressof(res), iw.ctypes.data, w.ctypes.data, 0)
+    call.keep = (arg, res, iw, w, f)  # the buffers live as long as the call
+    return call
 
 
 def _spaces(p):

@@ -1,0 +1,107 @@
+"""coopdyn.envs: both environments follow Gymnasium's API (check_env for the single one, the
+vector API and its spaces for the batch one); a zero residual reproduces the compiled controlled
+run bit for bit; vector members equal single environments bit for bit."""
+import warnings
+
+import numpy as np
+import pytest
+
+gym = pytest.importorskip("gymnasium")
+from gymnasium.utils.env_checker import check_env  # noqa: E402
+
+import coopdyn  # noqa: E402
+from coopdyn import StateError, envs  # noqa: E402
+
+SCEN = "mic_flexible_contact"
+
+
+def _eq(a, b):
+    a, b = np.asarray(a), np.asarray(b)
+    return a.shape == b.shape and np.array_equal(a.view(np.int64), b.view(np.int64))
+
+
+@pytest.mark.parametrize("residual", [False, True])
+def test_check_env(three_arm, residual):
+    env = envs.CooperativeCarry(SCEN, residual=residual, duration=0.05, system=three_arm, start_noise=0.01)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # infinite observation bounds, no spec for render modes
+        check_env(env)
+    obs, info = env.reset(seed=3)
+    assert env.observation_space.contains(obs) and info["status"] == "running"
+
+
+def test_zero_residual_reproduces_the_compiled_run(three_arm):
+    env = envs.CooperativeCarry(SCEN, residual=True, duration=0.3, system=three_arm)
+    env.reset(seed=0)
+    qs, done, total = [env.sim.q[0].copy()], False, 0.0
+    while not done:
+        obs, r, term, trunc, info = env.step(np.zeros(env.action_space.shape))
+        qs.append(env.sim.q[0].copy())
+        total += r
+        done = term or trunc
+    assert trunc and not term and len(qs) == 301 and total < 0
+    res = coopdyn.run_scenario(SCEN, duration=0.3, system=three_arm, record_every=1)
+    assert _eq(np.asarray(res.signals["q"]), np.array(qs))
+    # torque mode with the law's torques as action: the same trajectory again
+    env2 = envs.CooperativeCarry(SCEN, duration=0.3, system=three_arm)
+    env2.reset(seed=0)
+    for k in range(50):
+        env2.step(env2._p.law_tau[0].copy())
+    assert _eq(env2.sim.q[0], qs[50])
+
+
+def test_vector_members_equal_single_envs_and_autoreset(three_arm):
+    n = 5
+    venv = envs.CooperativeCarryVector(n, SCEN, residual=True, duration=0.02, system=three_arm)
+    assert venv.observation_space.shape == (n,) + venv.single_observation_space.shape
+    assert venv.action_space.shape == (n,) + venv.single_action_space.shape
+    singles = [envs.CooperativeCarry(SCEN, residual=True, duration=0.02, system=three_arm) for _ in range(n)]
+    obs, _ = venv.reset(seed=1)
+    for m, e in enumerate(singles):
+        assert _eq(obs[m], e.reset(seed=1)[0])
+    rng = np.random.default_rng(0)
+    for k in range(20):
+        act = rng.normal(0, 5, venv.action_space.shape)
+        obs, rew, term, trunc, _ = venv.step(act)
+        assert venv.observation_space.contains(obs)
+        for m, e in enumerate(singles):
+            o, r, te, tr, _ = e.step(act[m])
+            assert _eq(obs[m], o) and rew[m] == r and term[m] == te and trunc[m] == tr
+    assert trunc.all()  # 20 control periods of 1 ms
+    obs, rew, term, trunc, _ = venv.step(np.zeros(venv.action_space.shape))  # next-step autoreset
+    assert np.all(rew == 0) and not term.any() and not trunc.any() and np.all(venv.sim.t == 0)
+    assert _eq(obs[0], singles[0].reset(seed=1)[0])
+
+
+def test_failure_terminates_and_bad_action(three_arm):
+    env = envs.CooperativeCarry("mic_rigid_contact", duration=2.0, system=three_arm)
+    env.reset(seed=0)
+    with pytest.raises(StateError, match="'action'"):
+        env.step(np.zeros(4))
+    done = False
+    for _ in range(2000):
+        obs, r, term, trunc, info = env.step(np.full(6, 100.0))  # full torque: the chain jams
+        if term or trunc:
+            break
+    assert term and r == -envs.FAIL_PENALTY and "stopped at" in info["status"]
+    assert env.observation_space.contains(obs)
+    with pytest.raises(StateError, match="reward_weights"):
+        envs.CooperativeCarry(SCEN, system=three_arm, reward_weights={"speed": 1.0})
+
+
+def test_vector_env_passes_gymnasiums_generic_checks(three_arm):
+    """Gymnasium has no checker for vector environments; the checks of env_checker that take any
+    environment with reset/spaces pass (the step checks assume scalar done flags)."""
+    from gymnasium.utils import env_checker as ec
+    venv = envs.CooperativeCarryVector(3, SCEN, duration=0.02, start_noise=0.01, system=three_arm)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        ec.check_reset_return_type(venv)
+        ec.check_reset_seed_determinism(venv)
+        ec.check_reset_options(venv)
+        ec.check_space_limit(venv.single_observation_space, "observation")
+        ec.check_space_limit(venv.single_action_space, "action")
+    a, _ = venv.reset(seed=5)
+    b, _ = venv.reset(seed=5)
+    c, _ = venv.reset(seed=6)
+    assert _eq(a, b) and not _eq(a, c)
