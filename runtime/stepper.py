@@ -300,9 +300,11 @@ class Stepper:
 
         Notes
         -----
-        Costs one ctypes call plus, with `tau`, one numpy copy (about 1-2 us for one member on
-        the reference machine, `make bench`); the state is written in place, nothing is returned
-        or copied.
+        Costs one ctypes call plus, with `tau`, one numpy copy: for one three_arm member (RRR,
+        substeps=1) about 1.9 us with `tau`, 1.5 us without; for 256 members on the SIMD lanes
+        about 0.4 us per member-step plus under 1 us per call (medians of one `make bench`
+        run on the 2-core reference machine). The state is written in place, nothing is
+        returned or copied.
         """
         if tau is not None:
             try:

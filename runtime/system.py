@@ -353,9 +353,11 @@ class System:
 
         Notes
         -----
-        Cost (one run of `make bench` on the reference machine): the checked path converts,
-        validates and checks the grasps, tens of us per call; the fast path is one ctypes call
-        into preallocated buffers, about 2-3 us. Both give the same numbers.
+        Cost (medians of one `make bench` run on the 2-core reference machine, three_arm RRR,
+        tests/bench/test_stepper_bench.py): the checked path converts, validates and checks the
+        grasps, about 57 us per call; the fast path is one ctypes call into preallocated buffers
+        and the copies of the outputs, about 3 us (dynamics, which copies all seven outputs, a
+        few us more). Both give the same numbers bit for bit.
         """
         if not check and (fx := self._fast_fd(q, qd, tau, wrench, grasps)) is not None:
             qdd, f, t, K, V, E, P = (o.copy() for o in fx.outs)
@@ -373,8 +375,8 @@ class System:
         """Accelerations qdd, shape (nq,): independent and recovered dependent ones.
 
         Arguments as `dynamics`; out: an optional float64 (nq,) array to write qdd into (and
-        return). Cost: checked path tens of us; ``check=False`` with ndarray inputs of the exact
-        shapes about 2 us (`make bench`, test_forward_dynamics_fast), the same numbers.
+        return). Cost: checked path about 57 us; ``check=False`` with ndarray inputs of the exact
+        shapes about 3 us (`make bench`: test_forward_dynamics_paths), the same numbers.
         """
         if not check and (fx := self._fast_fd(q, qd, tau, wrench, grasps)) is not None:
             if out is None:
@@ -391,7 +393,7 @@ class System:
                      check: bool = True):
         """Force of each end-effector on the object, world frame, shape (n, 2), N.
 
-        Arguments and costs as `dynamics` (``check=False``: the fast path, about 2 us)."""
+        Arguments and costs as `dynamics` (``check=False``: the fast path, about 3 us)."""
         if not check and (fx := self._fast_fd(q, qd, tau, wrench, grasps)) is not None:
             return fx.outs[1].reshape(self.n_arms, 2).copy()
         return self.dynamics(q, qd, tau, wrench, grasps, constraint_tol).f
@@ -410,7 +412,7 @@ class System:
 
         check=False with ndarrays q (nq,) and f of the right size takes the fast path (no
         conversion or finiteness check: one ctypes call and a small matrix product, about 3 us;
-        checked path about 10-20 us, `make bench`); the same numbers.
+        checked path about 19 us, measured once with timeit on three_arm); the same numbers.
         """
         if not check and type(q) is np.ndarray and type(f) is np.ndarray and q.shape == (self.nq,):
             fx = self._common("grasp_map").fixed()

@@ -105,3 +105,13 @@ def test_vector_env_passes_gymnasiums_generic_checks(three_arm):
     b, _ = venv.reset(seed=5)
     c, _ = venv.reset(seed=6)
     assert _eq(a, b) and not _eq(a, c)
+
+
+def test_example_script_runs(capsys):
+    import runpy
+    from pathlib import Path
+    path = Path(__file__).resolve().parents[1] / "examples" / "carry_rollouts.py"
+    mod = runpy.run_path(str(path))
+    mod["main"](["--duration", "0.05"])
+    out = capsys.readouterr().out
+    assert "random torques" in out and "built-in law" in out and "16 members" in out
