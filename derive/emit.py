@@ -141,7 +141,7 @@ def generate(spec: SystemSpec, out_root: Path) -> Path:
         batch = BATCH_PREAMBLE + "".join(simd.vector_kernel(k.fn, f"{k.name}_v") for k in ks
                                          if k.name.split("_")[-1] in BATCH_KERNELS) + ctrl_v + common_t
         batch += "".join(btemplate.replace("@LAW@", law) for law in C.CONTROLLERS)
-        batch += stepper.lanes(ks)  # coopdyn.Stepper over lanes (derive/stepper.py)
+        batch += stepper.lanes(ks, ctrl, C.CONTROLLERS)  # coopdyn.Stepper over lanes (derive/stepper.py)
         batch += f"\nCASADI_SYMBOL_EXPORT int {pre}_batch_lanes(void) {{ return CD_LANES; }}\n"
         for key, val in subs.items():
             batch = batch.replace(key, str(val))
@@ -151,7 +151,8 @@ def generate(spec: SystemSpec, out_root: Path) -> Path:
                        "stepper": {"sizes": stepper.sizes(ks), "init": f"{pre}_stepper_init",
                                    "step": f"{pre}_stepper_step", "observe": f"{pre}_stepper_observe",
                                    "init_v": f"{pre}_stepper_init_v", "step_v": f"{pre}_stepper_step_v",
-                                   "observe_v": f"{pre}_stepper_observe_v"},
+                                   "observe_v": f"{pre}_stepper_observe_v",
+                                   "sample_v": {law: f"{pre}_{law}_sample_v" for law in C.CONTROLLERS}},
                        "run": {law: f"{pre}_{law}_run" for law in C.CONTROLLERS},
                        "batch": {"sources": [bname, ctrl_batch_file], "lanes": f"{pre}_batch_lanes",
                                  "run": {law: f"{pre}_{law}_batch" for law in C.CONTROLLERS}}}

@@ -23,6 +23,8 @@ Reward per step, minus a weighted sum of the run metrics' integrands times the c
 """
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 try:
@@ -83,6 +85,17 @@ class _Plant:
         self.ee_des = np.zeros((N, self.n_ee))
         self.cmd = np.zeros((N, self.nt))
         self._bind_law()
+        self._sample_v = None
+        if self.sim.engine == "simd":  # one call samples the law of every member over SIMD lanes
+            import ctypes
+            name = system.manifest["modes"][plan.mode]["stepper"]["sample_v"][plan.controller]
+            f = getattr(system.batch_library(plan.mode), name)
+            f.argtypes, f.restype = [ctypes.c_void_p, ctypes.c_longlong] + [ctypes.c_void_p] * 9, None
+            addr = lambda a: a.__array_interface__["data"][0]  # noqa: E731
+            self._sample_v = functools.partial(
+                f, self.sim._ctx_p, int(plan.measure), addr(plan.cp), addr(plan.pp), addr(self.t_int),
+                addr(self.law_tau), addr(self.t_des), addr(self.t_err), addr(self.ee_des), addr(self.pose_des),
+                addr(self.vel_des))
 
     def _bind_law(self):
         """Per member, the four kernel calls of a control sample bound to fixed addresses: the
@@ -134,6 +147,15 @@ class _Plant:
         """The law at member m's current state (the control sample of the coming period)."""
         for call in self._calls[m]:
             call()
+
+    def sample_all(self):
+        """The law of every running member (one lane call with the SIMD engine; the lane kernels
+        equal the scalar ones bit for bit)."""
+        if self._sample_v is not None:
+            self._sample_v()
+        else:
+            for m in np.flatnonzero(self.sim._status == 0):
+                self.sample_law(m)
 
     def command(self, action):
         """Torques to apply (law + action, or the action), and the tension-error integral's step."""
@@ -209,8 +231,11 @@ class _Plant:
         else:
             self.sim.reset(members=members)
         self.t_int[members] = 0.0
-        for m in members:
-            self.sample_law(m)
+        if self._sample_v is not None:
+            self._sample_v()
+        else:
+            for m in members:
+                self.sample_law(m)
 
 
 def _bound(kernel, ins, outs):
@@ -350,9 +375,7 @@ class CooperativeCarryVector(VectorEnv):
         if ar.size:
             p.start(ar, self.np_random, None)
             self._k[ar] = 0
-        for m in np.flatnonzero(~sim.failed):
-            if not self._autoreset[m]:
-                p.sample_law(m)
+        p.sample_all()
         obs = np.empty((self.num_envs, p.obs_dim))
         v = p.observation(obs)
         rewards = p.reward(obs, v)

@@ -1,5 +1,5 @@
 /* coopdyn generated file: DO NOT EDIT. SIMD batch loops of system 'three_arm', grasps FRR.
- * inputs hash f3665caade9d1479; `make generate` rebuilds it from derive/ and the system file. */
+ * inputs hash 7eab8cb24e073dd8; `make generate` rebuilds it from derive/ and the system file. */
 /* Lane (SIMD) versions of the kernels, printed by derive/simd.py from the same CasADi functions as
  * the scalar file; compiled with the host's vector instructions (coopdyn.build.SIMD_FLAGS). */
 #define CD_VECTOR
@@ -6891,6 +6891,183 @@ CASADI_SYMBOL_EXPORT void three_arm_FRR_stepper_observe_v(three_arm_FRR_stepper_
     { const cdv* a[6] = {y, qref, tau, WX, P, WP}; cdv* o[1] = {row}; three_arm_FRR_crecord_v(a, o); }
     for (l = 0; l < W && m0 + l < c->n_mem; ++l)
       for (i = 0; i < NROW; ++i) rows[(m0 + l) * NROW + i] = row[i][l];
+  }
+}
+/* ---------------------------------------------------------------------------------------------
+ * Control sample of the mic law for every running member of a three_arm_FRR stepper, over SIMD lanes
+ * (template derive/templates/stepper_law_batch.c; coopdyn.envs' vector environment). What the
+ * controlled-run loop (templates/control_loop.c) computes at a control sample, for each member at
+ * its own time t[m]: the wall's wrench at (q, qd), if measure the grasp forces under the torques
+ * still applied (three_arm_FRR_fmeas), the law (three_arm_mic) and the path (three_arm_path). cp (NCP) and
+ * pp (NPP) are shared; t_int is (n, NL) member-major. Outputs, member-major, written for running
+ * members only (status 0): law_tau (n, NT), t_des, t_err (n, NL), ee_des (n, 6),
+ * pose_des, vel_des (n, 3).
+ * ------------------------------------------------------------------------------------------- */
+CASADI_SYMBOL_EXPORT void three_arm_FRR_mic_sample_v(three_arm_FRR_stepper_t* c, long long measure, const casadi_real* cp,
+    const casadi_real* pp, const casadi_real* t_int, casadi_real* law_tau, casadi_real* t_des, casadi_real* t_err,
+    casadi_real* ee_des, casadi_real* pose_des, casadi_real* vel_des)
+{
+  enum { W = CD_LANES, NY = 10, NQ = 9, NT = 6, NP = 55, NWP = 8, NL = 3,
+         NF = 6, NEE = 6, NCP = 15, NPP = 7 };
+  long long m0;
+  for (m0 = 0; m0 < c->n_mem; m0 += W) {
+    cdv tv, y[NY], q[NQ], qd[NQ], tau[NT], P[NP], WP[NWP], WX[3], TI[NL], CP[NCP], PP[NPP];
+    cdv wall_f[2], wall_w[3], wall_p[2], wall_d[1], f_meas[NF];
+    cdv tau_cmd[NT], t_cmd[NL], td[NL], t_meas[NL], te[NL], F_cmd[NF], pd[3], ee[NEE], px[3], pv[3], pa[3];
+    int l, i, any = 0;
+    for (i = 0; i < NCP; ++i) CP[i] = cd_splat(cp[i]);
+    for (i = 0; i < NPP; ++i) PP[i] = cd_splat(pp[i]);
+    for (l = 0; l < W; ++l) {
+      long long m = m0 + l < c->n_mem ? m0 + l : c->n_mem - 1;
+      any |= m0 + l < c->n_mem && !c->status[m];
+      tv[l] = c->t[m];
+      for (i = 0; i < NY; ++i) y[i][l] = c->y[m * NY + i];
+      for (i = 0; i < NQ; ++i) { q[i][l] = c->q[m * NQ + i]; qd[i][l] = c->qd[m * NQ + i]; }
+      for (i = 0; i < NT; ++i) tau[i][l] = c->tau[m * NT + i];
+      for (i = 0; i < NP; ++i) P[i][l] = c->p[m * NP + i];
+      for (i = 0; i < NWP; ++i) WP[i][l] = c->wp[m * NWP + i];
+      for (i = 0; i < 3; ++i) WX[i][l] = c->w_ext[m * 3 + i];
+      for (i = 0; i < NL; ++i) TI[i][l] = t_int[m * NL + i];
+    }
+    if (!any) continue;
+    { const cdv* a[3] = {q + NQ - 3, qd + NQ - 3, WP}; cdv* o[4] = {wall_f, wall_w, wall_p, wall_d};
+      three_arm_wall_v(a, o); }
+    if (measure) {
+      const cdv* a[5] = {y, tau, WX, P, WP}; cdv* o[1] = {f_meas};
+      three_arm_FRR_fmeas_v(a, o);
+    } else {
+      for (i = 0; i < NF; ++i) f_meas[i] = cd_splat(0.0);
+    }
+    { const cdv* a[9] = {&tv, q, qd, wall_w, f_meas, TI, P, CP, PP};
+      cdv* o[8] = {tau_cmd, t_cmd, td, t_meas, te, F_cmd, pd, ee};
+      three_arm_mic_v(a, o); }
+    { const cdv* a[2] = {&tv, PP}; cdv* o[3] = {px, pv, pa}; three_arm_path_v(a, o); }
+    for (l = 0; l < W && m0 + l < c->n_mem; ++l) {
+      long long m = m0 + l;
+      if (c->status[m]) continue;
+      for (i = 0; i < NT; ++i) law_tau[m * NT + i] = tau_cmd[i][l];
+      for (i = 0; i < NL; ++i) { t_des[m * NL + i] = td[i][l]; t_err[m * NL + i] = te[i][l]; }
+      for (i = 0; i < NEE; ++i) ee_des[m * NEE + i] = ee[i][l];
+      for (i = 0; i < 3; ++i) { pose_des[m * 3 + i] = px[i][l]; vel_des[m * 3 + i] = pv[i][l]; }
+    }
+  }
+}
+/* ---------------------------------------------------------------------------------------------
+ * Control sample of the aoc law for every running member of a three_arm_FRR stepper, over SIMD lanes
+ * (template derive/templates/stepper_law_batch.c; coopdyn.envs' vector environment). What the
+ * controlled-run loop (templates/control_loop.c) computes at a control sample, for each member at
+ * its own time t[m]: the wall's wrench at (q, qd), if measure the grasp forces under the torques
+ * still applied (three_arm_FRR_fmeas), the law (three_arm_aoc) and the path (three_arm_path). cp (NCP) and
+ * pp (NPP) are shared; t_int is (n, NL) member-major. Outputs, member-major, written for running
+ * members only (status 0): law_tau (n, NT), t_des, t_err (n, NL), ee_des (n, 6),
+ * pose_des, vel_des (n, 3).
+ * ------------------------------------------------------------------------------------------- */
+CASADI_SYMBOL_EXPORT void three_arm_FRR_aoc_sample_v(three_arm_FRR_stepper_t* c, long long measure, const casadi_real* cp,
+    const casadi_real* pp, const casadi_real* t_int, casadi_real* law_tau, casadi_real* t_des, casadi_real* t_err,
+    casadi_real* ee_des, casadi_real* pose_des, casadi_real* vel_des)
+{
+  enum { W = CD_LANES, NY = 10, NQ = 9, NT = 6, NP = 55, NWP = 8, NL = 3,
+         NF = 6, NEE = 6, NCP = 15, NPP = 7 };
+  long long m0;
+  for (m0 = 0; m0 < c->n_mem; m0 += W) {
+    cdv tv, y[NY], q[NQ], qd[NQ], tau[NT], P[NP], WP[NWP], WX[3], TI[NL], CP[NCP], PP[NPP];
+    cdv wall_f[2], wall_w[3], wall_p[2], wall_d[1], f_meas[NF];
+    cdv tau_cmd[NT], t_cmd[NL], td[NL], t_meas[NL], te[NL], F_cmd[NF], pd[3], ee[NEE], px[3], pv[3], pa[3];
+    int l, i, any = 0;
+    for (i = 0; i < NCP; ++i) CP[i] = cd_splat(cp[i]);
+    for (i = 0; i < NPP; ++i) PP[i] = cd_splat(pp[i]);
+    for (l = 0; l < W; ++l) {
+      long long m = m0 + l < c->n_mem ? m0 + l : c->n_mem - 1;
+      any |= m0 + l < c->n_mem && !c->status[m];
+      tv[l] = c->t[m];
+      for (i = 0; i < NY; ++i) y[i][l] = c->y[m * NY + i];
+      for (i = 0; i < NQ; ++i) { q[i][l] = c->q[m * NQ + i]; qd[i][l] = c->qd[m * NQ + i]; }
+      for (i = 0; i < NT; ++i) tau[i][l] = c->tau[m * NT + i];
+      for (i = 0; i < NP; ++i) P[i][l] = c->p[m * NP + i];
+      for (i = 0; i < NWP; ++i) WP[i][l] = c->wp[m * NWP + i];
+      for (i = 0; i < 3; ++i) WX[i][l] = c->w_ext[m * 3 + i];
+      for (i = 0; i < NL; ++i) TI[i][l] = t_int[m * NL + i];
+    }
+    if (!any) continue;
+    { const cdv* a[3] = {q + NQ - 3, qd + NQ - 3, WP}; cdv* o[4] = {wall_f, wall_w, wall_p, wall_d};
+      three_arm_wall_v(a, o); }
+    if (measure) {
+      const cdv* a[5] = {y, tau, WX, P, WP}; cdv* o[1] = {f_meas};
+      three_arm_FRR_fmeas_v(a, o);
+    } else {
+      for (i = 0; i < NF; ++i) f_meas[i] = cd_splat(0.0);
+    }
+    { const cdv* a[9] = {&tv, q, qd, wall_w, f_meas, TI, P, CP, PP};
+      cdv* o[8] = {tau_cmd, t_cmd, td, t_meas, te, F_cmd, pd, ee};
+      three_arm_aoc_v(a, o); }
+    { const cdv* a[2] = {&tv, PP}; cdv* o[3] = {px, pv, pa}; three_arm_path_v(a, o); }
+    for (l = 0; l < W && m0 + l < c->n_mem; ++l) {
+      long long m = m0 + l;
+      if (c->status[m]) continue;
+      for (i = 0; i < NT; ++i) law_tau[m * NT + i] = tau_cmd[i][l];
+      for (i = 0; i < NL; ++i) { t_des[m * NL + i] = td[i][l]; t_err[m * NL + i] = te[i][l]; }
+      for (i = 0; i < NEE; ++i) ee_des[m * NEE + i] = ee[i][l];
+      for (i = 0; i < 3; ++i) { pose_des[m * 3 + i] = px[i][l]; vel_des[m * 3 + i] = pv[i][l]; }
+    }
+  }
+}
+/* ---------------------------------------------------------------------------------------------
+ * Control sample of the oic law for every running member of a three_arm_FRR stepper, over SIMD lanes
+ * (template derive/templates/stepper_law_batch.c; coopdyn.envs' vector environment). What the
+ * controlled-run loop (templates/control_loop.c) computes at a control sample, for each member at
+ * its own time t[m]: the wall's wrench at (q, qd), if measure the grasp forces under the torques
+ * still applied (three_arm_FRR_fmeas), the law (three_arm_oic) and the path (three_arm_path). cp (NCP) and
+ * pp (NPP) are shared; t_int is (n, NL) member-major. Outputs, member-major, written for running
+ * members only (status 0): law_tau (n, NT), t_des, t_err (n, NL), ee_des (n, 6),
+ * pose_des, vel_des (n, 3).
+ * ------------------------------------------------------------------------------------------- */
+CASADI_SYMBOL_EXPORT void three_arm_FRR_oic_sample_v(three_arm_FRR_stepper_t* c, long long measure, const casadi_real* cp,
+    const casadi_real* pp, const casadi_real* t_int, casadi_real* law_tau, casadi_real* t_des, casadi_real* t_err,
+    casadi_real* ee_des, casadi_real* pose_des, casadi_real* vel_des)
+{
+  enum { W = CD_LANES, NY = 10, NQ = 9, NT = 6, NP = 55, NWP = 8, NL = 3,
+         NF = 6, NEE = 6, NCP = 15, NPP = 7 };
+  long long m0;
+  for (m0 = 0; m0 < c->n_mem; m0 += W) {
+    cdv tv, y[NY], q[NQ], qd[NQ], tau[NT], P[NP], WP[NWP], WX[3], TI[NL], CP[NCP], PP[NPP];
+    cdv wall_f[2], wall_w[3], wall_p[2], wall_d[1], f_meas[NF];
+    cdv tau_cmd[NT], t_cmd[NL], td[NL], t_meas[NL], te[NL], F_cmd[NF], pd[3], ee[NEE], px[3], pv[3], pa[3];
+    int l, i, any = 0;
+    for (i = 0; i < NCP; ++i) CP[i] = cd_splat(cp[i]);
+    for (i = 0; i < NPP; ++i) PP[i] = cd_splat(pp[i]);
+    for (l = 0; l < W; ++l) {
+      long long m = m0 + l < c->n_mem ? m0 + l : c->n_mem - 1;
+      any |= m0 + l < c->n_mem && !c->status[m];
+      tv[l] = c->t[m];
+      for (i = 0; i < NY; ++i) y[i][l] = c->y[m * NY + i];
+      for (i = 0; i < NQ; ++i) { q[i][l] = c->q[m * NQ + i]; qd[i][l] = c->qd[m * NQ + i]; }
+      for (i = 0; i < NT; ++i) tau[i][l] = c->tau[m * NT + i];
+      for (i = 0; i < NP; ++i) P[i][l] = c->p[m * NP + i];
+      for (i = 0; i < NWP; ++i) WP[i][l] = c->wp[m * NWP + i];
+      for (i = 0; i < 3; ++i) WX[i][l] = c->w_ext[m * 3 + i];
+      for (i = 0; i < NL; ++i) TI[i][l] = t_int[m * NL + i];
+    }
+    if (!any) continue;
+    { const cdv* a[3] = {q + NQ - 3, qd + NQ - 3, WP}; cdv* o[4] = {wall_f, wall_w, wall_p, wall_d};
+      three_arm_wall_v(a, o); }
+    if (measure) {
+      const cdv* a[5] = {y, tau, WX, P, WP}; cdv* o[1] = {f_meas};
+      three_arm_FRR_fmeas_v(a, o);
+    } else {
+      for (i = 0; i < NF; ++i) f_meas[i] = cd_splat(0.0);
+    }
+    { const cdv* a[9] = {&tv, q, qd, wall_w, f_meas, TI, P, CP, PP};
+      cdv* o[8] = {tau_cmd, t_cmd, td, t_meas, te, F_cmd, pd, ee};
+      three_arm_oic_v(a, o); }
+    { const cdv* a[2] = {&tv, PP}; cdv* o[3] = {px, pv, pa}; three_arm_path_v(a, o); }
+    for (l = 0; l < W && m0 + l < c->n_mem; ++l) {
+      long long m = m0 + l;
+      if (c->status[m]) continue;
+      for (i = 0; i < NT; ++i) law_tau[m * NT + i] = tau_cmd[i][l];
+      for (i = 0; i < NL; ++i) { t_des[m * NL + i] = td[i][l]; t_err[m * NL + i] = te[i][l]; }
+      for (i = 0; i < NEE; ++i) ee_des[m * NEE + i] = ee[i][l];
+      for (i = 0; i < 3; ++i) { pose_des[m * 3 + i] = px[i][l]; vel_des[m * 3 + i] = pv[i][l]; }
+    }
   }
 }
 
