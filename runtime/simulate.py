@@ -3,7 +3,9 @@
 The fast path runs the whole time loop in compiled code (the generated `<system>_<mode>_simulate`),
 with torques from a joint PD law that holds a configuration (the initial one by default):
     tau = tau_bias + kp (q_hold - q) - kd qd, clipped to the torque limits, held over each step.
-The slow path calls a Python function `torques(t, q, qd) -> tau` every step.
+The callback path calls a Python function `torques(t, q, qd) -> tau` every step and advances a
+one-member coopdyn.Stepper (docs/stepper.md): its trajectory equals the compiled loop's bit for bit
+when the callback returns the same torques.
 """
 from __future__ import annotations
 
@@ -43,7 +45,9 @@ def simulate(system, duration: float = 10.0, dt: float = 1e-3, *, torques=None, 
 
     torques: None for the built-in joint PD (kp, kd: scalars or (2n,), tau_bias (2n,), q_hold (2n,)
         joint angles to hold, default the initial ones), or a callable torques(t, q, qd) -> tau (2n,)
-        (slow path: Python runs every step). Torques are clipped to the system's torque limits
+        (Python runs every step on a one-member Stepper: about 4 us per step plus the callback's own
+        time, one `make bench` run; a numpy joint PD callback gives about 8 us). Torques are
+        clipped to the system's torque limits
         (the callback's only if clip_torques, the default).
     grasps: 'rigid'/'flexible' per arm or a string like "RFR"; None = the system file's.
     initial: (q, qd) of shape (2n+3,) each, consistent with the rigid grasps; default
