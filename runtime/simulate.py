@@ -157,11 +157,11 @@ def _run_python(system, mode, initial, w, torques, dt, n_steps, every, sing_tol,
     names = ("q", "qd", "qdd", "grasp_forces", "internal_forces", "constraint_residual", "energy", "power",
              "grasp_gap")
     sizes = [a["size"] for a in out_entry["outputs"]]
-    rows = np.zeros((nrec, sum(sizes)))
-    rec_t, rec_tau = np.zeros(nrec), np.zeros((nrec, sim.nt))
+    nout = sum(sizes)
+    rows = np.zeros((nrec, nout + sim.nt + 1))  # the stepper's record row: outputs, tau, t
     base, row_bytes = rows.__array_interface__["data"][0], rows.strides[0]
     f_step, ctx = sim._f_step, sim._ctx_p
-    q, qd, action, tau_applied = sim.q[0], sim.qd[0], sim.action[0], sim.tau[0]
+    q, qd, action = sim.q[0], sim.qd[0], sim.action[0]
     r = status = 0
     arm = -1
     failure = None
@@ -195,17 +195,11 @@ def _run_python(system, mode, initial, w, torques, dt, n_steps, every, sing_tol,
                     status, failure = 4, StateError(f"the torques callback returned {tau!r} at t = {t}: "
                                                     f"expected {sim.nt} finite values")
                     break
-                if rec_now:
-                    rec_t[r] = t
-                    rec_tau[r] = tau_applied
-                    r += 1
+                r += rec_now
                 status, arm, k = st, int(sim._buf["bad"][0]), int(sim._k[0])
                 break
-            if rec_now:
-                rec_t[r] = t
-                rec_tau[r] = tau_applied
-                r += 1
-    b = {"t": rec_t[:r].copy(), "tau": rec_tau[:r].copy()}
+            r += rec_now
+    b = {"t": rows[:r, -1].copy(), "tau": rows[:r, nout:nout + sim.nt].copy()}
     shapes = _buffers(n, nq, nl, 0)
     off = 0
     for name, size in zip(names, sizes):

@@ -30,9 +30,9 @@ CASADI_SYMBOL_EXPORT long long @PRE@_stepper_init(@PRE@_stepper_t* c)
   return n_failed;
 }
 
-/* Every running member: clip tau_in into tau; if rec, the outputs row (@ST_NOUT@ values: @PRE@_outputs'
- * outputs in order) at the current state under tau goes to rec + m * @ST_NOUT@; if advance, n_sub RK4
- * steps with tau held. Returns the number of frozen members. */
+/* Every running member: clip tau_in into tau; if rec, a record row of @ST_NOUT@ + @ST_NT@ + 1 values goes to
+ * rec + m * (@ST_NOUT@ + @ST_NT@ + 1): @PRE@_outputs' outputs in order at the current state under tau, then
+ * tau, then t; if advance, n_sub RK4 steps with tau held. Returns the number of frozen members. */
 CASADI_SYMBOL_EXPORT long long @PRE@_stepper_step(@PRE@_stepper_t* c, casadi_real* rec, long long advance)
 {
   enum { NY = @ST_NY@, NR = @ST_NR@, NQ = @ST_NQ@, NS = @ST_NS@, NT = @ST_NT@, NP = @ST_NP@, NWP = @ST_NWP@ };
@@ -57,10 +57,12 @@ CASADI_SYMBOL_EXPORT long long @PRE@_stepper_step(@PRE@_stepper_t* c, casadi_rea
       tau[i] = !c->clip ? v : (v > tm[i] ? tm[i] : (v < -tm[i] ? -tm[i] : v));
     }
     if (rec) {
-      casadi_real* row = rec + m * @ST_NOUT@;
+      casadi_real* row = rec + m * (@ST_NOUT@ + NT + 1);
       arg[0] = y; arg[1] = qref; arg[2] = tau; arg[3] = wx; arg[4] = p;
       @ST_OUTPTRS@
       @PRE@_outputs(arg, out, iw, w, 0);
+      for (i = 0; i < NT; ++i) row[@ST_NOUT@ + i] = tau[i];
+      row[@ST_NOUT@ + NT] = c->t[m];
     }
     if (!advance) continue;
     for (s = 0; s < c->n_sub; ++s) {

@@ -70,14 +70,14 @@ def test_forward_dynamics_paths(benchmark, system, state, path):
 
 
 def test_callback_simulate(benchmark, system, state):
-    """simulate(torques=callback) on the stepper, a joint PD in numpy as the callback, 2 s."""
-    lim = system.torque_limits
+    """simulate(torques=callback) on the stepper, a joint PD in numpy as the callback, 2 s (the
+    torques are clipped to the limits by simulate, as MuJoCo's ctrlrange clips them below)."""
     qh = state[0][:6].copy()
 
     def pd(t, q, qd):
-        return np.clip(300.0 * (qh - q[:6]) - 30.0 * qd[:6], -lim, lim)
+        return 300.0 * (qh - q[:6]) - 30.0 * qd[:6]
 
-    res = benchmark.pedantic(coopdyn.simulate, args=(system, 2.0, 1e-3), rounds=5, iterations=1,
+    res = benchmark.pedantic(coopdyn.simulate, args=(system, 2.0, 1e-3), rounds=10, iterations=1, warmup_rounds=1,
                              kwargs={"initial": state, "grasps": "RRR", "torques": pd})
     assert res.success and len(res) == 2001
     if (m := _median_us(benchmark, 2001)) is not None:
@@ -87,7 +87,7 @@ def test_callback_simulate(benchmark, system, state):
 def test_callback_simulate_trivial(benchmark, system, state):
     """The same with a callback that returns a constant array: the loop's own cost per step."""
     z = np.zeros(6)
-    res = benchmark.pedantic(coopdyn.simulate, args=(system, 2.0, 1e-3), rounds=5, iterations=1,
+    res = benchmark.pedantic(coopdyn.simulate, args=(system, 2.0, 1e-3), rounds=10, iterations=1, warmup_rounds=1,
                              kwargs={"initial": state, "grasps": "RRR", "torques": lambda t, q, qd: z})
     assert res.success
     if (m := _median_us(benchmark, 2001)) is not None:
@@ -164,7 +164,7 @@ def test_mujoco_reference(benchmark, system, what, integrator):
         qh = d.qpos[:6].copy()
 
         def step():
-            d.ctrl[:] = np.clip(300.0 * (qh - d.qpos[:6]) - 30.0 * d.qvel[:6], -100, 100)
+            d.ctrl[:] = 300.0 * (qh - d.qpos[:6]) - 30.0 * d.qvel[:6]  # clipped by ctrlrange
             mujoco.mj_step(m, d)
         benchmark.pedantic(step, rounds=200, iterations=50)
     assert np.all(np.isfinite(d.qpos))
