@@ -145,6 +145,10 @@ def _run_compiled(system, mode, y0, q0, w, tb, kp, kd, qh, dt, n_steps, every, s
     return _trim(b, int(info[0])), [int(v) for v in info], y_final
 
 
+# outputs kernel (<sys>_<mode>_outputs) output name -> SimulationResult signal
+_OUTPUT_SIGNAL = {"f": "grasp_forces", "t": "internal_forces", "residual": "constraint_residual", "gap": "grasp_gap"}
+
+
 def _run_python(system, mode, initial, w, torques, dt, n_steps, every, sing_tol, clip):
     """The callback loop on a one-member Stepper: per step one Python call of `torques` and one
     ctypes call that clips, records (outputs kernel, into the buffers' row) and takes the RK4 step."""
@@ -154,8 +158,7 @@ def _run_python(system, mode, initial, w, torques, dt, n_steps, every, sing_tol,
     sim = Stepper(system, grasps=mode, dt=dt, initial=initial, wrench=w,
                   sing_tol=sing_tol, clip_torques=clip, engine="scalar")
     out_entry = next(e for e in system.manifest["kernels"] if e["name"] == f"{system._kname}_{mode}_outputs")
-    names = ("q", "qd", "qdd", "grasp_forces", "internal_forces", "constraint_residual", "energy", "power",
-             "grasp_gap")
+    names = [_OUTPUT_SIGNAL.get(a["name"], a["name"]) for a in out_entry["outputs"]]  # in the kernel's order
     sizes = [a["size"] for a in out_entry["outputs"]]
     nout = sum(sizes)
     rows = np.zeros((nrec, nout + sim.nt + 1))  # the stepper's record row: outputs, tau, t
@@ -203,6 +206,7 @@ def _run_python(system, mode, initial, w, torques, dt, n_steps, every, sing_tol,
     shapes = _buffers(n, nq, nl, 0)
     off = 0
     for name, size in zip(names, sizes):
-        b[name] = rows[:r, off:off + size].reshape((r,) + shapes[name].shape[1:]).copy()
+        if name in shapes:
+            b[name] = rows[:r, off:off + size].reshape((r,) + shapes[name].shape[1:]).copy()
         off += size
     return b, [r, status, arm, k, failure], sim._buf["y"][0].copy()
