@@ -45,8 +45,8 @@ def simulate(system, duration: float = 10.0, dt: float = 1e-3, *, torques=None, 
 
     torques: None for the built-in joint PD (kp, kd: scalars or (2n,), tau_bias (2n,), q_hold (2n,)
         joint angles to hold, default the initial ones), or a callable torques(t, q, qd) -> tau (2n,)
-        (Python runs every step on a one-member Stepper: about 4 us per step plus the callback's own
-        time, one `make bench` run; a numpy joint PD callback gives about 8 us). Torques are
+        (Python runs every step on a one-member Stepper: about 3.5 us per step plus the callback's own
+        time, one `make bench` run; a numpy joint PD callback gives about 5.5 us). Torques are
         clipped to the system's torque limits
         (the callback's only if clip_torques, the default).
     grasps: 'rigid'/'flexible' per arm or a string like "RFR"; None = the system file's.

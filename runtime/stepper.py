@@ -301,7 +301,7 @@ class Stepper:
         Notes
         -----
         Costs one ctypes call plus, with `tau`, one numpy copy: for one three_arm member (RRR,
-        substeps=1) about 1.9 us with `tau`, 1.5 us without; for 256 members on the SIMD lanes
+        substeps=1) about 1.9 us with `tau`, 1.6 us without; for 256 members on the SIMD lanes
         about 0.4 us per member-step plus under 1 us per call (medians of one `make bench`
         run on the 2-core reference machine). The state is written in place, nothing is
         returned or copied.

@@ -355,7 +355,7 @@ class System:
         -----
         Cost (medians of one `make bench` run on the 2-core reference machine, three_arm RRR,
         tests/bench/test_stepper_bench.py): the checked path converts, validates and checks the
-        grasps, about 57 us per call; the fast path is one ctypes call into preallocated buffers
+        grasps, about 60 us per call; the fast path is one ctypes call into preallocated buffers
         and the copies of the outputs, about 3 us (dynamics, which copies all seven outputs, a
         few us more). Both give the same numbers bit for bit.
         """
@@ -375,7 +375,7 @@ class System:
         """Accelerations qdd, shape (nq,): independent and recovered dependent ones.
 
         Arguments as `dynamics`; out: an optional float64 (nq,) array to write qdd into (and
-        return). Cost: checked path about 57 us; ``check=False`` with ndarray inputs of the exact
+        return). Cost: checked path about 60 us; ``check=False`` with ndarray inputs of the exact
         shapes about 3 us (`make bench`: test_forward_dynamics_paths), the same numbers.
         """
         if not check and (fx := self._fast_fd(q, qd, tau, wrench, grasps)) is not None:
