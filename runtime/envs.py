@@ -3,6 +3,8 @@
     env = coopdyn.envs.CooperativeCarry("mic_flexible_contact")             # action = joint torques
     env = coopdyn.envs.CooperativeCarry("mic_flexible_contact", residual=True)   # law torques + action
     venv = coopdyn.envs.CooperativeCarryVector(64, "mic_flexible_contact")   # 64 members, SIMD stepper
+    env = gymnasium.make("coopdyn/CooperativeCarry-v0", scenario="mic_flexible_contact")   # registered
+    venv = gymnasium.make_vec("coopdyn/CooperativeCarry-v0", num_envs=64)   # -> CooperativeCarryVector
 
 One environment step is one control period of the scenario (``control_dt``, ``substeps`` RK4
 steps of ``dt``), the torques held over it. At every step the scenario's built-in law (its
@@ -385,3 +387,9 @@ class CooperativeCarryVector(VectorEnv):
         terminated[ar] = truncated[ar] = False
         self._autoreset = terminated | truncated
         return obs, rewards, terminated, truncated, self._infos()
+
+
+ENV_ID = "coopdyn/CooperativeCarry-v0"
+if ENV_ID not in gym.registry:  # gymnasium.make(ENV_ID, scenario=...) and make_vec(ENV_ID, num_envs=...)
+    gym.register(id=ENV_ID, entry_point="coopdyn.envs:CooperativeCarry",
+                 vector_entry_point="coopdyn.envs:CooperativeCarryVector")

@@ -115,3 +115,17 @@ def test_example_script_runs(capsys):
     mod["main"](["--duration", "0.05"])
     out = capsys.readouterr().out
     assert "random torques" in out and "built-in law" in out and "16 members" in out
+
+
+def test_registered_with_gymnasium(three_arm):
+    env = gym.make(envs.ENV_ID, scenario=SCEN, duration=0.01)  # no System in the spec: it is deep-copied
+    assert isinstance(env.unwrapped, envs.CooperativeCarry)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        check_env(env.unwrapped)  # with a spec: also the re-make and close checks
+    obs, _ = env.reset(seed=0)
+    env.step(np.zeros(env.action_space.shape))
+    venv = gym.make_vec(envs.ENV_ID, num_envs=3, scenario=SCEN, duration=0.01, system=three_arm)
+    assert isinstance(venv, envs.CooperativeCarryVector) and venv.num_envs == 3
+    venv.close()
+    env.close()
