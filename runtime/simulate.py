@@ -3,7 +3,9 @@
 The fast path runs the whole time loop in compiled code (the generated `<system>_<mode>_simulate`),
 with torques from a joint PD law that holds a configuration (the initial one by default):
     tau = tau_bias + kp (q_hold - q) - kd qd, clipped to the torque limits, held over each step.
-The slow path calls a Python function `torques(t, q, qd) -> tau` every step.
+The callback path calls a Python function `torques(t, q, qd) -> tau` every step and advances a
+one-member coopdyn.Stepper (docs/stepper.md): its trajectory equals the compiled loop's bit for bit
+when the callback returns the same torques.
 """
 from __future__ import annotations
 
@@ -43,8 +45,9 @@ def simulate(system, duration: float = 10.0, dt: float = 1e-3, *, torques=None, 
 
     torques: None for the built-in joint PD (kp, kd: scalars or (n_joints,), tau_bias (n_joints,),
         q_hold (n_joints,) joint angles to hold, default the initial ones), or a callable
-        torques(t, q, qd) -> tau (n_joints,)
-        (slow path: Python runs every step). Torques are clipped to the system's torque limits
+        torques(t, q, qd) -> tau (n_joints,) (Python runs every step on a one-member Stepper: about
+        3.5 us per step plus the callback's own time, one `make bench` run; a numpy joint PD
+        callback gives about 5.5 us). Torques are clipped to the system's torque limits
         (the callback's only if clip_torques, the default).
     grasps: 'rigid'/'flexible' per arm or a string like "RFR"; None = the system file's.
     initial: (q, qd) of shape (nq,) each, consistent with the rigid grasps; default
@@ -92,7 +95,7 @@ def simulate(system, duration: float = 10.0, dt: float = 1e-3, *, torques=None, 
     else:
         attrs["controller"] = {"type": "python callback", "name": getattr(torques, "__name__", "torques"),
                                "clipped": bool(clip_torques)}
-        sig, info, y_last = _run_python(system, mode, y0, q0, w, torques, dt, n_steps, record_every, sing_tol,
+        sig, info, y_last = _run_python(system, mode, (q0, qd0), w, torques, dt, n_steps, record_every, sing_tol,
                                         clip_torques)
     nrec, status, arm, k = info[:4]
     cause = info[4] if len(info) > 4 else None
@@ -156,55 +159,67 @@ def _run_compiled(system, mode, y0, q0, w, tb, kp, kd, qh, dt, n_steps, every, s
     return _trim(b, int(info[0]), system), [int(v) for v in info], y_final
 
 
-def _run_python(system, mode, y0, q0, w, torques, dt, n_steps, every, sing_tol, clip):
-    n, nj = system.n_arms, system.nj
-    ks = system.kernels(mode)
-    p = system.params
-    lim = system.torque_limits
-    b = _buffers(system, n_steps // every + 2)
-    y, qref = y0.copy(), q0[:nj].copy()
+# outputs kernel (<sys>_<mode>_outputs) output name -> SimulationResult signal
+_OUTPUT_SIGNAL = {"f": "grasp_forces", "t": "internal_forces", "residual": "constraint_residual", "gap": "grasp_gap"}
+
+
+def _run_python(system, mode, initial, w, torques, dt, n_steps, every, sing_tol, clip):
+    """The callback loop on a one-member Stepper: per step one Python call of `torques` and one
+    ctypes call that clips, records (outputs kernel, into the buffers' row) and takes the RK4 step."""
+    from .stepper import Stepper
+    nrec = n_steps // every + 2
+    sim = Stepper(system, grasps=mode, dt=dt, initial=initial, wrench=w,
+                  sing_tol=sing_tol, clip_torques=clip, engine="scalar")
+    out_entry = next(e for e in system.manifest["kernels"] if e["name"] == f"{system._kname}_{mode}_outputs")
+    names = [_OUTPUT_SIGNAL.get(a["name"], a["name"]) for a in out_entry["outputs"]]  # in the kernel's order
+    sizes = [a["size"] for a in out_entry["outputs"]]
+    nout = sum(sizes)
+    rows = np.zeros((nrec, nout + sim.nt + 1))  # the stepper's record row: outputs, tau, t
+    base, row_bytes = rows.__array_interface__["data"][0], rows.strides[0]
+    f_step, ctx = sim._f_step, sim._ctx_p
+    q, qd, action = sim.q[0], sim.qd[0], sim.action[0]
     r = status = 0
     arm = -1
-    rigid = [m == "R" for m in mode]
-    failure = [None]
+    failure = None
     k = 0
-    for k in range(n_steps + 1):
-        q, qd, s2 = ks["state"](y, qref, p)
-        for i in range(n):
-            if rigid[i] and (np.isnan(s2[i]) or abs(s2[i]) < sing_tol):
-                status, arm = (3 if np.isnan(s2[i]) else 2), i
+    if sim.failed[0]:
+        status, arm = int(sim._status[0]), int(sim._buf["bad"][0])
+    else:
+        for k in range(n_steps + 1):
+            t = k * dt
+            try:
+                tau = torques(t, q.copy(), qd.copy())
+            except Exception as e:  # the user's code: keep what was computed, report where it failed
+                status, failure = 4, e
                 break
-        if not status and not (np.all(np.isfinite(q)) and np.all(np.isfinite(qd))):
-            status = 1
-        if status:
-            break
-        qref = q[:nj].copy()
-        t = k * dt
-        try:
-            tau = np.asarray(torques(t, q.copy(), qd.copy()), dtype=float).reshape(-1)
-            if tau.size != nj or not np.all(np.isfinite(tau)):
-                raise StateError(f"the torques callback returned {tau!r} at t = {t}: expected {nj} finite values")
-        except Exception as e:  # the user's code: keep what was computed, report where it failed
-            status, failure[0] = 4, e
-            break
-        if clip:
-            tau = np.clip(tau, -lim, lim)
-        if k % every == 0 or k == n_steps:
-            o = ks["outputs"](y, qref, tau, w, p)
-            for name, val in zip(("q", "qd", "qdd", "grasp_forces", "internal_forces", "constraint_residual",
-                                  "energy", "power", "grasp_gap"), o):
-                b[name][r] = val.reshape(b[name].shape[1:])
-            b["t"][r] = t
-            b["tau"][r] = tau
-            r += 1
-        if k == n_steps:
-            break
-        y_new = ks["step"](y, tau, w, p, [dt])[0]
-        if not np.all(np.isfinite(y_new)):
-            status = 1
-            near = [(abs(s2[i]), i) for i in range(n) if rigid[i] and abs(s2[i]) < 0.05]
-            if near:
-                status, arm = 2, min(near)[1]
-            break
-        y = y_new
-    return _trim(b, r, system), [r, status, arm, k, failure[0]], y
+            try:
+                action[...] = tau
+            except (ValueError, TypeError):
+                try:
+                    a = np.asarray(tau, dtype=float).reshape(-1)  # e.g. (NT, 1): accepted as before
+                except (ValueError, TypeError):
+                    a = np.zeros(0)
+                if a.size != sim.nt:
+                    status, failure = 4, StateError(f"the torques callback returned {tau!r} at t = {t}: "
+                                                    f"expected {sim.nt} finite values")
+                    break
+                action[...] = a
+            rec_now = k % every == 0 or k == n_steps
+            if f_step(ctx, base + r * row_bytes if rec_now else None, k != n_steps):
+                st = int(sim._status[0])
+                if st == 5:  # non-finite torques from the callback: refused before recording
+                    status, failure = 4, StateError(f"the torques callback returned {tau!r} at t = {t}: "
+                                                    f"expected {sim.nt} finite values")
+                    break
+                r += rec_now
+                status, arm, k = st, int(sim._buf["bad"][0]), int(sim._k[0])
+                break
+            r += rec_now
+    b = {"t": rows[:r, -1], "tau": rows[:r, nout:nout + sim.nt]}
+    shapes = _buffers(system, 0)
+    off = 0
+    for name, size in zip(names, sizes):
+        if name in shapes:
+            b[name] = rows[:r, off:off + size].reshape((r,) + shapes[name].shape[1:])
+        off += size
+    return _trim(b, r, system), [r, status, arm, k, failure], sim._buf["y"][0].copy()

@@ -25,6 +25,7 @@ from .kernels import bind
 from .spec import SystemSpec, arm_dyn_names, load_spec, param_names
 
 DEFAULT_SYSTEM = "three_arm"
+_NO_WRENCH = (0.0, 0.0, 0.0)  # the default wrench (identity-checked by the fast paths)
 _POSITIVE = re.compile(r"^(l\d+|m\d+|I\d+|m_obj|I_obj)$")
 _NONNEG = re.compile(r"^(k|d|k_rot|d_rot|b\d+|Ir\d+)$")
 
@@ -126,6 +127,7 @@ class System:
         self.grasps = spec.grasps
         self.links = spec.links
         self.torque_limits = spec.torque_limits()
+        self._fast_modes = {}
 
     # -- parameters -------------------------------------------------------------------------
     @property
@@ -178,15 +180,21 @@ class System:
         """A raw C function of a mode's library, e.g. c_function("RRR", "simulate")."""
         return getattr(self._mode_kernels(mode)["_lib"], f"{self._kname}_{mode}_{suffix}")
 
-    def batch_function(self, mode: str, law: str):
-        """The SIMD batch loop of a mode and law (`<system>_<mode>_<law>_batch`, compiled with
-        build.SIMD_FLAGS on first use) and its lane count (members per SIMD vector)."""
+    def batch_library(self, mode: str):
+        """The loaded SIMD library of a mode (its batch loops and the lane stepper), compiled with
+        build.SIMD_FLAGS on first use."""
         self._mode_kernels(mode)  # validates the mode
         lib = self._shared.setdefault("batch", {}).get(mode)
         if lib is None:
             files = self._shared["manifest"]["modes"][mode]["batch"]["sources"]
             lib = build.load_library([self._shared["folder"] / f for f in files], build.SIMD_FLAGS)
             self._shared["batch"][mode] = lib
+        return lib
+
+    def batch_function(self, mode: str, law: str):
+        """The SIMD batch loop of a mode and law (`<system>_<mode>_<law>_batch`, compiled with
+        build.SIMD_FLAGS on first use) and its lane count (members per SIMD vector)."""
+        lib = self.batch_library(mode)
         return getattr(lib, f"{self._kname}_{mode}_{law}_batch"), int(getattr(lib, f"{self._kname}_{mode}_batch_lanes")())
 
     def _mode_kernels(self, mode: str) -> dict:
@@ -369,22 +377,62 @@ class System:
             k += m
         return out
 
-    def dynamics(self, q, qd, tau=None, wrench=(0.0, 0.0, 0.0), grasps=None, constraint_tol=1e-6) -> Dynamics:
+    def _fast_fd(self, q, qd, tau, wrench, grasps):
+        """The fd kernel's Fixed call with its outputs filled, for float64-convertible ndarrays of
+        the exact shapes (q, qd (nq,), tau None or (NT,), wrench the default or (3,)); None if the
+        inputs need the checked path. No validation: NaN in gives NaN out."""
+        nq = self.nq
+        if type(q) is not np.ndarray or type(qd) is not np.ndarray or q.shape != (nq,) or qd.shape != (nq,):
+            return None
+        try:
+            mode = self._fast_modes[grasps]
+        except (KeyError, TypeError):
+            try:
+                mode = self.mode(grasps)
+                self._fast_modes[grasps] = mode
+            except TypeError:
+                return None
+        fx = self._mode_kernels(mode)["fd"].fixed()
+        x = fx.ins
+        if tau is None:
+            x[2].fill(0.0)
+        elif type(tau) is np.ndarray and tau.shape == x[2].shape:
+            x[2][:] = tau
+        else:
+            return None
+        if wrench is _NO_WRENCH:
+            x[3].fill(0.0)
+        elif type(wrench) is np.ndarray and wrench.shape == (3,):
+            x[3][:] = wrench
+        else:
+            return None
+        x[0][:] = q
+        x[1][:] = qd
+        x[4][:] = self._p
+        fx.call()
+        return fx
+
+    def dynamics(self, q, qd, tau=None, wrench=_NO_WRENCH, grasps=None, constraint_tol=1e-6, *,
+                 check: bool = True) -> Dynamics:
         """Reduced forward dynamics at a full-coordinate state.
 
         Parameters
         ----------
         q, qd : array_like, shape (nq,)
-            Full coordinates and rates (joints of every arm, then x, y, phi).
+            Full coordinates and rates (joints of every arm, then x, y, phi; rad, m; rad/s, m/s).
         tau : array_like, shape (n_joints,), optional
             Joint torques, N m (default zeros).
         wrench : array_like, shape (3,)
-            External (fx, fy, mz) on the object at its centre of mass, world frame.
+            External (fx, fy, mz) on the object at its centre of mass, world frame, N, N m.
         grasps : str or sequence, optional
             'rigid'/'flexible' per arm or a mode string like "RFR" (default: the file's).
         constraint_tol : float or None
             A state whose rigid grasps are violated by more than this (m, m/s) is refused;
             None skips the check.
+        check : bool
+            False takes the fast path when q, qd (and tau, wrench if given) are ndarrays of the
+            exact shapes: no conversion and no checks at all (NaN in, NaN out; the grasps are
+            not checked); other inputs go the checked way.
 
         Returns
         -------
@@ -394,25 +442,56 @@ class System:
         Raises
         ------
         StateError
-            Wrong sizes, non-finite values, or a state off the rigid grasps.
+            Wrong sizes, non-finite values, or a state off the rigid grasps (checked path).
+
+        Notes
+        -----
+        Cost (medians of one `make bench` run on the 2-core reference machine, three_arm RRR,
+        tests/bench/test_stepper_bench.py): the checked path converts, validates and checks the
+        grasps, about 60 us per call; the fast path is one ctypes call into preallocated buffers
+        and the copies of the outputs, about 3 us (dynamics, which copies all seven outputs, a
+        few us more). Both give the same numbers bit for bit.
         """
-        mode = self.mode(grasps)
-        q, qd = self._check_state(q, qd, mode, constraint_tol)
-        tau = np.zeros(self.nj) if tau is None else _vec(tau, self.nj, "tau")
-        w = _vec(wrench, 3, "wrench")
-        qdd, f, t, K, V, E, P = self._mode_kernels(mode)["fd"](q, qd, tau, w, self._p)
+        if not check and (fx := self._fast_fd(q, qd, tau, wrench, grasps)) is not None:
+            qdd, f, t, K, V, E, P = (o.copy() for o in fx.outs)
+        else:
+            mode = self.mode(grasps)
+            q, qd = self._check_state(q, qd, mode, constraint_tol)
+            tau = np.zeros(self.nj) if tau is None else _vec(tau, self.nj, "tau")
+            w = _vec(wrench, 3, "wrench")
+            qdd, f, t, K, V, E, P = self._mode_kernels(mode)["fd"](q, qd, tau, w, self._p)
         nz = V.size
         wr = self.wrench_rows(f)
         return Dynamics(qdd, wr[:, :2].copy(), t, K.reshape(nz, nz), V, float(E[0]), float(P[0]), wr)
 
-    def forward_dynamics(self, q, qd, tau=None, wrench=(0.0, 0.0, 0.0), grasps=None, constraint_tol=1e-6):
-        """Accelerations qdd, shape (nq,): independent and recovered dependent ones (arguments
-        as `dynamics`)."""
-        return self.dynamics(q, qd, tau, wrench, grasps, constraint_tol).qdd
+    def forward_dynamics(self, q, qd, tau=None, wrench=_NO_WRENCH, grasps=None, constraint_tol=1e-6, *,
+                         check: bool = True, out=None):
+        """Accelerations qdd, shape (nq,): independent and recovered dependent ones.
 
-    def grasp_forces(self, q, qd, tau=None, wrench=(0.0, 0.0, 0.0), grasps=None, constraint_tol=1e-6):
-        """Force of each end-effector on the object, world frame, shape (n, 2), N (arguments as
-        `dynamics`)."""
+        Arguments as `dynamics`; out: an optional float64 (nq,) array to write qdd into (and
+        return). Cost: checked path about 60 us; ``check=False`` with ndarray inputs of the exact
+        shapes about 3 us (`make bench`: test_forward_dynamics_paths), the same numbers.
+        """
+        if not check and (fx := self._fast_fd(q, qd, tau, wrench, grasps)) is not None:
+            if out is None:
+                return fx.outs[0].copy()
+            out[...] = fx.outs[0]
+            return out
+        qdd = self.dynamics(q, qd, tau, wrench, grasps, constraint_tol).qdd
+        if out is None:
+            return qdd
+        out[...] = qdd
+        return out
+
+    def grasp_forces(self, q, qd, tau=None, wrench=_NO_WRENCH, grasps=None, constraint_tol=1e-6, *,
+                     check: bool = True):
+        """Force of each end-effector on the object, world frame, shape (n, 2), N.
+
+        Arguments and costs as `dynamics` (``check=False``: the fast path, about 3 us)."""
+        if not check and (fx := self._fast_fd(q, qd, tau, wrench, grasps)) is not None:
+            if self.nw == 2 * self.n_arms:
+                return fx.outs[1].reshape(self.n_arms, 2).copy()
+            return self.wrench_rows(fx.outs[1])[:, :2].copy()
         return self.dynamics(q, qd, tau, wrench, grasps, constraint_tol).f
 
     def grasp_wrenches(self, q, qd, tau=None, wrench=(0.0, 0.0, 0.0), grasps=None, constraint_tol=1e-6):
@@ -430,13 +509,23 @@ class System:
         """Kinetic (rotors included) + gravitational + grasp-spring energy, J."""
         return self.dynamics(q, qd, None, (0, 0, 0), grasps, None).energy
 
-    def internal_forces(self, q, f) -> np.ndarray:
+    def internal_forces(self, q, f, *, check: bool = True) -> np.ndarray:
         """Internal forces t = E_bar w, shape (2n-3 + n_weld,): virtual-link tensions (N), then one
         internal moment per weld (N m).
 
         f: grasp wrenches (n, 3), the stacked wrench (nw,), or, for point grasps only, the forces
-        (n, 2) / (2n,).
+        (n, 2) / (2n,). check=False with ndarrays q (nq,) and the stacked f (nw values) takes the
+        fast path (no conversion or finiteness check: one ctypes call and a small matrix product,
+        about 3 us; checked path about 19 us, measured once with timeit on three_arm); the same
+        numbers.
         """
+        if not check and type(q) is np.ndarray and type(f) is np.ndarray and q.shape == (self.nq,) \
+                and f.size == self.nw:
+            fx = self._common("grasp_map").fixed()
+            fx.ins[0][0] = q[-1]
+            fx.ins[1][:] = self._p
+            fx.call()
+            return fx.outs[2].reshape(self.nw - 3, self.nw) @ f.reshape(-1)
         q = _vec(q, self.nq, "q")
         arr = np.asarray(f, dtype=float)
         if arr.shape == (self.n_arms, 3):

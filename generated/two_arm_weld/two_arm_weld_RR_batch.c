@@ -1,5 +1,5 @@
 /* coopdyn generated file: DO NOT EDIT. SIMD batch loops of system 'two_arm_weld', grasps RR.
- * inputs hash bfffd9dc2e016d86; `make generate` rebuilds it from derive/ and the system file. */
+ * inputs hash cd1eea061cc366d4; `make generate` rebuilds it from derive/ and the system file. */
 /* Lane (SIMD) versions of the kernels, printed by derive/simd.py from the same CasADi functions as
  * the scalar file; compiled with the host's vector instructions (coopdyn.build.SIMD_FLAGS). */
 #define CD_VECTOR
@@ -11622,6 +11622,342 @@ CASADI_SYMBOL_EXPORT int two_arm_weld_RR_oic_batch(
 #undef two_arm_weld_RR_FINISH
   }
   return (int)n_failed;
+}
+/* ---------------------------------------------------------------------------------------------
+ * Stepper context of two_arm_weld_RR (template derive/templates/stepper.h; coopdyn.Stepper mirrors it as a
+ * ctypes.Structure, field for field). All arrays are member-major, owned by the caller (numpy):
+ * n_mem members, each with NY = 6 minimal-state values, NR = 6 reference angles,
+ * NQ = 9 coordinates, NS = 2 elbow sines, NT = 6 torques, 3 wrench values,
+ * NP = 66 plant parameters and NWP = 8 wall parameters.
+ * status[m]: 0 running; else frozen with 1 non-finite state, 2 elbow singularity, 3 grasp out of
+ * reach (as two_arm_weld_RR_simulate), 5 non-finite commanded torque; bad[m] = the arm (0-based, -1 none);
+ * k[m] = RK4 steps taken; t[m] = k[m] * dt.
+ * ------------------------------------------------------------------------------------------- */
+typedef struct {
+  long long n_mem, n_sub, clip;
+  casadi_real dt, sing_tol;
+  casadi_real *t, *y, *qref, *q, *qd, *s2, *tau_in, *tau, *tau_max, *w_ext, *p, *wp;
+  long long *status, *bad, *k;
+} two_arm_weld_RR_stepper_t;
+
+CASADI_SYMBOL_EXPORT long long two_arm_weld_RR_stepper_sizes(long long* out)
+{
+  out[0] = sizeof(two_arm_weld_RR_stepper_t); out[1] = 6; out[2] = 6; out[3] = 9; out[4] = 2;
+  out[5] = 6; out[6] = 66; out[7] = 8; out[8] = 41; out[9] = 38;
+  return 10;
+}
+/* ---------------------------------------------------------------------------------------------
+ * Stepper of two_arm_weld_RR over SIMD lanes (template derive/templates/stepper_batch.c): CD_LANES members
+ * at a time through the lane kernels, each doing exactly what two_arm_weld_RR_stepper_step (stepper.c) does
+ * for it, so a batch member equals a single stepper bit for bit. Spare lanes of the last block
+ * repeat a member; frozen members ride along in their lanes and nothing of theirs is written.
+ * ------------------------------------------------------------------------------------------- */
+CASADI_SYMBOL_EXPORT long long two_arm_weld_RR_stepper_init_v(two_arm_weld_RR_stepper_t* c)
+{
+  enum { W = CD_LANES, NY = 6, NR = 6, NQ = 9, NS = 2, NP = 66 };
+  long long m0, n_failed = 0;
+  for (m0 = 0; m0 < c->n_mem; m0 += W) {
+    cdv y[NY], qref[NR], q[NQ], qd[NQ], s2[NS], P[NP];
+    long long mem[W];
+    int l, i;
+    for (l = 0; l < W; ++l) {
+      long long m = m0 + l < c->n_mem ? m0 + l : c->n_mem - 1;
+      mem[l] = m;
+      for (i = 0; i < NY; ++i) y[i][l] = c->y[m * NY + i];
+      for (i = 0; i < NR; ++i) qref[i][l] = c->qref[m * NR + i];
+      for (i = 0; i < NP; ++i) P[i][l] = c->p[m * NP + i];
+    }
+    { const cdv* a[3] = {y, qref, P}; cdv* o[3] = {q, qd, s2}; two_arm_weld_RR_state_v(a, o); }
+    for (l = 0; l < W && m0 + l < c->n_mem; ++l) {
+      long long m = mem[l], bad = -1, st;
+      casadi_real *ql = c->q + m * NQ, *qdl = c->qd + m * NQ, *s2l = c->s2 + m * NS;
+      for (i = 0; i < NQ; ++i) { ql[i] = q[i][l]; qdl[i] = qd[i][l]; }
+      for (i = 0; i < NS; ++i) s2l[i] = s2[i][l];
+      st = two_arm_weld_RR_check_state(ql, qdl, s2l, c->sing_tol, &bad);
+      c->status[m] = st; c->bad[m] = bad; c->k[m] = 0; c->t[m] = 0;
+      if (st) ++n_failed;
+      else for (i = 0; i < NR; ++i) c->qref[m * NR + i] = ql[i];
+    }
+  }
+  return n_failed;
+}
+
+CASADI_SYMBOL_EXPORT long long two_arm_weld_RR_stepper_step_v(two_arm_weld_RR_stepper_t* c, casadi_real* rec, long long advance)
+{
+  enum { W = CD_LANES, NY = 6, NR = 6, NQ = 9, NS = 2, NT = 6, NP = 66,
+         NWP = 8 };
+  long long m0, n_failed = 0;
+  (void)rec;  /* the outputs row has no lane kernel: coopdyn records single members only */
+  for (m0 = 0; m0 < c->n_mem; m0 += W) {
+    cdv y[NY], y_new[NY], qref[NR], q[NQ], qd[NQ], s2[NS], tau[NT], P[NP], WP[NWP], WX[3];
+    cdv dtv = cd_splat(c->dt);
+    long long mem[W], st[W], bad[W], s;
+    int active[W], ran[W], n_active = 0, l, i;
+    for (l = 0; l < W; ++l) {
+      long long m = m0 + l < c->n_mem ? m0 + l : c->n_mem - 1;
+      const casadi_real *tin = c->tau_in + m * NT, *tm = c->tau_max + m * NT;
+      int finite = 1;
+      mem[l] = m; st[l] = 0; bad[l] = -1;
+      active[l] = m0 + l < c->n_mem && !c->status[m];
+      if (m0 + l < c->n_mem && c->status[m]) ++n_failed;
+      for (i = 0; i < NT; ++i) {
+        casadi_real v = tin[i];
+        if (!isfinite(v)) finite = 0;
+        tau[i][l] = !c->clip ? v : (v > tm[i] ? tm[i] : (v < -tm[i] ? -tm[i] : v));
+      }
+      if (active[l] && !finite) { c->status[m] = 5; c->bad[m] = -1; ++n_failed; active[l] = 0; }
+      if (active[l]) {
+        ++n_active;
+        for (i = 0; i < NT; ++i) c->tau[m * NT + i] = tau[i][l];
+      }
+      ran[l] = active[l];
+      for (i = 0; i < NY; ++i) y[i][l] = c->y[m * NY + i];
+      for (i = 0; i < NR; ++i) qref[i][l] = c->qref[m * NR + i];
+      for (i = 0; i < NS; ++i) s2[i][l] = c->s2[m * NS + i];
+      for (i = 0; i < NP; ++i) P[i][l] = c->p[m * NP + i];
+      for (i = 0; i < NWP; ++i) WP[i][l] = c->wp[m * NWP + i];
+      for (i = 0; i < 3; ++i) WX[i][l] = c->w_ext[m * 3 + i];
+    }
+    if (!n_active || !advance) continue;
+    for (s = 0; s < c->n_sub && n_active; ++s) {
+      { const cdv* a[6] = {y, tau, WX, P, WP, &dtv}; cdv* o[1] = {y_new}; two_arm_weld_RR_cstep_v(a, o); }
+      for (l = 0; l < W; ++l) {
+        int bad_y = 0;
+        if (!active[l]) continue;
+        for (i = 0; i < NY; ++i) if (!isfinite(y_new[i][l])) bad_y = 1;
+        if (bad_y) {
+          casadi_real s2l[NS];
+          for (i = 0; i < NS; ++i) s2l[i] = s2[i][l];
+          st[l] = two_arm_weld_RR_blame_divergence(s2l, &bad[l]);
+          active[l] = 0; --n_active;
+        } else {
+          for (i = 0; i < NY; ++i) y[i][l] = y_new[i][l];
+          c->k[mem[l]] += 1;
+        }
+      }
+      if (!n_active) break;
+      { const cdv* a[3] = {y, qref, P}; cdv* o[3] = {q, qd, s2}; two_arm_weld_RR_state_v(a, o); }
+      for (l = 0; l < W; ++l) {
+        long long m = mem[l];
+        casadi_real *ql = c->q + m * NQ, *qdl = c->qd + m * NQ, *s2l = c->s2 + m * NS;
+        if (!active[l]) continue;
+        for (i = 0; i < NQ; ++i) { ql[i] = q[i][l]; qdl[i] = qd[i][l]; }
+        for (i = 0; i < NS; ++i) s2l[i] = s2[i][l];
+        st[l] = two_arm_weld_RR_check_state(ql, qdl, s2l, c->sing_tol, &bad[l]);
+        if (st[l]) { active[l] = 0; --n_active; }
+        else for (i = 0; i < NR; ++i) qref[i][l] = q[i][l];
+      }
+    }
+    for (l = 0; l < W; ++l) {
+      long long m = mem[l];
+      if (!ran[l]) continue;
+      for (i = 0; i < NY; ++i) c->y[m * NY + i] = y[i][l];
+      for (i = 0; i < NR; ++i) c->qref[m * NR + i] = qref[i][l];
+      c->t[m] = (casadi_real)c->k[m] * c->dt;
+      if (st[l]) { c->status[m] = st[l]; c->bad[m] = bad[l]; ++n_failed; }
+    }
+  }
+  return n_failed;
+}
+
+/* As two_arm_weld_RR_stepper_observe, over lanes. */
+CASADI_SYMBOL_EXPORT void two_arm_weld_RR_stepper_observe_v(two_arm_weld_RR_stepper_t* c, casadi_real* rows)
+{
+  enum { W = CD_LANES, NY = 6, NR = 6, NT = 6, NP = 66, NWP = 8, NROW = 38 };
+  long long m0;
+  for (m0 = 0; m0 < c->n_mem; m0 += W) {
+    cdv y[NY], qref[NR], tau[NT], P[NP], WP[NWP], WX[3], row[NROW];
+    int l, i;
+    for (l = 0; l < W; ++l) {
+      long long m = m0 + l < c->n_mem ? m0 + l : c->n_mem - 1;
+      for (i = 0; i < NY; ++i) y[i][l] = c->y[m * NY + i];
+      for (i = 0; i < NR; ++i) qref[i][l] = c->qref[m * NR + i];
+      for (i = 0; i < NT; ++i) tau[i][l] = c->tau[m * NT + i];
+      for (i = 0; i < NP; ++i) P[i][l] = c->p[m * NP + i];
+      for (i = 0; i < NWP; ++i) WP[i][l] = c->wp[m * NWP + i];
+      for (i = 0; i < 3; ++i) WX[i][l] = c->w_ext[m * 3 + i];
+    }
+    { const cdv* a[6] = {y, qref, tau, WX, P, WP}; cdv* o[1] = {row}; two_arm_weld_RR_crecord_v(a, o); }
+    for (l = 0; l < W && m0 + l < c->n_mem; ++l)
+      for (i = 0; i < NROW; ++i) rows[(m0 + l) * NROW + i] = row[i][l];
+  }
+}
+/* ---------------------------------------------------------------------------------------------
+ * Control sample of the mic law for every running member of a two_arm_weld_RR stepper, over SIMD lanes
+ * (template derive/templates/stepper_law_batch.c; coopdyn.envs' vector environment). What the
+ * controlled-run loop (templates/control_loop.c) computes at a control sample, for each member at
+ * its own time t[m]: the wall's wrench at (q, qd), if measure the grasp forces under the torques
+ * still applied (two_arm_weld_RR_fmeas), the law (two_arm_weld_mic) and the path (two_arm_weld_path). cp (NCP) and
+ * pp (NPP) are shared; t_int is (n, NL) member-major. Outputs, member-major, written for running
+ * members only (status 0): law_tau (n, NT), t_des, t_err (n, NL), ee_des (n, 4),
+ * pose_des, vel_des (n, 3).
+ * ------------------------------------------------------------------------------------------- */
+CASADI_SYMBOL_EXPORT void two_arm_weld_RR_mic_sample_v(two_arm_weld_RR_stepper_t* c, long long measure, const casadi_real* cp,
+    const casadi_real* pp, const casadi_real* t_int, casadi_real* law_tau, casadi_real* t_des, casadi_real* t_err,
+    casadi_real* ee_des, casadi_real* pose_des, casadi_real* vel_des)
+{
+  enum { W = CD_LANES, NY = 6, NQ = 9, NT = 6, NP = 66, NWP = 8, NL = 3,
+         NF = 6, NEE = 4, NCP = 15, NPP = 7 };
+  long long m0;
+  for (m0 = 0; m0 < c->n_mem; m0 += W) {
+    cdv tv, y[NY], q[NQ], qd[NQ], tau[NT], P[NP], WP[NWP], WX[3], TI[NL], CP[NCP], PP[NPP];
+    cdv wall_f[2], wall_w[3], wall_p[2], wall_d[1], f_meas[NF];
+    cdv tau_cmd[NT], t_cmd[NL], td[NL], t_meas[NL], te[NL], F_cmd[NF], pd[3], ee[NEE], px[3], pv[3], pa[3];
+    int l, i, any = 0;
+    for (i = 0; i < NCP; ++i) CP[i] = cd_splat(cp[i]);
+    for (i = 0; i < NPP; ++i) PP[i] = cd_splat(pp[i]);
+    for (l = 0; l < W; ++l) {
+      long long m = m0 + l < c->n_mem ? m0 + l : c->n_mem - 1;
+      any |= m0 + l < c->n_mem && !c->status[m];
+      tv[l] = c->t[m];
+      for (i = 0; i < NY; ++i) y[i][l] = c->y[m * NY + i];
+      for (i = 0; i < NQ; ++i) { q[i][l] = c->q[m * NQ + i]; qd[i][l] = c->qd[m * NQ + i]; }
+      for (i = 0; i < NT; ++i) tau[i][l] = c->tau[m * NT + i];
+      for (i = 0; i < NP; ++i) P[i][l] = c->p[m * NP + i];
+      for (i = 0; i < NWP; ++i) WP[i][l] = c->wp[m * NWP + i];
+      for (i = 0; i < 3; ++i) WX[i][l] = c->w_ext[m * 3 + i];
+      for (i = 0; i < NL; ++i) TI[i][l] = t_int[m * NL + i];
+    }
+    if (!any) continue;
+    { const cdv* a[3] = {q + NQ - 3, qd + NQ - 3, WP}; cdv* o[4] = {wall_f, wall_w, wall_p, wall_d};
+      two_arm_weld_wall_v(a, o); }
+    if (measure) {
+      const cdv* a[5] = {y, tau, WX, P, WP}; cdv* o[1] = {f_meas};
+      two_arm_weld_RR_fmeas_v(a, o);
+    } else {
+      for (i = 0; i < NF; ++i) f_meas[i] = cd_splat(0.0);
+    }
+    { const cdv* a[9] = {&tv, q, qd, wall_w, f_meas, TI, P, CP, PP};
+      cdv* o[8] = {tau_cmd, t_cmd, td, t_meas, te, F_cmd, pd, ee};
+      two_arm_weld_mic_v(a, o); }
+    { const cdv* a[2] = {&tv, PP}; cdv* o[3] = {px, pv, pa}; two_arm_weld_path_v(a, o); }
+    for (l = 0; l < W && m0 + l < c->n_mem; ++l) {
+      long long m = m0 + l;
+      if (c->status[m]) continue;
+      for (i = 0; i < NT; ++i) law_tau[m * NT + i] = tau_cmd[i][l];
+      for (i = 0; i < NL; ++i) { t_des[m * NL + i] = td[i][l]; t_err[m * NL + i] = te[i][l]; }
+      for (i = 0; i < NEE; ++i) ee_des[m * NEE + i] = ee[i][l];
+      for (i = 0; i < 3; ++i) { pose_des[m * 3 + i] = px[i][l]; vel_des[m * 3 + i] = pv[i][l]; }
+    }
+  }
+}
+/* ---------------------------------------------------------------------------------------------
+ * Control sample of the aoc law for every running member of a two_arm_weld_RR stepper, over SIMD lanes
+ * (template derive/templates/stepper_law_batch.c; coopdyn.envs' vector environment). What the
+ * controlled-run loop (templates/control_loop.c) computes at a control sample, for each member at
+ * its own time t[m]: the wall's wrench at (q, qd), if measure the grasp forces under the torques
+ * still applied (two_arm_weld_RR_fmeas), the law (two_arm_weld_aoc) and the path (two_arm_weld_path). cp (NCP) and
+ * pp (NPP) are shared; t_int is (n, NL) member-major. Outputs, member-major, written for running
+ * members only (status 0): law_tau (n, NT), t_des, t_err (n, NL), ee_des (n, 4),
+ * pose_des, vel_des (n, 3).
+ * ------------------------------------------------------------------------------------------- */
+CASADI_SYMBOL_EXPORT void two_arm_weld_RR_aoc_sample_v(two_arm_weld_RR_stepper_t* c, long long measure, const casadi_real* cp,
+    const casadi_real* pp, const casadi_real* t_int, casadi_real* law_tau, casadi_real* t_des, casadi_real* t_err,
+    casadi_real* ee_des, casadi_real* pose_des, casadi_real* vel_des)
+{
+  enum { W = CD_LANES, NY = 6, NQ = 9, NT = 6, NP = 66, NWP = 8, NL = 3,
+         NF = 6, NEE = 4, NCP = 15, NPP = 7 };
+  long long m0;
+  for (m0 = 0; m0 < c->n_mem; m0 += W) {
+    cdv tv, y[NY], q[NQ], qd[NQ], tau[NT], P[NP], WP[NWP], WX[3], TI[NL], CP[NCP], PP[NPP];
+    cdv wall_f[2], wall_w[3], wall_p[2], wall_d[1], f_meas[NF];
+    cdv tau_cmd[NT], t_cmd[NL], td[NL], t_meas[NL], te[NL], F_cmd[NF], pd[3], ee[NEE], px[3], pv[3], pa[3];
+    int l, i, any = 0;
+    for (i = 0; i < NCP; ++i) CP[i] = cd_splat(cp[i]);
+    for (i = 0; i < NPP; ++i) PP[i] = cd_splat(pp[i]);
+    for (l = 0; l < W; ++l) {
+      long long m = m0 + l < c->n_mem ? m0 + l : c->n_mem - 1;
+      any |= m0 + l < c->n_mem && !c->status[m];
+      tv[l] = c->t[m];
+      for (i = 0; i < NY; ++i) y[i][l] = c->y[m * NY + i];
+      for (i = 0; i < NQ; ++i) { q[i][l] = c->q[m * NQ + i]; qd[i][l] = c->qd[m * NQ + i]; }
+      for (i = 0; i < NT; ++i) tau[i][l] = c->tau[m * NT + i];
+      for (i = 0; i < NP; ++i) P[i][l] = c->p[m * NP + i];
+      for (i = 0; i < NWP; ++i) WP[i][l] = c->wp[m * NWP + i];
+      for (i = 0; i < 3; ++i) WX[i][l] = c->w_ext[m * 3 + i];
+      for (i = 0; i < NL; ++i) TI[i][l] = t_int[m * NL + i];
+    }
+    if (!any) continue;
+    { const cdv* a[3] = {q + NQ - 3, qd + NQ - 3, WP}; cdv* o[4] = {wall_f, wall_w, wall_p, wall_d};
+      two_arm_weld_wall_v(a, o); }
+    if (measure) {
+      const cdv* a[5] = {y, tau, WX, P, WP}; cdv* o[1] = {f_meas};
+      two_arm_weld_RR_fmeas_v(a, o);
+    } else {
+      for (i = 0; i < NF; ++i) f_meas[i] = cd_splat(0.0);
+    }
+    { const cdv* a[9] = {&tv, q, qd, wall_w, f_meas, TI, P, CP, PP};
+      cdv* o[8] = {tau_cmd, t_cmd, td, t_meas, te, F_cmd, pd, ee};
+      two_arm_weld_aoc_v(a, o); }
+    { const cdv* a[2] = {&tv, PP}; cdv* o[3] = {px, pv, pa}; two_arm_weld_path_v(a, o); }
+    for (l = 0; l < W && m0 + l < c->n_mem; ++l) {
+      long long m = m0 + l;
+      if (c->status[m]) continue;
+      for (i = 0; i < NT; ++i) law_tau[m * NT + i] = tau_cmd[i][l];
+      for (i = 0; i < NL; ++i) { t_des[m * NL + i] = td[i][l]; t_err[m * NL + i] = te[i][l]; }
+      for (i = 0; i < NEE; ++i) ee_des[m * NEE + i] = ee[i][l];
+      for (i = 0; i < 3; ++i) { pose_des[m * 3 + i] = px[i][l]; vel_des[m * 3 + i] = pv[i][l]; }
+    }
+  }
+}
+/* ---------------------------------------------------------------------------------------------
+ * Control sample of the oic law for every running member of a two_arm_weld_RR stepper, over SIMD lanes
+ * (template derive/templates/stepper_law_batch.c; coopdyn.envs' vector environment). What the
+ * controlled-run loop (templates/control_loop.c) computes at a control sample, for each member at
+ * its own time t[m]: the wall's wrench at (q, qd), if measure the grasp forces under the torques
+ * still applied (two_arm_weld_RR_fmeas), the law (two_arm_weld_oic) and the path (two_arm_weld_path). cp (NCP) and
+ * pp (NPP) are shared; t_int is (n, NL) member-major. Outputs, member-major, written for running
+ * members only (status 0): law_tau (n, NT), t_des, t_err (n, NL), ee_des (n, 4),
+ * pose_des, vel_des (n, 3).
+ * ------------------------------------------------------------------------------------------- */
+CASADI_SYMBOL_EXPORT void two_arm_weld_RR_oic_sample_v(two_arm_weld_RR_stepper_t* c, long long measure, const casadi_real* cp,
+    const casadi_real* pp, const casadi_real* t_int, casadi_real* law_tau, casadi_real* t_des, casadi_real* t_err,
+    casadi_real* ee_des, casadi_real* pose_des, casadi_real* vel_des)
+{
+  enum { W = CD_LANES, NY = 6, NQ = 9, NT = 6, NP = 66, NWP = 8, NL = 3,
+         NF = 6, NEE = 4, NCP = 15, NPP = 7 };
+  long long m0;
+  for (m0 = 0; m0 < c->n_mem; m0 += W) {
+    cdv tv, y[NY], q[NQ], qd[NQ], tau[NT], P[NP], WP[NWP], WX[3], TI[NL], CP[NCP], PP[NPP];
+    cdv wall_f[2], wall_w[3], wall_p[2], wall_d[1], f_meas[NF];
+    cdv tau_cmd[NT], t_cmd[NL], td[NL], t_meas[NL], te[NL], F_cmd[NF], pd[3], ee[NEE], px[3], pv[3], pa[3];
+    int l, i, any = 0;
+    for (i = 0; i < NCP; ++i) CP[i] = cd_splat(cp[i]);
+    for (i = 0; i < NPP; ++i) PP[i] = cd_splat(pp[i]);
+    for (l = 0; l < W; ++l) {
+      long long m = m0 + l < c->n_mem ? m0 + l : c->n_mem - 1;
+      any |= m0 + l < c->n_mem && !c->status[m];
+      tv[l] = c->t[m];
+      for (i = 0; i < NY; ++i) y[i][l] = c->y[m * NY + i];
+      for (i = 0; i < NQ; ++i) { q[i][l] = c->q[m * NQ + i]; qd[i][l] = c->qd[m * NQ + i]; }
+      for (i = 0; i < NT; ++i) tau[i][l] = c->tau[m * NT + i];
+      for (i = 0; i < NP; ++i) P[i][l] = c->p[m * NP + i];
+      for (i = 0; i < NWP; ++i) WP[i][l] = c->wp[m * NWP + i];
+      for (i = 0; i < 3; ++i) WX[i][l] = c->w_ext[m * 3 + i];
+      for (i = 0; i < NL; ++i) TI[i][l] = t_int[m * NL + i];
+    }
+    if (!any) continue;
+    { const cdv* a[3] = {q + NQ - 3, qd + NQ - 3, WP}; cdv* o[4] = {wall_f, wall_w, wall_p, wall_d};
+      two_arm_weld_wall_v(a, o); }
+    if (measure) {
+      const cdv* a[5] = {y, tau, WX, P, WP}; cdv* o[1] = {f_meas};
+      two_arm_weld_RR_fmeas_v(a, o);
+    } else {
+      for (i = 0; i < NF; ++i) f_meas[i] = cd_splat(0.0);
+    }
+    { const cdv* a[9] = {&tv, q, qd, wall_w, f_meas, TI, P, CP, PP};
+      cdv* o[8] = {tau_cmd, t_cmd, td, t_meas, te, F_cmd, pd, ee};
+      two_arm_weld_oic_v(a, o); }
+    { const cdv* a[2] = {&tv, PP}; cdv* o[3] = {px, pv, pa}; two_arm_weld_path_v(a, o); }
+    for (l = 0; l < W && m0 + l < c->n_mem; ++l) {
+      long long m = m0 + l;
+      if (c->status[m]) continue;
+      for (i = 0; i < NT; ++i) law_tau[m * NT + i] = tau_cmd[i][l];
+      for (i = 0; i < NL; ++i) { t_des[m * NL + i] = td[i][l]; t_err[m * NL + i] = te[i][l]; }
+      for (i = 0; i < NEE; ++i) ee_des[m * NEE + i] = ee[i][l];
+      for (i = 0; i < 3; ++i) { pose_des[m * 3 + i] = px[i][l]; vel_des[m * 3 + i] = pv[i][l]; }
+    }
+  }
 }
 
 CASADI_SYMBOL_EXPORT int two_arm_weld_RR_batch_lanes(void) { return CD_LANES; }
