@@ -61,6 +61,8 @@ class Batch:
         ran = [r for r in self.signals if r is not None]
         if not ran:
             raise StateError("batch.signal: every member was refused before running")
+        from .result import ALIASES
+        name = ALIASES.get(name, name)
         if name not in ran[0].signals:
             raise StateError(f"batch.signal: no signal '{name}'; signals: {', '.join(ran[0].signals)}")
         shape = np.asarray(ran[0].signals[name]).shape

@@ -86,7 +86,7 @@ def _cmd_simulate(a):
     if len(res):
         print(f"  max constraint residual {res.constraint_residual.max():.2e} m, "
               f"energy {res.energy[0]:.6g} -> {res.energy[-1]:.6g} J, "
-              f"peak |grasp force| {np.abs(res.grasp_forces).max():.4g} N")
+              f"peak |grasp force| {np.abs(res.f_grasp).max():.4g} N")
     if a.figure and len(res) > 1:
         try:
             res.plot(a.figure)
@@ -206,6 +206,8 @@ def main(argv=None) -> int:
     p.set_defaults(fn=_cmd_generate)
 
     a = ap.parse_args(argv)
+    import matplotlib
+    matplotlib.use("Agg")  # the command line tool only writes figures to files
     try:
         return a.fn(a)
     except CoopdynError as e:

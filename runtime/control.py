@@ -16,7 +16,7 @@ import numpy as np
 
 from .errors import SimulationError, StateError
 from .metrics import stability
-from .result import save_arrays
+from .result import ALIASES, save_arrays, signals_dataframe
 from .simulate import STATUS
 
 CONTROLLERS = ("mic", "aoc", "oic")
@@ -31,9 +31,25 @@ _lp = ctypes.POINTER(ctypes.c_longlong)
 
 @dataclass
 class RunResult:
-    """Signals of a controlled run, time first (names, shapes and units: RUN_SIGNALS), plus
-    `saturation_time` (2n,) s per joint, success/message, attrs (scenario, gains, params,
-    kernel stamp) and `metrics` (coopdyn.metrics.metric_names, accumulated in the compiled loop)."""
+    """Signals of a controlled run (`coopdyn.run`, `coopdyn.run_scenario`) and its metadata.
+
+    Every signal is an attribute (``result.pose``) and an entry of ``result.signals``, time first;
+    names, shapes and units are in :data:`RUN_SIGNALS`. The names are those of
+    `SimulationResult` where both have the quantity: ``f_grasp`` (alias ``grasp_forces``) and
+    ``internal`` (alias ``internal_forces``).
+
+    Attributes
+    ----------
+    signals : dict of str to ndarray
+        ``t`` (T,) [s], ``pose`` (T, 3), ``f_grasp`` (T, n, 2) [N], ``internal`` (T, 2n-3) [N], ...
+        (:data:`RUN_SIGNALS`), plus the per-run ``saturation_time`` (2n,) [s] and ``y_final``.
+    success : bool
+        False when the run stopped early; `message` says when and why.
+    attrs : dict
+        Scenario, controller, gains, parameters, kernel stamp.
+    metrics : dict
+        Metrics accumulated in the compiled loop (:func:`coopdyn.metrics.metric_names`).
+    """
     signals: dict
     success: bool = True
     message: str = "completed"
@@ -44,10 +60,43 @@ class RunResult:
         sig = self.__dict__.get("signals", {})
         if name in sig:
             return sig[name]
+        if name in ALIASES and ALIASES[name] in sig:
+            return sig[ALIASES[name]]
         raise AttributeError(f"RunResult has no signal '{name}'; signals: {', '.join(sig)}")
 
     def __len__(self):
         return len(self.signals["t"])
+
+    def signal(self, name: str) -> np.ndarray:
+        """One recorded signal by name (a name of RUN_SIGNALS, or an alias such as grasp_forces)."""
+        key = ALIASES.get(name, name)
+        if key not in self.signals:
+            raise StateError(f"RunResult.signal: no signal '{name}'; signals: {', '.join(self.signals)} "
+                             f"(aliases: {', '.join(ALIASES)})")
+        return self.signals[key]
+
+    def to_dataframe(self):
+        """The recorded signals as a pandas DataFrame: index ``t`` [s], one column per component.
+
+        Returns
+        -------
+        pandas.DataFrame
+            Columns such as ``pose.x``, ``f_grasp[arm2].y``, ``internal[1-2]``, ``tau[theta_11]``,
+            ``penetration`` (units as in :data:`RUN_SIGNALS`). Per-run values (``saturation_time``,
+            ``y_final``) are not columns: they stay in ``signals``.
+
+        Examples
+        --------
+        >>> import coopdyn
+        >>> r = coopdyn.run_scenario("mic_flexible_contact", duration=0.02)
+        >>> df = r.to_dataframe()
+        >>> df.index.name, df["f_grasp[arm2].y"].shape
+        ('t', (21,))
+        """
+        n = self.signals["f_grasp"].shape[1] if "f_grasp" in self.signals else None
+        coords = self.attrs.get("coordinate_names", ())
+        sig = {k: v for k, v in self.signals.items() if k not in RUN_FINALS}
+        return signals_dataframe(sig, coords, self.attrs.get("links", ()), n)
 
     def save(self, path) -> Path:
         """Write .npz (default) or .mat with the signals' names; returns the path."""
@@ -185,8 +234,20 @@ def path_params(system, q0, path: dict) -> np.ndarray:
                      _num(path, "t0", "path", 0.0, nonneg=True), _num(path, "T", "path", 1.0, positive=True)])
 
 
+def _wall_enabled(wall) -> dict | None:
+    """The obstacle table without `enabled` (as scenario files accept it), or None if disabled."""
+    if not wall:
+        return None
+    wall = dict(wall)
+    en = wall.pop("enabled", True)
+    if not isinstance(en, (bool, np.bool_)):
+        raise StateError(f"obstacle.enabled: expected True or False, got {en!r}")
+    return wall if en else None
+
+
 def wall_params(wall) -> np.ndarray:
-    """(nx, ny, wx, wy, cx, cy, K, D); None or {} = no wall (K = 0)."""
+    """(nx, ny, wx, wy, cx, cy, K, D); None, {} or enabled = False: no wall (K = 0)."""
+    wall = _wall_enabled(wall)
     if not wall:
         return np.array([1.0, 0.0, -1e9, 0.0, 0.0, 0.0, 0.0, 0.0])  # far behind the object: never touched
     _unknown(wall, WALL_NAMES, "obstacle")
@@ -321,12 +382,14 @@ def plan_run(system, controller: str = "mic", *, duration: float = 40.0, dt: flo
             _cache[skey] = (system, fixed)  # the system is kept so its id is not reused
     else:
         fixed = _cache[skey][1]
-    attrs = {"system": system.name, "controller": controller, "grasps": mode, "dt": dt, "control_dt": control_dt,
+    attrs = {"system": system.name, "coordinate_names": list(system.coordinate_names),
+             "controller": controller, "grasps": mode, "dt": dt, "control_dt": control_dt,
              "duration": duration, "record_every": record_every, "gains": {**DEFAULT_GAINS, **dict(gains or {})},
              "internal": {k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in dict(internal or {}).items()},
              "ctrl_params": dict(zip(system.manifest["ctrl_param_names"], cp.tolist())),
              "path_params": dict(zip(system.manifest["path_param_names"], pp.tolist())),
-             "wall_params": dict(zip(system.manifest["wall_param_names"], wp.tolist())) if obstacle else None,
+             "wall_params": (dict(zip(system.manifest["wall_param_names"], wp.tolist()))
+                             if _wall_enabled(_table(obstacle, "obstacle", {})) else None),
              **{k: (dict(v) if isinstance(v, dict) else list(v) if isinstance(v, list) else v)
                 for k, v in fixed.items()}, **(attrs or {})}
     return RunPlan(system, controller, mode, dt, control_dt, duration, n_steps, n_sub, record_every, sing_tol,
@@ -350,8 +413,8 @@ def run(system, controller: str = "mic", *, duration: float = 40.0, dt: float = 
     default the object's radius of gyration).
     internal: mode "open" (Eq. 27) or "closed" with Kt (P) and Kti (I) on the tension error;
     t_des (2n-3,) N, optionally t_des_after from t_switch s. path: L, A [m], t0, T [s] of the S path
-    from the initial pose. obstacle: normal, point, contact_point (object frame), stiffness, damping;
-    None = no wall. control_dt: controller period (multiple of dt, default dt); record_every:
+    from the initial pose. obstacle: normal, point, contact_point (object frame), stiffness, damping,
+    enabled; None or enabled=False = no wall. control_dt: controller period (multiple of dt, default dt); record_every:
     record every k-th step (default: every control period). `metrics` are accumulated in the
     compiled loop at every control period and the last step, whatever record_every is.
     store=False keeps no samples at all: the result then has only `metrics`, and memory does not

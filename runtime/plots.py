@@ -7,8 +7,7 @@ import numpy as np
 
 
 def _plt():
-    import matplotlib
-    matplotlib.use("Agg")
+    # No backend is chosen here (a notebook keeps its inline one); the command line tool picks Agg.
     import matplotlib.pyplot as plt
     return plt
 

@@ -1,6 +1,6 @@
 """`python -m coopdyn.reproduce [OUTDIR]` (`make reproduce`): run every bundled scenario, write our
 versions of the paper's figures and docs/reproduction.md, where each headline claim of the paper
-(NOTES.md) is set against what coopdyn computes, with a verdict derived from the numbers."""
+(docs/errata.md) is set against what coopdyn computes, with a verdict derived from the numbers."""
 from __future__ import annotations
 
 import sys
@@ -38,6 +38,8 @@ def _v(ok):
 
 def main(argv=None) -> int:
     argv = sys.argv[1:] if argv is None else argv
+    import matplotlib
+    matplotlib.use("Agg")  # a command line tool: figures go to files
     out = Path(argv[0]) if argv else Path("docs")
     figdir = out / "figures"
     figdir.mkdir(parents=True, exist_ok=True)

@@ -1,5 +1,10 @@
 """`SimulationResult`: one object with named signals (time first), the parameters used and the
-kernel stamp; saved as .npz (NumPy) or .mat (MATLAB, through SciPy) under the same names."""
+kernel stamp; saved as .npz (NumPy) or .mat (MATLAB, through SciPy) under the same names.
+
+One vocabulary for both result types (`SimulationResult` and `coopdyn.RunResult`): the grasp
+forces are ``f_grasp`` and the virtual-link tensions ``internal``. The older names
+``grasp_forces`` and ``internal_forces`` (see :data:`ALIASES`) still read the same arrays.
+"""
 from __future__ import annotations
 
 import json
@@ -17,13 +22,79 @@ SIGNALS = {
     "qd": ("rad/s, m/s", "(T, 2n+3) coordinate rates"),
     "qdd": ("rad/s^2, m/s^2", "(T, 2n+3) accelerations under the torques applied over the step"),
     "tau": ("N m", "(T, 2n) joint torques applied from this sample to the next"),
-    "grasp_forces": ("N", "(T, n, 2) force of each end-effector on the object, world frame"),
-    "internal_forces": ("N", "(T, 2n-3) virtual-link tensions (positive: pulling the grasps apart)"),
+    "f_grasp": ("N", "(T, n, 2) force of each end-effector on the object, world frame"),
+    "internal": ("N", "(T, 2n-3) virtual-link tensions (positive: pulling the grasps apart)"),
     "constraint_residual": ("m", "(T,) max over rigid grasps of |end-effector - grasp point|"),
     "grasp_gap": ("m", "(T, n) |end-effector - grasp point| per arm (spring stretch if flexible)"),
     "energy": ("J", "(T,) kinetic + gravitational + grasp-spring energy"),
     "power": ("W", "(T,) power of torques, external wrench and grasp dampers (= dE/dt)"),
 }
+
+
+# Older names of signals, kept as aliases of the canonical ones (read-only; files written before
+# the rename, with these names, still load).
+ALIASES = {"grasp_forces": "f_grasp", "internal_forces": "internal"}
+
+_AXES = {"x": 0, "y": 1}
+_POSE = ("x", "y", "phi")
+
+
+def _component_names(name: str, shape: tuple, coords=(), links=(), n_arms=None) -> list[str]:
+    """Column names of one signal's components (its shape without the time axis)."""
+    if shape == ():
+        return [name]
+    if len(shape) == 1:
+        k = shape[0]
+        if name in ("q", "qd", "qdd") and len(coords) == k:
+            return [f"{name}[{c}]" for c in coords]
+        if name in ("tau", "tau_cmd", "saturated") and len(coords) >= k:
+            return [f"{name}[{c}]" for c in coords[:k]]
+        if name in ("pose", "pose_des", "vel_des", "acc_des") and k == 3:
+            return [f"{name}.{c}" for c in _POSE]
+        if name in ("f_contact", "contact_point") and k == 2:
+            return [f"{name}.{c}" for c in "xy"]
+        if name.startswith("internal") and len(links) == k:
+            return [f"{name}[{i}-{j}]" for i, j in links]
+        if name == "grasp_gap" and n_arms == k:
+            return [f"{name}[arm{i + 1}]" for i in range(k)]
+        return [f"{name}[{i}]" for i in range(k)]
+    if len(shape) == 2 and shape[1] == 2:
+        return [f"{name}[arm{i + 1}].{c}" for i in range(shape[0]) for c in "xy"]
+    import itertools
+    return [f"{name}[{']['.join(map(str, ix))}]" for ix in itertools.product(*map(range, shape))]
+
+
+def signals_dataframe(signals: dict, coordinate_names=(), links=(), n_arms=None):
+    """A pandas DataFrame of time-first signals: index ``t`` [s], one column per component.
+
+    Parameters
+    ----------
+    signals : dict of str to ndarray
+        ``t`` of shape (T,) and signals of shape (T, ...); arrays without that time axis are left out.
+    coordinate_names : sequence of str, optional
+        Names of the coordinates (``q`` columns become ``q[theta_11]``, ..., ``q[phi]``).
+    links : sequence of (int, int), optional
+        Virtual links, 1-based (``internal`` columns become ``internal[1-2]``, ...).
+    n_arms : int, optional
+        Number of arms.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns such as ``f_grasp[arm2].y``, ``pose.phi``, ``tau[theta_11]``.
+    """
+    import pandas as pd
+    t = np.asarray(signals["t"])
+    cols = {}
+    for name, v in signals.items():
+        v = np.asarray(v)
+        if name == "t" or v.ndim == 0 or v.shape[0] != t.shape[0] or v.dtype.kind not in "biuf":
+            continue
+        flat = v.reshape(len(t), -1)
+        for j, c in enumerate(_component_names(name, v.shape[1:], tuple(coordinate_names),
+                                               [tuple(l) for l in links], n_arms)):
+            cols[c] = flat[:, j]
+    return pd.DataFrame(cols, index=pd.Index(t, name="t"))
 
 
 def save_arrays(path, arrays: dict) -> Path:
@@ -43,19 +114,44 @@ def save_arrays(path, arrays: dict) -> Path:
 
 @dataclass
 class SimulationResult:
-    """Signals of one simulation (see SIGNALS for names, shapes and units) and its metadata.
+    """Signals of one simulation (joint-PD or torque callback) and its metadata.
 
-    success is False when the run stopped early; message says when and why. `attrs` holds the
-    system name, grasps, dt, parameters (by name), controller settings, coopdyn's kernel stamp
-    (inputs_hash) and the system description, enough to reproduce the run without coopdyn.
+    Attributes
+    ----------
+    t : ndarray, shape (T,)
+        Sample times [s].
+    q, qd, qdd : ndarray, shape (T, 2n+3)
+        Coordinates theta_11..theta_n2, x, y, phi [rad, m], their rates and accelerations.
+    tau : ndarray, shape (T, 2n)
+        Joint torques applied from this sample to the next [N m].
+    f_grasp : ndarray, shape (T, n, 2)
+        Force of each end-effector on the object, world frame [N]. Alias: ``grasp_forces``.
+    internal : ndarray, shape (T, 2n-3)
+        Virtual-link tensions, positive pulling the grasps apart [N]. Alias: ``internal_forces``.
+    constraint_residual : ndarray, shape (T,)
+        Max over rigid grasps of |end-effector - grasp point| [m].
+    grasp_gap : ndarray, shape (T, n)
+        |end-effector - grasp point| per arm [m].
+    energy, power : ndarray, shape (T,)
+        Kinetic + potential + grasp-spring energy [J] and its rate [W].
+    success : bool
+        False when the run stopped early; `message` says when and why.
+    attrs : dict
+        System name, grasps, dt, parameters (by name), controller settings, coopdyn's kernel stamp
+        (inputs_hash) and the system description, enough to reproduce the run without coopdyn.
+
+    See Also
+    --------
+    SIGNALS : names, units and shapes of the signals.
+    coopdyn.RunResult : the result of a controlled run, with the same names.
     """
     t: np.ndarray
     q: np.ndarray
     qd: np.ndarray
     qdd: np.ndarray
     tau: np.ndarray
-    grasp_forces: np.ndarray
-    internal_forces: np.ndarray
+    f_grasp: np.ndarray
+    internal: np.ndarray
     constraint_residual: np.ndarray
     grasp_gap: np.ndarray
     energy: np.ndarray
@@ -68,13 +164,38 @@ class SimulationResult:
         return len(self.t)
 
     @property
+    def grasp_forces(self) -> np.ndarray:
+        """Alias of :attr:`f_grasp` (the older name), shape (T, n, 2) [N]."""
+        return self.f_grasp
+
+    @property
+    def internal_forces(self) -> np.ndarray:
+        """Alias of :attr:`internal` (the older name), shape (T, 2n-3) [N]."""
+        return self.internal
+
+    @property
     def coordinate_names(self):
+        """Names of the coordinates, e.g. ("theta_11", ..., "x", "y", "phi")."""
         return tuple(self.attrs.get("coordinate_names", ()))
 
     def signal(self, name: str) -> np.ndarray:
+        """One signal by name (a canonical name of SIGNALS or an alias of ALIASES)."""
+        name = ALIASES.get(name, name)
         if name not in SIGNALS:
-            raise CoopdynError(f"no signal '{name}'; signals: {', '.join(SIGNALS)}")
+            raise CoopdynError(f"no signal '{name}'; signals: {', '.join(SIGNALS)} (aliases: {', '.join(ALIASES)})")
         return getattr(self, name)
+
+    def to_dataframe(self):
+        """The signals as a pandas DataFrame: index ``t`` [s], one column per component.
+
+        Returns
+        -------
+        pandas.DataFrame
+            Columns ``q[theta_11]`` ... ``q[phi]``, ``f_grasp[arm1].x``, ``internal[1-2]``,
+            ``grasp_gap[arm1]``, ``energy``, ... (units as in :data:`SIGNALS`).
+        """
+        return signals_dataframe({k: getattr(self, k) for k in SIGNALS}, self.coordinate_names,
+                                 self.attrs.get("links", ()), self.f_grasp.shape[1])
 
     def to_dict(self) -> dict:
         d = {k: getattr(self, k) for k in SIGNALS}
@@ -97,23 +218,20 @@ class SimulationResult:
             scalar = lambda k: np.asarray(raw[k]).reshape(-1)[0]  # noqa: E731
             sig = {}
             for k in SIGNALS:
-                a = get(k)
+                a = get(_stored_name(raw, k))
                 sig[k] = a.reshape(-1) if k in ("t", "constraint_residual", "energy", "power") else a
             return cls(**sig, success=bool(scalar("success")), message=str(scalar("message")),
                        attrs=json.loads(str(scalar("attrs_json"))))
         with np.load(path) as z:
-            sig = {k: z[k] for k in SIGNALS}
+            sig = {k: z[_stored_name(z.files, k)] for k in SIGNALS}
             return cls(**sig, success=bool(z["success"]), message=str(z["message"]),
                        attrs=json.loads(str(z["attrs_json"])))
 
     def plot(self, path=None):
         """A 2x3 overview figure (object pose, joint angles, torques, grasp forces, internal
         forces, energy and constraint residual). Saves to `path` if given; returns the figure."""
-        import matplotlib
-        if path is not None:
-            matplotlib.use("Agg", force=False)
         import matplotlib.pyplot as plt
-        n = self.grasp_forces.shape[1]
+        n = self.f_grasp.shape[1]
         fig, ax = plt.subplots(2, 3, figsize=(15, 8), constrained_layout=True)
         t = self.t
         names = self.coordinate_names or [f"q{i}" for i in range(self.q.shape[1])]
@@ -132,14 +250,14 @@ class SimulationResult:
         a.set_title("joint torques [N m]"); a.legend(fontsize=7, ncol=2)
         a = ax[1, 0]
         for i in range(n):
-            a.plot(t, self.grasp_forces[:, i, 0], label=f"f{i + 1}x")
-            a.plot(t, self.grasp_forces[:, i, 1], "--", label=f"f{i + 1}y")
+            a.plot(t, self.f_grasp[:, i, 0], label=f"f{i + 1}x")
+            a.plot(t, self.f_grasp[:, i, 1], "--", label=f"f{i + 1}y")
         a.set_title("grasp forces on the object [N]"); a.legend(fontsize=7, ncol=2)
         a = ax[1, 1]
         links = self.attrs.get("links", [])
-        for j in range(self.internal_forces.shape[1]):
+        for j in range(self.internal.shape[1]):
             lab = f"t{links[j][0]}{links[j][1]}" if j < len(links) else f"t{j}"
-            a.plot(t, self.internal_forces[:, j], label=lab)
+            a.plot(t, self.internal[:, j], label=lab)
         a.set_title("internal forces (tension > 0) [N]"); a.legend(fontsize=7)
         a = ax[1, 2]
         a.plot(t, self.energy - self.energy[0], label="E - E(0) [J]")
@@ -157,3 +275,11 @@ class SimulationResult:
             fig.savefig(path, dpi=110)
             plt.close(fig)
         return fig
+
+
+def _stored_name(names, k: str) -> str:
+    """The name signal k has in a file: k, or its older alias in files written before the rename."""
+    if k in names:
+        return k
+    old = [a for a, c in ALIASES.items() if c == k and a in names]
+    return old[0] if old else k

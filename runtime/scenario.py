@@ -25,6 +25,13 @@ def bundled_scenarios() -> dict[str, Path]:
     return {Path(str(p)).stem: Path(str(p)) for p in d.iterdir() if str(p).endswith(".toml")}
 
 
+def _resolve_quiet(name_or_path):
+    try:
+        return _resolve(name_or_path)
+    except SpecError:
+        return None
+
+
 def _resolve(name_or_path) -> Path:
     p = Path(name_or_path)
     if p.suffix == ".toml" or p.exists():
@@ -68,7 +75,12 @@ def load_scenario(name_or_path, _seen=()) -> dict:
         ref = str(data["base"])
         if ref.endswith(".toml") and not Path(ref).is_absolute():
             ref = str(path.parent / ref)
-        base = load_scenario(ref, _seen + (str(path),))
+        try:
+            base = load_scenario(ref, _seen + (str(path),))
+        except SpecError as e:
+            if e.source != str(_resolve_quiet(ref)):  # the base itself names nothing: say who referred to it
+                raise SpecError(path, [f"field 'base': {data['base']!r}: {p}" for p in e.problems], "scenario file") from None
+            raise
         base.pop("_source", None)
         merged = _merge(base, {k: v for k, v in data.items() if k != "base"})
     else:
@@ -123,8 +135,10 @@ def _validate(sc: dict, path):
             f = resolve_system_file(sc["system"])
             if not Path(f).is_file():
                 problems.append(f"field 'system': the system file {f} does not exist")
+        except SpecError as e:
+            problems += [f"field 'system': {sc['system']!r}: {p}" for p in e.problems]
         except CoopdynError as e:
-            problems.append(f"field 'system': {e}")
+            problems.append(f"field 'system': {sc['system']!r}: {e}")
     if problems:
         raise SpecError(path, problems, "scenario file")
 

@@ -114,7 +114,7 @@ def simulate(system, duration: float = 10.0, dt: float = 1e-3, *, torques=None, 
 def _buffers(n, nq, nl, nrec):
     return {"t": np.zeros(nrec), "q": np.zeros((nrec, nq)), "qd": np.zeros((nrec, nq)),
             "qdd": np.zeros((nrec, nq)), "tau": np.zeros((nrec, 2 * n)),
-            "grasp_forces": np.zeros((nrec, n, 2)), "internal_forces": np.zeros((nrec, nl)),
+            "f_grasp": np.zeros((nrec, n, 2)), "internal": np.zeros((nrec, nl)),
             "constraint_residual": np.zeros(nrec), "energy": np.zeros(nrec), "power": np.zeros(nrec),
             "grasp_gap": np.zeros((nrec, n))}
 
@@ -135,8 +135,8 @@ def _run_compiled(system, mode, y0, q0, w, tb, kp, kd, qh, dt, n_steps, every, s
     qref = np.ascontiguousarray(q0[:2 * n])
     f(P(y0), P(qref), P(system.params), P(w), P(tb), P(kp), P(kd), P(qh), P(system.torque_limits),
       ctypes.c_double(dt), ctypes.c_longlong(n_steps), ctypes.c_longlong(every), ctypes.c_double(sing_tol),
-      P(b["t"]), P(b["q"]), P(b["qd"]), P(b["qdd"]), P(b["tau"]), P(b["grasp_forces"]),
-      P(b["internal_forces"]), P(b["constraint_residual"]), P(b["energy"]), P(b["power"]),
+      P(b["t"]), P(b["q"]), P(b["qd"]), P(b["qdd"]), P(b["tau"]), P(b["f_grasp"]),
+      P(b["internal"]), P(b["constraint_residual"]), P(b["energy"]), P(b["power"]),
       P(b["grasp_gap"]), P(y_final), info.ctypes.data_as(ctypes.POINTER(ctypes.c_longlong)))
     return _trim(b, int(info[0])), [int(v) for v in info], y_final
 
@@ -176,7 +176,7 @@ def _run_python(system, mode, y0, q0, w, torques, dt, n_steps, every, sing_tol, 
             tau = np.clip(tau, -lim, lim)
         if k % every == 0 or k == n_steps:
             o = ks["outputs"](y, qref, tau, w, p)
-            for name, val in zip(("q", "qd", "qdd", "grasp_forces", "internal_forces", "constraint_residual",
+            for name, val in zip(("q", "qd", "qdd", "f_grasp", "internal", "constraint_residual",
                                   "energy", "power", "grasp_gap"), o):
                 b[name][r] = val.reshape(b[name].shape[1:])
             b["t"][r] = t

@@ -1,21 +1,39 @@
-"""The inputs hash that stamps generated code: spec structure, derive/ sources, tool versions.
+"""The inputs hash that stamps generated code: what shapes the generated C, and nothing else.
 
 Shared by `coopdyn_derive` (which writes it) and the runtime (which, in a checkout, recomputes it
 to refuse stale kernels). Reads package versions from metadata, so it imports neither SymPy nor
 CasADi.
+
+The hash covers
+- the system's structure (number of arms, virtual links) and the grasp modes generated;
+- the generator's Python sources (``derive/*.py`` except the command line ``__main__.py``) as
+  tokens, without comments, blank lines and docstrings, so editing those marks nothing stale;
+- the C templates (``derive/templates/*.c``, ``*.h``) byte for byte (their text is copied into
+  the generated files);
+- the run-time parameter layout from ``coopdyn.spec`` (:data:`SPEC_LAYOUT`: ``ARM_PARAMS``,
+  ``GLOBAL_PARAMS``, ``GRASP_TYPES`` and the parameter names of this system), not the whole file;
+- the versions of SymPy and CasADi, and :data:`MANIFEST_VERSION` / :data:`HASH_SCHEME`.
 """
 from __future__ import annotations
 
 import hashlib
+import io
 import json
+import tokenize
 from importlib import metadata
 from pathlib import Path
 
 MANIFEST_VERSION = 1
+HASH_SCHEME = 2  # bump when what the hash covers changes
 TOOLS = ("casadi", "sympy")
+# Names in coopdyn.spec that fix the layout of the kernels' parameter vectors.
+SPEC_LAYOUT = ("ARM_PARAMS", "GLOBAL_PARAMS", "GRASP_TYPES")
+# derive/ files that do not shape the generated code.
+DERIVE_EXCLUDED = ("__main__.py",)
 
 
 def tool_versions() -> dict:
+    """Installed versions of the generator's tools (None where not installed)."""
     out = {}
     for t in TOOLS:
         try:
@@ -25,22 +43,90 @@ def tool_versions() -> dict:
     return out
 
 
+def python_tokens(source: str) -> str:
+    """The token stream of Python source without comments, blank lines and docstrings (a string
+    that forms a statement on its own), one token per line: what the code does, not its notes."""
+    out = []
+    prev = tokenize.NEWLINE
+    dropped = False
+    toks = _merge_fstrings(list(tokenize.generate_tokens(io.StringIO(source).readline)), source)
+    for i, tok in enumerate(toks):
+        if tok.type in (tokenize.COMMENT, tokenize.NL, tokenize.ENCODING):
+            continue
+        if dropped and tok.type == tokenize.NEWLINE:
+            dropped = False
+            continue  # the end of a dropped docstring's line
+        dropped = False
+        if tok.type == tokenize.STRING and prev in (tokenize.NEWLINE, tokenize.INDENT, tokenize.DEDENT):
+            nxt = next((t for t in toks[i + 1:] if t.type not in (tokenize.COMMENT, tokenize.NL)), None)
+            if nxt is None or nxt.type in (tokenize.NEWLINE, tokenize.ENDMARKER):
+                dropped = True
+                continue  # a docstring (or another bare string statement)
+        out.append("NEWLINE" if tok.type == tokenize.NEWLINE else f"{tokenize.tok_name[tok.type]} {tok.string}")
+        prev = tok.type
+    return "\n".join(out)
+
+
+def _merge_fstrings(toks, source):
+    """Python >= 3.12 splits an f-string into FSTRING_START ... FSTRING_END tokens; fold each back
+    into one STRING token of its source text, as Python 3.11 has it, so the hash is the same."""
+    start_t = getattr(tokenize, "FSTRING_START", None)
+    if start_t is None:
+        return toks
+    end_t = tokenize.FSTRING_END
+    lines = source.splitlines(keepends=True)
+    offsets = [0]
+    for ln in lines:
+        offsets.append(offsets[-1] + len(ln))
+    pos = lambda rc: offsets[rc[0] - 1] + rc[1]  # noqa: E731
+    out, i = [], 0
+    while i < len(toks):
+        tok = toks[i]
+        if tok.type != start_t:
+            out.append(tok)
+            i += 1
+            continue
+        depth, j = 0, i
+        while True:
+            depth += toks[j].type == start_t
+            depth -= toks[j].type == end_t
+            if depth == 0:
+                break
+            j += 1
+        text = source[pos(tok.start):pos(toks[j].end)]
+        out.append(tokenize.TokenInfo(tokenize.STRING, text, tok.start, toks[j].end, tok.line))
+        i = j + 1
+    return out
+
+
 def derive_sources_digest(derive_dir: Path) -> list[tuple[str, str]]:
-    files = sorted(p for p in Path(derive_dir).rglob("*") if p.is_file() and p.suffix in (".py", ".c", ".h")
-                   and "__pycache__" not in p.parts)
-    return [(p.relative_to(derive_dir).as_posix(), hashlib.sha256(p.read_bytes()).hexdigest()) for p in files]
+    """(relative path, sha256) of every generator source that shapes the generated code."""
+    derive_dir = Path(derive_dir)
+    files = sorted(p for p in derive_dir.rglob("*") if p.is_file() and p.suffix in (".py", ".c", ".h")
+                   and "__pycache__" not in p.parts and p.relative_to(derive_dir).as_posix() not in DERIVE_EXCLUDED)
+    out = []
+    for p in files:
+        data = p.read_bytes()
+        if p.suffix == ".py":
+            data = python_tokens(data.decode("utf-8")).encode()
+        out.append((p.relative_to(derive_dir).as_posix(), hashlib.sha256(data).hexdigest()))
+    return out
 
 
-# Runtime modules the generator imports (parameter layout, structure, this hash).
-RUNTIME_INPUTS = ("spec.py", "stamp.py")
+def spec_layout(n_arms: int) -> dict:
+    """The run-time parameter layout the kernels are generated for (from coopdyn.spec)."""
+    from . import spec
+    out = {name: list(getattr(spec, name)) for name in SPEC_LAYOUT if hasattr(spec, name)}
+    out["param_names"] = list(spec.param_names(n_arms))
+    return out
 
 
 def inputs_hash(name: str, structure: dict, modes: list[str], derive_dir: Path, versions: dict) -> str:
-    here = Path(__file__).resolve().parent
-    runtime = [(f, hashlib.sha256((here / f).read_bytes()).hexdigest()) for f in RUNTIME_INPUTS]
+    """16 hex digits over everything that shapes the generated code of one system (module docstring)."""
     h = hashlib.sha256(json.dumps({
-        "manifest_version": MANIFEST_VERSION, "name": name, "structure": structure, "modes": sorted(modes),
-        "derive": derive_sources_digest(derive_dir), "runtime": runtime, "tools": versions,
+        "manifest_version": MANIFEST_VERSION, "hash_scheme": HASH_SCHEME, "name": name, "structure": structure,
+        "modes": sorted(modes), "derive": derive_sources_digest(derive_dir),
+        "spec_layout": spec_layout(int(structure["n_arms"])), "tools": versions,
     }, sort_keys=True).encode())
     return h.hexdigest()[:16]
 

@@ -1,6 +1,6 @@
 """`System`: an immutable cooperative-manipulation model bound to its compiled kernels.
 
-Coordinates (NOTES.md): q = (theta_11, theta_12, ..., theta_n1, theta_n2, x, y, phi), shape (2n+3,);
+Coordinates (docs/errata.md): q = (theta_11, theta_12, ..., theta_n1, theta_n2, x, y, phi), shape (2n+3,);
 theta_i1 absolute, theta_i2 relative, radians; (x, y, phi) the object's centre-of-mass pose.
 Torques tau, shape (2n,), in joint order. The wrench (fx, fy, mz) acts on the object at its centre
 of mass, world frame. Grasp forces f, shape (n, 2): the force end-effector i exerts on the object,

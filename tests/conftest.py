@@ -2,6 +2,10 @@
 Helpers (reference-model parameters, random states) are in support.py."""
 from __future__ import annotations
 
+import os
+
+os.environ.setdefault("MPLBACKEND", "Agg")  # headless test runs; coopdyn itself chooses no backend
+
 import pytest
 
 import coopdyn

@@ -3,12 +3,12 @@ docs/controllers.md: MIC (with open-loop / P / PI internal-force tuning), AOC an
 RK4 closed-loop simulator on reference_model.kkt_forward_dynamics with a zero-order-hold
 controller.
 
-Written from docs/controllers.md and shared/paper/NOTES.md only; nothing is imported from the
+Written from docs/controllers.md and docs/errata.md only; nothing is imported from the
 project.  The controllers use their own closed-form 2-link arm model (arm_terms); the plant is the
 independent numeric model of reference_model.py, so a test of "exact model" behaviour is a real
 cross-check of two implementations.
 
-Conventions (NOTES.md): q = (th_11, th_12, ..., th_n1, th_n2, x, y, phi); th_i1 absolute, th_i2
+Conventions (docs/errata.md): q = (th_11, th_12, ..., th_n1, th_n2, x, y, phi); th_i1 absolute, th_i2
 relative; grasp force f_i = force of end-effector i ON the object (world frame, at the grasp
 point); arm:  H_i qdd_i + C_i = tau_i - J_i^T f_i;  object:  M_o zdd + b_o = w + sum_i G_i f_i.
 Errors are  e = x_des - x  (desired minus actual), as in the paper's Eq. 21-22.

@@ -103,7 +103,7 @@ def test_tension_sign_convention(three_arm):
 
 
 def test_bundled_three_arm_numbers_are_the_papers(three_arm):
-    """The system file against NOTES.md, through the independent model's own parameter set."""
+    """The system file against docs/errata.md, through the independent model's own parameter set."""
     mine, paper = ref_params(three_arm), ref.three_arm_params()
     for key in ("bases", "l", "m", "I", "com", "grasp_points", "k", "d", "gravity"):
         assert np.array_equal(mine[key], paper[key]), key

@@ -90,22 +90,44 @@ def test_every_generated_kernel_matches_its_symbolic_expression(system_name, req
     assert finite > 0.95 * total  # the random inputs exercise real values, not NaN = NaN
 
 
-def test_generation_is_deterministic_and_committed_copy_is_fresh(tmp_path):
-    """Two generations in fresh processes with different hash seeds give byte-identical trees,
-    equal to the committed generated/."""
-    outs = []
-    for seed in ("1", "12345"):
-        d = tmp_path / f"gen{seed}"
-        env = dict(os.environ, PYTHONHASHSEED=seed)
-        subprocess.run([sys.executable, "-m", "coopdyn_derive", "--out", str(d)], check=True, env=env,
-                       capture_output=True, cwd=ROOT)
-        outs.append(d)
-    files = sorted(p.relative_to(outs[0]) for p in outs[0].rglob("*") if p.is_file())
-    assert len(files) > 10
-    for f in files:
-        a = (outs[0] / f).read_bytes()
-        assert a == (outs[1] / f).read_bytes(), f
-        assert a == (ROOT / "generated" / f).read_bytes(), f"generated/{f} is stale: run make generate"
+def test_generation_is_deterministic_and_committed_copy_is_fresh():
+    """One generation in a fresh process with another hash seed than `make generate`'s
+    (PYTHONHASHSEED=0) gives a tree byte-identical to the committed generated/, orphans included
+    (`python -m coopdyn_derive --check`). This is the suite's only generation."""
+    env = dict(os.environ, PYTHONHASHSEED="12345")
+    r = subprocess.run([sys.executable, "-m", "coopdyn_derive", "--check"], env=env,
+                       capture_output=True, text=True, cwd=ROOT)
+    assert r.returncode == 0, r.stderr
+    assert "is fresh" in r.stdout
+
+
+def test_inputs_hash_covers_what_shapes_the_code_only(tmp_path, monkeypatch):
+    """Comments, docstrings and the command line module of derive/ and non-layout parts of
+    runtime/spec.py do not mark generated/ stale; code, templates and the layout do."""
+    from coopdyn import spec as spec_mod
+    from coopdyn import stamp
+    d = tmp_path / "derive"
+    shutil.copytree(ROOT / "derive", d, ignore=shutil.ignore_patterns("__pycache__"))
+    structure = {"n_arms": 3, "links": [[0, 1], [0, 2], [1, 2]]}
+    versions = {"casadi": "x", "sympy": "y"}
+    h = lambda: stamp.inputs_hash("s", structure, ["RRR"], d, versions)  # noqa: E731
+    h0 = h()
+    emit = d / "emit.py"
+    src = emit.read_text()
+    emit.write_text(src.replace('"""Emit the C kernels', '"""Edited prose. Emit the C kernels', 1)
+                    + "\n# a new comment\n\n")
+    (d / "__main__.py").write_text((d / "__main__.py").read_text().replace("is stale", "is out of date"))
+    assert h() == h0
+    emit.write_text(src + "\nEXTRA = 1\n")
+    assert h() != h0
+    emit.write_text(src)
+    tpl = next((d / "templates").glob("*.c"))
+    tpl.write_text(tpl.read_text() + "\n/* changed */\n")
+    assert h() != h0
+    tpl.write_text((ROOT / "derive" / "templates" / tpl.name).read_text())
+    assert h() == h0
+    monkeypatch.setattr(spec_mod, "GLOBAL_PARAMS", spec_mod.GLOBAL_PARAMS + ("extra",))
+    assert h() != h0
 
 
 def test_every_generated_file_carries_the_stamp(three_arm):
@@ -148,7 +170,7 @@ def test_compile_cache_is_keyed_by_source_content(tmp_path, monkeypatch, three_a
 
 
 def test_inputs_hash_follows_every_generator_source(tmp_path):
-    """One changed byte in derive/ or in the runtime's spec layout changes the stamp."""
+    """A changed token in derive/'s code or a tool version changes the stamp."""
     from coopdyn import stamp
     copy = tmp_path / "derive"
     shutil.copytree(ROOT / "derive", copy, ignore=shutil.ignore_patterns("__pycache__"))
@@ -160,4 +182,3 @@ def test_inputs_hash_follows_every_generator_source(tmp_path):
     f.write_bytes(f.read_bytes().replace(b"ldl_solve", b"ldl_solvf", 1))
     assert stamp.inputs_hash(*args, copy, v) != h0
     assert stamp.inputs_hash(*args, ROOT / "derive", dict(v, casadi="0.0")) != h0
-    assert set(stamp.RUNTIME_INPUTS) == {"spec.py", "stamp.py"}

@@ -112,7 +112,7 @@ def test_consistent_state_satisfies_constraints_and_reproduces_table():
     assert np.abs(rm.phi(P, q, rigid)).max() < 1e-12
     assert np.abs(rm.constraint_jacobian(P, q, rigid) @ qd).max() < 1e-12
     assert np.allclose(qd[6:], [0.3, -0.2, 0.5])
-    # NOTES.md: the corrected table puts the arms within ~0.6 mm of one object pose
+    # docs/errata.md: the corrected table puts the arms within ~0.6 mm of one object pose
     q_tab = rm.paper_initial_configuration(P)
     assert np.abs(rm.phi(P, q_tab, rigid)).max() < 1e-3
     ang = np.rad2deg(q[:6]).reshape(3, 2)
@@ -159,6 +159,7 @@ def test_object_newton_euler_from_grasp_forces(grasps):
         assert np.allclose(f[1], fl) and np.linalg.norm(fl) > 1.0
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("grasps,gravity,perp", [
     (('rigid', 'rigid', 'rigid'), (0.0, 0.0), 0.0),
     (('rigid', 'flexible', 'flexible'), (0.0, -9.81), 0.05),

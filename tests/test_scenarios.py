@@ -107,3 +107,24 @@ def test_diverging_run_stops_and_keeps_its_partial_result(three_arm):
     part = ei.value.result
     assert not part.success and 0 < len(part) < 5001
     assert np.all(np.isfinite(part.q))
+
+
+def test_a_reference_that_names_nothing_reports_the_file_and_the_field(tmp_path):
+    p = tmp_path / "s.toml"
+    p.write_text('name = "x"\nbase = "no_such_base"\n')
+    with pytest.raises(coopdyn.SpecError, match=r"s\.toml.*\n.*field 'base': 'no_such_base': no such scenario"):
+        coopdyn.load_scenario(p)
+    p.write_text('name = "x"\nbase = "mic_flexible"\nsystem = "no_such_system"\n')
+    with pytest.raises(coopdyn.SpecError, match=r"s\.toml.*\n.*field 'system': 'no_such_system': no such system"):
+        coopdyn.load_scenario(p)
+
+
+def test_run_accepts_a_disabled_obstacle_as_scenario_files_do(three_arm):
+    kw = dict(duration=0.05, path={"L": 0.0, "A": 0.0}, record_every=10)
+    off = coopdyn.run(three_arm, "mic", obstacle={"enabled": False, "point": [0.0, 0.0], "contact_point": [0.0, 0.0],
+                                                  "stiffness": 1e5, "damping": 5e3}, **kw)
+    none = coopdyn.run(three_arm, "mic", obstacle=None, **kw)
+    assert off.attrs["wall_params"] is None
+    assert np.array_equal(off.q, none.q)
+    with pytest.raises(coopdyn.StateError, match="obstacle.enabled: expected True or False"):
+        coopdyn.run(three_arm, "mic", obstacle={"enabled": "no"}, **kw)

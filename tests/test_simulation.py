@@ -102,7 +102,7 @@ def test_second_system_passes_the_same_checks(two_arm):
         assert np.abs(r.energy - r.energy[0]).max() / r.energy[0] < 1e-6
         if "R" in mode:
             assert r.constraint_residual.max() < 1e-9
-        assert r.internal_forces.shape == (len(r), 1)
+        assert r.internal.shape == (len(r), 1)
 
 
 def test_python_callback_equals_compiled_loop(three_arm):
@@ -119,7 +119,7 @@ def test_python_callback_equals_compiled_loop(three_arm):
     b = coopdyn.simulate(three_arm, 0.5, 1e-3, grasps="RFR", initial=(q, qd), torques=pd)
     assert len(a) == len(b)
     assert np.abs(a.q - b.q).max() < 1e-12
-    assert np.abs(a.grasp_forces - b.grasp_forces).max() < 1e-9
+    assert np.abs(a.f_grasp - b.f_grasp).max() < 1e-9
 
 
 def test_joint_pd_holds_a_disturbed_system(three_arm):
@@ -128,7 +128,7 @@ def test_joint_pd_holds_a_disturbed_system(three_arm):
     r = coopdyn.simulate(three_arm, 5.0, 1e-3, wrench=(10.0, -5.0, 1.0), kp=400.0, kd=60.0)
     assert np.abs(r.qd[-1]).max() < 1e-4
     G = three_arm.grasp_map(r.q[-1, -1])[0]
-    assert np.allclose(G @ r.grasp_forces[-1].ravel() + [10.0, -5.0, 1.0], 0, atol=1e-3)
+    assert np.allclose(G @ r.f_grasp[-1].ravel() + [10.0, -5.0, 1.0], 0, atol=1e-3)
 
 
 def test_singularity_stops_with_time_arm_and_partial_result(three_arm, tmp_path):

@@ -32,7 +32,7 @@ def test_bundled_files_are_valid_and_assemble_as_notes_say():
     assert s.n_arms == 3 and s.grasps == ("rigid",) * 3
     from coopdyn.geometry import assemble
     pose, q = assemble(s)
-    assert np.allclose(pose[:2], [0.2586, 0.9487], atol=1e-3)  # NOTES.md erratum 1
+    assert np.allclose(pose[:2], [0.2586, 0.9487], atol=1e-3)  # docs/errata.md erratum 1
     assert np.allclose(np.degrees(q), [155, -125, 69.1, 108.6, 254.8, -31.4], atol=0.05)
 
 

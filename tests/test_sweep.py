@@ -91,7 +91,9 @@ def test_bundled_sweeps_load():
     names = bundled_sweeps()
     assert {"gain_study_rigid", "gain_study_flexible", "gain_study_one_flexible", "rcc_stiffness"} <= set(names)
     for n in names:
-        assert load_sweep(n)["n_members"] > 0
+        d = load_sweep(n)
+        assert d["n_members"] > 0
+        assert d["name"] == n, f"bundled sweep file {n}.toml calls itself {d['name']!r}"
 
 
 def test_pareto_front_on_a_known_table():

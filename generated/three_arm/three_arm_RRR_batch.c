@@ -1,5 +1,5 @@
 /* coopdyn generated file: DO NOT EDIT. SIMD batch loops of system 'three_arm', grasps RRR.
- * inputs hash e69a5c2183cc7c41; `make generate` rebuilds it from derive/ and the system file. */
+ * inputs hash 621ab8d061500ba9; `make generate` rebuilds it from derive/ and the system file. */
 /* Lane (SIMD) versions of the kernels, printed by derive/simd.py from the same CasADi functions as
  * the scalar file; compiled with the host's vector instructions (coopdyn.build.SIMD_FLAGS). */
 #define CD_VECTOR
