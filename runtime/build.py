@@ -4,6 +4,14 @@ and load them.
 The cache file name carries a hash of the C source, the compiler and the flags
 (`lib<stem>_<hash>.so`), so an old library is never served for new code: changed code gets a new
 file name. Set COOPDYN_CACHE_DIR to move the cache, CC to choose the compiler.
+
+Every cache entry (object file or library) has a record beside it, ``<entry>.sha256``, holding
+its size and SHA-256. The record is written (atomically) just before the entry is renamed into
+place, so whoever sees an entry also sees its record. An entry is used only when it matches its
+record; a truncated or overwritten entry is rebuilt with one `CacheWarning` saying so, an entry
+without a record (from an older coopdyn) is rebuilt silently. A rebuild replaces the entry
+atomically, never deletes it first, so a process still using it keeps a whole file. Temporary files that interrupted compiles left behind (``*.tmp.o``, ``*.tmp.so``) are removed
+once they are older than any compile can run.
 """
 from __future__ import annotations
 
@@ -17,6 +25,8 @@ import subprocess
 import sys
 import tempfile
 import threading
+import time
+import warnings
 from importlib import resources
 from pathlib import Path
 
@@ -28,7 +38,13 @@ CFLAGS = ("-O2", "-fPIC", "-std=c99", "-D_DEFAULT_SOURCE", "-fno-fast-math", "-f
 # The batch (SIMD) files use the host's vector instructions; errno is not needed for sqrt there.
 # COOPDYN_SIMD_FLAGS replaces "-march=native" (e.g. "-mavx2" for a cache shared by several CPUs).
 SIMD_FLAGS = CFLAGS + ("-fno-math-errno",) + tuple(os.environ.get("COOPDYN_SIMD_FLAGS", "-march=native").split())
+TMP_MAX_AGE = 1800  # s: older temporary files are leftovers (a compile or link times out after 600 s)
 _lock = threading.Lock()
+_swept: set[str] = set()
+
+
+class CacheWarning(UserWarning):
+    """A compile-cache entry did not match its record and was rebuilt."""
 _loaded: dict[str, ctypes.CDLL] = {}
 _cc_ident: dict[str, str] = {}
 
@@ -170,18 +186,90 @@ def _run(cmd, what):
         raise KernelError(f"{what} failed (exit {r.returncode}):\n  {' '.join(cmd)}\n{r.stderr[-4000:]}")
 
 
+def _digest(path: Path) -> tuple[int, str]:
+    data = Path(path).read_bytes()
+    return len(data), hashlib.sha256(data).hexdigest()
+
+
+def _record_path(entry: Path) -> Path:
+    return entry.with_name(entry.name + ".sha256")
+
+
+def _verified(entry: Path) -> bool:
+    """True if the cache entry exists and matches its size and hash record.
+
+    A damaged entry (it does not match its record) gets one CacheWarning; an entry without a
+    record (written by an older coopdyn, or by a compile interrupted between record and entry)
+    is rebuilt silently. Nothing is deleted here: the rebuild atomically replaces the entry, so
+    another process that is using it keeps a whole file."""
+    if not entry.is_file():
+        return False
+    try:
+        size_s, sha = _record_path(entry).read_text().split()
+        want = (int(size_s), sha)
+    except (OSError, ValueError):
+        return False
+    try:
+        have = _digest(entry)
+    except OSError:
+        have = None
+    if have == want:
+        return True
+    why = "cannot be read" if have is None else (
+        f"is {have[0]} bytes, its record says {want[0]}" if have[0] != want[0] else "does not match its recorded hash")
+    warnings.warn(f"coopdyn compile cache: {entry} {why} (damaged); rebuilding it", CacheWarning, stacklevel=3)
+    return False
+
+
+def _install(tmp: str, entry: Path):
+    """Record tmp's size and hash beside entry, then rename tmp to entry (both atomic)."""
+    size, sha = _digest(Path(tmp))
+    fd, rtmp = tempfile.mkstemp(prefix=entry.name + ".", suffix=".tmp.rec", dir=entry.parent)
+    with os.fdopen(fd, "w") as f:
+        f.write(f"{size} {sha}\n")
+    os.replace(rtmp, _record_path(entry))
+    os.replace(tmp, entry)  # atomic: a concurrent process sees no file or the whole file
+
+
+def sweep_leftovers(folder: Path | None = None, max_age: float = TMP_MAX_AGE) -> list[Path]:
+    """Remove the temporary files (``*.tmp.o``, ``*.tmp.so``, ``*.tmp.rec``) that interrupted
+    compiles left in the cache, if older than `max_age` seconds (younger ones may belong to a
+    compile still running in another process). Returns the files removed."""
+    folder = Path(folder or cache_dir())
+    removed = []
+    if not folder.is_dir():
+        return removed
+    now = time.time()
+    for pat in ("*.tmp.o", "*.tmp.so", "*.tmp.rec"):
+        for f in folder.glob(pat):
+            try:
+                if now - f.stat().st_mtime > max_age:
+                    f.unlink()
+                    removed.append(f)
+            except OSError:
+                pass
+    return removed
+
+
+def _sweep_once(folder: Path):
+    if str(folder) not in _swept:
+        _swept.add(str(folder))
+        sweep_leftovers(folder)
+
+
 def _object(source: Path, flags=CFLAGS) -> Path:
     """Compile one C file to an object file in the cache (shared by every library that uses it)."""
     obj = cache_dir() / f"{source.stem}_{_key(source.read_bytes(), flags)}.o"
-    if obj.is_file():
+    if _verified(obj):
         return obj
     obj.parent.mkdir(parents=True, exist_ok=True)
+    _sweep_once(obj.parent)
     fd, tmp = tempfile.mkstemp(prefix=obj.stem + ".", suffix=".tmp.o", dir=obj.parent)
     os.close(fd)
     try:
         _run([_compiler(), *flags, "-c", "-o", tmp,
               str(source)], f"compiling {source}")
-        os.replace(tmp, obj)  # atomic: a concurrent process sees no file or the whole file
+        _install(tmp, obj)
     finally:
         if os.path.exists(tmp):
             os.unlink(tmp)
@@ -190,16 +278,17 @@ def _object(source: Path, flags=CFLAGS) -> Path:
 
 def compile_source(source, flags=CFLAGS) -> Path:
     """Compile one generated C file, or several into one library, into the cache (if not there
-    yet); return the library path. flags: CFLAGS, or SIMD_FLAGS for the batch files."""
+    yet, or if the cached library does not match its record); return the library path.
+    flags: CFLAGS, or SIMD_FLAGS for the batch files."""
     lib = library_path(source, flags)
-    if lib.is_file():
+    if _verified(lib):
         return lib
     objs = [_object(s, flags) for s in _sources(source)]
     fd, tmp = tempfile.mkstemp(prefix=lib.stem + ".", suffix=".tmp.so", dir=lib.parent)
     os.close(fd)
     try:
         _run([_compiler(), "-shared", "-o", tmp, *map(str, objs), "-lm"], f"linking {lib.name}")
-        os.replace(tmp, lib)
+        _install(tmp, lib)
     finally:
         if os.path.exists(tmp):
             os.unlink(tmp)
@@ -207,9 +296,12 @@ def compile_source(source, flags=CFLAGS) -> Path:
 
 
 def load_library(source, flags=CFLAGS) -> ctypes.CDLL:
+    """Compile (if needed) and load one generated C file or several as one library (ctypes)."""
     with _lock:
+        key = str(library_path(source, flags))
+        if key in _loaded:
+            return _loaded[key]
         lib_path = compile_source(source, flags)
-        key = str(lib_path)
         if key not in _loaded:
             try:
                 _loaded[key] = ctypes.CDLL(key)

@@ -12,6 +12,25 @@ import numpy as np
 from .errors import CoopdynError, SimulationError
 
 
+def metrics_table(m: dict) -> str:
+    """Metrics as a table of name, value and unit (units from coopdyn.metrics.describe)."""
+    from .metrics import DERIVED, describe, metric_names
+    n_arms = sum(1 for k in m if k.startswith("torque_peak_arm"))
+    order = [k for k in metric_names(n_arms) if k in m] + [k for k in m if k not in metric_names(n_arms)]
+    rows = []
+    for k in order:
+        try:
+            unit = "-" if k in DERIVED else describe(k).split(",")[0]
+        except KeyError:
+            unit = ""
+        rows.append((k, f"{m[k]:.4g}", unit))
+    w = max([len("metric")] + [len(r[0]) for r in rows])
+    wv = max([len("value")] + [len(r[1]) for r in rows])
+    lines = [f"  {'metric':{w}s}  {'value':>{wv}s}  unit", f"  {'-' * w}  {'-' * wv}  ----"]
+    lines += [f"  {k:{w}s}  {v:>{wv}s}  {u}" for k, v, u in rows]
+    return "\n".join(lines)
+
+
 def _cmd_scenario(a):
     from .metrics import run_metrics
     from .plots import save_figures
@@ -38,13 +57,15 @@ def _cmd_scenario(a):
         path = res.save(out / f"{res.attrs['scenario']}.npz")
     except OSError as e:
         raise CoopdynError(f"cannot write into '{out}': {e}") from None
-    print(f"{res.attrs['scenario']}: {len(res)} samples, {res.t[-1] if len(res) else 0:.3f} s simulated in {wall:.3f} s -> {path}")
+    print(f"{res.attrs['scenario']}: {len(res)} samples, {res.t[-1] if len(res) else 0:.3f} s simulated in {wall:.3f} s")
+    written = [("result", path)]
     if len(res) > 1:
-        m = run_metrics(res)
-        print("  " + ", ".join(f"{k} {v:.4g}" for k, v in m.items()))
+        print(metrics_table(run_metrics(res)))
         if not a.no_figures:
-            for p in save_figures(res, out):
-                print(f"  figure -> {p}")
+            written += [("figure", p) for p in save_figures(res, out)]
+    print("files written:")
+    for what, p in written:
+        print(f"  {what:6s} {p}")
     if failed:
         print(f"error: {failed}", file=sys.stderr)
         return 3

@@ -1,5 +1,6 @@
 """Bad input: every system-file problem reported at once, naming file and field; the command
 line never shows a traceback for a user error."""
+import os
 import re
 import subprocess
 import sys
@@ -147,3 +148,27 @@ def test_non_finite_com_and_starting_at_a_singularity_are_refused():
     d["arms"][2]["initial_joints_deg"] = [-90.0, 0.0]
     ps = problems(d)
     assert any("arms[2].initial_joints_deg" in p and "singularity" in p for p in ps), ps
+
+
+def test_cli_scenario_prints_a_metrics_table_then_the_files_written(tmp_path, three_arm):
+    r = _cli("simulate", "mic_flexible_contact", "--duration", "0.5", "--out", "o", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    lines = r.stdout.splitlines()
+    head = next(i for i, ln in enumerate(lines) if ln.split() == ["metric", "value", "unit"])
+    rows = {ln.split()[0]: ln.split()[1:] for ln in lines[head + 2:] if ln.startswith("  ") and not ln.startswith("   ")}
+    assert rows["pos_err_max"][1] == "m" and rows["torque_peak"][1:] == ["N", "m"] and rows["stable"][1] == "-"
+    files = lines.index("files written:")
+    assert files > head
+    written = [ln.split() for ln in lines[files + 1:]]
+    assert written[0] == ["result", str(Path("o") / "mic_flexible_contact.npz")]
+    assert all(kind == "figure" and (tmp_path / p).is_file() for kind, p in written[1:]) and len(written) > 1
+
+
+def test_importing_plots_chooses_no_matplotlib_backend():
+    """A notebook's backend (here stood in for by svg) survives coopdyn's plotting modules."""
+    code = ("import matplotlib; matplotlib.use('svg'); import coopdyn.plots, coopdyn.result; "
+            "coopdyn.plots._plt().figure(); print(matplotlib.get_backend())")
+    env = {k: v for k, v in os.environ.items() if k != "MPLBACKEND"}
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.split() == ["svg"]
