@@ -226,9 +226,10 @@ def main(argv=None) -> int:
     p.add_argument("--out", type=Path, default=None, help="folder (default the user cache, searched by load_system)")
     p.set_defaults(fn=_cmd_generate)
 
+    if argv is None:  # run as the command line tool (not called from Python): figures go to files
+        import matplotlib
+        matplotlib.use("Agg")
     a = ap.parse_args(argv)
-    import matplotlib
-    matplotlib.use("Agg")  # the command line tool only writes figures to files
     try:
         return a.fn(a)
     except CoopdynError as e:

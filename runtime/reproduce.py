@@ -37,9 +37,10 @@ def _v(ok):
 
 
 def main(argv=None) -> int:
+    if argv is None:  # run as a command line tool (not called from Python): figures go to files
+        import matplotlib
+        matplotlib.use("Agg")
     argv = sys.argv[1:] if argv is None else argv
-    import matplotlib
-    matplotlib.use("Agg")  # a command line tool: figures go to files
     out = Path(argv[0]) if argv else Path("docs")
     figdir = out / "figures"
     figdir.mkdir(parents=True, exist_ok=True)

@@ -90,8 +90,11 @@ def signals_dataframe(signals: dict, coordinate_names=(), links=(), n_arms=None)
         v = np.asarray(v)
         if name == "t" or v.ndim == 0 or v.shape[0] != t.shape[0] or v.dtype.kind not in "biuf":
             continue
+        shape = v.shape[1:]
+        if shape == () and name.startswith("internal") and len(links) == 1:
+            shape = (1,)  # one virtual link: the same column name as a (T, 1) record has
         flat = v.reshape(len(t), -1)
-        for j, c in enumerate(_component_names(name, v.shape[1:], tuple(coordinate_names),
+        for j, c in enumerate(_component_names(name, shape, tuple(coordinate_names),
                                                [tuple(l) for l in links], n_arms)):
             cols[c] = flat[:, j]
     return pd.DataFrame(cols, index=pd.Index(t, name="t"))
