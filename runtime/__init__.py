@@ -9,7 +9,7 @@
 
 Conventions (shapes, signs, units) are in the README and in `coopdyn.system`.
 """
-from . import metrics
+from . import metrics, plots
 from .batch import Batch, rollout
 from .control import RUN_SIGNALS, RunResult, run
 from .errors import CoopdynError, KernelError, SimulationError, SpecError, StateError

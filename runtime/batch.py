@@ -41,10 +41,20 @@ _lp = ctypes.POINTER(ctypes.c_longlong)
 
 @dataclass
 class Batch:
-    """Result of `rollout`: `metrics` (DataFrame, one row per member: parameters, the metrics of
-    coopdyn.metrics.metric_names(n_arms), stopped_at (s, NaN unless the run failed), success,
-    message), `signals` (list of RunResult per
-    member, when recorded; None for a member refused before running)."""
+    """Result of `rollout`.
+
+    Attributes
+    ----------
+    metrics : pandas.DataFrame
+        One row per member: its parameters, the metrics of
+        :func:`coopdyn.metrics.metric_names`, ``stopped_at`` [s] (NaN unless the run failed),
+        ``success`` and ``message``.
+    signals : list of RunResult or None
+        One per member when samples were recorded (None for a member refused before running);
+        None with ``record="metrics"``.
+    params : dict
+        The members' parameters as given.
+    """
     metrics: object
     signals: list | None
     params: dict
@@ -120,18 +130,58 @@ def _initial(initial, nq):
 
 def rollout(scenario, *, params: dict | None = None, initial=None, record="metrics", threads: int | None = None,
             system=None, overrides: dict | None = None, engine: str = "simd") -> Batch:
-    """Run `scenario` once per member of `params` (see the module docstring).
+    """Run `scenario` once per member of `params`: many closed loops in compiled code.
 
-    params: {name: scalar or (N,) array}. initial: None (the scenario's start) or (q0, qd0), each
-    (nq,) or (N, nq) full coordinates (system.coordinate_names), made consistent per member.
-    record: "metrics" (no samples kept: memory per member does not grow with the duration),
-    "full" (every step) or an int k (every k-th step). Whatever is recorded, the metrics are
-    accumulated in the compiled loop at every control period and the last step. threads: worker threads (default: the CPU
-    count). overrides: scenario fields fixed for every member (as run_scenario's keywords, e.g.
-    controller="aoc"); a member's own parameters win inside the gains/internal/obstacle tables.
-    A member that is refused, diverges, hits a singularity or leaves the workspace is marked failed
-    with its reason (and time); the others go on. Returns a Batch; batch.signals[i] is member i's
-    RunResult (signals time first, (T, ...)) when samples are recorded.
+    Parameters
+    ----------
+    scenario : str or path
+        A bundled scenario name or a scenario ``.toml`` (as for `run_scenario`).
+    params : dict, optional
+        ``{name: scalar or (N,) array}``: gains (``m_des``, ``Kp``, ``Kd``, ``rho``), tension
+        gains and set points (``Kt``, ``Kti``, ``t_des1``, ...), wall stiffness and damping
+        (``wall_K``, ``wall_D``) and plant parameters by name (``m_obj``, ``arm1.k``, ...).
+        Arrays of one length N make N members; scalars and length-1 arrays broadcast.
+    initial : (ndarray, ndarray), optional
+        ``(q0, qd0)``, each (2n+3,) or (N, 2n+3) full coordinates, made consistent per member;
+        default the scenario's start.
+    record : {"metrics", "full"} or int
+        ``"metrics"``: no samples kept (memory per member does not grow with the duration);
+        ``"full"``: every step; an int k: every k-th step. The metrics are accumulated at every
+        control period whatever is recorded.
+    threads : int, optional
+        Worker threads (default: the CPU count).
+    system : System, optional
+        A loaded system to reuse (its parameters are the members' defaults).
+    overrides : dict, optional
+        Scenario fields fixed for every member (as `run_scenario`'s keywords, e.g.
+        ``{"controller": "aoc"}``); a member's own parameters win inside the tables.
+    engine : {"simd", "scalar"}
+        ``"simd"`` steps 8 (AVX-512) or 4 members at once in SIMD lanes; ``"scalar"`` runs one
+        single-run loop per member. Both give every member its single run's numbers bit for bit.
+
+    Returns
+    -------
+    Batch
+        ``metrics``: a DataFrame of N rows (parameters, metrics, ``stable``, ``stopped_at`` [s],
+        ``success``, ``message``); ``signals``: N RunResults (time first) when samples are
+        recorded; ``signal(name)``: one signal stacked batch first, (N, T, ...).
+
+    Raises
+    ------
+    StateError
+        An argument or parameter name is invalid (the message names it). A member that is
+        refused, diverges or hits a singularity does not raise: it is marked failed with its
+        reason and time, and the others go on.
+
+    Examples
+    --------
+    >>> import coopdyn
+    >>> b = coopdyn.rollout("mic_flexible_contact", params={"Kp": [300.0, 3000.0]},
+    ...                     overrides={"duration": 0.5}, record=100)
+    >>> len(b), list(b.metrics["Kp"]), bool(b.metrics["success"].all())
+    (2, [300.0, 3000.0], True)
+    >>> b.signal("pose").shape
+    (2, 6, 3)
     """
     if record == "metrics":
         every, keep = None, False

@@ -406,20 +406,79 @@ def run(system, controller: str = "mic", *, duration: float = 40.0, dt: float = 
         obstacle: dict | None = None, initial=None, wrench=(0.0, 0.0, 0.0), record_every: int | None = None,
         sing_tol: float = 1e-3, raise_on_failure: bool = True, attrs: dict | None = None,
         store: bool = True, metrics: bool = True) -> RunResult:
-    """Closed-loop run in compiled code; see RUN_SIGNALS for what is recorded.
+    """Run one closed loop (controller, saturation, contact, plant) in compiled code.
 
-    controller: "mic", "aoc" or "oic". gains: m_des, Kp, Kd (translational; those not given keep the
-    paper's 10, 3000, 600) and rho (m; rotational gains are the translational ones times rho^2;
-    default the object's radius of gyration).
-    internal: mode "open" (Eq. 27) or "closed" with Kt (P) and Kti (I) on the tension error;
-    t_des (2n-3,) N, optionally t_des_after from t_switch s. path: L, A [m], t0, T [s] of the S path
-    from the initial pose. obstacle: normal, point, contact_point (object frame), stiffness, damping,
-    enabled; None or enabled=False = no wall. control_dt: controller period (multiple of dt, default dt); record_every:
-    record every k-th step (default: every control period). `metrics` are accumulated in the
-    compiled loop at every control period and the last step, whatever record_every is.
-    store=False keeps no samples at all: the result then has only `metrics`, and memory does not
-    grow with the duration. metrics=False skips them (result.metrics is empty): the loop then
-    builds record rows only at recorded steps, which is faster when recording sparsely.
+    Parameters
+    ----------
+    system : System
+        A loaded system (`load_system`); its parameters are used.
+    controller : {"mic", "aoc", "oic"}
+        Multiple Impedance, Augmented Object or Object Impedance Control.
+    duration, dt : float
+        Simulated time and RK4 step [s]; duration must be a whole number of steps.
+    control_dt : float, optional
+        Controller period [s], a whole multiple of dt (zero-order hold); default dt.
+    grasps : str or sequence of str, optional
+        ``"rigid"``/``"flexible"`` per arm, or a string such as ``"FFF"``; default the file's.
+    gains : dict, optional
+        ``m_des`` [kg], ``Kp`` [N/m], ``Kd`` [N s/m] (translational; keys not given keep the paper's
+        10, 3000, 600) and ``rho`` [m] (rotational gains are these times rho^2; default the
+        object's radius of gyration).
+    internal : dict, optional
+        ``mode`` ``"open"`` (Eq. 27) or ``"closed"`` with ``Kt`` (P) and ``Kti`` (I) on the tension
+        error; ``t_des`` (2n-3,) [N], optionally ``t_des_after`` from ``t_switch`` [s].
+    path : dict, optional
+        ``L``, ``A`` [m], ``t0``, ``T`` [s] of the S path from the initial pose (``L = A = 0``
+        holds the pose).
+    obstacle : dict, optional
+        ``normal``, ``point`` [m], ``contact_point`` (object frame) [m], ``stiffness`` [N/m],
+        ``damping`` [N s/m], ``enabled``; None or ``enabled=False``: no wall.
+    initial : (ndarray, ndarray), optional
+        ``(q, qd)``, each (2n+3,), consistent with the rigid grasps; default the file's start.
+    wrench : (float, float, float)
+        Constant external wrench (fx [N], fy [N], mz [N m]) on the object, world frame.
+    record_every : int, optional
+        Keep every k-th step (default: every control period) and the last.
+    sing_tol : float
+        Stop when ``|sin theta_i2|`` of a rigid arm falls below it.
+    raise_on_failure : bool
+        Raise `SimulationError` when the run stops early (default); False returns the partial
+        result with ``success=False``.
+    attrs : dict, optional
+        Extra entries for ``result.attrs``.
+    store : bool
+        False keeps no samples at all: the result has only `metrics`, and memory does not grow
+        with the duration.
+    metrics : bool
+        Accumulate the metrics (:func:`coopdyn.metrics.metric_names`) in the compiled loop at
+        every control period, whatever is recorded; False skips them (faster when recording
+        sparsely).
+
+    Returns
+    -------
+    RunResult
+        Signals time first (:data:`RUN_SIGNALS`), e.g. ``pose`` (T, 3), ``f_grasp`` (T, n, 2) [N],
+        ``internal`` (T, 2n-3) [N]; ``metrics``; ``attrs``.
+
+    Raises
+    ------
+    StateError
+        An argument is invalid (the message names it), e.g. an unstable tension-loop gain with
+        rigid grasps.
+    SimulationError
+        The run diverged or hit a singularity; ``.result`` holds the partial result.
+
+    See Also
+    --------
+    run_scenario : the same from a scenario file.
+
+    Examples
+    --------
+    >>> import coopdyn
+    >>> system = coopdyn.load_system()
+    >>> r = coopdyn.run(system, "mic", duration=0.1, path={"L": 0.0, "A": 0.0}, obstacle={"enabled": False})
+    >>> r.success, r.pose.shape, r.f_grasp.shape
+    (True, (101, 3), (101, 3, 2))
     """
     plan = plan_run(system, controller, duration=duration, dt=dt, control_dt=control_dt, grasps=grasps,
                     gains=gains, internal=internal, path=path, obstacle=obstacle, initial=initial, wrench=wrench,

@@ -132,9 +132,9 @@ class SimulationResult:
     internal : ndarray, shape (T, 2n-3)
         Virtual-link tensions, positive pulling the grasps apart [N]. Alias: ``internal_forces``.
     constraint_residual : ndarray, shape (T,)
-        Max over rigid grasps of |end-effector - grasp point| [m].
+        Max over rigid grasps of ``|end-effector - grasp point|`` [m].
     grasp_gap : ndarray, shape (T, n)
-        |end-effector - grasp point| per arm [m].
+        ``|end-effector - grasp point|`` per arm [m].
     energy, power : ndarray, shape (T,)
         Kinetic + potential + grasp-spring energy [J] and its rate [W].
     success : bool
@@ -196,6 +196,14 @@ class SimulationResult:
         pandas.DataFrame
             Columns ``q[theta_11]`` ... ``q[phi]``, ``f_grasp[arm1].x``, ``internal[1-2]``,
             ``grasp_gap[arm1]``, ``energy``, ... (units as in :data:`SIGNALS`).
+
+        Examples
+        --------
+        >>> import coopdyn
+        >>> system = coopdyn.load_system()
+        >>> df = coopdyn.simulate(system, duration=0.01, wrench=(5.0, 0.0, 0.0)).to_dataframe()
+        >>> df.index.name, len(df), list(df.columns[:2]), "f_grasp[arm2].y" in df
+        ('t', 11, ['q[theta_11]', 'q[theta_12]'], True)
         """
         return signals_dataframe({k: getattr(self, k) for k in SIGNALS}, self.coordinate_names,
                                  self.attrs.get("links", ()), self.f_grasp.shape[1])

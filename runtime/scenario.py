@@ -172,8 +172,46 @@ def scenario_args(name_or_path, *, system=None, record_every=None, **overrides):
 
 def run_scenario(name_or_path, *, system=None, record_every=None, raise_on_failure=True, store=True, metrics=True,
                  **overrides):
-    """Run a scenario (bundled name or path). Keyword overrides replace top-level fields or merge
-    into its tables (gains, internal, path, obstacle). system: a loaded System to reuse (its
-    parameters are used), or a system file/name overriding the scenario's. Returns a RunResult."""
+    """Run a scenario file: one experiment (system, grasps, controller, gains, path, obstacle).
+
+    Parameters
+    ----------
+    name_or_path : str or path
+        A bundled scenario name (`bundled_scenarios`, e.g. ``"mic_flexible_contact"``) or a
+        scenario ``.toml`` file.
+    system : System or str or path, optional
+        A loaded System to reuse (its parameters are used), or a system file or name overriding
+        the scenario's ``system`` field.
+    record_every : int, optional
+        Keep every k-th step (default: the scenario's, else every control period).
+    raise_on_failure, store, metrics : bool
+        As for `run`.
+    **overrides
+        Scenario fields: top-level ones (``duration``, ``dt``, ``control_dt``, ``grasps``,
+        ``controller``) replace the file's; tables (``gains``, ``internal``, ``path``,
+        ``obstacle``) are merged key by key.
+
+    Returns
+    -------
+    RunResult
+        Signals time first (``t`` (T,) [s], ``pose`` (T, 3), ``f_grasp`` (T, n, 2) [N], ...),
+        metrics and attrs (the scenario's name, file, description).
+
+    Raises
+    ------
+    SpecError
+        The scenario file is invalid; every problem is listed with its field.
+    StateError
+        An override is unknown or invalid.
+    SimulationError
+        The run stopped early (with ``raise_on_failure``).
+
+    Examples
+    --------
+    >>> import coopdyn
+    >>> r = coopdyn.run_scenario("mic_flexible_contact", duration=0.5, gains={"Kp": 300.0})
+    >>> r.attrs["scenario"], r.attrs["gains"]["Kp"], len(r)
+    ('mic_flexible_contact', 300.0, 501)
+    """
     system, kw = scenario_args(name_or_path, system=system, record_every=record_every, **overrides)
     return run(system, raise_on_failure=raise_on_failure, store=store, metrics=metrics, **kw)

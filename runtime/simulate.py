@@ -39,20 +39,62 @@ def simulate(system, duration: float = 10.0, dt: float = 1e-3, *, torques=None, 
              initial=None, wrench=(0.0, 0.0, 0.0), kp=DEFAULT_KP, kd=DEFAULT_KD, tau_bias=0.0,
              q_hold=None, record_every: int = 1, sing_tol: float = SINGULAR_SIN, clip_torques: bool = True,
              raise_on_failure: bool = True) -> SimulationResult:
-    """Simulate `system` for `duration` s with RK4 steps of `dt` s.
+    """Simulate a system for `duration` s with RK4 steps of `dt` s (no task controller).
 
-    torques: None for the built-in joint PD (kp, kd: scalars or (2n,), tau_bias (2n,), q_hold (2n,)
-        joint angles to hold, default the initial ones), or a callable torques(t, q, qd) -> tau (2n,)
-        (slow path: Python runs every step). Torques are clipped to the system's torque limits
-        (the callback's only if clip_torques, the default).
-    grasps: 'rigid'/'flexible' per arm or a string like "RFR"; None = the system file's.
-    initial: (q, qd) of shape (2n+3,) each, consistent with the rigid grasps; default
-        system.initial_state().
-    wrench: constant (fx, fy, mz) on the object. record_every: keep every k-th sample (and the last).
-    sing_tol: stop when |sin theta_i2| of a rigid arm falls below it.
-    Returns a SimulationResult (time first). A run that diverges or hits a singularity raises
-    SimulationError carrying the partial result, or with raise_on_failure=False returns it with
-    success=False.
+    Parameters
+    ----------
+    system : System
+        A loaded system (`load_system`).
+    duration, dt : float
+        Simulated time and step [s].
+    torques : callable, optional
+        None for the built-in joint PD (compiled loop), or ``torques(t, q, qd) -> tau`` with
+        ``tau`` (2n,) [N m] (slow path: Python runs every step).
+    grasps : str or sequence of str, optional
+        ``"rigid"``/``"flexible"`` per arm or a string like ``"RFR"``; default the file's.
+    initial : (ndarray, ndarray), optional
+        ``(q, qd)``, each (2n+3,), consistent with the rigid grasps; default
+        ``system.initial_state()``.
+    wrench : (float, float, float)
+        Constant external wrench (fx [N], fy [N], mz [N m]) on the object, world frame.
+    kp, kd : float or ndarray of shape (2n,)
+        Joint PD stiffness [N m/rad] and damping [N m s/rad].
+    tau_bias : float or ndarray of shape (2n,)
+        Constant torque added to the PD's [N m].
+    q_hold : ndarray of shape (2n,), optional
+        Joint angles the PD holds [rad]; default the initial ones.
+    record_every : int
+        Keep every k-th sample (and the last).
+    sing_tol : float
+        Stop when ``|sin theta_i2|`` of a rigid arm falls below it.
+    clip_torques : bool
+        Clip the callback's torques to the system's limits (the PD's always are).
+    raise_on_failure : bool
+        Raise `SimulationError` when the run stops early (default), else return the partial
+        result with ``success=False``.
+
+    Returns
+    -------
+    SimulationResult
+        Signals time first: ``t`` (T,) [s], ``q`` (T, 2n+3), ``f_grasp`` (T, n, 2) [N],
+        ``internal`` (T, 2n-3) [N], ``energy`` (T,) [J], ...
+
+    Raises
+    ------
+    StateError
+        An argument is invalid (the message names it).
+    SimulationError
+        The run diverged or hit a singularity; ``.result`` holds the partial result.
+
+    Examples
+    --------
+    >>> import coopdyn
+    >>> system = coopdyn.load_system()
+    >>> q0, _ = system.initial_state()
+    >>> start = system.consistent_state(q0[-3:], (0.05, 0.0, 0.1))   # the object moving
+    >>> r = coopdyn.simulate(system, duration=0.5, dt=1e-3, initial=start)
+    >>> r.q.shape, r.f_grasp.shape, bool(r.constraint_residual.max() < 1e-9)
+    ((501, 9), (501, 3, 2), True)
     """
     n = system.n_arms
     mode = system.mode(grasps)

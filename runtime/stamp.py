@@ -4,7 +4,8 @@ Shared by `coopdyn_derive` (which writes it) and the runtime (which, in a checko
 to refuse stale kernels). Reads package versions from metadata, so it imports neither SymPy nor
 CasADi.
 
-The hash covers
+The hash covers:
+
 - the system's structure (number of arms, virtual links) and the grasp modes generated;
 - the generator's Python sources (``derive/*.py`` except the command line ``__main__.py``) as
   tokens, without comments, blank lines and docstrings, so editing those marks nothing stale;

@@ -204,11 +204,53 @@ def read_series(out, member: int) -> dict:
 
 
 def run_sweep(path, out=None, *, confirm=False, threads=None, progress=True, scheduler=None) -> Path:
-    """Run (or resume) a sweep; returns the output folder. See the module docstring.
+    """Run (or resume) a sweep file: a scenario and the parameters to vary, in batches.
 
-    scheduler: address of a running Dask scheduler (e.g. "tcp://10.0.0.5:8786"); chunks of
-    members then run as Dask tasks on its workers (each a compiled batch), and the rows are written
-    here as they arrive. Without it the local threads are used and Dask is not needed.
+    Parameters
+    ----------
+    path : str or path
+        A sweep ``.toml`` (see the module docstring) or the name of a bundled sweep
+        (`bundled_sweeps`).
+    out : path, optional
+        Output folder (default ``out/sweeps/<name>``). A folder written by another sweep is
+        refused.
+    confirm : bool
+        Needed for sweeps of more than ``MAX_MEMBERS`` members.
+    threads : int, optional
+        Worker threads (default: the CPU count).
+    progress : bool
+        Print progress to stderr.
+    scheduler : str, optional
+        Address of a running Dask scheduler (``"tcp://HOST:PORT"``); chunks of members then run as
+        Dask tasks on its workers, and the rows are written here as they arrive. Without it the
+        local threads are used and Dask is not needed.
+
+    Returns
+    -------
+    pathlib.Path
+        The output folder: ``members.csv`` (one row per finished member, appended as they
+        finish), ``sweep.json``, ``members.parquet`` once complete, ``series/`` with ``[series]``.
+        Rerun, finished members are not recomputed; a complete sweep does nothing.
+
+    Raises
+    ------
+    SpecError
+        The sweep file is invalid (every problem with its field).
+    CoopdynError
+        Too many members without `confirm`, or the output folder belongs to another sweep.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> from coopdyn.sweep import run_sweep, read_sweep
+    >>> d = pathlib.Path(tempfile.mkdtemp())
+    >>> _ = (d / "kp.toml").write_text(
+    ...     'name = "kp"\\nscenario = "mic_flexible_contact"\\nset = {duration = 0.5}\\n'
+    ...     '[grid]\\nKp = { low = 30.0, high = 3000.0, n = 3, log = true }\\n')
+    >>> out = run_sweep(d / "kp.toml", d / "out", progress=False)
+    >>> table = read_sweep(out)
+    >>> len(table), sorted(p.name for p in out.iterdir())
+    (3, ['members.csv', 'members.parquet', 'sweep.json'])
     """
     d = load_sweep(path)
     n = d["n_members"]

@@ -43,9 +43,40 @@ def resolve_system_file(system) -> Path:
 
 
 def load_system(system=None, *, generated=None) -> "System":
-    """Load a system file (path) or a bundled system (name; default "three_arm") and bind its kernels.
+    """Load a system file or a bundled system and bind its generated kernels.
 
-    generated: an extra folder to search for generated kernels (e.g. from `coopdyn generate`).
+    Parameters
+    ----------
+    system : str or path, optional
+        A system ``.toml`` file, or the name of a bundled system (`bundled_systems`:
+        ``"three_arm"``, the seed paper's, the default; ``"two_arm_bar"``).
+    generated : path, optional
+        An extra folder to search for generated kernels (e.g. the ``--out`` of
+        ``coopdyn generate``).
+
+    Returns
+    -------
+    System
+        The immutable model: coordinates ``q`` (2n+3,) = (theta_11, theta_12, ..., x, y, phi)
+        [rad, m], parameters by name, kernels compiled on first use.
+
+    Raises
+    ------
+    SpecError
+        The file is invalid; every problem is listed with its field.
+    KernelError
+        No generated kernels for this structure, or they are stale (the message says how to
+        regenerate them).
+
+    Examples
+    --------
+    >>> import coopdyn
+    >>> system = coopdyn.load_system()
+    >>> system.name, system.n_arms, system.coordinate_names[-3:]
+    ('three_arm', 3, ('x', 'y', 'phi'))
+    >>> q0, qd0 = system.initial_state()
+    >>> q0.shape
+    (9,)
     """
     spec = load_spec(resolve_system_file(system))
     return System(spec, generated=generated)
