@@ -36,6 +36,11 @@ def _v(ok):
     return "**reproduced**" if ok else "**differs**"
 
 
+def _figures(items) -> str:
+    """A report section's figures, shown (not only linked): one image per (label, path)."""
+    return "Figures:\n\n" + "\n\n".join(f"![{label}]({path})" for label, path in items) + "\n"
+
+
 def main(argv=None) -> int:
     if argv is None:  # run as a command line tool (not called from Python): figures go to files
         import matplotlib
@@ -75,7 +80,7 @@ def main(argv=None) -> int:
              "The commanded press (8.4 cm at Kp = 3000) asks for about 250 N; the arms reach their 100 N m "
              "torque limits in steady contact, which caps the force a little below Kp times the commanded "
              "depth. The paper also reports saturation with rigid grasps (Fig. 7).\n")
-    L.append("Figures: " + ", ".join(f"[{k}](figures/mic_rigid_contact_{k}.png)" for k in ("paths", "errors", "forces", "internal")) + "\n")
+    L.append(_figures((k, f"figures/mic_rigid_contact_{k}.png") for k in ("paths", "errors", "forces", "internal")))
 
     # 2. flexible MIC contact
     b = m["mic_flexible_contact"]
@@ -103,7 +108,7 @@ def main(argv=None) -> int:
              "it does not state (a guess we cannot check), and we did not adopt one to match it. At first contact "
              "the wall's damper force jumps within one sample; the controller answers in the next, which shows as "
              "one-sample spikes in torques and tensions (hence the impact-excluded column).\n")
-    L.append("Figures: " + ", ".join(f"[{k}](figures/mic_flexible_contact_{k}.png)" for k in ("paths", "errors", "forces", "internal")) + "\n")
+    L.append(_figures((k, f"figures/mic_flexible_contact_{k}.png") for k in ("paths", "errors", "forces", "internal")))
 
     # 3. AOC vs MIC, flexible, no contact
     c, cm = m["aoc_flexible"], m["mic_flexible"]
@@ -145,7 +150,7 @@ def main(argv=None) -> int:
              f"for about {d['saturation_time_max']:.0f} s). In steady contact its force is over five times "
              "MIC's, as the paper says; the impact peak is not, because at the moment of impact the wall's "
              "own stiffness and damping, not the controller, set the force for both laws.\n")
-    L.append("Figures: " + ", ".join(f"[{k}](figures/aoc_flexible_contact_{k}.png)" for k in ("paths", "errors", "forces", "internal")) + "\n")
+    L.append(_figures((k, f"figures/aoc_flexible_contact_{k}.png") for k in ("paths", "errors", "forces", "internal")))
     o = m["oic_flexible_contact"]
     L.append(f"OIC on the same task ({'completed' if runs['oic_flexible_contact'].success else 'stopped'}): "
              f"end-effector error {1000 * o['ee_err_max']:.0f} mm, peak contact force {o['contact_force_peak']:.0f} N. "
@@ -171,7 +176,7 @@ def main(argv=None) -> int:
              f"is displaced by up to {1000 * mc['pos_err_max']:.0f} mm and {mc['phi_err_max']:.1f} deg (open loop: "
              f"{1000 * mo['ee_err_max']:.0f} mm, {1000 * mo['pos_err_max']:.0f} mm, {mo['phi_err_max']:.1f} deg). The set "
              "points are chosen to make the effect visible, not as a recommendation.\n")
-    L.append("Figures: " + ", ".join(f"[{k} {x}](figures/mic_internal_{x}_{k}.png)" for x in ("open", "closed") for k in ("internal", "paths")) + "\n")
+    L.append(_figures((f"{k} {x}", f"figures/mic_internal_{x}_{k}.png") for x in ("open", "closed") for k in ("internal", "paths")))
 
     # 5. gain study
     L.append("## 5. Gain study (the paper's last section)\n")
