@@ -54,7 +54,6 @@ nb_execution_show_tb = True
 myst_enable_extensions = ["dollarmath", "colon_fence"]
 myst_heading_anchors = 3
 
-autodoc_default_options = {"members": False}
 autodoc_typehints = "none"        # numpydoc sections carry the types
 numpydoc_show_class_members = False
 numpydoc_class_members_toctree = False
@@ -63,5 +62,5 @@ numpydoc_xref_param_type = False
 html_theme = "alabaster"
 html_title = "coopdyn"
 html_static_path: list[str] = []
-html_theme_options = {"description": "Closed-chain dynamics of cooperative planar manipulators",
+html_theme_options = {"description": "Closed-chain dynamics of cooperative planar manipulators", "page_width": "1200px",
                       "fixed_sidebar": True}
