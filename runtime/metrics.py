@@ -43,14 +43,38 @@ DERIVED = {"stable": f"1 completed and settled (|v error| < {STABLE_VEL} m/s, |o
 
 
 def metric_names(n_arms: int) -> list:
-    """Every metric column of a system with n_arms arms: the compiled ones in their output order
-    (the manifest's metric_names), then the derived ones (DERIVED)."""
+    """Every metric column of a system with `n_arms` arms.
+
+    Parameters
+    ----------
+    n_arms : int
+        Number of arms.
+
+    Returns
+    -------
+    list of str
+        The compiled metrics in their output order (the manifest's ``metric_names``), the per-arm
+        ones (``torque_peak_arm1``, ...), then the derived ones (``stable``).
+
+    Examples
+    --------
+    >>> from coopdyn.metrics import metric_names, describe
+    >>> names = metric_names(3)
+    >>> names[:2], names[-1], describe("contact_force_peak")
+    (['pos_err_max', 'pos_err_rms'], 'stable', 'N, peak |wall force|')
+    """
     per = [k.format(i=i + 1) for k in PER_ARM for i in range(n_arms)]
     return list(METRICS) + per + list(DERIVED)
 
 
 def describe(name: str) -> str:
-    """Unit and meaning of a metric column."""
+    """Unit and meaning of a metric column, e.g. ``"N, peak |wall force|"``.
+
+    Raises
+    ------
+    KeyError
+        `name` is not a metric (see `metric_names`).
+    """
     if name in METRICS:
         return METRICS[name]
     if name in DERIVED:
@@ -71,7 +95,25 @@ def stability(metrics: dict, success: bool) -> float:
 
 
 def run_metrics(r, settle: float = 2.0, tail: float = 2.0) -> dict:
-    """Every metric of a RunResult (metric_names; a dict of floats), from its recorded signals."""
+    """Every metric of a `RunResult`, computed in NumPy from its recorded signals.
+
+    The compiled loop accumulates the same metrics (``result.metrics``); the two agree to 1e-10 on
+    a full-rate record. This is their definition.
+
+    Parameters
+    ----------
+    r : RunResult
+        A controlled run with its signals recorded.
+    settle : float
+        Seconds excluded at the start from the internal-force errors [s].
+    tail : float
+        Length of the final window of the steady-state metrics [s].
+
+    Returns
+    -------
+    dict of str to float
+        One value per name of `metric_names` (units: `describe`).
+    """
     t = r.t
     e = r.pose_des - r.pose
     dv = r.vel_des - r.qd[:, -3:]

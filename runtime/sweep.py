@@ -81,7 +81,24 @@ def bundled_sweeps() -> dict:
 
 
 def load_sweep(path) -> dict:
-    """The sweep definition with its member table (dict of equal-length arrays). Raises SpecError."""
+    """Read and validate a sweep file.
+
+    Parameters
+    ----------
+    path : str or path
+        A sweep ``.toml`` or the name of a bundled sweep (`bundled_sweeps`).
+
+    Returns
+    -------
+    dict
+        The definition (``name``, ``scenario``, ...) with ``n_members`` and its member table
+        (a dict of equal-length arrays, one per varied parameter).
+
+    Raises
+    ------
+    SpecError
+        The file is invalid; every problem is listed with its field.
+    """
     path = Path(path)
     if not path.suffix and str(path) in bundled_sweeps():
         path = bundled_sweeps()[str(path)]
@@ -194,7 +211,20 @@ def _chunk_rows(scenario, params, threads, fixed=None, series=None, system=None)
 
 
 def read_series(out, member: int) -> dict:
-    """The decimated time series of one member of a sweep run with [series]: {name: array}, time first."""
+    """The decimated time series of one member of a sweep run with ``[series]``.
+
+    Parameters
+    ----------
+    out : path
+        The sweep's output folder.
+    member : int
+        The member's number (the ``member`` column of the table).
+
+    Returns
+    -------
+    dict of str to ndarray
+        ``t`` (T,) [s] and the chosen signals, time first (as in `RunResult`).
+    """
     p = Path(out) / "series" / f"member_{int(member):06d}.npz"
     if not p.is_file():
         raise CoopdynError(f"{p}: no series for member {member} (the sweep has no [series], or the member "
@@ -356,7 +386,19 @@ def _parquet(csv_p: Path):
 
 
 def read_sweep(out) -> "object":
-    """The members table of a sweep folder as a DataFrame (sorted by member)."""
+    """The members table of a sweep folder.
+
+    Parameters
+    ----------
+    out : path
+        The sweep's output folder (`run_sweep`'s return value).
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per finished member, sorted by ``member``: its parameters, the metrics, ``stable``,
+        ``stopped_at`` [s], ``success`` and ``message``.
+    """
     import pandas as pd
     return pd.read_csv(Path(out) / "members.csv").sort_values("member").reset_index(drop=True)
 

@@ -18,7 +18,7 @@ ENTRY_POINTS = {  # the main entry points: each documents every parameter and ha
     "load_system": "coopdyn.system", "simulate": "coopdyn.simulate", "run": "coopdyn.control",
     "run_scenario": "coopdyn.scenario", "rollout": "coopdyn.batch", "run_sweep": "coopdyn.sweep",
 }
-DOCTEST_MODULES = sorted(set(ENTRY_POINTS.values()) | {"coopdyn.result"})
+DOCTEST_MODULES = sorted(set(ENTRY_POINTS.values()) | {"coopdyn.result", "coopdyn.metrics"})
 
 
 @pytest.mark.parametrize("module", DOCTEST_MODULES)
