@@ -53,8 +53,15 @@ _ARM_TERMS: dict[int, ca.Function] = {}
 
 
 def arm_terms(n: int = 2):
+    """The arm-terms Function of an n-link arm: the SymPy Lagrangian (arm.py) for the paper's
+    2-link arms, recursive kinematics and Newton-Euler (arm_recursive.py, the same quantities in
+    a third of the operations) for three links and more."""
     if n not in _ARM_TERMS:
-        _ARM_TERMS[n] = sympy_arm_to_casadi(n)
+        if n == 2:
+            _ARM_TERMS[n] = sympy_arm_to_casadi(n)
+        else:
+            from .arm_recursive import arm_terms_recursive
+            _ARM_TERMS[n] = arm_terms_recursive(n)
     return _ARM_TERMS[n]
 
 

@@ -12,6 +12,25 @@ import numpy as np
 from .errors import CoopdynError, SimulationError
 
 
+def metrics_table(m: dict) -> str:
+    """Metrics as a table of name, value and unit (units from coopdyn.metrics.describe)."""
+    from .metrics import DERIVED, describe, metric_names
+    n_arms = sum(1 for k in m if k.startswith("torque_peak_arm"))
+    order = [k for k in metric_names(n_arms) if k in m] + [k for k in m if k not in metric_names(n_arms)]
+    rows = []
+    for k in order:
+        try:
+            unit = "-" if k in DERIVED else describe(k).split(",")[0]
+        except KeyError:
+            unit = ""
+        rows.append((k, f"{m[k]:.4g}", unit))
+    w = max([len("metric")] + [len(r[0]) for r in rows])
+    wv = max([len("value")] + [len(r[1]) for r in rows])
+    lines = [f"  {'metric':{w}s}  {'value':>{wv}s}  unit", f"  {'-' * w}  {'-' * wv}  ----"]
+    lines += [f"  {k:{w}s}  {v:>{wv}s}  {u}" for k, v, u in rows]
+    return "\n".join(lines)
+
+
 def _cmd_scenario(a):
     from .metrics import run_metrics
     from .plots import save_figures
@@ -38,13 +57,15 @@ def _cmd_scenario(a):
         path = res.save(out / f"{res.attrs['scenario']}.npz")
     except OSError as e:
         raise CoopdynError(f"cannot write into '{out}': {e}") from None
-    print(f"{res.attrs['scenario']}: {len(res)} samples, {res.t[-1] if len(res) else 0:.3f} s simulated in {wall:.3f} s -> {path}")
+    print(f"{res.attrs['scenario']}: {len(res)} samples, {res.t[-1] if len(res) else 0:.3f} s simulated in {wall:.3f} s")
+    written = [("result", path)]
     if len(res) > 1:
-        m = run_metrics(res)
-        print("  " + ", ".join(f"{k} {v:.4g}" for k, v in m.items()))
+        print(metrics_table(run_metrics(res)))
         if not a.no_figures:
-            for p in save_figures(res, out):
-                print(f"  figure -> {p}")
+            written += [("figure", p) for p in save_figures(res, out)]
+    print("files written:")
+    for what, p in written:
+        print(f"  {what:6s} {p}")
     if failed:
         print(f"error: {failed}", file=sys.stderr)
         return 3
@@ -86,7 +107,7 @@ def _cmd_simulate(a):
     if len(res):
         print(f"  max constraint residual {res.constraint_residual.max():.2e} m, "
               f"energy {res.energy[0]:.6g} -> {res.energy[-1]:.6g} J, "
-              f"peak |grasp force| {np.abs(res.grasp_forces).max():.4g} N")
+              f"peak |grasp force| {np.abs(res.f_grasp).max():.4g} N")
     if a.figure and len(res) > 1:
         try:
             res.plot(a.figure)
@@ -205,6 +226,9 @@ def main(argv=None) -> int:
     p.add_argument("--out", type=Path, default=None, help="folder (default the user cache, searched by load_system)")
     p.set_defaults(fn=_cmd_generate)
 
+    if argv is None:  # run as the command line tool (not called from Python): figures go to files
+        import matplotlib
+        matplotlib.use("Agg")
     a = ap.parse_args(argv)
     try:
         return a.fn(a)

@@ -41,22 +41,66 @@ def simulate(system, duration: float = 10.0, dt: float = 1e-3, *, torques=None, 
              initial=None, wrench=(0.0, 0.0, 0.0), kp=DEFAULT_KP, kd=DEFAULT_KD, tau_bias=0.0,
              q_hold=None, record_every: int = 1, sing_tol: float = SINGULAR_SIN, clip_torques: bool = True,
              raise_on_failure: bool = True) -> SimulationResult:
-    """Simulate `system` for `duration` s with RK4 steps of `dt` s.
+    """Simulate a system for `duration` s with RK4 steps of `dt` s (no task controller).
 
-    torques: None for the built-in joint PD (kp, kd: scalars or (n_joints,), tau_bias (n_joints,),
-        q_hold (n_joints,) joint angles to hold, default the initial ones), or a callable
-        torques(t, q, qd) -> tau (n_joints,) (Python runs every step on a one-member Stepper: about
-        3.5 us per step plus the callback's own time, one `make bench` run; a numpy joint PD
-        callback gives about 5.5 us). Torques are clipped to the system's torque limits
-        (the callback's only if clip_torques, the default).
-    grasps: 'rigid'/'flexible' per arm or a string like "RFR"; None = the system file's.
-    initial: (q, qd) of shape (nq,) each, consistent with the rigid grasps; default
-        system.initial_state().
-    wrench: constant (fx, fy, mz) on the object. record_every: keep every k-th sample (and the last).
-    sing_tol: stop when |sine| of a rigid arm's recovered elbow falls below it.
-    Returns a SimulationResult (time first). A run that diverges or hits a singularity raises
-    SimulationError carrying the partial result, or with raise_on_failure=False returns it with
-    success=False.
+    Parameters
+    ----------
+    system : System
+        A loaded system (`load_system`).
+    duration, dt : float
+        Simulated time and step [s].
+    torques : callable, optional
+        None for the built-in joint PD (compiled loop), or ``torques(t, q, qd) -> tau`` with
+        ``tau`` (n_joints,) [N m]: Python runs every step on a one-member Stepper, about 3.5 us
+        per step plus the callback's own time (one `make bench` run; a numpy joint PD callback
+        gives about 5.5 us).
+    grasps : str or sequence of str, optional
+        ``"rigid"``/``"flexible"`` per arm or a string like ``"RFR"``; default the file's.
+    initial : (ndarray, ndarray), optional
+        ``(q, qd)``, each (nq,) = (n_joints + 3,), consistent with the rigid grasps; default
+        ``system.initial_state()``.
+    wrench : (float, float, float)
+        Constant external wrench (fx [N], fy [N], mz [N m]) on the object, world frame.
+    kp, kd : float or ndarray of shape (n_joints,)
+        Joint PD stiffness [N m/rad] and damping [N m s/rad].
+    tau_bias : float or ndarray of shape (n_joints,)
+        Constant torque added to the PD's [N m].
+    q_hold : ndarray of shape (n_joints,), optional
+        Joint angles the PD holds [rad]; default the initial ones.
+    record_every : int
+        Keep every k-th sample (and the last).
+    sing_tol : float
+        Stop when the absolute sine of a rigid arm's recovered elbow falls below it.
+    clip_torques : bool
+        Clip the callback's torques to the system's limits (the PD's always are).
+    raise_on_failure : bool
+        Raise `SimulationError` when the run stops early (default), else return the partial
+        result with ``success=False``.
+
+    Returns
+    -------
+    SimulationResult
+        Signals time first: ``t`` (T,) [s], ``q`` (T, nq), ``f_grasp`` (T, n, 2) [N],
+        ``grasp_wrenches`` (T, n, 3) [N, N m], ``internal`` (T, 2n-3 + n_weld) [N, N m],
+        ``energy`` (T,) [J], ...
+
+    Raises
+    ------
+    StateError
+        An argument is invalid (the message names it).
+    SimulationError
+        The run diverged or hit a singularity (the message names the time, the arm and its
+        recovered joints); ``.result`` holds the partial result.
+
+    Examples
+    --------
+    >>> import coopdyn
+    >>> system = coopdyn.load_system()
+    >>> q0, _ = system.initial_state()
+    >>> start = system.consistent_state(q0[-3:], (0.05, 0.0, 0.1))   # the object moving
+    >>> r = coopdyn.simulate(system, duration=0.5, dt=1e-3, initial=start)
+    >>> r.q.shape, r.f_grasp.shape, bool(r.constraint_residual.max() < 1e-9)
+    ((501, 9), (501, 3, 2), True)
     """
     nj = system.nj
     mode = system.mode(grasps)
@@ -123,14 +167,14 @@ def _buffers(system, nrec):
     n, nq, ni = system.n_arms, system.nq, system.nw - 3
     return {"t": np.zeros(nrec), "q": np.zeros((nrec, nq)), "qd": np.zeros((nrec, nq)),
             "qdd": np.zeros((nrec, nq)), "tau": np.zeros((nrec, system.nj)),
-            "grasp_forces": np.zeros((nrec, system.nw)), "internal_forces": np.zeros((nrec, ni)),
+            "f_grasp": np.zeros((nrec, system.nw)), "internal": np.zeros((nrec, ni)),
             "constraint_residual": np.zeros(nrec), "energy": np.zeros(nrec), "power": np.zeros(nrec),
             "grasp_gap": np.zeros((nrec, n))}
 
 
 def _trim(b, r, system):
     out = {k: v[:r].copy() for k, v in b.items()}
-    raw = out["grasp_forces"]  # the stacked wrenches (nw per row) as the kernels write them
+    raw = out["f_grasp"]  # the stacked wrenches (nw per row) as the kernels write them
     wr = np.zeros((r, system.n_arms, 3))
     k = 0
     for i, a in enumerate(system.spec.arms):
@@ -138,7 +182,7 @@ def _trim(b, r, system):
         wr[:, i, :m] = raw[:, k:k + m]
         k += m
     out["grasp_wrenches"] = wr
-    out["grasp_forces"] = wr[:, :, :2].copy()
+    out["f_grasp"] = wr[:, :, :2].copy()
     return out
 
 
@@ -153,14 +197,14 @@ def _run_compiled(system, mode, y0, q0, w, tb, kp, kd, qh, dt, n_steps, every, s
     qref = np.ascontiguousarray(q0[:system.nj])
     f(P(y0), P(qref), P(system.params), P(w), P(tb), P(kp), P(kd), P(qh), P(system.torque_limits),
       ctypes.c_double(dt), ctypes.c_longlong(n_steps), ctypes.c_longlong(every), ctypes.c_double(sing_tol),
-      P(b["t"]), P(b["q"]), P(b["qd"]), P(b["qdd"]), P(b["tau"]), P(b["grasp_forces"]),
-      P(b["internal_forces"]), P(b["constraint_residual"]), P(b["energy"]), P(b["power"]),
+      P(b["t"]), P(b["q"]), P(b["qd"]), P(b["qdd"]), P(b["tau"]), P(b["f_grasp"]),
+      P(b["internal"]), P(b["constraint_residual"]), P(b["energy"]), P(b["power"]),
       P(b["grasp_gap"]), P(y_final), info.ctypes.data_as(ctypes.POINTER(ctypes.c_longlong)))
     return _trim(b, int(info[0]), system), [int(v) for v in info], y_final
 
 
 # outputs kernel (<sys>_<mode>_outputs) output name -> SimulationResult signal
-_OUTPUT_SIGNAL = {"f": "grasp_forces", "t": "internal_forces", "residual": "constraint_residual", "gap": "grasp_gap"}
+_OUTPUT_SIGNAL = {"f": "f_grasp", "t": "internal", "residual": "constraint_residual", "gap": "grasp_gap"}
 
 
 def _run_python(system, mode, initial, w, torques, dt, n_steps, every, sing_tol, clip):

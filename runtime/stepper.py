@@ -26,7 +26,7 @@ _c = ctypes
 _LL, _D, _VP = _c.c_longlong, _c.c_double, _c.c_void_p
 ENGINES = ("auto", "scalar", "simd")
 STATUS = {1: "the state became NaN or Inf (the integration diverged)",
-          2: "a rigid arm reached its elbow singularity (|sin theta_i2| below sing_tol, or the step "
+          2: "a rigid arm reached the singularity of its recovered joints (|sine of the elbow| below sing_tol, or the step "
              "diverged with the arm nearly stretched or folded)",
           3: "a rigid grasp point left the reach of its arm",
           5: "a commanded torque was NaN or Inf"}
@@ -68,7 +68,7 @@ class Stepper:
     wrench : array_like, shape (3,) or (n, 3)
         Constant external wrench (fx, fy, mz) on the object [N, N m]; also `sim.wrench`.
     sing_tol : float
-        A member stops when |sin theta_i2| of a rigid arm falls below it.
+        A member stops when the absolute sine of a rigid arm's recovered elbow (``sin theta_i2`` for a 2-link arm) falls below it.
     clip_torques : bool
         Clip torques to the system's limits (default) before they are applied.
     engine : {"auto", "scalar", "simd"}
@@ -320,10 +320,11 @@ class Stepper:
         Parameters
         ----------
         names : sequence of str, optional
-            Any of the plant signals of a controlled run (``q``, ``qd``, ``f_grasp`` (n, 2 per
-            grasp) N, ``internal`` (n, links) N, ``energy`` J, ``constraint_residual`` m,
-            ``ee_pos`` m, ``f_contact`` N, ``contact_point`` m, ``penetration`` m) or ``tau``;
-            default all.
+            Any of the plant signals of a controlled run (``q``, ``qd``, ``f_grasp`` (n, nw): the
+            stacked grasp wrench, 2 components (N) per point grasp and 3 (N, N, N m) per weld,
+            ``internal`` (n, ni) N (tensions, then weld moments in N m), ``energy`` J,
+            ``constraint_residual`` m, ``ee_pos`` m, ``f_contact`` N, ``contact_point`` m,
+            ``penetration`` m) or ``tau``; default all.
 
         Returns
         -------

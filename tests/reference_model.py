@@ -1,6 +1,6 @@
 """Independent pure-NumPy reference model of N planar serial arms holding one rigid object.
 
-Written from the conventions in /work/shared/paper/NOTES.md and issue 8 only, without SymPy/CasADi
+Written from the conventions in docs/errata.md and docs/model.md (issue 8) only, without SymPy/CasADi
 or any import from the project, so that tests can cross-check the symbolically derived,
 code-generated dynamics against it.  The module has two layers:
 
@@ -359,7 +359,7 @@ def make_params(bases, l, m, I, com, m_obj, I_obj, grasp_points, k, d, gravity=(
 
 
 def three_arm_params():
-    """The paper system of NOTES.md (COM at mid-link, flexible k = 120, d = 50, no gravity)."""
+    """The paper system of docs/errata.md (COM at mid-link, flexible k = 120, d = 50, no gravity)."""
     return make_params(bases=[(0, 0), (1.2, 0), (1.23, 2.8)], l=[(1, 1)] * 3, m=[(10, 8)] * 3,
                        I=[(1.5, 0.8)] * 3, com=[[(0.5, 0), (0.5, 0)]] * 3, m_obj=3.0, I_obj=0.5,
                        grasp_points=[(-0.3, 0), (0.3, 0), (0, 0.2)], k=120.0, d=50.0)

@@ -103,7 +103,7 @@ def test_tension_sign_convention(three_arm):
 
 
 def test_bundled_three_arm_numbers_are_the_papers(three_arm):
-    """The system file against NOTES.md, through the independent model's own parameter set."""
+    """The system file against docs/errata.md, through the independent model's own parameter set."""
     mine, paper = ref_params(three_arm), ref.three_arm_params()
     for key in ("bases", "l", "m", "I", "com", "grasp_points", "k", "d", "gravity"):
         assert np.array_equal(mine[key], paper[key]), key
@@ -141,3 +141,24 @@ def test_with_params_validates(three_arm):
                      ({"arm3.d": -2.0}, ">= 0"), ({"m_obj": float("nan")}, "finite"), ({"arm1.l1": "x"}, "number")):
         with pytest.raises(coopdyn.StateError, match=re.escape(msg)):
             three_arm.with_params(bad)
+
+
+@pytest.mark.parametrize("n", [2, 3, 4])
+def test_recursive_arm_terms_equal_the_sympy_lagrangian(n):
+    """Two formulations of one n-link arm: the SymPy Lagrangian (derive/arm.py) and recursive
+    kinematics with Newton-Euler (derive/arm_recursive.py, used for n >= 3), at random trig values,
+    rates, parameters (off-axis centres of mass) and gravity."""
+    casadi = pytest.importorskip("casadi")  # noqa: F841
+    from coopdyn_derive import model as M
+    from coopdyn_derive.arm_recursive import arm_terms_recursive
+    rng = np.random.default_rng(n)
+    lagrange, recursive = M.sympy_arm_to_casadi(n), arm_terms_recursive(n)
+    for _ in range(5):
+        a = np.cumsum(rng.uniform(-3, 3, n))
+        trig = np.ravel(np.c_[np.cos(a), np.sin(a)])
+        ap = np.r_[rng.normal(0, 1, 2), rng.uniform(0.3, 1.5, 3 * n), rng.normal(0.3, 0.2, 2 * n)]
+        args = (trig, rng.normal(0, 2, n), ap, rng.normal(0, 9.81, 2))
+        for name, x, y in zip(["ee", "J", "Jdq", "H", "C", "T", "V"], lagrange(*args), recursive(*args)):
+            x, y = np.array(x), np.array(y)
+            assert np.allclose(x, y, rtol=1e-12, atol=1e-12 * max(1.0, np.abs(x).max())), (n, name)
+    assert recursive.n_instructions() < lagrange.n_instructions()

@@ -107,12 +107,18 @@ def test_vector_env_passes_gymnasiums_generic_checks(three_arm):
     assert _eq(a, b) and not _eq(a, c)
 
 
-def test_example_script_runs(capsys):
+def test_example_notebook_runs(capsys):
     import runpy
     from pathlib import Path
-    path = Path(__file__).resolve().parents[1] / "examples" / "carry_rollouts.py"
-    mod = runpy.run_path(str(path))
-    mod["main"](["--duration", "0.05"])
+    path = Path(__file__).resolve().parents[1] / "examples" / "04_python_in_the_loop.py"
+    src = path.read_text().replace("DURATION = 2.0", "DURATION = 0.05")
+    assert src != path.read_text()
+    tmp = Path(__file__).resolve().parent / ".nb04_short.py"
+    try:
+        tmp.write_text(src)
+        runpy.run_path(str(tmp))
+    finally:
+        tmp.unlink(missing_ok=True)
     out = capsys.readouterr().out
     assert "random torques" in out and "built-in law" in out and "16 members" in out
 

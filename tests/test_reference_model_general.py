@@ -597,6 +597,6 @@ def test_params_from_bundled_system_files_match_legacy(fname):
         qdd_n, W_n = rm.forward_dynamics(S, q, qd, tau, w, mode)
         assert np.abs(qdd_n - qdd_o).max() < 1e-12 * max(1, np.abs(qdd_o).max())
         assert np.abs(W_n[:, :2] - f_o).max() < 1e-12 * max(1, np.abs(f_o).max())
-    if fname == "three_arm.toml":           # the paper's corrected table (NOTES.md)
+    if fname == "three_arm.toml":           # the paper's corrected table (docs/errata.md)
         q_tab = rm.paper_initial_configuration(rm.three_arm_params())
         assert np.abs(q[-3:] - q_tab[-3:]).max() < 1e-3

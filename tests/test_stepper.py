@@ -201,3 +201,30 @@ def test_callback_failures(three_arm):
     assert not r.success and "expected 6 finite values" in r.message and r.t[-1] == pytest.approx(0.05)
     r = coopdyn.simulate(three_arm, 0.1, 1e-3, raise_on_failure=False, torques=lambda t, q, qd: np.zeros(4))
     assert not r.success and "expected 6 finite values" in r.message and len(r) == 0
+
+
+@pytest.mark.parametrize("name,mode", [("three_arm_3r", "RRR"), ("three_arm_3r", "RFR"), ("two_arm_weld", "RR"),
+                                       ("two_arm_weld", "FR"), ("four_arm", "RFRF")])
+def test_stepper_on_general_arms_equals_simulate_scalar_and_simd(bundled, name, mode):
+    """Redundant arms, welds (stacked wrenches) and four arms: the one-member stepper (scalar and
+    SIMD engines) and a 3-member batch replay the compiled joint-PD loop bit for bit."""
+    system = bundled(name)
+    q0, _ = system.initial_state()
+    q, qd = system.consistent_state(q0[-3:], (0.02, -0.01, 0.05))
+    r = coopdyn.simulate(system, 0.2, 1e-3, grasps=mode, initial=(q, qd), kp=100.0, kd=10.0)
+    a = coopdyn.Stepper(system, grasps=mode, initial=(q, qd))
+    b = coopdyn.Stepper(system, grasps=mode, initial=(q, qd), engine="simd")
+    c = coopdyn.Stepper(system, grasps=mode, initial=(q, qd), n=3)
+    assert a.nt == system.nj
+    for k in range(len(r.t) - 1):
+        a.step(r.tau[k])
+        b.step(r.tau[k])
+        c.step(np.tile(r.tau[k], (3, 1)))
+    for s in (a, b):
+        assert _eq(s.q[0], r.q[-1]) and _eq(s.qd[0], r.qd[-1])
+    assert all(_eq(c.q[i], r.q[-1]) for i in range(3))
+    # observe: the stacked grasp wrench (2 per point grasp, 3 per weld) of the fd kernel
+    f = np.asarray(a.observe(["f_grasp"])["f_grasp"]).reshape(-1)
+    d = system.dynamics(a.q[0], a.qd[0], r.tau[-2], grasps=mode)
+    want = np.concatenate([d.wrench[i, :arm.grasp.n_constraints] for i, arm in enumerate(system.spec.arms)])
+    assert f.size == system.nw and np.allclose(f, want, rtol=1e-9, atol=1e-9)
