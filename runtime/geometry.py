@@ -234,12 +234,17 @@ def arm_geometry(a, values=None) -> dict:
     the `armI.` prefix) overrides the file's numbers."""
     v = values or {}
     n = a.n_links
+    if not a.can_be_rigid:
+        # a weld on an arm with fewer joints than its 3 equations (it can only be flexible): the
+        # tip is put on its grasp point, the angle is left to the rotational spring
+        kind, dep, ind = "point", tuple(range(n - 2, n)), tuple(range(n - 2))
+    else:
+        kind, dep, ind = a.grasp.kind, a.dependent_joints, a.independent_joints
     return {"base": (v.get("base_x", a.base[0]), v.get("base_y", a.base[1])),
             "lengths": tuple(v.get(f"l{j + 1}", a.link_lengths[j]) for j in range(n)),
             "point": (v.get("grasp_x", a.grasp.point[0]), v.get("grasp_y", a.grasp.point[1])),
-            "elbow": v.get("elbow", a.elbow_sign()), "ref": a.initial_joints, "kind": a.grasp.kind,
-            "angle": v.get("angle", a.grasp.angle), "dependent": a.dependent_joints,
-            "independent": a.independent_joints}
+            "elbow": v.get("elbow", a.elbow_sign()), "ref": a.initial_joints, "kind": kind,
+            "angle": v.get("angle", a.grasp.angle), "dependent": dep, "independent": ind}
 
 
 def ik_all(arms, pose, joints=None):

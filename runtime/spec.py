@@ -147,8 +147,8 @@ class ArmSpec:
     def elbow_sign(self) -> float:
         """Sign of the recovered elbow's sine at the file's initial joints (+1 or -1)."""
         from .geometry import elbow_sine
-        if not self.can_be_rigid:
-            return 1.0
+        if not self.can_be_rigid:  # assembled as a point grasp (geometry.arm_geometry)
+            return 1.0 if math.sin(self.initial_joints[-1]) >= 0 else -1.0
         return 1.0 if elbow_sine(self, self.initial_joints) >= 0 else -1.0
 
 

@@ -352,3 +352,57 @@ def test_generated_model_equals_the_independent_reference(bundled, name):
                 assert d.energy == pytest.approx(E_r, rel=1e-9, abs=1e-9)
                 P_r = ref.system_power(S, q, qd, tau, w, types=mode)
                 assert d.power == pytest.approx(P_r, rel=1e-9, abs=1e-9)
+
+
+OTHER = {"mixed": ["RR", "FR", "RF"], "weld4": ["RR", "FR"], "four": ["RFRF", "FFFF", "RFFR"]}
+
+
+@pytest.fixture(scope="module")
+def other_systems(tmp_path_factory):
+    """The reference model's own test systems (tests/test_reference_model_general.py), generated and
+    compiled here: non-default independent joints (a 4-link arm recovering joints 2 and 4 through a
+    two-link virtual group), a redundant 4-link weld, a flexible weld on a 2-link arm (never rigid)."""
+    pytest.importorskip("casadi")
+    import tomllib  # noqa: F401  (the dicts are what a TOML file parses to)
+    from coopdyn.spec import spec_from_dict
+    from coopdyn_derive.emit import generate
+    from test_reference_model_general import SYSTEMS
+    out = tmp_path_factory.mktemp("generated")
+    systems = {}
+    for name in OTHER:
+        spec = spec_from_dict(json.loads(json.dumps(SYSTEMS[name])), source=f"{name}.toml")
+        generate(spec, out)
+        systems[name] = coopdyn.System(spec, generated=out)
+    return systems
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", sorted(OTHER))
+def test_other_structures_equal_the_reference(other_systems, name):
+    import reference_model as ref
+    from support import ref_general
+    system = other_systems[name]
+    if name == "four":
+        assert "R" not in "".join(m[1] for m in system.manifest["modes"])  # arm 2: 2 links, weld
+        assert not system.manifest["controllers"]
+        with pytest.raises(coopdyn.StateError, match="cannot be rigid"):
+            system.mode("RRRR")
+    rng = np.random.default_rng(len(name))
+    for sysv in (system, perturbed_general(system, rng)):
+        S = ref_general(sysv)
+        for mode in OTHER[name]:
+            for _ in range(2):
+                q, qd = random_state(sysv, mode, rng)
+                tau = rng.normal(0, 10, sysv.nj)
+                w = rng.normal(0, 5, 3)
+                d = sysv.dynamics(q, qd, tau, w, grasps=mode)
+                qdd_r, W_r = ref.forward_dynamics(S, q, qd, tau, w, types=mode)
+                sa, sf = max(1.0, np.abs(qdd_r).max()), max(1.0, np.abs(W_r).max())
+                assert np.abs(d.qdd - qdd_r).max() < 1e-9 * sa, (name, mode)
+                assert np.abs(d.wrench - W_r).max() < 1e-9 * sf, (name, mode)
+                assert np.abs(d.t - ref.system_internal_forces(S, q[-1], W_r)).max() < 1e-9 * sf
+                assert d.energy == pytest.approx(ref.system_energy(S, q, qd, types=mode), rel=1e-9, abs=1e-9)
+    # the recovered joints keep the rigid grasps over a run (4-link arm: joints 2 and 4 recovered)
+    mode = OTHER[name][0]
+    r = coopdyn.simulate(system, 1.0, grasps=mode, kp=300.0, kd=30.0, wrench=(1.0, -1.0, 0.2), record_every=10)
+    assert r.success and r.constraint_residual.max() < 1e-9
