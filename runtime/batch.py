@@ -142,7 +142,7 @@ def rollout(scenario, *, params: dict | None = None, initial=None, record="metri
         (``wall_K``, ``wall_D``) and plant parameters by name (``m_obj``, ``arm1.k``, ...).
         Arrays of one length N make N members; scalars and length-1 arrays broadcast.
     initial : (ndarray, ndarray), optional
-        ``(q0, qd0)``, each (2n+3,) or (N, 2n+3) full coordinates, made consistent per member;
+        ``(q0, qd0)``, each (nq,) or (N, nq) full coordinates, made consistent per member;
         default the scenario's start.
     record : {"metrics", "full"} or int
         ``"metrics"``: no samples kept (memory per member does not grow with the duration);

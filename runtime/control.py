@@ -43,8 +43,9 @@ class RunResult:
     Attributes
     ----------
     signals : dict of str to ndarray
-        ``t`` (T,) [s], ``pose`` (T, 3), ``f_grasp`` (T, n, 2) [N], ``internal`` (T, 2n-3) [N], ...
-        (:data:`RUN_SIGNALS`), plus the per-run ``saturation_time`` (2n,) [s] and ``y_final``.
+        ``t`` (T,) [s], ``pose`` (T, 3), ``f_grasp`` (T, n, 2) [N], ``internal`` (T, ni) [N, N m]
+        (2n-3 tensions, then one moment per weld), ...
+        (:data:`RUN_SIGNALS`), plus the per-run ``saturation_time`` (n_joints,) [s] and ``y_final``.
     success : bool
         False when the run stopped early; `message` says when and why.
     attrs : dict
@@ -472,7 +473,7 @@ def run(system, controller: str = "mic", *, duration: float = 40.0, dt: float = 
         ``normal``, ``point`` [m], ``contact_point`` (object frame) [m], ``stiffness`` [N/m],
         ``damping`` [N s/m], ``enabled``; None or ``enabled=False``: no wall.
     initial : (ndarray, ndarray), optional
-        ``(q, qd)``, each (2n+3,), consistent with the rigid grasps; default the file's start.
+        ``(q, qd)``, each (nq,) = (n_joints + 3,), consistent with the rigid grasps; default the file's start.
     wrench : (float, float, float)
         Constant external wrench (fx [N], fy [N], mz [N m]) on the object, world frame.
     record_every : int, optional
@@ -496,7 +497,7 @@ def run(system, controller: str = "mic", *, duration: float = 40.0, dt: float = 
     -------
     RunResult
         Signals time first (:data:`RUN_SIGNALS`), e.g. ``pose`` (T, 3), ``f_grasp`` (T, n, 2) [N],
-        ``internal`` (T, 2n-3) [N]; ``metrics``; ``attrs``.
+        ``internal`` (T, ni) [N, N m]; ``metrics``; ``attrs``.
 
     Raises
     ------

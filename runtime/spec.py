@@ -395,6 +395,7 @@ def spec_from_dict(data: dict, source: str = "<dict>") -> SystemSpec:
     if ck.problems or None in arms or None in (m_obj, I_obj, phi, tol):
         raise SpecError(source, ck.problems or ["invalid values (see above)"])
 
+    arms = [_weld_branch(a, math.radians(phi)) for a in arms]
     spec = SystemSpec(name=name, description=str(description), arms=tuple(arms), object_mass=m_obj,
                       object_inertia=I_obj, initial_phi=math.radians(phi), initial_position=pos,
                       assembly_tolerance=tol, links=links, gravity=gravity, source=source, raw=data)
@@ -402,6 +403,19 @@ def spec_from_dict(data: dict, source: str = "<dict>") -> SystemSpec:
     if ck.problems:
         raise SpecError(source, ck.problems)
     return spec
+
+
+def _weld_branch(a: ArmSpec, phi: float) -> ArmSpec:
+    """A weld's angle shifted by the multiple of 2 pi that puts the file's initial joints on it
+    (psi - phi - angle within pi of 0): the grasp is the same, and the constraint and the
+    rotational spring, which use the difference unwrapped, start at their zero."""
+    if a.grasp.kind != "weld":
+        return a
+    k = round((sum(a.initial_joints) - phi - a.grasp.angle) / (2 * math.pi))
+    if k == 0:
+        return a
+    from dataclasses import replace
+    return replace(a, grasp=replace(a.grasp, angle=a.grasp.angle + 2 * math.pi * k))
 
 
 def _arm(ck: _Checker, i: int, a) -> ArmSpec | None:
@@ -412,8 +426,9 @@ def _arm(ck: _Checker, i: int, a) -> ArmSpec | None:
     raw_ll = a.get("link_lengths")
     n = len(raw_ll) if isinstance(raw_ll, list) else 2
     if isinstance(raw_ll, list) and n < 2:
-        ck.add(f"{w}.link_lengths", "at least 2 links (a list of n >= 2 lengths)", raw_ll)
-        n = 2
+        ck.add(f"{w}.link_lengths", "at least 2 links (a list of n >= 2 lengths; every per-link list "
+               "has one entry per link)", raw_ll)
+        return None
     ll = ck.vector(a, "link_lengths", w, n, positive=True)
     lm = ck.vector(a, "link_masses", w, n, positive=True)
     li = ck.vector(a, "link_inertias", w, n, positive=True)
@@ -452,12 +467,12 @@ def _arm(ck: _Checker, i: int, a) -> ArmSpec | None:
             if key not in g:
                 ck.problems.append(f"field '{w}.grasp.{key}': missing (required for a flexible "
                                    f"{'weld' if kind == 'weld' else 'grasp'})")
-    if kind != "weld":
+    if kind == "point":
         for key in ("angle_deg", "rot_stiffness", "rot_damping"):
             if key in g:
                 ck.problems.append(f"field '{w}.grasp.{key}': only a weld grasp (kind = 'weld') takes it; "
                                    f"this grasp is a point grasp")
-    elif "angle_deg" not in g:
+    elif kind == "weld" and "angle_deg" not in g:
         ck.problems.append(f"field '{w}.grasp.angle_deg': missing (required for a weld: the last link's "
                            f"absolute angle minus phi, deg)")
     m = N_CONSTRAINTS.get(kind, 2)
@@ -468,7 +483,7 @@ def _arm(ck: _Checker, i: int, a) -> ArmSpec | None:
         kind = None
     if "independent_joints" in a:
         ij = a["independent_joints"]
-        want = n - m
+        want = max(n - m, 0)
         ok = (isinstance(ij, list) and all(isinstance(x, int) and not isinstance(x, bool) for x in ij))
         if not ok:
             ck.add(f"{w}.independent_joints", "a list of joint numbers (1-based)", ij)
@@ -483,7 +498,10 @@ def _arm(ck: _Checker, i: int, a) -> ArmSpec | None:
         else:
             ind = tuple(sorted(x - 1 for x in ij))
     nm = a.get("name", f"arm{i + 1}")
-    if None in (base, ll, lm, li, tl, q0, com, gp, jd, ri, kind) or gt not in GRASP_TYPES \
+    if not isinstance(nm, str):
+        ck.add(f"{w}.name", "a string", nm)
+        nm = None
+    if None in (base, ll, lm, li, tl, q0, com, gp, jd, ri, kind, nm) or gt not in GRASP_TYPES \
             or ("independent_joints" in a and ind is None):
         return None
     return ArmSpec(str(nm), base, ll, lm, li, com, tl, tuple(math.radians(x) for x in q0),

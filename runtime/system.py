@@ -470,6 +470,11 @@ class System:
                 raise StateError(f"arm {i + 1} is flexible but its grasp stiffness is not set: give "
                                  f"arms[{i}].grasp.stiffness in {self.spec.source} or with_params("
                                  f"{{'arm{i + 1}.k': ...}})")
+            if m == "F" and self.spec.arms[i].grasp.kind == "weld" and \
+                    self._p[self.param_names.index(f"arm{i + 1}.k_rot")] <= 0:
+                raise StateError(f"arm {i + 1} is a flexible weld but its rotational stiffness is not set: "
+                                 f"give arms[{i}].grasp.rot_stiffness in {self.spec.source} or "
+                                 f"with_params({{'arm{i + 1}.k_rot': ...}})")
         return mode
 
     # -- states ---------------------------------------------------------------------------------
@@ -577,10 +582,14 @@ class System:
             o, m = self.joint_offsets[i], a.grasp.n_constraints
             Ai = A[w_off:w_off + m]
             w_off += m
-            if not a.can_be_rigid:
-                continue
-            dep = [o + j for j in a.dependent_joints]
-            idx = [o + j for j in a.independent_joints]
+            if not a.can_be_rigid:  # only flexible: its tip moves with the grasp point (2 x 2)
+                n = a.n_links
+                dep = [o + n - 2, o + n - 1]
+                Ai = Ai[:2]
+                idx = [o + j for j in range(n - 2)]
+            else:
+                dep = [o + j for j in a.dependent_joints]
+                idx = [o + j for j in a.independent_joints]
             if rates[i] is not None:
                 qd[idx] = rates[i]
             rhs = -Ai[:, self.nj:] @ twist - Ai[:, idx] @ qd[idx]

@@ -114,11 +114,11 @@ def test_weld_moment_and_redundant_coordinates_are_what_the_issue_names(bundled)
     q, qd = sw.initial_state()
     wr = sw.grasp_wrenches(q, qd, np.zeros(6))
     assert wr.shape == (2, 3)
-    # at rest under gravity with no torques the tray's weight is carried by the welds: the
-    # wrenches' resultant balances m_o g
+    # released at rest under gravity with no torques the tray falls; the wrenches of the welds and
+    # its weight give its acceleration (Newton-Euler of the object)
     G = sw.grasp_map(q[-1])[0]
-    assert np.allclose(G @ _stack(sw, wr)[:, None], np.zeros((3, 1)) + 0, atol=1e3)  # shape check
     acc = sw.forward_dynamics(q, qd, np.zeros(6))
+    assert acc[-2] < -1.0
     m_o = sw.param_dict()["m_obj"]
     F = G @ _stack(sw, wr)
     assert np.allclose(F + np.r_[0, -9.81 * m_o, 0], np.r_[m_o * acc[-3:-1], 0.12 * acc[-1]], atol=1e-9)
@@ -145,12 +145,15 @@ def _free_run(system, mode, duration, twist, dt=1e-3):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("name,mode,duration", [
-    ("three_arm_3r", "RRR", 10.0), ("three_arm_3r", "RFR", 10.0), ("four_arm", "RFRF", 10.0),
-    # the tray falls under gravity with no torques: 0.6 s of it (1.2 m) before the arms fold
-    ("two_arm_weld", "RR", 0.6), ("two_arm_weld", "FF", 0.6)])
-def test_energy_is_conserved_without_damping_and_balances_power_with_it(bundled, name, mode, duration):
+@pytest.mark.parametrize("name,mode,duration,gravity", [
+    ("three_arm_3r", "RRR", 10.0, True), ("three_arm_3r", "RFR", 10.0, True), ("four_arm", "RFRF", 10.0, True),
+    ("two_arm_weld", "RR", 10.0, False), ("two_arm_weld", "FR", 10.0, False), ("two_arm_weld", "FF", 10.0, False),
+    # with gravity the tray falls (no torques): 0.6 s of it (1.2 m) before the arms fold
+    ("two_arm_weld", "RR", 0.6, True), ("two_arm_weld", "FF", 0.6, True)])
+def test_energy_is_conserved_without_damping_and_balances_power_with_it(bundled, name, mode, duration, gravity):
     base = bundled(name)
+    if not gravity:
+        base = base.with_params({"gravity_y": 0.0})
     undamped = {f"arm{i + 1}.b{j + 1}": 0.0 for i, a in enumerate(base.spec.arms) for j in range(a.n_links)}
     undamped |= {f"arm{i + 1}.d": 0.0 for i in range(base.n_arms)}
     undamped |= {f"arm{i + 1}.d_rot": 0.0 for i, a in enumerate(base.spec.arms) if a.grasp.kind == "weld"}
@@ -230,6 +233,47 @@ def test_bad_general_arm_fields_are_named(edit, pattern):
     edit(d)
     with pytest.raises(coopdyn.SpecError, match=pattern):
         spec_from_dict(d, source="three_arm_3r.toml")
+
+
+def test_weld_angle_is_taken_on_the_initial_joints_branch():
+    """angle_deg = -180 is the same weld as +180: it is shifted by 2 pi onto the file's initial
+    joints, so the constraint and the rotational spring start at zero."""
+    import tomllib
+    from importlib import resources
+    d = tomllib.loads((resources.files("coopdyn") / "systems" / "two_arm_weld.toml").read_text())
+    d["arms"][1]["grasp"]["angle_deg"] = -180.0
+    spec = spec_from_dict(d)
+    assert spec.arms[1].grasp.angle == pytest.approx(np.pi)
+    s = coopdyn.System(spec)
+    q, qd = s.initial_state()
+    assert np.abs(s.constraints(q)[0]).max() < 1e-12
+    assert np.abs(s.grasp_wrenches(q, qd, np.zeros(6), grasps="FF")[:, 2]).max() < 1e-9
+    ref = coopdyn.load_system("two_arm_weld")
+    assert s.energy(q, qd, grasps="FF") == pytest.approx(ref.energy(*ref.initial_state(), grasps="FF"))
+
+
+def test_flexible_weld_needs_its_rotational_stiffness(bundled):
+    s = bundled("two_arm_weld").with_params({"arm1.k_rot": 0.0})
+    with pytest.raises(coopdyn.StateError, match=r"arm 1 is a flexible weld.*rot_stiffness"):
+        s.mode("FR")
+    assert s.mode("RR") == "RR"
+
+
+def test_spec_messages_for_general_arms_are_single_and_named():
+    d = _three_r_dict()
+    d["arms"][0]["link_lengths"] = [1.0]
+    with pytest.raises(coopdyn.SpecError) as e:
+        spec_from_dict(d)
+    assert str(e.value).count("arms[0]") == 1
+    d = _three_r_dict()
+    d["arms"][0]["grasp"]["kind"] = "Weld"
+    with pytest.raises(coopdyn.SpecError) as e:
+        spec_from_dict(d)
+    assert "expected 'point' or 'weld'" in str(e.value) and "only a weld" not in str(e.value)
+    d = _three_r_dict()
+    d["arms"][1]["name"] = 5
+    with pytest.raises(coopdyn.SpecError, match=r"arms\[1\]\.name': expected a string"):
+        spec_from_dict(d)
 
 
 def test_weld_specific_errors_are_named():
@@ -380,6 +424,7 @@ def other_systems(tmp_path_factory):
 @pytest.mark.parametrize("name", sorted(OTHER))
 def test_other_structures_equal_the_reference(other_systems, name):
     import reference_model as ref
+    import test_reference_model_general  # noqa: F401
     from support import ref_general
     system = other_systems[name]
     if name == "four":
@@ -387,6 +432,14 @@ def test_other_structures_equal_the_reference(other_systems, name):
         assert not system.manifest["controllers"]
         with pytest.raises(coopdyn.StateError, match="cannot be rigid"):
             system.mode("RRRR")
+        # its tip still moves with the grasp point in a consistent state (the point part)
+        q0, _ = system.initial_state()
+        q, qd = system.consistent_state(q0[-3:], (0.1, 0.05, 0.2))
+        _, A, _ = system.constraints(q)
+        assert np.abs(A @ qd)[[0, 1, 2, 3, 5, 6, 7, 8]].max() < 1e-12  # every point row; not the weld angle
+        d = json.loads(json.dumps(test_reference_model_general.SYSTEMS["four"]))
+        d["arms"][1]["independent_joints"] = []
+        assert spec_from_dict(d).arms[1].independent_joints == ()
     rng = np.random.default_rng(len(name))
     for sysv in (system, perturbed_general(system, rng)):
         S = ref_general(sysv)
