@@ -201,7 +201,7 @@ def rollout(scenario, *, params: dict | None = None, initial=None, record="metri
     ini = _initial(initial, nq)
     n, cols = _members(dict(params or {}), 0 if ini is None else ini[0].shape[0])
     plant_names = set(system.param_names)
-    nl = len(system.links)
+    nl = system.nw - 3  # internal forces: virtual-link tensions, then one moment per weld
     tdes_names = tuple(f"t_des{j + 1}" for j in range(nl))
     known = set(GAIN_PARAMS) | set(INTERNAL_PARAMS) | set(tdes_names) | set(WALL_PARAMS) | plant_names
     unknown = [k for k in cols if k not in known]

@@ -99,7 +99,7 @@ class RunResult:
         n = self.signals["f_grasp"].shape[1] if "f_grasp" in self.signals else None
         coords = self.attrs.get("coordinate_names", ())
         sig = {k: v for k, v in self.signals.items() if k not in RUN_FINALS}
-        return signals_dataframe(sig, coords, self.attrs.get("links", ()), n)
+        return signals_dataframe(sig, coords, self.attrs.get("links", ()), n, self.attrs.get("welds"))
 
     def save(self, path) -> Path:
         """Write .npz (default) or .mat with the signals' names; returns the path."""
@@ -118,6 +118,9 @@ class RunResult:
             attrs = json.loads(str(meta["attrs_json"]))
             shapes = attrs.get("signal_shapes", {})
             sig = {k: np.asarray(v).reshape([-1] + shapes.get(k, [])) if k in shapes else v for k, v in raw.items()}
+            for k in RUN_FINALS:  # per-run vectors: MATLAB stores them as 1 x n
+                if k in sig:
+                    sig[k] = np.asarray(sig[k]).reshape(-1)
             return cls(sig, bool(meta["success"]), str(meta["message"]), attrs)
         with np.load(path) as z:
             sig = {k: z[k] for k in z.files if k not in ("success", "message", "attrs_json")}
@@ -403,7 +406,8 @@ def plan_run(system, controller: str = "mic", *, duration: float = 40.0, dt: flo
         fixed = {"params": system.param_dict(), "inputs_hash": system.inputs_hash,
                  "spec_hash": system.spec.content_hash(), "torque_limits": system.torque_limits.tolist(),
                  "links": [[i + 1, j + 1] for i, j in system.links],
-                 "coordinate_names": list(system.coordinate_names)}
+                 "coordinate_names": list(system.coordinate_names),
+                 "welds": [i + 1 for i, a in enumerate(system.spec.arms) if a.grasp.kind == "weld"]}
         if _cache is not None:
             _cache[skey] = (system, fixed)  # the system is kept so its id is not reused
     else:

@@ -12,10 +12,11 @@ controller, gains, internal-force loop, path and wall) is sampled exactly as the
 controlled run samples it; with ``residual=True`` the action is added to the law's torques, so a
 zero action reproduces ``coopdyn.run_scenario`` bit for bit.
 
-Observation (float64, shape (6 + 2 n_grasp_rows + n_links + 2,)), all "desired minus actual":
+Observation (float64, shape (6 + 2 n_arms + n_internal + 2,)), all "desired minus actual":
     pose error (x, y, phi) [m, m, rad], twist error (vx, vy, omega) [m/s, rad/s], end-effector
-    position errors (2 per arm) [m], measured internal forces (tension > 0) [N], wall force on the
-    object (fx, fy) [N].
+    position errors (2 per arm) [m], measured internal forces (n_internal = 2n-3 virtual-link
+    tensions, tension > 0 [N], then one moment per weld grasp [N m]), wall force on the object
+    (fx, fy) [N].
 Reward per step, minus a weighted sum of the run metrics' integrands times the control period:
     r = -control_dt * (w_pos |e_xy|^2 + w_phi e_phi^2 + w_ee mean_i |e_ee,i|^2
                        + w_int mean_j (t_j - t_des,j)^2 + w_tau mean_k (tau_k / tau_max,k)^2)

@@ -94,13 +94,15 @@ def figure_internal(r):
     plt = _plt()
     n = r.f_grasp.shape[1]
     links = r.attrs.get("links", [])
+    r_welds = r.attrs.get("welds") or []
     fig, ax = plt.subplots(2, 2, figsize=(11, 8), constrained_layout=True)
     a = ax.flat[0]
     for j in range(r.internal.shape[1]):
-        lab = f"t{links[j][0]}{links[j][1]}" if j < len(links) else f"t{j}"
+        lab = (f"t{links[j][0]}{links[j][1]}" if j < len(links)
+               else f"m{r_welds[j - len(links)]} [N m]" if j - len(links) < len(r_welds) else f"t{j}")
         a.plot(r.t, r.internal[:, j] - r.internal_des[:, j], f"C{j}", label=f"{lab} error")
         a.plot(r.t, r.internal[:, j], f"C{j}:", lw=0.8, label=f"{lab}")
-    a.set_title("(a) internal forces (dotted) and their errors [N]"); a.legend(fontsize=7, ncol=2)
+    a.set_title("(a) internal forces (dotted) and their errors [N; weld moments N m]"); a.legend(fontsize=7, ncol=2)
     lim = np.asarray(r.attrs.get("torque_limits", []))
     cols = _arm_joints(r, n)
     for i in range(min(n, 3)):

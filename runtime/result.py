@@ -44,7 +44,7 @@ _AXES = {"x": 0, "y": 1}
 _POSE = ("x", "y", "phi")
 
 
-def _component_names(name: str, shape: tuple, coords=(), links=(), n_arms=None) -> list[str]:
+def _component_names(name: str, shape: tuple, coords=(), links=(), n_arms=None, welds=None) -> list[str]:
     """Column names of one signal's components (its shape without the time axis)."""
     if shape == ():
         return [name]
@@ -60,6 +60,8 @@ def _component_names(name: str, shape: tuple, coords=(), links=(), n_arms=None) 
             return [f"{name}.{c}" for c in "xy"]
         if name.startswith("internal") and len(links) == k:
             return [f"{name}[{i}-{j}]" for i, j in links]
+        if name.startswith("internal") and welds is not None and len(links) + len(welds) == k:
+            return [f"{name}[{i}-{j}]" for i, j in links] + [f"{name}[m{i}]" for i in welds]
         if name == "grasp_gap" and n_arms == k:
             return [f"{name}[arm{i + 1}]" for i in range(k)]
         return [f"{name}[{i}]" for i in range(k)]
@@ -71,7 +73,7 @@ def _component_names(name: str, shape: tuple, coords=(), links=(), n_arms=None) 
     return [f"{name}[{']['.join(map(str, ix))}]" for ix in itertools.product(*map(range, shape))]
 
 
-def signals_dataframe(signals: dict, coordinate_names=(), links=(), n_arms=None):
+def signals_dataframe(signals: dict, coordinate_names=(), links=(), n_arms=None, welds=None):
     """A pandas DataFrame of time-first signals: index ``t`` [s], one column per component.
 
     Parameters
@@ -84,6 +86,9 @@ def signals_dataframe(signals: dict, coordinate_names=(), links=(), n_arms=None)
         Virtual links, 1-based (``internal`` columns become ``internal[1-2]``, ...).
     n_arms : int, optional
         Number of arms.
+    welds : sequence of int, optional
+        1-based arms with weld grasps: their internal moments follow the tensions as columns
+        ``internal[m<arm>]`` [N m].
 
     Returns
     -------
@@ -102,7 +107,7 @@ def signals_dataframe(signals: dict, coordinate_names=(), links=(), n_arms=None)
             shape = (1,)  # one virtual link: the same column name as a (T, 1) record has
         flat = v.reshape(len(t), -1)
         for j, c in enumerate(_component_names(name, shape, tuple(coordinate_names),
-                                               [tuple(l) for l in links], n_arms)):
+                                               [tuple(l) for l in links], n_arms, welds)):
             cols[c] = flat[:, j]
     return pd.DataFrame(cols, index=pd.Index(t, name="t"))
 
@@ -224,7 +229,7 @@ class SimulationResult:
         ('t', 11, ['q[theta_11]', 'q[theta_12]'], True)
         """
         return signals_dataframe({k: getattr(self, k) for k in SIGNALS}, self.coordinate_names,
-                                 self.attrs.get("links", ()), self.f_grasp.shape[1])
+                                 self.attrs.get("links", ()), self.f_grasp.shape[1], self.attrs.get("welds"))
 
     def to_dict(self) -> dict:
         d = {k: getattr(self, k) for k in SIGNALS}
@@ -288,8 +293,10 @@ class SimulationResult:
         a.set_title("grasp forces on the object [N]"); a.legend(fontsize=7, ncol=2)
         a = ax[1, 1]
         links = self.attrs.get("links", [])
+        r_welds = self.attrs.get("welds") or []
         for j in range(self.internal.shape[1]):
-            lab = f"t{links[j][0]}{links[j][1]}" if j < len(links) else f"t{j}"
+            lab = (f"t{links[j][0]}{links[j][1]}" if j < len(links)
+                   else f"m{r_welds[j - len(links)]} [N m]" if j - len(links) < len(r_welds) else f"t{j}")
             a.plot(t, self.internal[:, j], label=lab)
         a.set_title("internal forces (tension > 0) [N]"); a.legend(fontsize=7)
         a = ax[1, 2]

@@ -125,6 +125,7 @@ def simulate(system, duration: float = 10.0, dt: float = 1e-3, *, torques=None, 
         "spec_hash": system.spec.content_hash(),
         "coordinate_names": list(system.coordinate_names),
         "links": [[i + 1, j + 1] for i, j in system.links], "wrench": w.tolist(),
+        "welds": [i + 1 for i, a in enumerate(system.spec.arms) if a.grasp.kind == "weld"],
         "torque_limits": system.torque_limits.tolist(), "spec": system.spec.to_dict(),
         "q0": q0.tolist(), "qd0": qd0.tolist(),
     }

@@ -20,16 +20,13 @@ import numbers
 import numpy as np
 
 from .errors import KernelError, StateError
+from .simulate import STATUS as SIM_STATUS
 from .spec import SINGULAR_SIN
 
 _c = ctypes
 _LL, _D, _VP = _c.c_longlong, _c.c_double, _c.c_void_p
 ENGINES = ("auto", "scalar", "simd")
-STATUS = {1: "the state became NaN or Inf (the integration diverged)",
-          2: "a rigid arm reached the singularity of its recovered joints (|sine of the elbow| below sing_tol, or the step "
-             "diverged with the arm nearly stretched or folded)",
-          3: "a rigid grasp point left the reach of its arm",
-          5: "a commanded torque was NaN or Inf"}
+STATUS = {**SIM_STATUS, 5: "a commanded torque was NaN or Inf"}  # the compiled loops' wording
 # Fields of <pre>_stepper_t (derive/templates/stepper.h), in order.
 _ARRAYS = ("t", "y", "qref", "q", "qd", "s2", "tau_in", "tau", "tau_max", "w_ext", "p", "wp")
 _INTS = ("status", "bad", "k")
@@ -280,8 +277,12 @@ class Stepper:
                 raise StateError(f"set_params: unknown parameter '{k}'; known: tau_max, wall_K, wall_D, "
                                  + ", ".join(self.system.param_names))
         if plant:
-            for m in range(self.n):
-                p[m] = self._member_system(m).with_params({k: a[m] for k, a in plant.items()}).params
+            members = [self._member_system(m).with_params({k: a[m] for k, a in plant.items()})
+                       for m in range(self.n)]
+            for member in members:  # all checked before any is changed
+                member.mode(self.mode)  # e.g. a flexible grasp needs k > 0 (and a flexible weld k_rot > 0)
+            for m, member in enumerate(members):
+                p[m] = member.params
 
     # -- stepping -------------------------------------------------------------------------------
     def step(self, tau=None) -> int:
@@ -356,6 +357,9 @@ class Stepper:
                 continue
             arm = int(b["bad"][m])
             where = f" (arm {arm + 1})" if arm >= 0 else ""
+            if arm >= 0 and st in (2, 3):
+                dep = ", ".join(f"theta_{arm + 1}{j + 1}" for j in self.system.spec.arms[arm].dependent_joints)
+                where = f" (arm {arm + 1}, recovered joints {dep})"
             k = int(b["k"][m])
             out.append(f"stopped at t = {k * self.dt:.6g} s (step {k}){where}: {STATUS.get(st, f'status {st}')}")
         return out

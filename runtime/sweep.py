@@ -126,7 +126,10 @@ def load_sweep(path) -> dict:
         if not isinstance(series, dict) or [k for k in series if k not in ("every", "signals")]:
             problems.append(f"field 'series': expected a table {{every, signals}}, found {series!r}")
         else:
-            ev, sigs = series.get("every"), series.get("signals", list(RUN_SIGNALS))
+            # by default every signal a run records (grasp_wrenches only exists with weld grasps:
+            # checked against the scenario's system below)
+            ev = series.get("every")
+            sigs = series.get("signals", [k for k in RUN_SIGNALS if k != "grasp_wrenches"])
             if not (isinstance(ev, int) and not isinstance(ev, bool) and ev >= 1):
                 problems.append(f"field 'series.every': expected an integer >= 1 (steps), found {ev!r}")
             known = list(RUN_SIGNALS) + list(RUN_FINALS)
@@ -173,7 +176,16 @@ def load_sweep(path) -> dict:
                 if bad_set:
                     problems.append(f"field 'set': {bad_set} are not scenario fields that a sweep may fix")
             sys_ = load_system(sc["system"])
-            allowed |= set(sys_.param_names) | {f"t_des{j + 1}" for j in range(len(sys_.links))}
+            n_int = sys_.nw - 3  # virtual-link tensions, then one internal moment per weld
+            allowed |= set(sys_.param_names) | {f"t_des{j + 1}" for j in range(n_int)}
+            welds = sys_.nw != 2 * sys_.n_arms
+            if isinstance(d.get("series"), dict) and "grasp_wrenches" in d["series"].get("signals", ()) and not welds:
+                problems.append(f"field 'series.signals': 'grasp_wrenches' is recorded only for systems with weld "
+                                f"grasps; '{sys_.name}' has none (its f_grasp holds every grasp force)")
+            if "Kp_null" not in sys_.manifest["ctrl_param_names"]:
+                extra = [k for k in members if k in ("Kp_null", "Kd_null")]
+                if extra:
+                    problems.append(f"parameters {extra}: null-space gains of redundant arms; '{sys_.name}' has none")
         except CoopdynError as e:
             problems.append(f"field 'scenario': {e}")
     bad = [k for k in members if k not in allowed]

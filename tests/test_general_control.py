@@ -101,3 +101,32 @@ def test_simd_batch_members_equal_single_runs_on_general_arms(name, params):
             assert np.array_equal(b.signals[i].signals[k], v, equal_nan=True), (i, k)
         for k, v in r.metrics.items():
             assert np.array_equal(b.metrics.iloc[i][k], v, equal_nan=True), (i, k)
+
+
+def test_general_systems_through_batch_sweep_stepper_and_dataframe(tmp_path, bundled):
+    """Review findings on the seams of general arms with the other layers, each checked."""
+    from coopdyn.sweep import load_sweep, run_sweep
+    # weld moment set points by name in a batch (3 internal forces: 1 tension, 2 weld moments)
+    b = coopdyn.rollout("mic_weld_carry", params={"t_des2": [0.0, 1.0]}, overrides={"duration": 0.2})
+    assert b.metrics["success"].all() and list(b.metrics["t_des2"]) == [0.0, 1.0]
+    # a sweep with [series] and the default signals on a system without welds
+    f = tmp_path / "s.toml"
+    f.write_text('name = "s"\nscenario = "mic_flexible_contact"\nset = {duration = 0.1}\n'
+                 '[list]\nKp = [300.0, 3000.0]\n[series]\nevery = 50\n')
+    assert "grasp_wrenches" not in load_sweep(f)["series"]["signals"]
+    run_sweep(f, tmp_path / "out", confirm=True, progress=False, threads=1)
+    f.write_text(f.read_text().replace("every = 50", 'every = 50\nsignals = ["grasp_wrenches"]'))
+    with pytest.raises(coopdyn.SpecError, match="grasp_wrenches' is recorded only for systems with weld"):
+        load_sweep(f)
+    # a stepper cannot be given a flexible weld without rotational stiffness, and names recovered joints
+    sim = coopdyn.Stepper(bundled("two_arm_weld"), grasps="FF")
+    with pytest.raises(coopdyn.StateError, match="rotational stiffness"):
+        sim.set_params({"arm1.k_rot": 0.0})
+    sim = coopdyn.Stepper(bundled("three_arm_3r"), grasps="RRR", wrench=(3000.0, 0.0, 0.0))
+    for _ in range(2000):
+        if sim.step(np.zeros(9)):
+            break
+    assert "(arm 2, recovered joints theta_22, theta_23)" in sim.status[0]
+    # data frames name the weld moments after the tensions
+    df = coopdyn.run_scenario("mic_weld_carry", duration=0.05).to_dataframe()
+    assert {"internal[1-2]", "internal[m1]", "internal[m2]", "grasp_wrenches[arm2].m"} <= set(df.columns)

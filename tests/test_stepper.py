@@ -88,7 +88,7 @@ def test_batch_members_equal_single_steppers(three_arm):
         for name in ("q", "qd", "t", "tau"):
             assert _eq(getattr(batch, name)[m], getattr(s, name)[0]), (m, name)
         assert batch.status[m] == s.status[0]
-    assert "(arm 3)" in batch.status[4] and "singularity" in batch.status[4]
+    assert "(arm 3, recovered joints theta_31, theta_32)" in batch.status[4] and "singularity" in batch.status[4]
     assert batch.t[4] < batch.t[0] == pytest.approx(0.6)
     ob, os_ = batch.observe(), singles[3].observe()
     for name in ob:
