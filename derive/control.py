@@ -182,7 +182,7 @@ def _measured(P, q, qd):
     arms = []
     for i, ai in enumerate(P.arms):
         th = [q[ai.q_off + j] for j in range(ai.n)]
-        arms.append(M.ArmState(M.trig_of_angles(*th), P.joints(i, qd), psi=sum(th[1:], th[0])).evaluate(P, i))
+        arms.append(M.arm_from_angles(P, i, th, P.joints(i, qd)))
     return obj, arms
 
 

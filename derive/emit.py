@@ -126,6 +126,7 @@ def generate(spec: SystemSpec, out_root: Path) -> Path:
     ctrl_v = (f"/* Lane kernels of {ctrl_batch_file} (linked into the same library). */\n"
               + "".join(simd.vector_prototype(f"{k.name}_v", static=False) + ";\n" for k in ctrl_sx))
     P = K.M.Params(arms)
+    ctrl_names = C.ctrl_param_names(len(links) + len(P.welds), C.posture_joints(P))
     modes = {}
     for mode in modes_for(spec):
         ks = K.mode_kernels(spec.name, arms, links, mode) + K.contact_mode_kernels(spec.name, arms, links, mode)
@@ -139,7 +140,7 @@ def generate(spec: SystemSpec, out_root: Path) -> Path:
                 "@NL@": len(links) + len(P.welds), "@NP@": len(param_names(arms)),
                 "@RIGID@": ", ".join("1" if m == "R" else "0" for m in mode),
                 "@NREC@": sum(sz for _, sz in layout), "@NPLANT@": n_plant, "@NMET@": len(K.metric_names(n)),
-                "@NCP@": len(C.ctrl_param_names(len(links) + len(P.welds), C.posture_joints(P))), "@NPP@": len(PATH_PARAMS), "@NWP@": len(WALL_PARAMS),
+                "@NCP@": len(ctrl_names), "@NPP@": len(PATH_PARAMS), "@NWP@": len(WALL_PARAMS),
                 "@WORK_W@": max(work["w"], 1), "@WORK_IW@": work["iw"],
                 "@WORK_ARG@": max(work["arg"], 9), "@WORK_RES@": max(work["res"], 9)}
         protos = "".join(f"int {k.name}(const casadi_real** arg, casadi_real** res, casadi_int* iw, "
@@ -157,11 +158,11 @@ def generate(spec: SystemSpec, out_root: Path) -> Path:
         entries += [_kernel_entry(k, fname) for k in ks]
         nz = K.nz_of(mode, P)
         flex = K.flex_arms(mode)
+        step = {"sizes": stepper.sizes(ks), "init": f"{pre}_stepper_init", "step": f"{pre}_stepper_step",
+                "observe": f"{pre}_stepper_observe"}
         if not laws:
             modes[mode] = {"file": fname, "sources": [fname], "nz": nz, "flexible_arms": flex,
-                           "simulate": f"{pre}_simulate", "run": {}, "batch": None,
-                           "stepper": {"sizes": stepper.sizes(ks), "init": f"{pre}_stepper_init",
-                                       "step": f"{pre}_stepper_step", "observe": f"{pre}_stepper_observe"}}
+                           "simulate": f"{pre}_simulate", "run": {}, "batch": None, "stepper": step}
             continue
         bname = f"{pre}_batch.c"
         batch = BATCH_PREAMBLE + "".join(simd.vector_kernel(k.fn, f"{k.name}_v") for k in ks
@@ -174,16 +175,13 @@ def generate(spec: SystemSpec, out_root: Path) -> Path:
         (tmp / bname).write_text(_stamp(h, f"SIMD batch loops of system '{spec.name}', grasps {mode}.") + batch)
         modes[mode] = {"file": fname, "sources": [fname, ctrl_file], "nz": nz,
                        "flexible_arms": flex, "simulate": f"{pre}_simulate",
-                       "stepper": {"sizes": stepper.sizes(ks), "init": f"{pre}_stepper_init",
-                                   "step": f"{pre}_stepper_step", "observe": f"{pre}_stepper_observe",
-                                   "init_v": f"{pre}_stepper_init_v", "step_v": f"{pre}_stepper_step_v",
-                                   "observe_v": f"{pre}_stepper_observe_v",
-                                   "sample_v": {law: f"{pre}_{law}_sample_v" for law in C.CONTROLLERS}},
+                       "stepper": step | {"init_v": f"{pre}_stepper_init_v", "step_v": f"{pre}_stepper_step_v",
+                                          "observe_v": f"{pre}_stepper_observe_v",
+                                          "sample_v": {law: f"{pre}_{law}_sample_v" for law in C.CONTROLLERS}},
                        "run": {law: f"{pre}_{law}_run" for law in C.CONTROLLERS},
                        "batch": {"sources": [bname, ctrl_batch_file], "lanes": f"{pre}_batch_lanes",
                                  "run": {law: f"{pre}_{law}_batch" for law in C.CONTROLLERS}}}
 
-    P_all = K.M.Params(arms)
     manifest = {
         "manifest_version": stamp.MANIFEST_VERSION,
         "system": spec.name,
@@ -194,7 +192,7 @@ def generate(spec: SystemSpec, out_root: Path) -> Path:
         "param_names": list(param_names(arms)),
         "coordinate_names": coordinate_names([a["n_links"] for a in arms]),
         "controllers": controllers,
-        "ctrl_param_names": list(C.ctrl_param_names(len(links) + len(P_all.welds), C.posture_joints(P_all))),
+        "ctrl_param_names": list(ctrl_names),
         "path_param_names": list(PATH_PARAMS),
         "wall_param_names": list(WALL_PARAMS),
         "record_layout": [[nm, sz] for nm, sz in layout],

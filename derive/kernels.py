@@ -49,9 +49,7 @@ def z_layout(P, mode):
     return k, off
 
 
-def nz_of(mode, P=None):
-    if P is None:
-        P = M.Params(len(mode))
+def nz_of(mode, P):
     return z_layout(P, mode)[0]
 
 
@@ -69,7 +67,7 @@ def _full_state(P, q, qd):
     arms = []
     for i in range(P.n):
         th = _arm_angles(P, i, q)
-        arms.append(M.ArmState(M.trig_of_angles(*th), P.joints(i, qd), psi=sum(th[1:], th[0])).evaluate(P, i))
+        arms.append(M.arm_from_angles(P, i, th, P.joints(i, qd)))
     return obj, arms
 
 
@@ -98,7 +96,7 @@ def _minimal_state(P, mode, y):
         else:
             k = off[i]
             th = [z[k + j] for j in range(ai.n)]
-            a = M.ArmState(M.trig_of_angles(*th), zd[k:k + ai.n], psi=sum(th[1:], th[0])).evaluate(P, i)
+            a = M.arm_from_angles(P, i, th, zd[k:k + ai.n])
             je = ai.dependent[1] if len(ai.dependent) > 1 else ai.n - 1
             c2, s2 = ca.cos(th[je]), ca.sin(th[je])
         arms.append(a)
@@ -149,10 +147,6 @@ def _gaps(P, mode, ang, obj):
     return res, dists
 
 
-def _zdd(mode, dyn):
-    return dyn["zdd"]
-
-
 def common_kernels(sys_name, structure, links):
     P = M.Params(structure)
     nq, nw, ni = P.nq, P.nw, len(links) + len(P.welds)
@@ -162,10 +156,9 @@ def common_kernels(sys_name, structure, links):
     for n in sorted({a.n for a in P.arms}):
         th, thd = ca.SX.sym("th", n), ca.SX.sym("thd", n)
         ap, g = ca.SX.sym("ap", M.n_dyn(n) + 2 * n), ca.SX.sym("g", 2)
-        ee, J, Jdq, H, C, _, _ = M.arm_terms(n)(M.trig_of_angles(*ca.vertsplit(th)), thd, ap[:M.n_dyn(n)], g)
-        b, Ir = ap[M.n_dyn(n):M.n_dyn(n) + n], ap[M.n_dyn(n) + n:]
-        H = H + ca.diag(Ir)
-        C = C + b * thd
+        nd = M.n_dyn(n)
+        ee, J, Jdq, H, C, _, _ = M.arm_with_drives(n, M.trig_of_angles(*ca.vertsplit(th)), thd, ap[:nd],
+                                                   ap[nd:nd + n], ap[nd + n:], g)
         nm = f"{sys_name}_arm" + ("" if n == 2 else str(n))
         ks.append(Kernel(nm, _finish(
             nm, [th, thd, ap, g], [ee, M.row_major(J), Jdq, M.row_major(H), C],
@@ -241,7 +234,7 @@ def mode_kernels(sys_name, structure, links, mode):
     y = ca.SX.sym("y", 2 * nz)
     obj, arms, elbow, angles = _minimal_state(P, mode, y)
     dyn = M.dynamics(P, mode, obj, arms, tau, w)
-    ydot = ca.vertcat(y[nz:], _zdd(mode, dyn))
+    ydot = ca.vertcat(y[nz:], dyn["zdd"])
     rhs = _finish(f"{pre}_rhs", [y, tau, w, P.p], [ydot], ["y", "tau", "w", "p"], ["ydot"])
     ks.append(Kernel(f"{pre}_rhs", rhs, f"Minimal-state right-hand side ydot ({2 * nz}) for y ({2 * nz})."))
 
@@ -387,7 +380,7 @@ def contact_mode_kernels(sys_name, structure, links, mode):
         obj, arms, _, _ = _minimal_state(P, mode, yy)
         _, wr, _, _ = wall_wrench(ca.vertcat(obj.x, obj.y, obj.phi), obj.twist, wp)
         dyn = M.dynamics(P, mode, obj, arms, tau, w + wr)
-        return ca.vertcat(yy[nz:], _zdd(mode, dyn))
+        return ca.vertcat(yy[nz:], dyn["zdd"])
 
     crhs = ca.Function("crhs", [y, tau, w, P.p, wp], [rhs_of(y)])
     dt = ca.SX.sym("dt")

@@ -349,18 +349,27 @@ class ArmState:
 
     def evaluate(self, P: Params, i: int):
         a = P.arms[i]
-        self.ee, self.J, self.Jdq, self.H, self.C, self.T, self.V = arm_terms(a.n)(
-            self.trig, self.qd, P.arm_dyn(i), P.gravity)
-        Ir, b = P.arm_vec(i, "Ir"), P.arm_vec(i, "b")
-        self.H = self.H + ca.diag(Ir)
-        self.C = self.C + b * self.qd
-        self.T = self.T + 0.5 * ca.dot(Ir, self.qd * self.qd)
+        self.ee, self.J, self.Jdq, self.H, self.C, self.T, self.V = arm_with_drives(
+            a.n, self.trig, self.qd, P.arm_dyn(i), P.arm_vec(i, "b"), P.arm_vec(i, "Ir"), P.gravity)
         if a.kind == "weld":
             self.Jc = ca.vertcat(self.J, ca.SX.ones(1, a.n))
             self.Jdqc = ca.vertcat(self.Jdq, 0)
         else:
             self.Jc, self.Jdqc = self.J, self.Jdq
         return self
+
+
+def arm_with_drives(n, trig, qd, dyn, b, Ir, g):
+    """arm_terms of an n-link arm plus its drives: joint damping b (in C) and reflected rotor
+    inertia Ir (in H and T). Returns ee, J, Jdq, H, C, T, V."""
+    ee, J, Jdq, H, C, T, V = arm_terms(n)(trig, qd, dyn, g)
+    return ee, J, Jdq, H + ca.diag(Ir), C + b * qd, T + 0.5 * ca.dot(Ir, qd * qd), V
+
+
+def arm_from_angles(P: Params, i: int, th, qd):
+    """The evaluated ArmState of arm i at joint angles th (list of SX) and rates qd; psi = the
+    last link's absolute angle (their sum)."""
+    return ArmState(trig_of_angles(*th), qd, psi=sum(th[1:], th[0])).evaluate(P, i)
 
 
 def rigid_velocity(P: Params, i: int, obj: Object, trig, thd_ind):

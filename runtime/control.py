@@ -578,7 +578,7 @@ def finish(plan: RunPlan, rec_t, rec, info, sat_time, metrics, y_final, *,
         block = rec[:r, off:off + sz]  # views: no second copy of the record
         off += sz
         if nm == "f_grasp" and welds:  # stacked wrenches: 2 per point grasp, 3 per weld
-            sig["grasp_wrenches"] = np.stack([system.wrench_rows(row) for row in block]) if r else np.zeros((0, n, 3))
+            sig["grasp_wrenches"] = system.wrench_rows(block)
             sig[nm] = sig["grasp_wrenches"][:, :, :2]
             continue
         sig[nm] = block.reshape((r,) + shapes[nm]) if nm in shapes else (block[:, 0] if sz == 1 else block)

@@ -3,6 +3,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .result import arm_joint_columns
+
 # In the compiled loop's output order (the manifest's metric_names).
 METRICS = {
     "pos_err_max": "m, max |object position error|",
@@ -119,12 +121,7 @@ def run_metrics(r, settle: float = 2.0, tail: float = 2.0) -> dict:
     dv = r.vel_des - r.qd[:, -3:]
     n = r.ee_pos.shape[1]
     sat = list(r.attrs.get("saturation_time", [0.0] * r.tau.shape[1]))
-    # joints of each arm (from the coordinate names theta_ij; 2 per arm when they are not recorded)
-    names = r.attrs.get("coordinate_names") or [f"theta_{i + 1}{j + 1}" for i in range(n) for j in range(2)]
-    arm_of = [int(nm[len("theta_")]) - 1 if n < 10 else None for nm in names[:r.tau.shape[1]]]
-    if None in arm_of:
-        arm_of = [j // 2 for j in range(r.tau.shape[1])]
-    cols = [[j for j, a in enumerate(arm_of) if a == i] for i in range(n)]
+    cols = arm_joint_columns(r.attrs.get("coordinate_names"), n)  # each arm's joints
     pe = np.linalg.norm(e[:, :2], axis=1)
     ee = np.linalg.norm(r.ee_pos_des - r.ee_pos, axis=2)
     fc = np.linalg.norm(r.f_contact, axis=1)

@@ -5,6 +5,8 @@ from pathlib import Path
 
 import numpy as np
 
+from .result import arm_joint_columns
+
 
 def _plt():
     # No backend is chosen here (a notebook keeps its inline one); the command line tool picks Agg.
@@ -104,7 +106,7 @@ def figure_internal(r):
         a.plot(r.t, r.internal[:, j], f"C{j}:", lw=0.8, label=f"{lab}")
     a.set_title("(a) internal forces (dotted) and their errors [N; weld moments N m]"); a.legend(fontsize=7, ncol=2)
     lim = np.asarray(r.attrs.get("torque_limits", []))
-    cols = _arm_joints(r, n)
+    cols = arm_joint_columns(r.attrs.get("coordinate_names"), n)
     for i in range(min(n, 3)):
         a = ax.flat[i + 1]
         for c, j in enumerate(cols[i]):
@@ -115,19 +117,6 @@ def figure_internal(r):
     for a in ax.flat:
         a.set_xlabel("t [s]"); a.grid(alpha=0.3)
     return fig
-
-
-def _arm_joints(r, n):
-    """Column indices of each arm's joints in tau/q (from the recorded coordinate names; 2 per arm
-    for results that do not carry them)."""
-    names = r.attrs.get("coordinate_names")
-    if not names:
-        return [[2 * i, 2 * i + 1] for i in range(n)]
-    cols = [[] for _ in range(n)]
-    for j, nm in enumerate(names[:-3]):
-        arm = int(nm[len("theta_"):-1]) - 1 if n < 10 else j // 2
-        cols[arm].append(j)
-    return cols
 
 
 FIGURES = {"paths": figure_paths, "errors": figure_errors, "forces": figure_forces, "internal": figure_internal}

@@ -73,6 +73,18 @@ def _component_names(name: str, shape: tuple, coords=(), links=(), n_arms=None, 
     return [f"{name}[{']['.join(map(str, ix))}]" for ix in itertools.product(*map(range, shape))]
 
 
+def arm_joint_columns(coordinate_names, n_arms: int) -> list[list[int]]:
+    """Column indices of each arm's joints in q / tau, from coordinate names ``theta_<arm><joint>``
+    (arms of fewer than 10 links); 2 per arm for results recorded without names."""
+    names = list(coordinate_names or ())
+    if not names:
+        return [[2 * i, 2 * i + 1] for i in range(n_arms)]
+    cols = [[] for _ in range(n_arms)]
+    for j, nm in enumerate(names[:-3]):
+        cols[int(nm[len("theta_"):-1]) - 1].append(j)
+    return cols
+
+
 def signals_dataframe(signals: dict, coordinate_names=(), links=(), n_arms=None, welds=None):
     """A pandas DataFrame of time-first signals: index ``t`` [s], one column per component.
 

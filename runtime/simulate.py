@@ -175,13 +175,7 @@ def _buffers(system, nrec):
 
 def _trim(b, r, system):
     out = {k: v[:r].copy() for k, v in b.items()}
-    raw = out["f_grasp"]  # the stacked wrenches (nw per row) as the kernels write them
-    wr = np.zeros((r, system.n_arms, 3))
-    k = 0
-    for i, a in enumerate(system.spec.arms):
-        m = a.grasp.n_constraints
-        wr[:, i, :m] = raw[:, k:k + m]
-        k += m
+    wr = system.wrench_rows(out["f_grasp"])  # the kernels write the stacked wrenches (nw per row)
     out["grasp_wrenches"] = wr
     out["f_grasp"] = wr[:, :, :2].copy()
     return out

@@ -180,6 +180,10 @@ class System:
         self.nq = self.nj + 3
         self.nw = spec.n_wrench
         self.joint_offsets = spec.joint_offsets
+        # where each stacked wrench component goes in the (n_arms, 3) rows: (arm, component, index)
+        pairs = [(i, c) for i, a in enumerate(spec.arms) for c in range(a.grasp.n_constraints)]
+        self._wrench_map = (np.array([i for i, _ in pairs]), np.array([c for _, c in pairs]),
+                            np.arange(len(pairs)))
         self.param_names = param_names(spec.arms)
         p = spec.param_vector() if params is None else np.asarray(params, dtype=float).copy()
         p.setflags(write=False)
@@ -673,22 +677,25 @@ class System:
 
         Parameters
         ----------
-        f : array_like, shape (nw,)
+        f : array_like, shape (..., nw)
             The stacked wrench: 2 components (fx, fy) per point grasp, 3 (fx, fy, mz) per weld, in
-            arm order; N and N m.
+            arm order; N and N m. Leading dimensions (e.g. time) are kept.
 
         Returns
         -------
-        ndarray, shape (n_arms, 3)
+        ndarray, shape (..., n_arms, 3)
             Force (N) and moment (N m) per arm, moment 0 for a point grasp.
         """
-        out = np.zeros((self.n_arms, 3))
-        k = 0
-        for i, a in enumerate(self.spec.arms):
-            m = a.grasp.n_constraints
-            out[i, :m] = f[k:k + m]
-            k += m
+        f = np.asarray(f, dtype=float)
+        out = np.zeros(f.shape[:-1] + (self.n_arms, 3))
+        rows, cols, src = self._wrench_map
+        out[..., rows, cols] = f[..., src]
         return out
+
+    def stack_wrenches(self, w) -> np.ndarray:
+        """The inverse of `wrench_rows`: (..., n_arms, 3) -> the stacked (..., nw)."""
+        rows, cols, _ = self._wrench_map
+        return np.asarray(w, dtype=float)[..., rows, cols]
 
     def _fast_fd(self, q, qd, tau, wrench, grasps):
         """The fd kernel's Fixed call with its outputs filled, for float64-convertible ndarrays of
@@ -1030,8 +1037,7 @@ class System:
         q = _vec(q, self.nq, "q")
         arr = np.asarray(f, dtype=float)
         if arr.shape == (self.n_arms, 3):
-            rows = [arr[i, :a.grasp.n_constraints] for i, a in enumerate(self.spec.arms)]
-            arr = np.concatenate(rows)
+            arr = self.stack_wrenches(arr)
         elif arr.size == 2 * self.n_arms and self.nw != 2 * self.n_arms:
             raise StateError(f"argument 'f': this system has weld grasps: give the wrenches, shape ({self.n_arms}, 3) "
                              f"or ({self.nw},), got shape {arr.shape}")
