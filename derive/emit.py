@@ -19,8 +19,9 @@ import casadi as ca
 from coopdyn import stamp
 from coopdyn.spec import SystemSpec, param_names
 
-from . import control as C
+from . import emit_law
 from . import kernels as K
+from . import law as L
 from . import simd
 from . import stepper
 from .task import PATH_PARAMS, WALL_PARAMS
@@ -90,7 +91,7 @@ def generate(spec: SystemSpec, out_root: Path) -> Path:
     n, links = spec.n_arms, spec.links
     arms = spec.structure()["arms"]
     laws = laws_apply(spec)
-    controllers = list(C.CONTROLLERS) if laws else []
+    controllers = list(L.BUILTIN_LAWS) if laws else []
     h = inputs_hash(spec)
     out = Path(out_root) / spec.name
     tmp = Path(out_root) / f".{spec.name}.tmp"
@@ -126,7 +127,12 @@ def generate(spec: SystemSpec, out_root: Path) -> Path:
     ctrl_v = (f"/* Lane kernels of {ctrl_batch_file} (linked into the same library). */\n"
               + "".join(simd.vector_prototype(f"{k.name}_v", static=False) + ";\n" for k in ctrl_sx))
     P = K.M.Params(arms)
-    ctrl_names = C.ctrl_param_names(len(links) + len(P.welds), C.posture_joints(P))
+    ni = len(links) + len(P.welds)
+    law_entries = {}
+    for name in controllers:  # the built-in laws, as any law: a kernel file and a lane file each
+        law_entries[name] = emit_law.generate_law(L.load_law_file(L.builtin_path(name)), spec.name, arms, links,
+                                                  tmp, h, builtin=True, batch_preamble=BATCH_PREAMBLE)
+    sample_t = (tdir / "stepper_law_batch.c").read_text()
     modes = {}
     for mode in modes_for(spec):
         ks = K.mode_kernels(spec.name, arms, links, mode) + K.contact_mode_kernels(spec.name, arms, links, mode)
@@ -137,19 +143,17 @@ def generate(spec: SystemSpec, out_root: Path) -> Path:
                 "@NJ@": P.nj, "@NF@": P.nw,
                 "@ARMOF@": ", ".join(str(i) for i, a in enumerate(P.arms) for _ in range(a.n)),
                 "@WOFF@": ", ".join(str(a.w_off) for a in P.arms),
-                "@NL@": len(links) + len(P.welds), "@NP@": len(param_names(arms)),
+                "@NL@": ni, "@NP@": len(param_names(arms)),
                 "@RIGID@": ", ".join("1" if m == "R" else "0" for m in mode),
                 "@NREC@": sum(sz for _, sz in layout), "@NPLANT@": n_plant, "@NMET@": len(K.metric_names(n)),
-                "@NCP@": len(ctrl_names), "@NPP@": len(PATH_PARAMS), "@NWP@": len(WALL_PARAMS),
+                "@NSCH@": 2 + 2 * ni, "@NPP@": len(PATH_PARAMS), "@NWP@": len(WALL_PARAMS),
                 "@WORK_W@": max(work["w"], 1), "@WORK_IW@": work["iw"],
                 "@WORK_ARG@": max(work["arg"], 9), "@WORK_RES@": max(work["res"], 9)}
         protos = "".join(f"int {k.name}(const casadi_real** arg, casadi_real** res, casadi_int* iw, "
                          f"casadi_real* w, int mem);\n" for k in ctrl)
         loops = common_t + template
         if laws:
-            loops += "\n/* Kernels of " + ctrl_file + " (compiled into the same library). */\n" + protos
-        for law in controllers:
-            loops += ctemplate.replace("@LAW@", law)
+            loops += "\n/* Kernels of " + ctrl_file + " (compiled into the same library). */\n" + protos + ctemplate
         loops += stepper.scalar(ks)  # coopdyn.Stepper (derive/stepper.py)
         for key, val in subs.items():
             loops = loops.replace(key, str(val))
@@ -162,13 +166,13 @@ def generate(spec: SystemSpec, out_root: Path) -> Path:
                 "observe": f"{pre}_stepper_observe"}
         if not laws:
             modes[mode] = {"file": fname, "sources": [fname], "nz": nz, "flexible_arms": flex,
-                           "simulate": f"{pre}_simulate", "run": {}, "batch": None, "stepper": step}
+                           "simulate": f"{pre}_simulate", "run": None, "batch": None, "stepper": step}
             continue
         bname = f"{pre}_batch.c"
         batch = BATCH_PREAMBLE + "".join(simd.vector_kernel(k.fn, f"{k.name}_v") for k in ks
                                          if k.name.split("_")[-1] in BATCH_KERNELS) + ctrl_v + common_t
-        batch += "".join(btemplate.replace("@LAW@", law) for law in C.CONTROLLERS)
-        batch += stepper.lanes(ks, ctrl, controllers)  # coopdyn.Stepper over lanes (derive/stepper.py)
+        batch += btemplate
+        batch += stepper.lanes(ks) + stepper.law_sample(ks, sample_t)  # coopdyn.Stepper over lanes
         batch += f"\nCASADI_SYMBOL_EXPORT int {pre}_batch_lanes(void) {{ return CD_LANES; }}\n"
         for key, val in subs.items():
             batch = batch.replace(key, str(val))
@@ -177,10 +181,10 @@ def generate(spec: SystemSpec, out_root: Path) -> Path:
                        "flexible_arms": flex, "simulate": f"{pre}_simulate",
                        "stepper": step | {"init_v": f"{pre}_stepper_init_v", "step_v": f"{pre}_stepper_step_v",
                                           "observe_v": f"{pre}_stepper_observe_v",
-                                          "sample_v": {law: f"{pre}_{law}_sample_v" for law in C.CONTROLLERS}},
-                       "run": {law: f"{pre}_{law}_run" for law in C.CONTROLLERS},
+                                          "law_sample_v": f"{pre}_law_sample_v"},
+                       "run": {"symbol": f"{pre}_law_run", "args": loop_args("run", P, nz, layout)},
                        "batch": {"sources": [bname, ctrl_batch_file], "lanes": f"{pre}_batch_lanes",
-                                 "run": {law: f"{pre}_{law}_batch" for law in C.CONTROLLERS}}}
+                                 "symbol": f"{pre}_law_batch", "args": loop_args("batch", P, nz, layout)}}
 
     manifest = {
         "manifest_version": stamp.MANIFEST_VERSION,
@@ -192,7 +196,9 @@ def generate(spec: SystemSpec, out_root: Path) -> Path:
         "param_names": list(param_names(arms)),
         "coordinate_names": coordinate_names([a["n_links"] for a in arms]),
         "controllers": controllers,
-        "ctrl_param_names": list(ctrl_names),
+        "laws": law_entries,
+        "schedule_names": ["t_switch", "t_ramp"] + [f"t_des_a{k + 1}" for k in range(ni)]
+                          + [f"t_des_b{k + 1}" for k in range(ni)],
         "path_param_names": list(PATH_PARAMS),
         "wall_param_names": list(WALL_PARAMS),
         "record_layout": [[nm, sz] for nm, sz in layout],
@@ -215,6 +221,27 @@ def generate(spec: SystemSpec, out_root: Path) -> Path:
     shutil.rmtree(out, ignore_errors=True)
     tmp.rename(out)
     return out
+
+
+# The compiled loops' arguments (bound by coopdyn.loops with these types, checked once at load):
+# name, C type, and the number of values an array holds per run (per member in a batch; strings are
+# resolved at run time: "law.nlp" the law's parameters, "rows" record rows, "rows*nrec" the record,
+# nrec = the manifest's record_layout plus the law's signals).
+def loop_args(kind: str, P, nz: int, layout) -> list:
+    nl = dict(layout)["internal"]
+    run = [["law", "law", 1], ["y0", "f64*", 2 * nz], ["qref0", "f64*", P.nj], ["p", "f64*", P.p.numel()],
+           ["lp", "f64*", "law.nlp"], ["sched", "f64*", 2 + 2 * nl], ["pp", "f64*", len(PATH_PARAMS)],
+           ["wp", "f64*", len(WALL_PARAMS)], ["w_ext", "f64*", 3], ["tau_max", "f64*", P.nj]]
+    if kind == "run":
+        return run + [["dt", "f64", 1], ["n_steps", "i64", 1], ["n_sub", "i64", 1], ["every", "i64", 1],
+                      ["sing_tol", "f64", 1], ["measure_forces", "i64", 1], ["rec_t", "f64*", "rows"],
+                      ["rec", "f64*", "rows*nrec"], ["sat_time", "f64*", P.nj], ["y_final", "f64*", 2 * nz],
+                      ["info", "i64*", 4], ["mpar", "f64*", 4], ["metrics", "f64*", len(K.metric_names(P.n))]]
+    return ([["law", "law", 1], ["n_mem", "i64", 1]] + run[1:]
+            + [["measure", "i64*", 1], ["mpar", "f64*", 4], ["dt", "f64", 1], ["n_steps", "i64", 1],
+               ["n_sub", "i64", 1], ["every", "i64", 1], ["sing_tol", "f64", 1], ["rec_rows", "i64", 1],
+               ["rec_t", "f64*", "rows"], ["rec", "f64*", "rows*nrec"], ["sat_time", "f64*", P.nj],
+               ["y_final", "f64*", 2 * nz], ["info", "i64*", 4], ["metrics", "f64*", len(K.metric_names(P.n))]])
 
 
 def coordinate_names(links) -> list[str]:

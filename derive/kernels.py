@@ -278,13 +278,9 @@ N_REACH = 512
 
 
 def control_kernels(sys_name, structure, links):
-    from . import control as C
     from .task import PATH_PARAMS, WALL_PARAMS, path_expressions, wall_wrench
     P = M.Params(structure)
-    n, nq, nj, nw = P.n, P.nq, P.nj, P.nw
-    ni = len(links) + len(P.welds)
-    posture = C.posture_joints(P)
-    ncp = len(C.ctrl_param_names(ni, posture))
+    n, nj = P.n, P.nj
     ks = []
     t = ca.SX.sym("t")
     pp, wp = ca.SX.sym("pp", len(PATH_PARAMS)), ca.SX.sym("wp", len(WALL_PARAMS))
@@ -299,48 +295,35 @@ def control_kernels(sys_name, structure, links):
                      "Penalty wall: its force on the object (2), that force as a wrench at the centre of mass "
                      "(3), the world contact point (2), the penetration (1, m, > 0 in contact)."))
     # workspace check of a desired path: the sine of every arm's recovered elbow holding the desired
-    # grasp points (redundant arms: their independent joints at the controller's posture), at
-    # N_REACH times in one call (CasADi map)
-    cp = ca.SX.sym("cp", ncp)
-    o = M.Object(P, pose, ca.SX.zeros(3))
+    # grasp points (redundant arms: their independent joints at the posture q0), at N_REACH poses
+    # in one call (CasADi map)
+    pose_s, q0 = ca.SX.sym("pose", 3), ca.SX.sym("q0", nj)
+    o = M.Object(P, pose_s, ca.SX.zeros(3))
     s2s = []
     for i, ai in enumerate(P.arms):
         if ai.n == 2 and ai.kind == "point":
             s2s.append(M.ik_trig(P, i, o.s_pt[i])[2])
             continue
-        names = C.ctrl_param_names(ni, posture)
-        th = [cp[names.index(f"posture_{i + 1}{j + 1}")] if j in ai.independent else None for j in range(ai.n)]
-        psi = pose[2] + P.arm(i, "angle") if ai.kind == "weld" else None
+        th = [q0[ai.q_off + j] if j in ai.independent else None for j in range(ai.n)]
+        psi = pose_s[2] + P.arm(i, "angle") if ai.kind == "weld" else None
         s2s.append(M.chain_ik(P, i, o.s_pt[i], th, psi)[2])
-    one = ca.Function(f"{sys_name}_reach1", [t, pp, P.p, cp], [ca.vertcat(*s2s)])
-    tv, ppm, pm = ca.MX.sym("t", 1, N_REACH), ca.MX.sym("path", pp.numel()), ca.MX.sym("p", P.p.numel())
-    cpm = ca.MX.sym("ctrl", ncp)
-    s2m = one.map(N_REACH, "serial")(tv, ppm, pm, cpm)  # a loop in the generated C, not N copies
+    one = ca.Function(f"{sys_name}_reach1", [pose_s, P.p, q0], [ca.vertcat(*s2s)])
+    xm, pm, qm = ca.MX.sym("poses", 3, N_REACH), ca.MX.sym("p", P.p.numel()), ca.MX.sym("q0", nj)
+    s2m = one.map(N_REACH, "serial")(xm, pm, qm)  # a loop in the generated C, not N copies
     ks.append(Kernel(f"{sys_name}_reach", ca.Function(
-        f"{sys_name}_reach", [ca.vec(tv), ppm, pm, cpm], [ca.vec(s2m)], ["t", "path", "p", "ctrl"], ["s2"]),
-        f"Sine of every arm's recovered elbow (as if rigid) holding the desired grasp points at {N_REACH} "
-        f"times t: column-major ({n} x {N_REACH}), i.e. arm fastest; NaN where out of reach."))
-    q, qd = ca.SX.sym("q", nq), ca.SX.sym("qd", nq)
-    Fc, fm, ti = ca.SX.sym("F_c", 3), ca.SX.sym("f_meas", nw), ca.SX.sym("t_int", ni)
-    for law in C.CONTROLLERS:
-        o = C.controller(law, P, links, t, q, qd, Fc, fm, ti, cp, pp)
-        outs = ["tau", "t_cmd", "t_des", "t_meas", "t_err", "F_cmd", "pose_des", "ee_des"]
-        ks.append(Kernel(f"{sys_name}_{law}", _finish(
-            f"{sys_name}_{law}", [t, q, qd, Fc, fm, ti, P.p, cp, pp], [o[k] for k in outs],
-            ["t", "q", "qd", "F_c", "f_meas", "t_int", "p", "ctrl", "path"], outs),
-            f"{law.upper()} law (docs/controllers.md): commanded torques ({nj}) from measured q, qd "
-            f"({nq}), contact wrench F_c (3), grasp wrenches f_meas ({nw}) and the internal-force-error "
-            f"integral t_int ({ni}); also t_cmd, t_des, t_meas, t_err ({ni}), commanded grasp wrenches "
-            f"({nw}), desired pose (3) and end-effector positions ({2 * n})."))
+        f"{sys_name}_reach", [ca.vec(xm), pm, qm], [ca.vec(s2m)], ["poses", "p", "q0"], ["s2"]),
+        f"Sine of every arm's recovered elbow (as if rigid) holding the grasp points of {N_REACH} object poses "
+        f"(column-major 3 x {N_REACH}, pose fastest), redundant arms' independent joints at q0 ({nj}): "
+        f"column-major ({n} x {N_REACH}), i.e. arm fastest; NaN where out of reach."))
     return ks
 
 
 RECORD_PLANT = (("q", "nq"), ("qd", "nq"), ("f_grasp", "nw"), ("internal", "ni"), ("energy", "1"),
                 ("constraint_residual", "1"), ("ee_pos", "2n"), ("f_contact", "2"), ("contact_point", "2"),
                 ("penetration", "1"))
+# then the law's own SIGNALS (derive/law.py), in their declaration order
 RECORD_CTRL = (("pose_des", "3"), ("vel_des", "3"), ("acc_des", "3"), ("ee_pos_des", "2n"), ("internal_des", "ni"),
-               ("internal_meas", "ni"), ("tau_cmd", "nj"),
-               ("tau", "nj"), ("saturated", "nj"))
+               ("tau_cmd", "nj"), ("tau", "nj"), ("saturated", "nj"))
 
 
 # The summary metrics the compiled loop accumulates, in its output order (coopdyn.metrics defines them).

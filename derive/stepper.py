@@ -51,19 +51,11 @@ def scalar(kernels) -> str:
     return _fill((TEMPLATES / "stepper.h").read_text() + (TEMPLATES / "stepper.c").read_text(), kernels)
 
 
-def lanes(kernels, ctrl_kernels=(), laws=()) -> str:
-    """C of the SIMD stepper, for the mode's batch file (after its lane kernels and run_common),
-    and per law in `laws` a lane control sample (templates/stepper_law_batch.c) calling the lane
-    law, wall and path kernels of <sys>_control_batch.c (sizes read off `ctrl_kernels`)."""
-    text = _fill((TEMPLATES / "stepper.h").read_text() + (TEMPLATES / "stepper_batch.c").read_text(), kernels)
-    sample = (TEMPLATES / "stepper_law_batch.c").read_text()
-    for law in laws:
-        fn = _by_suffix(ctrl_kernels, law)
-        nnz_in = lambda nm: int(fn.nnz_in(fn.index_in(nm)))  # noqa: E731
-        sz = {"NL": nnz_in("t_int"), "NF": nnz_in("f_meas"), "NCP": nnz_in("ctrl"), "NPP": nnz_in("path"),
-              "NEE": int(fn.nnz_out(fn.index_out("ee_des")))}
-        one = sample.replace("@LAW@", law)
-        for key, val in sz.items():
-            one = one.replace(f"@SL_{key}@", str(val))
-        text += _fill(one, kernels)
-    return text
+def lanes(kernels) -> str:
+    """C of the SIMD stepper, for the mode's batch file (after its lane kernels and run_common)."""
+    return _fill((TEMPLATES / "stepper.h").read_text() + (TEMPLATES / "stepper_batch.c").read_text(), kernels)
+
+
+def law_sample(kernels, template: str) -> str:
+    """C of the lane control sample of any law (templates/stepper_law_batch.c), after `lanes`."""
+    return _fill(template, kernels)

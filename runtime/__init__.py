@@ -6,13 +6,15 @@
     qdd = system.forward_dynamics(q0, qd0, tau=[1.0] * 6)   # joint torques, N m
     result = coopdyn.simulate(system, duration=40.0, dt=1e-3)   # joint PD holding the initial pose
     result = coopdyn.run_scenario("mic_flexible_contact")      # MIC along the S path into a wall
+    result = coopdyn.run(system, "my_law.py", params={"Kp": 100.0})   # your own law (docs/laws.md)
 
 Conventions (shapes, signs, units) are in the README and in `coopdyn.system`.
 """
 from . import metrics, plots
 from .batch import Batch, rollout
 from .control import RUN_SIGNALS, RunResult, run
-from .errors import CoopdynError, KernelError, SimulationError, SpecError, StateError
+from .errors import CoopdynError, KernelError, LawError, SimulationError, SpecError, StateError
+from .law import Law, load_law
 from .result import SIGNALS, SimulationResult
 from .scenario import bundled_scenarios, load_scenario, run_scenario
 from .simulate import simulate
@@ -24,4 +26,4 @@ __version__ = "0.1.0"
 __all__ = ["load_system", "simulate", "Stepper", "run", "run_scenario", "rollout", "Batch", "load_scenario", "bundled_scenarios",
            "RunResult", "RUN_SIGNALS", "System", "SystemSpec", "SimulationResult", "Dynamics", "SIGNALS",
            "load_spec", "param_names", "bundled_systems", "CoopdynError", "SpecError", "KernelError",
-           "StateError", "SimulationError"]
+           "StateError", "SimulationError", "LawError", "Law", "load_law"]

@@ -11,8 +11,9 @@ kernels printed by derive/simd.py; 8 lanes with AVX-512, else 4) and spreads lan
 threads; "scalar" runs each member with the single-run loop on a thread pool. Both give every
 member exactly the single run's numbers (bit for bit).
 
-Parameter names: controller gains (m_des, Kp, Kd, rho), internal-force settings (Kt, Kti, and
-t_des1.. per virtual link), the obstacle's stiffness and damping (wall_K, wall_D), and any plant
+Parameter names: the law's parameters (a law file's PARAMS; the built-in laws' gains m_des, Kp, Kd,
+rho, Kp_null, Kd_null and internal-force gains Kt, Kti), the desired internal forces t_des1.. (per
+virtual link, then per weld), the obstacle's stiffness and damping (wall_K, wall_D), and any plant
 parameter by its System name (m_obj, I_obj, arm1.k, arm2.d, ...). Values are scalars or 1-D
 arrays; arrays of one length N make N members, scalars and length-1 arrays broadcast.
 """
@@ -27,6 +28,7 @@ import numpy as np
 
 from .control import RUN_FINALS, execute, finish, metrics_of, plan_run, record_rows
 from .errors import CoopdynError, StateError
+from .law import load_law
 from .metrics import metric_names
 from .scenario import scenario_args
 
@@ -203,11 +205,15 @@ def rollout(scenario, *, params: dict | None = None, initial=None, record="metri
     plant_names = set(system.param_names)
     nl = system.nw - 3  # internal forces: virtual-link tensions, then one moment per weld
     tdes_names = tuple(f"t_des{j + 1}" for j in range(nl))
-    known = set(GAIN_PARAMS) | set(INTERNAL_PARAMS) | set(tdes_names) | set(WALL_PARAMS) | plant_names
+    law = load_law(kw["controller"], system)
+    kw["controller"] = law
+    law_names = set(GAIN_PARAMS + INTERNAL_PARAMS) if law.builtin else set(law.params)
+    known = law_names | set(tdes_names) | set(WALL_PARAMS) | plant_names
     unknown = [k for k in cols if k not in known]
     if unknown:
-        raise StateError(f"params: unknown parameter(s) {unknown}; known: gains {', '.join(GAIN_PARAMS)}, "
-                         f"internal {', '.join(INTERNAL_PARAMS + tdes_names)}, obstacle {', '.join(WALL_PARAMS)}, "
+        raise StateError(f"params: unknown parameter(s) {unknown}; known: law '{law.name}' "
+                         f"{', '.join(sorted(law_names, key=lambda k: (k not in law.params, k)))}, "
+                         f"internal {', '.join(tdes_names)}, obstacle {', '.join(WALL_PARAMS)}, "
                          f"or a plant parameter ({', '.join(system.param_names[:4])}, ...)")
     if any(k in cols for k in WALL_PARAMS) and not kw["obstacle"]:
         raise StateError(f"params: {[k for k in WALL_PARAMS if k in cols]} vary the obstacle, but scenario "
@@ -217,8 +223,10 @@ def rollout(scenario, *, params: dict | None = None, initial=None, record="metri
     for i in range(n):
         plant = {k: float(cols[k][i]) for k in cols if k in plant_names}
         mkw = dict(kw)
-        for key, vals in (("gains", {k: float(cols[k][i]) for k in GAIN_PARAMS if k in cols}),
-                          ("internal", {k: float(cols[k][i]) for k in INTERNAL_PARAMS if k in cols}),
+        own = () if law.builtin else law.params  # a user's law takes its parameters as params
+        for key, vals in (("gains", {k: float(cols[k][i]) for k in GAIN_PARAMS if k in cols and law.builtin}),
+                          ("internal", {k: float(cols[k][i]) for k in INTERNAL_PARAMS if k in cols and law.builtin}),
+                          ("params", {k: float(cols[k][i]) for k in own if k in cols}),
                           ("obstacle", {WALL_PARAMS[k]: float(cols[k][i]) for k in WALL_PARAMS if k in cols})):
             if vals:
                 mkw[key] = {**(mkw[key] or {}), **vals}
@@ -243,7 +251,8 @@ def rollout(scenario, *, params: dict | None = None, initial=None, record="metri
     todo = [i for i in range(n) if plans[i] is not None]
     columns = metric_names(system.n_arms)
     if keep and todo:
-        need = sum(record_rows(plans[i]) for i in todo) * (sum(sz for _, sz in system.manifest["record_layout"]) + 1) * 8
+        need = sum(record_rows(plans[i]) * (sum(sz for _, sz in plans[i].law.record_layout(system)) + 1)
+                   for i in todo) * 8
         if need > MAX_RECORD_BYTES:
             raise StateError(f"record: keeping every {plans[todo[0]].record_every}-th step of {len(todo)} members "
                              f"needs {need / 2**30:.1f} GiB (limit coopdyn.batch.MAX_RECORD_BYTES = "
@@ -258,7 +267,7 @@ def rollout(scenario, *, params: dict | None = None, initial=None, record="metri
         groups = {}
         for i in todo:
             p = plans[i]
-            groups.setdefault((p.mode, p.controller, p.dt, p.n_steps, p.n_sub, p.record_every, p.sing_tol),
+            groups.setdefault((p.mode, id(p.law), p.dt, p.n_steps, p.n_sub, p.record_every, p.sing_tol),
                               []).append(i)
         for members in groups.values():
             _run_group([plans[i] for i in members], members, keep, threads, rows, results)
@@ -275,33 +284,34 @@ def rollout(scenario, *, params: dict | None = None, initial=None, record="metri
 def _run_group(plans, members, keep, threads, rows, results):
     """Members sharing mode, law and timing: one SIMD batch call per chunk of lanes, on threads."""
     p0 = plans[0]
-    system = p0.system
-    f, lanes = system.batch_function(p0.mode, p0.controller)
-    f.restype = ctypes.c_int
+    system, law = p0.system, p0.law
+    f, lanes = system.batch_loop(p0.mode)
+    claw = law.c_law(batch=True, lanes=lanes)
     m = len(plans)
     man = system.manifest
-    n_met, n_rec_row = len(man["metric_names"]), sum(sz for _, sz in man["record_layout"])
+    n_met, n_rec_row = len(man["metric_names"]), sum(sz for _, sz in law.record_layout(system))
     rows_per = record_rows(p0) if keep else 1
     stack = lambda get: np.ascontiguousarray(np.stack([np.asarray(get(p), dtype=float) for p in plans]))  # noqa: E731
-    y0, qref, cp, pp = stack(lambda p: p.y0), stack(lambda p: p.qref), stack(lambda p: p.cp), stack(lambda p: p.pp)
-    wp, w, mpar = stack(lambda p: p.wp), stack(lambda p: p.w), stack(lambda p: p.mpar)
+    y0, qref, lp, sched = stack(lambda p: p.y0), stack(lambda p: p.qref), stack(lambda p: p.lp), stack(lambda p: p.sched)
+    pp, wp, w, mpar = stack(lambda p: p.pp), stack(lambda p: p.wp), stack(lambda p: p.w), stack(lambda p: p.mpar)
     par, tau_max = stack(lambda p: p.system.params), stack(lambda p: p.system.torque_limits)
     measure = np.ascontiguousarray([p.measure for p in plans], dtype=np.int64)
     rec_t = np.zeros((m, rows_per)) if keep else None
     rec = np.zeros((m, rows_per, n_rec_row)) if keep else None
     sat_time, y_final = np.zeros((m, tau_max.shape[1])), np.zeros_like(y0)
     info, metrics = np.zeros((m, 4), dtype=np.int64), np.full((m, n_met), np.nan)
+    sizes = {"law.nlp": len(law.params), "rows": rows_per, "nrec": n_rec_row}
 
-    def ptr(a, start, kind=_dp):
-        return None if a is None else a[start:].ctypes.data_as(kind)
+    def part(a, start, stop):
+        return None if a is None else a[start:stop]
 
     def chunk(bounds):
         a, b = bounds
-        f(ctypes.c_longlong(b - a), ptr(y0, a), ptr(qref, a), ptr(par, a), ptr(cp, a), ptr(pp, a), ptr(wp, a),
-          ptr(w, a), ptr(tau_max, a), ptr(measure, a, _lp), ptr(mpar, a), ctypes.c_double(p0.dt),
-          ctypes.c_longlong(p0.n_steps), ctypes.c_longlong(p0.n_sub), ctypes.c_longlong(p0.record_every),
-          ctypes.c_double(p0.sing_tol), ctypes.c_longlong(rows_per), ptr(rec_t, a), ptr(rec, a),
-          ptr(sat_time, a), ptr(y_final, a), ptr(info, a, _lp), ptr(metrics, a))
+        f(sizes, members=b - a, law=claw, n_mem=b - a, y0=y0[a:b], qref0=qref[a:b], p=par[a:b], lp=lp[a:b],
+          sched=sched[a:b], pp=pp[a:b], wp=wp[a:b], w_ext=w[a:b], tau_max=tau_max[a:b], measure=measure[a:b],
+          mpar=mpar[a:b], dt=p0.dt, n_steps=p0.n_steps, n_sub=p0.n_sub, every=p0.record_every,
+          sing_tol=p0.sing_tol, rec_rows=rows_per, rec_t=part(rec_t, a, b), rec=part(rec, a, b),
+          sat_time=sat_time[a:b], y_final=y_final[a:b], info=info[a:b], metrics=metrics[a:b])
 
     blocks = -(-m // lanes)
     per = max(1, -(-blocks // (4 * threads)))  # several chunks per thread: members that fail early even out

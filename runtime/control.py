@@ -9,12 +9,15 @@ import ctypes
 import json
 import math
 import numbers
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
 from .errors import SimulationError, StateError
+from .law import load_law
+from .loops import Loop
 from .metrics import stability
 from .result import ALIASES, save_arrays, signals_dataframe
 from .simulate import STATUS
@@ -197,24 +200,54 @@ def _unknown(d, known, where):
         raise StateError(f"{where}: unknown {'key' if len(bad) == 1 else 'keys'} {bad} (known: {', '.join(known)})")
 
 
-def control_params(system, gains: dict, internal: dict, control_dt: float = 1e-3) -> np.ndarray:
-    """The controller's run-time parameter vector (manifest ctrl_param_names order)."""
+def law_inputs(system, law, gains: dict, internal: dict, params: dict | None = None):
+    """(lp, sched, measure, values) of a run: the law's parameter vector (law.params order), the
+    desired internal-force schedule (manifest schedule_names: t_switch, t_ramp, t_des_a..., t_des_b...),
+    whether the grasp forces are measured, and the parameters by name.
+
+    gains (m_des, Kp, Kd, rho, Kp_null, Kd_null) and internal.Kt/Kti are the built-in laws'
+    parameters (a user's law takes those it declares); params: any of the law's parameters by name.
+    """
     _unknown(gains, GAIN_NAMES, "gains")
     _unknown(internal, INTERNAL_NAMES, "internal")
     nl = len(system.links) + sum(a.grasp.kind == "weld" for a in system.spec.arms)
-    names = system.manifest["ctrl_param_names"]
-    P = system.param_dict()
-    rho = gains.get("rho")
-    rho = math.sqrt(P["I_obj"] / P["m_obj"]) if rho is None else _num(gains, "rho", "gains", positive=True)
+    vals = {}
+    if "rho" in gains:
+        vals["rho"] = _num(gains, "rho", "gains", positive=True)
+    for k, kw in (("m_des", {"positive": True}), ("Kd", {"nonneg": True}), ("Kp", {"nonneg": True})):
+        if k in gains:
+            vals[k] = _num(gains, k, "gains", **kw)
+    redundant = any(a.n_links > (3 if a.grasp.kind == "weld" else 2) for a in system.spec.arms)
+    for k in DEFAULT_NULL_GAINS:
+        if k in gains:
+            if law.builtin and not redundant:
+                raise StateError(f"gains: {[x for x in DEFAULT_NULL_GAINS if x in gains]} are null-space gains of "
+                                 f"redundant arms; '{system.name}' has none")
+            vals[k] = _num(gains, k, "gains", nonneg=True)
     mode = internal.get("mode", "open")
     if mode not in ("open", "closed"):
         raise StateError(f"internal.mode: expected 'open' or 'closed', got {mode!r}")
     kt = _num(internal, "Kt", "internal", 0.0, nonneg=True)
     kti = _num(internal, "Kti", "internal", 0.0, nonneg=True)
-    if mode == "open" and (kt or kti):
-        raise StateError("internal: Kt/Kti are gains of the closed loop; set internal.mode = 'closed' or drop them")
-    if mode == "closed" and not (kt or kti):
-        raise StateError("internal.mode = 'closed' needs Kt > 0 or Kti > 0")
+    if law.builtin or "Kt" in law.params:
+        if mode == "open" and (kt or kti):
+            raise StateError("internal: Kt/Kti are gains of the closed loop; set internal.mode = 'closed' or drop them")
+        if mode == "closed" and not (kt or kti):
+            raise StateError("internal.mode = 'closed' needs Kt > 0 or Kti > 0")
+    if "Kt" in law.params:
+        vals["Kt"], vals["Kti"] = kt, kti
+    elif kt or kti:  # e.g. inherited from a bundled scenario: say it, do not refuse the run
+        warnings.warn(f"internal: Kt = {kt:g}, Kti = {kti:g} (internal.mode = {mode!r}) are gains of the built-in "
+                      f"laws' internal-force loop; law '{law.name}' declares no Kt/Kti and does not use them",
+                      UserWarning, stacklevel=4)
+    if not law.builtin:  # gains of the built-ins (e.g. inherited from a bundled scenario) it does not declare
+        bad = [k for k in vals if k not in law.params]
+        if bad:
+            warnings.warn(f"gains: {bad} are not parameters of law '{law.name}' and are not used (its parameters: "
+                          f"{', '.join(law.params) or 'none'}; give them as params={{...}})", UserWarning, stacklevel=4)
+            vals = {k: v for k, v in vals.items() if k in law.params}
+    vals.update(dict(params or {}))  # the law's own table wins over gains/internal
+    lp = law.param_vector(vals)
     t_a = _floats(internal.get("t_des", np.zeros(nl)), "internal.t_des")
     t_b = _floats(internal.get("t_des_after", t_a), "internal.t_des_after")
     for name, t in (("t_des", t_a), ("t_des_after", t_b)):
@@ -223,20 +256,9 @@ def control_params(system, gains: dict, internal: dict, control_dt: float = 1e-3
                              f"link, then one moment [N m] per weld), got {t}")
     t_sw = _num(internal, "t_switch", "internal", 1e30)
     t_ramp = _num(internal, "t_ramp", "internal", 0.0, nonneg=True)
-    vals = {"m_des": _num(gains, "m_des", "gains", positive=True), "Kd": _num(gains, "Kd", "gains", nonneg=True),
-            "Kp": _num(gains, "Kp", "gains", nonneg=True), "rho": rho, "Kt": kt, "Kti": kti, "Tc": control_dt,
-            "t_switch": t_sw, "t_ramp": t_ramp}
-    vals.update({f"t_des_a{k + 1}": t_a[k] for k in range(nl)})
-    vals.update({f"t_des_b{k + 1}": t_b[k] for k in range(nl)})
-    if "Kp_null" in names:
-        for k, dv in DEFAULT_NULL_GAINS.items():
-            vals[k] = _num(gains, k, "gains", dv, nonneg=True)
-        vals.update({nm: math.nan for nm in names if nm.startswith("posture_")})  # plan_run: the initial joints
-    else:
-        extra = [k for k in DEFAULT_NULL_GAINS if k in gains]
-        if extra:
-            raise StateError(f"gains: {extra} are null-space gains of redundant arms; '{system.name}' has none")
-    return np.array([vals[nm] for nm in names])
+    sched = np.concatenate([[t_sw, t_ramp], t_a, t_b])
+    measure = int(mode == "closed") if law.builtin else int(law.uses_f_meas)
+    return lp, sched, measure, dict(zip(law.params, lp.tolist()))
 
 
 def path_params(system, q0, path: dict) -> np.ndarray:
@@ -283,21 +305,28 @@ def wall_params(wall) -> np.ndarray:
                      _num(wall, "damping", "obstacle", nonneg=True)])
 
 
-def check_path(system, mode, pp, duration, cp, margin=0.02):
+def check_path(system, mode, pp, duration, q0, margin=0.02):
     """Refuse a desired path whose grasp points leave an arm's reach or come within `margin` of the
     singularity of its recovered joints (absolute sine of the elbow < margin; redundant arms with their
-    independent joints at the posture of cp): names the time and the arm. Every arm is checked: a
-    flexible arm's end-effector is commanded to its grasp point too."""
+    independent joints at the posture q0 (n_joints,), the run's initial joints): names the time and
+    the arm. Every arm is checked: a flexible arm's end-effector is commanded to its grasp point too."""
     n = system.n_arms
-    reach = system.kernels(mode)["reach"]  # every end-effector is commanded to its grasp point, flexible or not
-    n_t = reach.inputs[0][1]
+    ks = system.kernels(mode)
+    reach = ks["reach"]  # every end-effector is commanded to its grasp point, flexible or not
+    n_t = reach.inputs[0][1] // 3
     ts = np.linspace(0.0, duration, n_t)
-    s2 = reach(ts, pp, system.params, cp)[0].reshape(n_t, n)
+    path = ks["path"].fixed()
+    path.ins[1][:] = pp
+    poses = np.empty((n_t, 3))
+    for k, t in enumerate(ts):
+        path.ins[0][0] = t
+        path.call()
+        poses[k] = path.outs[0]
+    s2 = reach(poses, system.params, np.asarray(q0, dtype=float)[:system.nj])[0].reshape(n_t, n)
     bad = ~np.isfinite(s2) | (np.abs(s2) < margin)
     if bad.any():
         k, i = np.argwhere(bad)[0]
-        t = ts[k]
-        pose = system.kernels(mode)["path"]([t], pp)[0]
+        t, pose = ts[k], poses[k]
         dep = system.spec.arms[i].dependent_joints
         what = ("out of reach" if not np.isfinite(s2[k, i])
                 else f"within |sine| = {abs(s2[k, i]):.3f} of the singularity of its recovered joints "
@@ -311,9 +340,10 @@ def check_path(system, mode, pp, duration, cp, margin=0.02):
 @dataclass
 class RunPlan:
     """Everything one compiled controlled run needs, validated: the inputs of
-    `<system>_<mode>_<law>_run` (and of one member of a batch). Built by plan_run."""
+    `<system>_<mode>_law_run` (and of one member of a batch). Built by plan_run."""
     system: object
-    controller: str
+    controller: str       # the law's name
+    law: object           # coopdyn.law.Law
     mode: str
     dt: float
     control_dt: float
@@ -324,7 +354,8 @@ class RunPlan:
     sing_tol: float
     y0: np.ndarray        # (2 nz,) minimal state
     qref: np.ndarray      # (n_joints,) joint angles the rigid arms' recovered angles are kept near
-    cp: np.ndarray        # controller parameters (manifest ctrl_param_names)
+    lp: np.ndarray        # the law's parameters (law.params order)
+    sched: np.ndarray     # desired internal-force schedule (manifest schedule_names)
     pp: np.ndarray        # path parameters
     wp: np.ndarray        # wall parameters
     w: np.ndarray         # (3,) constant external wrench
@@ -333,33 +364,38 @@ class RunPlan:
     attrs: dict
 
 
-def controls(system, mode, gains, internal, obstacle, control_dt):
-    """(cp, measure, wp) of a run: the controller and wall parameters, validated."""
-    cp = control_params(system, {**DEFAULT_GAINS, **_table(gains, "gains", {})},
-                        _table(internal, "internal", {}), control_dt)
-    names = system.manifest["ctrl_param_names"]
-    kt, kti = cp[names.index("Kt")], cp[names.index("Kti")]
-    if "R" in mode and (kt >= 1 or (kti > 0 and not kti * control_dt < 2 * (1 - kt))):
-        raise StateError(
-            f"internal: Kt = {kt:g}, Kti = {kti:g} make the closed tension loop unstable with rigid grasps "
-            f"({mode}): a rigid grasp transmits the commanded tension at once, so the sampled error obeys "
-            f"e_k = -Kt e_(k-1) (docs/controllers.md); use Kt < 1 and 0 < Kti*control_dt < 2(1 - Kt)")
-    return cp, (1 if (kt > 0 or kti > 0) else 0), wall_params(_table(obstacle, "obstacle", {}))
+def controls(system, mode, law, gains, internal, params, obstacle, control_dt):
+    """(lp, sched, measure, values, wp) of a run: the law's parameters and schedule, and the wall's
+    parameters, validated (values: the law's parameters by name)."""
+    lp, sched, measure, values = law_inputs(system, law, _table(gains, "gains", {}), _table(internal, "internal", {}),
+                                            _table(params, "params", {}))
+    if law.builtin:
+        kt, kti = values["Kt"], values["Kti"]
+        if "R" in mode and (kt >= 1 or (kti > 0 and not kti * control_dt < 2 * (1 - kt))):
+            raise StateError(
+                f"internal: Kt = {kt:g}, Kti = {kti:g} make the closed tension loop unstable with rigid grasps "
+                f"({mode}): a rigid grasp transmits the commanded tension at once, so the sampled error obeys "
+                f"e_k = -Kt e_(k-1) (docs/controllers.md); use Kt < 1 and 0 < Kti*control_dt < 2(1 - Kt)")
+    return lp, sched, measure, values, wall_params(_table(obstacle, "obstacle", {}))
 
 
-def plan_run(system, controller: str = "mic", *, duration: float = 40.0, dt: float = 1e-3,
+def plan_run(system, controller="mic", *, duration: float = 40.0, dt: float = 1e-3,
              control_dt: float | None = None, grasps=None, gains: dict | None = None, internal: dict | None = None,
-             path: dict | None = None, obstacle: dict | None = None, initial=None, wrench=(0.0, 0.0, 0.0),
-             record_every: int | None = None, sing_tol: float = 1e-3, attrs: dict | None = None,
-             _cache: dict | None = None) -> RunPlan:
+             params: dict | None = None, path: dict | None = None, obstacle: dict | None = None, initial=None,
+             wrench=(0.0, 0.0, 0.0), record_every: int | None = None, sing_tol: float = 1e-3,
+             attrs: dict | None = None, _cache: dict | None = None) -> RunPlan:
     """Validate a run's arguments (as `run`'s) into a RunPlan. _cache: a dict shared by the members
     of a batch, so members with the same system, start and path check them once."""
-    if controller not in CONTROLLERS:
-        raise StateError(f"controller: expected one of {', '.join(CONTROLLERS)}, got {controller!r}")
-    if not system.manifest["controllers"]:
-        raise StateError(f"controller: system '{system.name}' has arms that cannot hold their grasps rigidly "
-                         f"(fewer joints than grasp equations), so no built-in law was generated for it; "
-                         f"simulate it with coopdyn.simulate (joint PD or a torques callback)")
+    if not isinstance(controller, (str, Path)) and type(controller).__name__ != "Law":
+        raise StateError(f"controller: expected a law name ({', '.join(CONTROLLERS)}), a law file or a Law, "
+                         f"got {controller!r}")
+    lkey = ("law", str(controller) if isinstance(controller, (str, Path)) else id(controller), id(system._shared))
+    if _cache is not None and lkey in _cache:
+        law = _cache[lkey]
+    else:
+        law = load_law(controller, system)
+        if _cache is not None:
+            _cache[lkey] = law
     mode = system.mode(grasps)
     n = system.n_arms
     for nm, v in (("duration", duration), ("dt", dt)):
@@ -378,20 +414,18 @@ def plan_run(system, controller: str = "mic", *, duration: float = 40.0, dt: flo
         record_every = n_sub
     if not (isinstance(record_every, numbers.Integral) and record_every >= 1):
         raise StateError(f"record_every: expected an integer >= 1, got {record_every!r}")
-    cp, measure, wp = controls(system, mode, gains, internal, obstacle, control_dt)
+    lp, sched, measure, values, wp = controls(system, mode, law, gains, internal, params, obstacle, control_dt)
     key = None
     if _cache is not None:
         ini = None if initial is None else tuple(np.asarray(v, dtype=float).tobytes() for v in initial)
         key = (system.params.tobytes(), mode, ini, repr(sorted(_table(path, "path", {}).items())), duration)
     if key is not None and key in _cache:
         y0, qref, pp = _cache[key]
-        cp = with_posture(system, cp, qref)
     else:
         q0, qd0 = system.initial_state() if initial is None else initial
         q0, qd0 = system.check_state(q0, qd0, mode, 1e-6)
         pp = path_params(system, q0, _table(path, "path", {}))
-        cp = with_posture(system, cp, q0)
-        check_path(system, mode, pp, duration, cp)
+        check_path(system, mode, pp, duration, q0)
         y0 = np.ascontiguousarray(system.to_minimal(q0, qd0, mode))
         qref = np.ascontiguousarray(q0[:system.nj])
         if key is not None:
@@ -413,30 +447,18 @@ def plan_run(system, controller: str = "mic", *, duration: float = 40.0, dt: flo
     else:
         fixed = _cache[skey][1]
     attrs = {"system": system.name, "coordinate_names": list(system.coordinate_names),
-             "controller": controller, "grasps": mode, "dt": dt, "control_dt": control_dt,
+             "controller": law.name, "law_file": str(law.path) if law.path else None, "grasps": mode, "dt": dt, "control_dt": control_dt,
              "duration": duration, "record_every": record_every, "gains": {**DEFAULT_GAINS, **dict(gains or {})},
              "internal": {k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in dict(internal or {}).items()},
-             "ctrl_params": dict(zip(system.manifest["ctrl_param_names"], cp.tolist())),
+             "params": dict(params or {}), "law_params": values,
+             "schedule": dict(zip(system.manifest["schedule_names"], sched.tolist())),
              "path_params": dict(zip(system.manifest["path_param_names"], pp.tolist())),
              "wall_params": (dict(zip(system.manifest["wall_param_names"], wp.tolist()))
                              if _wall_enabled(_table(obstacle, "obstacle", {})) else None),
              **{k: (dict(v) if isinstance(v, dict) else list(v) if isinstance(v, list) else v)
                 for k, v in fixed.items()}, **(attrs or {})}
-    return RunPlan(system, controller, mode, dt, control_dt, duration, n_steps, n_sub, record_every, sing_tol,
-                   y0, qref, cp, pp, wp, w, mpar, measure, attrs)
-
-
-def with_posture(system, cp, q0):
-    """cp with the null-space posture (redundant arms' joints) set to the joints of q0."""
-    names = system.manifest["ctrl_param_names"]
-    if "Kp_null" not in names:
-        return cp
-    cp = cp.copy()
-    coords = list(system.coordinate_names)
-    for k, nm in enumerate(names):
-        if nm.startswith("posture_"):
-            cp[k] = q0[coords.index("theta_" + nm[len("posture_"):])]
-    return cp
+    return RunPlan(system, law.name, law, mode, dt, control_dt, duration, n_steps, n_sub, record_every, sing_tol,
+                   y0, qref, lp, sched, pp, wp, w, mpar, measure, attrs)
 
 
 def record_rows(plan: RunPlan) -> int:
@@ -444,8 +466,9 @@ def record_rows(plan: RunPlan) -> int:
     return plan.n_steps // plan.record_every + 2
 
 
-def run(system, controller: str = "mic", *, duration: float = 40.0, dt: float = 1e-3, control_dt: float | None = None,
-        grasps=None, gains: dict | None = None, internal: dict | None = None, path: dict | None = None,
+def run(system, controller="mic", *, duration: float = 40.0, dt: float = 1e-3, control_dt: float | None = None,
+        grasps=None, gains: dict | None = None, internal: dict | None = None, params: dict | None = None,
+        path: dict | None = None,
         obstacle: dict | None = None, initial=None, wrench=(0.0, 0.0, 0.0), record_every: int | None = None,
         sing_tol: float = 1e-3, raise_on_failure: bool = True, attrs: dict | None = None,
         store: bool = True, metrics: bool = True) -> RunResult:
@@ -455,8 +478,10 @@ def run(system, controller: str = "mic", *, duration: float = 40.0, dt: float = 
     ----------
     system : System
         A loaded system (`load_system`); its parameters are used.
-    controller : {"mic", "aoc", "oic"}
-        Multiple Impedance, Augmented Object or Object Impedance Control.
+    controller : str, path or Law
+        A built-in law, ``"mic"``, ``"aoc"`` or ``"oic"`` (Multiple Impedance, Augmented Object or
+        Object Impedance Control), a law file (``"my_law.py"``, docs/laws.md) or a `Law`
+        from `coopdyn.load_law`.
     duration, dt : float
         Simulated time and RK4 step [s]; duration must be a whole number of steps.
     control_dt : float, optional
@@ -469,7 +494,11 @@ def run(system, controller: str = "mic", *, duration: float = 40.0, dt: float = 
         object's radius of gyration).
     internal : dict, optional
         ``mode`` ``"open"`` (Eq. 27) or ``"closed"`` with ``Kt`` (P) and ``Kti`` (I) on the tension
-        error; ``t_des`` (2n-3,) [N], optionally ``t_des_after`` from ``t_switch`` [s].
+        error; ``t_des`` (ni,) [N, N m], optionally ``t_des_after`` from ``t_switch`` [s] (over
+        ``t_ramp`` [s]): the desired internal forces, which every law sees as ``c.t_des``.
+    params : dict, optional
+        The law's parameters by name (its file's ``PARAMS``; defaults for those not given). The
+        built-in laws take their gains here too (``{"Kp": 100.0}``).
     path : dict, optional
         ``L``, ``A`` [m], ``t0``, ``T`` [s] of the S path from the initial pose (``L = A = 0``
         holds the pose).
@@ -524,15 +553,15 @@ def run(system, controller: str = "mic", *, duration: float = 40.0, dt: float = 
     (True, (101, 3), (101, 3, 2))
     """
     plan = plan_run(system, controller, duration=duration, dt=dt, control_dt=control_dt, grasps=grasps,
-                    gains=gains, internal=internal, path=path, obstacle=obstacle, initial=initial, wrench=wrench,
+                    gains=gains, internal=internal, params=params, path=path, obstacle=obstacle, initial=initial, wrench=wrench,
                     record_every=record_every, sing_tol=sing_tol, attrs=attrs)
     return execute(plan, store=store, raise_on_failure=raise_on_failure, metrics=metrics)
 
 
 def execute(plan: RunPlan, *, store: bool = True, raise_on_failure: bool = True, metrics: bool = True) -> RunResult:
     """Run a RunPlan with the scalar compiled loop (metrics=False: no metrics, see run)."""
-    system, n = plan.system, plan.system.n_arms
-    nrec_row = sum(sz for _, sz in system.manifest["record_layout"])
+    system, law = plan.system, plan.law
+    nrec_row = sum(sz for _, sz in law.record_layout(system))
     n_rec = record_rows(plan) if store else 1
     rec = np.zeros((n_rec, nrec_row))
     rec_t = np.zeros(n_rec)
@@ -540,17 +569,23 @@ def execute(plan: RunPlan, *, store: bool = True, raise_on_failure: bool = True,
     y_final = np.zeros_like(plan.y0)
     info = np.zeros(4, dtype=np.int64)
     metrics_out = np.full(len(system.manifest["metric_names"]), np.nan)
-    f = system.c_function(plan.mode, f"{plan.controller}_run")
-    f.restype = ctypes.c_int
-    P = lambda a: np.ascontiguousarray(a, dtype=float).ctypes.data_as(_dp)  # noqa: E731
-    keep = [plan.y0, plan.qref, system.params, plan.cp, plan.pp, plan.wp, plan.w, system.torque_limits]
-    f(*[P(a) for a in keep], ctypes.c_double(plan.dt), ctypes.c_longlong(plan.n_steps),
-      ctypes.c_longlong(plan.n_sub), ctypes.c_longlong(plan.record_every), ctypes.c_double(plan.sing_tol),
-      ctypes.c_longlong(plan.measure), rec_t.ctypes.data_as(_dp), rec.ctypes.data_as(_dp) if store else None,
-      sat_time.ctypes.data_as(_dp), y_final.ctypes.data_as(_dp), info.ctypes.data_as(_lp),
-      plan.mpar.ctypes.data_as(_dp), metrics_out.ctypes.data_as(_dp) if metrics else None)
+    f = run_loop(system, plan.mode)
+    f({"law.nlp": len(law.params), "rows": n_rec, "nrec": nrec_row},
+      law=law.c_law(), y0=plan.y0, qref0=plan.qref, p=system.params, lp=plan.lp, sched=plan.sched, pp=plan.pp,
+      wp=plan.wp, w_ext=plan.w, tau_max=system.torque_limits, dt=plan.dt, n_steps=plan.n_steps, n_sub=plan.n_sub,
+      every=plan.record_every, sing_tol=plan.sing_tol, measure_forces=plan.measure,
+      rec_t=rec_t, rec=rec if store else None, sat_time=sat_time, y_final=y_final, info=info, mpar=plan.mpar,
+      metrics=metrics_out if metrics else None)
     return finish(plan, rec_t if store else None, rec if store else None, info, sat_time,
                   metrics_out if metrics else None, y_final, raise_on_failure=raise_on_failure)
+
+
+def run_loop(system, mode: str) -> Loop:
+    """The bound scalar control loop of a mode (`coopdyn.loops.Loop`), cached on the system."""
+    loops = system._shared.setdefault("run_loops", {})
+    if mode not in loops:
+        loops[mode] = Loop(system.kernels(mode)["_lib"], system.manifest["modes"][mode]["run"])
+    return loops[mode]
 
 
 def metrics_of(system, metrics, success: bool) -> dict:
@@ -566,7 +601,7 @@ def finish(plan: RunPlan, rec_t, rec, info, sat_time, metrics, y_final, *,
     them (None when nothing was stored; the signals are views into them, so give each run its
     own), info (4,), sat_time (n_joints,), metrics (NMET,) or None, y_final (2 nz,)."""
     system, n = plan.system, plan.system.n_arms
-    layout = [(nm, sz) for nm, sz in system.manifest["record_layout"]]
+    layout = plan.law.record_layout(system)
     r, status, arm, k = (int(v) for v in info)
     if rec is None:
         r, rec, rec_t = 0, np.zeros((0, sum(sz for _, sz in layout))), np.zeros(0)

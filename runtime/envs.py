@@ -70,35 +70,42 @@ class _Plant:
         self.t_ctrl = plan.dt * plan.n_sub
         self.n_ctrl = plan.n_steps // plan.n_sub
         ks = system.kernels(plan.mode)
-        self._kernels = ks[plan.controller], ks["wall"], ks["path"], ks["fmeas"]
-        law_out = dict(ks[plan.controller].outputs)
+        self.law = plan.law
+        self._kernels = plan.law.kernel, ks["wall"], ks["path"], ks["fmeas"]
+        law_out = dict(plan.law.kernel.outputs)
         self.nl = law_out["t_des"]
+        self.nx = max(plan.law.nx, 1)
+        self._aw = np.array([aw for _, sz, aw in plan.law.states for _ in range(sz)] or [False], dtype=bool)
         self.nt = self.sim.nt
         self.tau_max = system.torque_limits
         views = self.sim.observe()
         self.n_ee = views["ee_pos"].shape[1]
         self.obs_dim = 6 + self.n_ee + self.nl + 2
         N = n
-        self.t_int = np.zeros((N, self.nl))
+        self.xs = np.zeros((N, self.nx))        # the law's states
+        self.xs_next = np.zeros((N, self.nx))
         self.law_tau = np.zeros((N, self.nt))
-        self.t_err = np.zeros((N, self.nl))
-        self.t_des = np.zeros((N, self.nl))
-        self.pose_des = np.zeros((N, 3))
-        self.vel_des = np.zeros((N, 3))
+        self.t_des = np.zeros((N, max(self.nl, 1)))
+        self.task = np.zeros((N, 9))            # desired pose, velocity, acceleration
+        self.pose_des, self.vel_des = self.task[:, 0:3], self.task[:, 3:6]
         self.ee_des = np.zeros((N, self.n_ee))
+        self._t_ctrl = np.array([self.t_ctrl])
+        self._measuring = np.array([float(plan.measure)])
         self.cmd = np.zeros((N, self.nt))
         self._bind_law()
         self._sample_v = None
         if self.sim.engine == "simd":  # one call samples the law of every member over SIMD lanes
             import ctypes
-            name = system.manifest["modes"][plan.mode]["stepper"]["sample_v"][plan.controller]
+            name = system.manifest["modes"][plan.mode]["stepper"]["law_sample_v"]
             f = getattr(system.batch_library(plan.mode), name)
-            f.argtypes, f.restype = [ctypes.c_void_p, ctypes.c_longlong] + [ctypes.c_void_p] * 9, None
+            f.argtypes, f.restype = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_longlong] + [ctypes.c_void_p] * 10, None
             addr = lambda a: a.__array_interface__["data"][0]  # noqa: E731
+            _, lanes = system.batch_loop(plan.mode)
+            self._claw = plan.law.c_law(batch=True, lanes=lanes)
             self._sample_v = functools.partial(
-                f, self.sim._ctx_p, int(plan.measure), addr(plan.cp), addr(plan.pp), addr(self.t_int),
-                addr(self.law_tau), addr(self.t_des), addr(self.t_err), addr(self.ee_des), addr(self.pose_des),
-                addr(self.vel_des))
+                f, self.sim._ctx_p, ctypes.addressof(self._claw), int(plan.measure), addr(plan.lp), addr(plan.sched),
+                addr(plan.pp), addr(plan.qref), addr(self.xs), addr(self.law_tau), addr(self.xs_next),
+                addr(self.t_des), addr(self.ee_des), addr(self.task))
 
     def _bind_law(self):
         """Per member, the four kernel calls of a control sample bound to fixed addresses: the
@@ -111,7 +118,7 @@ class _Plant:
         self._wall_w = np.zeros((N, 3))
         self._f_meas = np.zeros((N, dict(fmeas.outputs)["f"]))
         self._scratch = np.zeros(256 + sum(sz for _, sz in law.outputs + wall.outputs + path.outputs))
-        self._keep = [plan.cp, plan.pp]
+        self._keep = [plan.lp, plan.sched, plan.pp, plan.qref]
 
         def row(a, m, off=0):
             return a.__array_interface__["data"][0] + m * a.strides[0] + 8 * off
@@ -127,22 +134,23 @@ class _Plant:
         for m in range(N):
             scratch[0] = row(self._scratch, 0)
             src = {"t": row(b["t"], m), "q": row(b["q"], m), "qd": row(b["qd"], m), "F_c": row(self._wall_w, m),
-                   "f_meas": row(self._f_meas, m), "t_int": row(self.t_int, m), "p": row(b["p"], m),
-                   "ctrl": row(plan.cp, 0), "path": row(plan.pp, 0), "pose": row(b["q"], m, nq - 3),
+                   "f_meas": row(self._f_meas, m), "states": row(self.xs, m), "p": row(b["p"], m),
+                   "dt": row(self._t_ctrl, 0), "measuring": row(self._measuring, 0), "params": row(plan.lp, 0),
+                   "task": row(self.task, m), "sched": row(plan.sched, 0), "q0": row(plan.qref, 0),
+                   "path": row(plan.pp, 0), "pose": row(b["q"], m, nq - 3),
                    "twist": row(b["qd"], m, nq - 3), "wall": row(b["wp"], m), "y": row(b["y"], m),
                    "tau": row(b["tau"], m), "w": row(b["w_ext"], m)}
-            dst = {"tau": row(self.law_tau, m), "t_des": row(self.t_des, m), "t_err": row(self.t_err, m),
-                   "ee_des": row(self.ee_des, m), "pose_des": row(self.pose_des, m), "wrench": row(self._wall_w, m),
-                   "f": row(self._f_meas, m)}
-            path_dst = {"pose": row(self.pose_des, m), "vel": row(self.vel_des, m)}
+            dst = {"tau": row(self.law_tau, m), "t_des": row(self.t_des, m), "states_next": row(self.xs_next, m),
+                   "ee_des": row(self.ee_des, m), "wrench": row(self._wall_w, m), "f": row(self._f_meas, m)}
+            path_dst = {"pose": row(self.task, m), "vel": row(self.task, m, 3), "acc": row(self.task, m, 6)}
             one = [_bound(wall, [src[nm] for nm, _ in wall.inputs],
                           [dst.get(nm) or spare(sz) for nm, sz in wall.outputs])]
             if plan.measure:
                 one.append(_bound(fmeas, [src[nm] for nm, _ in fmeas.inputs], [dst["f"]]))
-            one.append(_bound(law, [src[nm] for nm, _ in law.inputs],
-                              [dst.get(nm) or spare(sz) for nm, sz in law.outputs]))
             one.append(_bound(path, [src[nm] for nm, _ in path.inputs],
                               [path_dst.get(nm) or spare(sz) for nm, sz in path.outputs]))
+            one.append(_bound(law, [src[nm] for nm, _ in law.inputs],
+                              [dst.get(nm) or spare(sz) for nm, sz in law.outputs]))
             calls.append(tuple(one))
         self._calls = calls
 
@@ -161,7 +169,8 @@ class _Plant:
                 self.sample_law(m)
 
     def command(self, action):
-        """Torques to apply (law + action, or the action), and the tension-error integral's step."""
+        """Torques to apply (law + action, or the action), and the law's states' step (anti-windup
+        states held while a joint saturates, as in the compiled loop)."""
         cmd = self.cmd
         try:
             if self.residual:
@@ -171,14 +180,10 @@ class _Plant:
         except (ValueError, TypeError):
             raise StateError(f"argument 'action': expected joint torques of shape {cmd.shape[1:]} per member "
                              f"(N m), got {np.shape(action)}") from None
-        if self.plan.measure:
-            unsat = ~np.any(np.abs(cmd) > self.tau_max, axis=1)
-            if self.n == 1:
-                if unsat[0] and not self.sim._status[0]:
-                    self.t_int += self.t_err * self.t_ctrl
-            else:
-                run = unsat & (self.sim._status == 0)
-                self.t_int[run] += self.t_err[run] * self.t_ctrl
+        if self.law.nx:
+            sat = np.any(np.abs(cmd) > self.tau_max, axis=1)
+            upd = (self.sim._status == 0)[:, None] & ~(sat[:, None] & self._aw[None, :])
+            np.copyto(self.xs, self.xs_next, where=upd)
         return cmd
 
     def observation(self, out):
@@ -233,7 +238,7 @@ class _Plant:
             self.sim.reset(initial=(q, qd), members=members)
         else:
             self.sim.reset(members=members)
-        self.t_int[members] = 0.0
+        self.xs[members] = 0.0
         if self._sample_v is not None:
             self._sample_v()
         else:

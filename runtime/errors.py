@@ -24,6 +24,10 @@ class StateError(CoopdynError):
     """A state handed to the model violates the grasp constraints or has the wrong shape."""
 
 
+class LawError(CoopdynError):
+    """A control-law file is wrong: the message names the file (and the line where it can) and what is wrong."""
+
+
 class SimulationError(CoopdynError):
     """A simulation stopped early. `result` holds everything computed up to the stop."""
 

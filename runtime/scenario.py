@@ -16,7 +16,7 @@ from .errors import CoopdynError, SpecError, StateError
 from .system import load_system, resolve_system_file
 
 TOP = ("name", "description", "base", "system", "grasps", "controller", "duration", "dt", "control_dt",
-       "record_every", "gains", "internal", "path", "obstacle", "notes")
+       "record_every", "gains", "internal", "params", "path", "obstacle", "notes")
 TABLES = {"gains": GAIN_NAMES, "internal": INTERNAL_NAMES, "path": PATH_NAMES, "obstacle": WALL_NAMES + ("enabled",)}
 
 
@@ -90,13 +90,15 @@ def load_scenario(name_or_path, _seen=()) -> dict:
     merged["_source"] = str(path)
     if "system" in data and str(data["system"]).endswith(".toml") and not Path(data["system"]).is_absolute():
         merged["system"] = str(path.parent / data["system"])
+    if "controller" in data and str(data["controller"]).endswith(".py") and not Path(data["controller"]).is_absolute():
+        merged["controller"] = str(path.parent / data["controller"])  # a law file, relative to this scenario
     _validate(merged, path)
     return merged
 
 
 _TYPES = {"name": str, "description": str, "notes": str, "system": str, "grasps": str, "controller": str,
           "duration": float, "dt": float, "control_dt": float, "record_every": int,
-          "gains": dict, "internal": dict, "path": dict, "obstacle": dict}
+          "gains": dict, "internal": dict, "params": dict, "path": dict, "obstacle": dict}
 
 
 def _validate(sc: dict, path):
@@ -123,8 +125,16 @@ def _validate(sc: dict, path):
     for k in ("name", "system", "controller", "duration"):
         if k not in sc:
             problems.append(f"field '{k}': missing (required)")
-    if sc.get("controller") not in CONTROLLERS and "controller" in sc:
-        problems.append(f"field 'controller': expected one of {', '.join(CONTROLLERS)}, found {sc['controller']!r}")
+    ctrl = sc.get("controller")
+    if "controller" in sc and ctrl not in CONTROLLERS:
+        if not (isinstance(ctrl, str) and ctrl.endswith(".py")):
+            problems.append(f"field 'controller': expected one of {', '.join(CONTROLLERS)} or a law file "
+                            f"(my_law.py, relative to the scenario), found {ctrl!r}")
+        elif not Path(ctrl).is_file():
+            problems.append(f"field 'controller': the law file {ctrl} does not exist")
+    for k, v in (sc.get("params") or {}).items():
+        if isinstance(v, bool) or not isinstance(v, (int, float)):
+            problems.append(f"field 'params.{k}': expected a number, found {v!r}")
     for k, v in sc.get("gains", {}).items():
         if isinstance(v, bool) or not isinstance(v, (int, float)):
             problems.append(f"field 'gains.{k}': expected a number, found {v!r}")
@@ -164,7 +174,7 @@ def scenario_args(name_or_path, *, system=None, record_every=None, **overrides):
     return system, dict(
         controller=sc["controller"], duration=float(sc["duration"]), dt=float(sc.get("dt", 1e-3)),
         control_dt=sc.get("control_dt"), grasps=sc.get("grasps"), gains=sc.get("gains"),
-        internal=sc.get("internal"), path=sc.get("path"), obstacle=obstacle or None,
+        internal=sc.get("internal"), params=sc.get("params"), path=sc.get("path"), obstacle=obstacle or None,
         record_every=record_every or sc.get("record_every"),
         attrs={"scenario": sc["name"], "scenario_file": Path(sc["_source"]).name,
                "description": sc.get("description", ""), "notes": sc.get("notes", "")})
@@ -188,8 +198,8 @@ def run_scenario(name_or_path, *, system=None, record_every=None, raise_on_failu
         As for `run`.
     **overrides
         Scenario fields: top-level ones (``duration``, ``dt``, ``control_dt``, ``grasps``,
-        ``controller``) replace the file's; tables (``gains``, ``internal``, ``path``,
-        ``obstacle``) are merged key by key.
+        ``controller``: a built-in law or a law file) replace the file's; tables (``gains``,
+        ``internal``, ``params`` (the law's parameters), ``path``, ``obstacle``) are merged key by key.
 
     Returns
     -------

@@ -12,6 +12,7 @@ The hash covers:
   tokens, without comments, blank lines and docstrings, so editing those marks nothing stale;
 - the C templates (``derive/templates/*.c``, ``*.h``) byte for byte (their text is copied into
   the generated files);
+- the built-in law files (``coopdyn/laws/*.py``, as tokens): the built-in laws' kernels come from them;
 - the run-time parameter layout from ``coopdyn.spec`` (:data:`SPEC_LAYOUT`: ``ARM_PARAMS``,
   ``GLOBAL_PARAMS``, ``GRASP_TYPES`` and the parameter names of this system), not the whole file;
 - the versions of SymPy and CasADi, and :data:`MANIFEST_VERSION` / :data:`HASH_SCHEME`.
@@ -26,12 +27,13 @@ from importlib import metadata
 from pathlib import Path
 
 MANIFEST_VERSION = 1
-HASH_SCHEME = 2  # bump when what the hash covers changes
+HASH_SCHEME = 3  # bump when what the hash covers changes
 TOOLS = ("casadi", "sympy")
 # Names in coopdyn.spec that fix the layout of the kernels' parameter vectors.
 SPEC_LAYOUT = ("ARM_PARAMS", "GLOBAL_PARAMS", "GRASP_TYPES", "GRASP_KINDS", "WELD_PARAMS", "N_CONSTRAINTS")
 # derive/ files that do not shape the generated code.
 DERIVE_EXCLUDED = ("__main__.py",)
+LAWS_DIR = Path(__file__).resolve().parent / "laws"
 
 
 def tool_versions() -> dict:
@@ -134,6 +136,7 @@ def inputs_hash(name: str, structure: dict, modes: list[str], derive_dir: Path, 
     h = hashlib.sha256(json.dumps({
         "manifest_version": MANIFEST_VERSION, "hash_scheme": HASH_SCHEME, "name": name, "structure": structure,
         "modes": sorted(modes), "derive": derive_sources_digest(derive_dir),
+        "laws": derive_sources_digest(LAWS_DIR),
         "spec_layout": spec_layout(structure), "tools": versions,
     }, sort_keys=True).encode())
     return h.hexdigest()[:16]

@@ -35,6 +35,7 @@ from pathlib import Path
 import numpy as np
 
 from .batch import GAIN_PARAMS, INTERNAL_PARAMS, WALL_PARAMS, rollout
+from .law import load_law
 from .errors import CoopdynError, SpecError
 from .metrics import metric_names
 from .scenario import load_scenario
@@ -167,6 +168,9 @@ def load_sweep(path) -> dict:
                     u = (rng.permutation(n) + rng.uniform(size=n)) / n
                     members[k] = np.exp(np.log(lo) + u * (np.log(hi) - np.log(lo))) if log else lo + u * (hi - lo)
     allowed = set(GAIN_PARAMS) | set(INTERNAL_PARAMS) | set(WALL_PARAMS)
+    ctrl = (d.get("set") or {}).get("controller") if isinstance(d.get("set"), dict) else None
+    if isinstance(ctrl, str) and ctrl.endswith(".py") and not Path(ctrl).is_absolute():
+        d["set"]["controller"] = str(path.parent / ctrl)  # a law file, relative to the sweep file
     if isinstance(scen, str) and not problems:
         try:
             sc = load_scenario(scen)
@@ -176,13 +180,16 @@ def load_sweep(path) -> dict:
                 if bad_set:
                     problems.append(f"field 'set': {bad_set} are not scenario fields that a sweep may fix")
             sys_ = load_system(sc["system"])
+            law = load_law((d.get("set") or {}).get("controller", sc["controller"]), sys_)
+            if not law.builtin:
+                allowed |= set(law.params)
             n_int = sys_.nw - 3  # virtual-link tensions, then one internal moment per weld
             allowed |= set(sys_.param_names) | {f"t_des{j + 1}" for j in range(n_int)}
             welds = sys_.nw != 2 * sys_.n_arms
             if isinstance(d.get("series"), dict) and "grasp_wrenches" in d["series"].get("signals", ()) and not welds:
                 problems.append(f"field 'series.signals': 'grasp_wrenches' is recorded only for systems with weld "
                                 f"grasps; '{sys_.name}' has none (its f_grasp holds every grasp force)")
-            if "Kp_null" not in sys_.manifest["ctrl_param_names"]:
+            if not any(a.n_links > (3 if a.grasp.kind == "weld" else 2) for a in sys_.spec.arms):
                 extra = [k for k in members if k in ("Kp_null", "Kd_null")]
                 if extra:
                     problems.append(f"parameters {extra}: null-space gains of redundant arms; '{sys_.name}' has none")

@@ -363,34 +363,39 @@ class System:
             self._shared["batch"][mode] = lib
         return lib
 
-    def batch_function(self, mode: str, law: str):
-        """The SIMD batch loop of a mode and control law, and its lane count.
+    def batch_loop(self, mode: str):
+        """The SIMD batch loop of a mode (any law: it takes the law's lane kernel), and its lane count.
 
-        The loop is ``<system>_<mode>_<law>_batch``, compiled with ``build.SIMD_FLAGS`` on first use.
+        The loop is ``<system>_<mode>_law_batch``, compiled with ``build.SIMD_FLAGS`` on first use
+        and bound with the argument types of the manifest (`coopdyn.loops.Loop`).
 
         Parameters
         ----------
         mode : str
             Mode string, one letter per arm (``"R"`` rigid, ``"F"`` flexible).
-        law : str
-            A control law of the manifest (``manifest["controllers"]``, e.g. ``"mic"``).
 
         Returns
         -------
-        function : ctypes function
-            The batch loop.
+        loop : coopdyn.loops.Loop
+            The batch loop, called by argument name.
         lanes : int
             Members per SIMD vector.
 
         Raises
         ------
         KernelError
-            The mode was not generated for this system, or the library fails to build.
-        AttributeError
-            The library has no batch loop for this law.
+            The mode was not generated for this system, it has no control loop (an arm cannot hold
+            its grasp rigidly), or the library fails to build.
         """
-        lib = self.batch_library(mode)
-        return getattr(lib, f"{self._kname}_{mode}_{law}_batch"), int(getattr(lib, f"{self._kname}_{mode}_batch_lanes")())
+        from .loops import Loop
+        cache = self._shared.setdefault("batch_loops", {})
+        if mode not in cache:
+            lib = self.batch_library(mode)
+            desc = self._shared["manifest"]["modes"][mode]["batch"]
+            if not desc:
+                raise KernelError(f"system '{self.name}' has no compiled control loop (grasps {mode})")
+            cache[mode] = (Loop(lib, desc), int(getattr(lib, desc["lanes"])()))
+        return cache[mode]
 
     def _mode_kernels(self, mode: str) -> dict:
         mk = self._shared["modes"]
@@ -443,7 +448,7 @@ class System:
                 list(ex.map(lambda src: build.compile_source(src, build.SIMD_FLAGS), bsrc))
         if batch:
             for m in modes:
-                self.batch_function(m, self.manifest["controllers"][0])
+                self.batch_loop(m)
         for m in modes:
             self._mode_kernels(m)
         return self

@@ -36,7 +36,8 @@ def _random_inputs(kernel, system, rng):
                 P = system.param_dict()
                 names = list(arm_dyn_names(n)) + [f"b{j + 1}" for j in range(n)] + [f"Ir{j + 1}" for j in range(n)]
                 base = np.array([P[f"arm{i + 1}.{nm}"] for nm in names])
-            v = base * (1 + rng.normal(0, 0.05, base.size))
+            # (the reach check's grasp points lie on the edge of reach for some arms: nominal lengths there)
+            v = base * (1 + rng.normal(0, 0.0 if kernel.name.endswith("_reach") else 0.05, base.size))
             zero = base == 0  # damping, rotor inertia, gravity, offsets: exercised with small values
             v[zero] = rng.uniform(0.01, 0.1, int(zero.sum()))
             if name == "p":
@@ -64,15 +65,20 @@ def _random_inputs(kernel, system, rng):
             v = np.r_[q0[-3:], 0.3 * amp, 0.2 if amp == 1.0 else 0.0, 1.0, 25.0] + rng.normal(0, 0.01 * amp, 7)
         elif name == "wall":  # normal, point, contact point, K, D
             v = np.r_[1.0, 0.0, q0[-3] + 0.1, 0.0, -0.2, 0.0, 1e5, 5e3] + rng.normal(0, 0.01, 8)
-        elif name == "ctrl":
-            v = np.abs(rng.normal(1, 0.3, size)) * np.r_[10, 600, 3000, 0.4, 0.5, 0.1, 1e-3, 5, 2, np.ones(size - 9)]
-            names = system.manifest["ctrl_param_names"]
-            coords = list(system.coordinate_names)
-            for k, nm in enumerate(names):  # null-space gains and a posture near the initial joints
-                if nm.startswith("posture_"):
-                    v[k] = q0[coords.index("theta_" + nm[len("posture_"):])] + rng.normal(0, 0.02)
-                elif nm in ("Kp_null", "Kd_null"):
-                    v[k] = {"Kp_null": 50.0, "Kd_null": 20.0}[nm] * (1 + rng.normal(0, 0.1))
+        elif name == "params":  # a built-in law's: m_des, Kp, Kd, rho, Kt, Kti, Kp_null, Kd_null
+            v = np.abs(rng.normal(1, 0.1, size)) * np.r_[10, 3000, 600, 0.4, 0.5, 0.1, 50, 20][:size]
+            if rng.uniform() < 0.5:
+                v[3] = 0.0  # rho <= 0: the object's radius of gyration
+        elif name == "poses":  # object poses near the start, column-major (3, N)
+            v = (q0[-3:][None, :] + rng.normal(0, 0.005 * amp, (size // 3, 3))).ravel()
+        elif name == "q0":  # the posture: joints near the initial ones
+            v = q0[:size] + rng.normal(0, 0.02, size)
+        elif name == "task":  # desired pose near the start, velocity, acceleration
+            v = np.r_[q0[-3:] + rng.normal(0, 0.02 * amp, 3), rng.normal(0, 0.1, 6)]
+        elif name == "sched":  # t_switch, t_ramp, t_des_a, t_des_b
+            v = np.r_[rng.uniform(0, 30), rng.uniform(0, 2) * (rng.uniform() < 0.7), rng.normal(0, 3, size - 2)]
+        elif name == "measuring":  # (0: the built-ins' measured-tension signal is NaN, see test_controllers)
+            v = np.array([1.0])
         else:
             v = rng.normal(0, 1, size)
         vals.append(np.asarray(v, dtype=float))
@@ -99,9 +105,15 @@ def test_every_generated_kernel_matches_its_symbolic_expression(system_name, bun
     for mode in modes:
         mk = system._mode_kernels(mode)
         compiled.update({v.name: v for k, v in mk.items() if k != "_lib"})
+    from coopdyn_derive import law as L
+    for law in man["laws"]:  # the built-in laws' kernels, from their law files
+        lw = coopdyn.load_law(law, system)
+        symbolic[lw.kernel.name] = L.law_function(lw.kernel.name, L.load_law_file(L.builtin_path(law)), arms, links)[0]
+        compiled[lw.kernel.name] = lw.kernel
     assert set(symbolic) == set(compiled)
     want_names = {e["name"] for e in man["kernels"]
                   if not any(f"_{m}_" in e["name"] for m in man["modes"] if m not in modes)}
+    want_names |= {e["kernel"]["name"] for e in man["laws"].values()}
     assert set(compiled) == want_names
     rng = np.random.default_rng(11)
     checked = finite = total = 0

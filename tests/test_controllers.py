@@ -6,7 +6,7 @@ import pytest
 import coopdyn
 import reference_controllers as rc
 from support import random_state, ref_params
-from coopdyn.control import control_params, path_params, run
+from coopdyn.control import law_inputs, path_params, run
 
 PATH = dict(L=0.3, A=0.15, t0=1.0, T=20.0)
 
@@ -21,15 +21,18 @@ def test_generated_law_equals_numpy_prototype(three_arm, law, mode):
     q0, _ = s.initial_state()
     for internal in ({"mode": "open", "t_des": [3.0, -2.0, 1.0]},
                      {"mode": "closed", "Kt": 0.5, "Kti": 2.0, "t_des": [3.0, -2.0, 1.0]}):
-        cp = control_params(s, {"m_des": 10.0, "Kp": 3000.0, "Kd": 600.0}, internal)
+        lw = coopdyn.load_law(law, s)
+        lp, sched, measure, _ = law_inputs(s, lw, {"m_des": 10.0, "Kp": 3000.0, "Kd": 600.0}, internal)
         pp = path_params(s, q0, PATH)
         for _ in range(3):
             q, qd = random_state(s, mode, rng)
             t = rng.uniform(0, 22)
             F_c, f_meas, t_int = rng.normal(0, 20, 3), rng.normal(0, 10, 6), rng.normal(0, 1, 3)
-            tau, t_cmd, t_des, t_meas, t_err, F_cmd, pose_des, ee_des = ks[law](
-                [t], q, qd, F_c, f_meas, t_int, s.params, cp, pp)
+            if not measure:
+                f_meas = np.zeros(6)  # what the loop hands a law that does not measure
             des = tuple(ks["path"]([t], pp))
+            tau, t_next, ee_des, t_des, sig = lw.kernel([t], [1e-3], q, qd, F_c, f_meas, [measure], t_int, s.params,
+                                                        lp, np.concatenate(des), sched, q0[:s.nj])
             gains = rc.make_gains(10.0, 600.0, 3000.0, P=P)
             tuning = None
             if internal["mode"] == "closed":  # both add this sample's e*Tc to the integral, then use it
@@ -38,12 +41,24 @@ def test_generated_law_equals_numpy_prototype(three_arm, law, mode):
             ref_tau = rc.LAWS[law](P, q, qd, F_c, des, gains, internal["t_des"], f_meas=f_meas.reshape(3, 2),
                                    tuning=tuning, dt=1e-3, w_known=np.zeros(3))
             assert np.abs(tau - ref_tau).max() < 1e-9 * max(1.0, np.abs(ref_tau).max()), (law, mode)
-            # commanded grasp forces: exactly the required resultant and tensions (MIC, OIC)
+            # the integral of the tension error advances by e * Tc while measuring; the measured
+            # tensions are a signal (NaN with the open loop)
             G, _, Eb, _ = s.grasp_map(q[-1])
-            assert np.allclose(Eb @ F_cmd, t_cmd, atol=1e-9)
-            if law != "aoc":
-                xdd_cmd = rc.object_command(q, qd, F_c, des, gains)
-                assert np.allclose(G @ F_cmd, rc.required_wrench(P, xdd_cmd, F_c), atol=1e-9)
+            assert np.allclose(t_des, internal["t_des"]) and np.allclose(ee_des, rc_grasp_points(s, des[0]))
+            if measure:
+                assert np.allclose(t_next, t_int + (t_des - Eb @ f_meas) * 1e-3, atol=1e-12)
+                assert np.allclose(sig, Eb @ f_meas, atol=1e-12)
+            else:
+                assert np.array_equal(t_next, t_int) and np.isnan(sig).all()
+
+
+def rc_grasp_points(s, pose):
+    """The grasp points (n, 2) of the object at `pose`, from the system's parameters."""
+    P = s.param_dict()
+    c, si = np.cos(pose[2]), np.sin(pose[2])
+    return np.concatenate([[pose[0] + c * P[f"arm{i + 1}.grasp_x"] - si * P[f"arm{i + 1}.grasp_y"],
+                            pose[1] + si * P[f"arm{i + 1}.grasp_x"] + c * P[f"arm{i + 1}.grasp_y"]]
+                           for i in range(s.n_arms)])
 
 
 @pytest.mark.parametrize("law", ["mic", "aoc", "oic"])

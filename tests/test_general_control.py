@@ -63,7 +63,7 @@ def test_another_redundant_configuration_is_held_as_the_posture(bundled):
     assert q[0] - q0[0] == pytest.approx(0.05) and np.abs(q[1:3] - q0[1:3]).max() > 1e-3
     r = run(system, "mic", duration=3.0, grasps="RRR", initial=(q, qd), path={"L": 0.0, "A": 0.0},
             internal={"t_des": [0.0, 0.0, 0.0]}, gains={"Kp_null": 40.0, "Kd_null": 15.0})
-    assert r.attrs["ctrl_params"]["posture_11"] == q[0]
+    assert r.attrs["law_params"]["Kp_null"] == 40.0
     assert np.abs(r.q - q).max() < 1e-9
     with pytest.raises(coopdyn.StateError, match="null-space gains of redundant arms"):
         run(bundled("three_arm"), "mic", duration=1.0, gains={"Kp_null": 1.0})

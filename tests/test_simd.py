@@ -187,18 +187,20 @@ def test_other_lane_widths_give_the_same_members(monkeypatch, flags):
     lanes with the host's instructions, every member still equals its single run bit for bit."""
     monkeypatch.setattr(build, "SIMD_FLAGS", build.CFLAGS + ("-fno-math-errno",) + flags)
     system = coopdyn.load_system("three_arm")
-    system._shared.pop("batch", None)
+    for key in ("batch", "batch_loops", "laws"):
+        system._shared.pop(key, None)
     try:
         _check_widths(system, flags)
     finally:
-        system._shared.pop("batch", None)  # later tests get the default build again
+        for key in ("batch", "batch_loops", "laws"):  # later tests get the default build again
+            system._shared.pop(key, None)
 
 
 def _check_widths(system, flags):
     params = {"Kp": [30.0, 3000.0, 300.0], "arm1.k": [200.0, 1e9, 150.0]}
     b = coopdyn.rollout("mic_flexible_contact", system=system, params=params, record=50,
                         overrides={"duration": 8.0})
-    assert system.batch_function("FFF", "mic")[1] == int(flags[0].split("=")[1])
+    assert system.batch_loop("FFF")[1] == int(flags[0].split("=")[1])
     s = coopdyn.rollout("mic_flexible_contact", system=system, params=params, record=50, engine="scalar",
                         overrides={"duration": 8.0})
     assert b.metrics["success"].tolist() == [True, False, True]
@@ -236,8 +238,8 @@ def test_heterogeneous_plans_in_one_batch_call(three_arm):
              plan_run(three_arm, **{**kw_open, "path": {**kw["path"], "T": 3.0}}, wrench=(0.0, -2.0, 0.1)),
              plan_run(three_arm, **{**kw_closed, "path": {**kw["path"], "t0": 1.0}}, wrench=(0.0, 0.0, 0.0)),
              plan_run(three_arm, **kw_open, wrench=(-1.0, 1.0, 0.0))]
-    plans[3].cp = plans[3].cp.copy()
-    plans[3].cp[three_arm.manifest["ctrl_param_names"].index("Kp")] = np.inf
+    plans[3].lp = plans[3].lp.copy()
+    plans[3].lp[plans[3].law.params.index("Kp")] = np.inf
     assert [p.measure for p in plans] == [1, 0, 1, 0] and len({p.mpar[3] for p in plans}) == 3
     singles = [execute(p, raise_on_failure=False) for p in plans]
     assert [r.success for r in singles] == [True, True, True, False] and "NaN" in singles[3].message

@@ -1,34 +1,39 @@
 /* ---------------------------------------------------------------------------------------------
- * Batch of controlled runs of @PRE@ with the @LAW@ law (template derive/templates/batch_loop.c).
+ * Batch of controlled runs of @PRE@ with a control law (template derive/templates/batch_loop.c):
+ * law->f_v is the law's lane kernel (its own library, compiled with the same lane count).
  * Members run CD_LANES at a time in lock-step, one per SIMD lane of the *_v kernels, and each
- * does exactly what @PRE@_@LAW@_run does for it (same kernels printed over lanes, same helpers),
+ * does exactly what @PRE@_law_run does for it (same kernels printed over lanes, same helpers),
  * so its outputs equal a single run's bit for bit.
- * Member m's inputs are rows m of (member-major) y0 (NY), qref0 (2n), p (NP), cp (NCP), pp (NPP),
- * wp (NWP), w_ext (3), tau_max (2n), measure (1), mpar (4); dt, n_steps, n_sub, every and
- * sing_tol are shared. Outputs per member m, as @PRE@_@LAW@_run's: rec_t[m * rec_rows + r] and
- * rec[(m * rec_rows + r) * NREC + j] (rec NULL: nothing per sample), sat_time (2n), y_final (NY),
+ * Member m's inputs are rows m of (member-major) y0 (NY), qref0 (NJ), p (NP), lp (law->nlp), sched (NSCH), pp (NPP),
+ * wp (NWP), w_ext (3), tau_max (NJ), measure (1), mpar (4); dt, n_steps, n_sub, every and
+ * sing_tol are shared. Outputs per member m, as @PRE@_law_run's: rec_t[m * rec_rows + r] and
+ * rec[(m * rec_rows + r) * NREC + j] (rec NULL: nothing per sample), sat_time (NJ), y_final (NY),
  * info (4), metrics (NMET, or metrics NULL). A member that fails stops alone; the others go on.
  * ------------------------------------------------------------------------------------------- */
-CASADI_SYMBOL_EXPORT int @PRE@_@LAW@_batch(
-    long long n_mem, const casadi_real* y0, const casadi_real* qref0, const casadi_real* p,
-    const casadi_real* cp, const casadi_real* pp, const casadi_real* wp, const casadi_real* w_ext,
+CASADI_SYMBOL_EXPORT int @PRE@_law_batch(
+    const cd_law_t* law, long long n_mem, const casadi_real* y0, const casadi_real* qref0, const casadi_real* p,
+    const casadi_real* lp, const casadi_real* sched, const casadi_real* pp, const casadi_real* wp, const casadi_real* w_ext,
     const casadi_real* tau_max, const long long* measure, const casadi_real* mpar,
     casadi_real dt, long long n_steps, long long n_sub, long long every, casadi_real sing_tol,
     long long rec_rows, casadi_real* rec_t, casadi_real* rec, casadi_real* sat_time,
     casadi_real* y_final, long long* info, casadi_real* metrics)
 {
-  enum { W = CD_LANES, NA = @NA@, NJ = @NJ@, NF = @NF@, NQ = @NQ@, NY = 2 * @NZ@, NL = @NL@, NREC = @NREC@, NPLANT = @NPLANT@,
-         NP = @NP@, NCP = @NCP@, NPP = @NPP@, NWP = @NWP@, NMET = @NMET@ };
+  enum { W = CD_LANES, NA = @NA@, NJ = @NJ@, NF = @NF@, NQ = @NQ@, NY = 2 * @NZ@, NL = @NL@, NBASE = @NREC@, NPLANT = @NPLANT@,
+         NP = @NP@, NSCH = @NSCH@, NPP = @NPP@, NWP = @NWP@, NMET = @NMET@ };
+  const long long NX = law->nx, NSIG = law->nsig, NLP = law->nlp, NREC = NBASE + law->nsig;
+  const long long* anti_windup = law->anti_windup;
+  cd_law_v_fn law_v = (cd_law_v_fn)law->f_v;
   long long m0, n_failed = 0;
   for (m0 = 0; m0 < n_mem; m0 += W) {
     cdv y[NY], y_new[NY], qref[NJ], q[NQ], qd[NQ], s2[NA], tau[NJ], tau_cmd[NJ];
     cdv wall_f[2], wall_w[3], wall_p[2], wall_d[1], f_meas[NF];
-    cdv t_int[NL], t_cmd[NL], t_des[NL], t_meas[NL], t_err[NL], F_cmd[NF], pose_des[3];
-    cdv ee_des[2 * NA], path_x[3], path_v[3], path_a[3], row[NPLANT];
-    cdv P[NP], CP[NCP], PP[NPP], WP[NWP], WX[3], tv, dtv = cd_splat(dt);
-    casadi_real sat[NJ][W], t_ctrl = dt * (casadi_real)n_sub, rowbuf[NREC];
+    cdv xs[NX > 0 ? NX : 1], xs_next[NX > 0 ? NX : 1], sig[NSIG > 0 ? NSIG : 1], t_des[NL > 0 ? NL : 1], task[9], Q0[NJ], meas;
+    cdv ee_des[2 * NA], row[NPLANT];
+    cdv P[NP], LP[NLP > 0 ? NLP : 1], SCH[NSCH], PP[NPP], WP[NWP], WX[3], tv, dtv = cd_splat(dt), tcv = cd_splat(dt * (casadi_real)n_sub);
+    casadi_real sat[NJ][W], rowbuf[NREC];
     long long mem[W], r[W], k = 0, any_meas = 0;
-    int active[W], n_active = 0, l, i, rec_now, met_now;
+    int active[W], n_active = 0, l, rec_now, met_now;
+    long long i;
     @PRE@_acc acc[W];
     for (l = 0; l < W; ++l) {
       long long m = m0 + l < n_mem ? m0 + l : n_mem - 1;  /* the last block's spare lanes repeat a member */
@@ -36,12 +41,14 @@ CASADI_SYMBOL_EXPORT int @PRE@_@LAW@_batch(
       @PRE@_acc_init(&acc[l]);
       for (i = 0; i < NY; ++i) y[i][l] = y0[m * NY + i];
       for (i = 0; i < NJ; ++i) {
-        qref[i][l] = qref0[m * NJ + i]; tau[i][l] = 0; tau_cmd[i][l] = 0; sat[i][l] = 0;
+        qref[i][l] = qref0[m * NJ + i]; Q0[i][l] = qref0[m * NJ + i]; tau[i][l] = 0; tau_cmd[i][l] = 0; sat[i][l] = 0;
         if (active[l]) sat_time[m * NJ + i] = 0;
       }
-      for (i = 0; i < NL; ++i) t_int[i][l] = 0;
+      for (i = 0; i < NX; ++i) xs[i][l] = 0;
       for (i = 0; i < NP; ++i) P[i][l] = p[m * NP + i];
-      for (i = 0; i < NCP; ++i) CP[i][l] = cp[m * NCP + i];
+      for (i = 0; i < NLP; ++i) LP[i][l] = lp[m * NLP + i];
+      for (i = 0; i < NSCH; ++i) SCH[i][l] = sched[m * NSCH + i];
+      meas[l] = measure[m] ? 1.0 : 0.0;
       for (i = 0; i < NPP; ++i) PP[i][l] = pp[m * NPP + i];
       for (i = 0; i < NWP; ++i) WP[i][l] = wp[m * NWP + i];
       for (i = 0; i < 3; ++i) WX[i][l] = w_ext[m * 3 + i];
@@ -79,10 +86,10 @@ CASADI_SYMBOL_EXPORT int @PRE@_@LAW@_batch(
         } else {
           for (i = 0; i < NF; ++i) f_meas[i] = cd_splat(0.0);
         }
-        { const cdv* a[9] = {&tv, q, qd, wall_w, f_meas, t_int, P, CP, PP};
-          cdv* o[8] = {tau_cmd, t_cmd, t_des, t_meas, t_err, F_cmd, pose_des, ee_des};
-          @SYS@_@LAW@_v(a, o); }
-        { const cdv* a[2] = {&tv, PP}; cdv* o[3] = {path_x, path_v, path_a}; @SYS@_path_v(a, o); }
+        { const cdv* a[2] = {&tv, PP}; cdv* o[3] = {task, task + 3, task + 6}; @SYS@_path_v(a, o); }
+        { const cdv* a[13] = {&tv, &tcv, q, qd, wall_w, f_meas, &meas, xs, P, LP, task, SCH, Q0};
+          cdv* o[5] = {tau_cmd, xs_next, ee_des, t_des, sig};
+          law_v(a, o); }
         for (l = 0; l < W; ++l) {
           long long m = mem[l];
           int bad_cmd = 0, any_sat = 0;
@@ -95,7 +102,7 @@ CASADI_SYMBOL_EXPORT int @PRE@_@LAW@_batch(
             any_sat |= sat[i][l] > 0;
             tau[i][l] = c > tm ? tm : (c < -tm ? -tm : c);
           }
-          if (measure[m] && !any_sat) for (i = 0; i < NL; ++i) t_int[i][l] += t_err[i][l] * t_ctrl;
+          for (i = 0; i < NX; ++i) if (!(any_sat && anti_windup[i])) xs[i][l] = xs_next[i][l];
         }
         if (!n_active) break;
       }
@@ -109,15 +116,13 @@ CASADI_SYMBOL_EXPORT int @PRE@_@LAW@_batch(
           if (!active[l]) continue;
           rw = rw0 = rec && rec_now ? rec + (m * rec_rows + r[l]) * NREC : rowbuf;
           for (i = 0; i < NPLANT; ++i) *rw++ = row[i][l];
-          for (i = 0; i < 3; ++i) *rw++ = pose_des[i][l];
-          for (i = 0; i < 3; ++i) *rw++ = path_v[i][l];
-          for (i = 0; i < 3; ++i) *rw++ = path_a[i][l];
+          for (i = 0; i < 9; ++i) *rw++ = task[i][l];
           for (i = 0; i < 2 * NA; ++i) *rw++ = ee_des[i][l];
           for (i = 0; i < NL; ++i) *rw++ = t_des[i][l];
-          for (i = 0; i < NL; ++i) *rw++ = measure[m] ? t_meas[i][l] : NAN;
           for (i = 0; i < NJ; ++i) *rw++ = tau_cmd[i][l];
           for (i = 0; i < NJ; ++i) *rw++ = tau[i][l];
           for (i = 0; i < NJ; ++i) *rw++ = sat[i][l];
+          for (i = 0; i < NSIG; ++i) *rw++ = sig[i][l];
           if (rec_now) {
             if (rec) rec_t[m * rec_rows + r[l]] = t;
             ++r[l];

@@ -1,44 +1,53 @@
 
 /* ---------------------------------------------------------------------------------------------
- * Controlled run of @PRE@ with the @LAW@ law (template derive/templates/control_loop.c).
+ * Controlled run of @PRE@ with a control law (template derive/templates/control_loop.c): law->f
+ * is the law's kernel (derive/law.py: LAW_INPUTS -> LAW_OUTPUTS, its own library), cd_law_t in run_common.c.
  * Plant: RK4 steps of dt with the wall force inside every stage. Controller: sampled every n_sub
  * steps (zero-order hold), torques saturated at +-tau_max after the law. At each control sample it
  * measures q, qd, the wall's wrench on the object and, if measure_forces, the grasp forces under
- * the torques still applied (a force sensor's reading just before the update); the tension-error
- * integral advances by the control period unless a joint saturated. Desired signals in the record
- * are those of the last control sample (what the controller is holding).
+ * the torques still applied (a force sensor's reading just before the update); the task gives the
+ * desired pose, velocity and acceleration; the law's states take their next values, except the
+ * anti-windup ones while a joint saturated. Desired signals in the record are those of the last
+ * control sample (what the controller is holding). lp (law->nlp): the law's parameters; sched
+ * (@NSCH@): the desired internal-force schedule; qref0 is also the law's q0.
  * Every `every` steps (and at the last) one record row of @NREC@ values goes to rec + r * @NREC@
- * (layout: manifest "record_layout") and the time to rec_t[r].
+ * (NBASE = @NREC@ values, layout: manifest "record_layout", then law->nsig law signals) and the time to rec_t[r].
  * sat_time (2n): seconds each joint spent saturated. info as in @PRE@_simulate.
  * metrics (NULL or @NMET@ values, manifest "metric_names"): summary metrics accumulated at every
  * control sample and the last step, whatever `every` is (docs: coopdyn.metrics), mpar = (settle,
  * tail, t_end, t_inflection) in s.
  * rec NULL: nothing is stored per sample (metrics only; memory independent of the duration).
  * ------------------------------------------------------------------------------------------- */
-CASADI_SYMBOL_EXPORT int @PRE@_@LAW@_run(
-    const casadi_real* y0, const casadi_real* qref0, const casadi_real* p, const casadi_real* cp,
+CASADI_SYMBOL_EXPORT int @PRE@_law_run(
+    const cd_law_t* law, const casadi_real* y0, const casadi_real* qref0, const casadi_real* p, const casadi_real* lp,
+    const casadi_real* sched,
     const casadi_real* pp, const casadi_real* wp, const casadi_real* w_ext, const casadi_real* tau_max,
     casadi_real dt, long long n_steps, long long n_sub, long long every, casadi_real sing_tol,
     long long measure_forces, casadi_real* rec_t, casadi_real* rec, casadi_real* sat_time,
     casadi_real* y_final, long long* info, const casadi_real* mpar, casadi_real* metrics)
 {
-  enum { NA = @NA@, NJ = @NJ@, NF = @NF@, NQ = @NQ@, NY = 2 * @NZ@, NL = @NL@, NREC = @NREC@, NPLANT = @NPLANT@ };
+  enum { NA = @NA@, NJ = @NJ@, NF = @NF@, NQ = @NQ@, NY = 2 * @NZ@, NL = @NL@, NBASE = @NREC@, NPLANT = @NPLANT@ };
+  const long long NX = law->nx, NSIG = law->nsig, NREC = NBASE + law->nsig;
+  const long long* anti_windup = law->anti_windup;
+  casadi_real lw[law->sz_w > 0 ? law->sz_w : 1];
+  casadi_int liw[law->sz_iw > 0 ? law->sz_iw : 1];
+  const casadi_real* larg[law->sz_arg > 13 ? law->sz_arg : 13];
+  casadi_real* lres[law->sz_res > 5 ? law->sz_res : 5];
   casadi_real y[NY], y_new[NY], qref[NJ], q[NQ], qd[NQ], s2[NA], tau[NJ], tau_cmd[NJ];
   casadi_real sat[NJ], wall_f[2], wall_w[3], wall_p[2], wall_d, f_meas[NF];
-  casadi_real t_int[NL], t_cmd[NL], t_des[NL], t_meas[NL], t_err[NL], F_cmd[NF], pose_des[3];
-  casadi_real ee_des[2 * NA], path_x[3], path_v[3], path_a[3], dt_v = dt, t_ctrl = dt * (casadi_real)n_sub;
+  casadi_real xs[NX > 0 ? NX : 1], xs_next[NX > 0 ? NX : 1], sig[NSIG > 0 ? NSIG : 1], t_des[NL > 0 ? NL : 1], task[9];
+  casadi_real ee_des[2 * NA], dt_v = dt, t_ctrl = dt * (casadi_real)n_sub, meas = measure_forces ? 1.0 : 0.0;
   int any_sat = 0, rec_now, met_now;
   casadi_real w[@WORK_W@];
   casadi_int iw[@WORK_IW@ + 1];
   const casadi_real* arg[@WORK_ARG@];
   casadi_real* out[@WORK_RES@];
-  long long k, r = 0, status = 0, bad = -1;
-  int i;
+  long long k, r = 0, status = 0, bad = -1, i;
   casadi_real rowbuf[NREC];
   @PRE@_acc acc;
   for (i = 0; i < NY; ++i) y[i] = y0[i];
   for (i = 0; i < NJ; ++i) { qref[i] = qref0[i]; tau[i] = 0; tau_cmd[i] = 0; sat[i] = 0; sat_time[i] = 0; }
-  for (i = 0; i < NL; ++i) t_int[i] = 0;
+  for (i = 0; i < NX; ++i) xs[i] = 0;
   @PRE@_acc_init(&acc);
   for (k = 0; ; ++k) {
     casadi_real t = (casadi_real)k * dt;
@@ -59,14 +68,13 @@ CASADI_SYMBOL_EXPORT int @PRE@_@LAW@_run(
       } else {
         for (i = 0; i < NF; ++i) f_meas[i] = 0;
       }
-      arg[0] = &t; arg[1] = q; arg[2] = qd; arg[3] = wall_w; arg[4] = f_meas; arg[5] = t_int;
-      arg[6] = p; arg[7] = cp; arg[8] = pp;
-      out[0] = tau_cmd; out[1] = t_cmd; out[2] = t_des; out[3] = t_meas; out[4] = t_err;
-      out[5] = F_cmd; out[6] = pose_des; out[7] = ee_des;
-      @SYS@_@LAW@(arg, out, iw, w, 0);
       arg[0] = &t; arg[1] = pp;
-      out[0] = path_x; out[1] = path_v; out[2] = path_a;
+      out[0] = task; out[1] = task + 3; out[2] = task + 6;
       @SYS@_path(arg, out, iw, w, 0);
+      larg[0] = &t; larg[1] = &t_ctrl; larg[2] = q; larg[3] = qd; larg[4] = wall_w; larg[5] = f_meas; larg[6] = &meas;
+      larg[7] = xs; larg[8] = p; larg[9] = lp; larg[10] = task; larg[11] = sched; larg[12] = qref0;
+      lres[0] = tau_cmd; lres[1] = xs_next; lres[2] = ee_des; lres[3] = t_des; lres[4] = sig;
+      if (law->f(larg, lres, liw, lw, 0)) status = 1;
       for (i = 0; i < NJ; ++i) if (!isfinite(tau_cmd[i])) status = 1;  /* before clipping hides it */
       if (status) break;
       any_sat = 0;
@@ -76,8 +84,8 @@ CASADI_SYMBOL_EXPORT int @PRE@_@LAW@_run(
         any_sat |= sat[i] > 0;
         tau[i] = c > tau_max[i] ? tau_max[i] : (c < -tau_max[i] ? -tau_max[i] : c);
       }
-      /* tension integral: conditional integration (no wind-up while any joint is saturated) */
-      if (measure_forces && !any_sat) for (i = 0; i < NL; ++i) t_int[i] += t_err[i] * t_ctrl;
+      /* the law's states; anti-windup ones are held while any joint is saturated */
+      for (i = 0; i < NX; ++i) if (!(any_sat && anti_windup[i])) xs[i] = xs_next[i];
     }
     rec_now = k % every == 0 || k == n_steps;
     met_now = metrics && (k % n_sub == 0 || k == n_steps);
@@ -88,15 +96,13 @@ CASADI_SYMBOL_EXPORT int @PRE@_@LAW@_run(
       out[0] = row;
       @PRE@_crecord(arg, out, iw, w, 0);
       row += NPLANT;
-      for (i = 0; i < 3; ++i) *row++ = pose_des[i];
-      for (i = 0; i < 3; ++i) *row++ = path_v[i];
-      for (i = 0; i < 3; ++i) *row++ = path_a[i];
+      for (i = 0; i < 9; ++i) *row++ = task[i];
       for (i = 0; i < 2 * NA; ++i) *row++ = ee_des[i];
       for (i = 0; i < NL; ++i) *row++ = t_des[i];
-      for (i = 0; i < NL; ++i) *row++ = measure_forces ? t_meas[i] : NAN;
       for (i = 0; i < NJ; ++i) *row++ = tau_cmd[i];
       for (i = 0; i < NJ; ++i) *row++ = tau[i];
       for (i = 0; i < NJ; ++i) *row++ = sat[i];
+      for (i = 0; i < NSIG; ++i) *row++ = sig[i];
       if (rec_now) {
         if (rec) rec_t[r] = t;
         ++r;

@@ -4,6 +4,24 @@
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
 #endif
+#ifndef CD_LAW_DEFINED
+#define CD_LAW_DEFINED
+/* A control law as the loops see it (coopdyn.laws binds it from the law's own library and its
+ * manifest entry): its kernel f (scalar; derive/law.py LAW_INPUTS -> LAW_OUTPUTS) and f_v (the
+ * same over SIMD lanes, used by batch libraries only), its numbers of states, signals and
+ * parameters, the kernel's work sizes and the anti-windup flag of each state (held while a joint
+ * saturates). */
+typedef int (*cd_law_fn)(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+typedef struct {
+  cd_law_fn f;
+  void* f_v;
+  long long nx, nsig, nlp, sz_arg, sz_res, sz_iw, sz_w;
+  const long long* anti_windup;
+} cd_law_t;
+#ifdef CD_VECTOR
+typedef void (*cd_law_v_fn)(const cdv* const* arg, cdv* const* res);
+#endif
+#endif
 #define @PRE@_NA @NA@
 #define @PRE@_NQ @NQ@
 #define @PRE@_NZ @NZ@
@@ -67,7 +85,7 @@ static void @PRE@_acc_row(@PRE@_acc* a, const casadi_real* row0, casadi_real t, 
   const casadi_real *mq = row0, *mf = row0 + 2 * NQ, *mt = mf + NF, *mres = mt + NL + 1;
   const casadi_real *mee = mres + 1, *mfc = mee + 2 * NA, *mpen = mfc + 4;
   const casadi_real *pose_des = row0 + @NPLANT@, *ee_des = pose_des + 9, *t_des = ee_des + 2 * NA;
-  const casadi_real *tau = t_des + 2 * NL + NJ, *mqd = row0 + NQ, *vel_des = pose_des + 3, energy = mt[NL];
+  const casadi_real *tau = t_des + NL + NJ, *mqd = row0 + NQ, *vel_des = pose_des + 3, energy = mt[NL];
   casadi_real ex = pose_des[0] - mq[NQ - 3], ey = pose_des[1] - mq[NQ - 2], ephi = pose_des[2] - mq[NQ - 1];
   casadi_real pe = sqrt(ex * ex + ey * ey), fc = sqrt(mfc[0] * mfc[0] + mfc[1] * mfc[1]);
   int late = t >= mpar[2] - mpar[1], after = t >= mpar[0], i, j;

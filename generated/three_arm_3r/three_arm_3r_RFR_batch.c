@@ -1,5 +1,5 @@
 /* coopdyn generated file: DO NOT EDIT. SIMD batch loops of system 'three_arm_3r', grasps RFR.
- * inputs hash 1eb74aec8500dac3; `make generate` rebuilds it from derive/ and the system file. */
+ * inputs hash 206225cfaf7270cf; `make generate` rebuilds it from derive/ and the system file. */
 /* Lane (SIMD) versions of the kernels, printed by derive/simd.py from the same CasADi functions as
  * the scalar file; compiled with the host's vector instructions (coopdyn.build.SIMD_FLAGS). */
 #define CD_VECTOR
@@ -8275,14 +8275,29 @@ static void three_arm_3r_RFR_crecord_v(const cdv* const* arg, cdv* const* res)
 /* Lane kernels of three_arm_3r_control_batch.c (linked into the same library). */
 void three_arm_3r_path_v(const cdv* const* arg, cdv* const* res);
 void three_arm_3r_wall_v(const cdv* const* arg, cdv* const* res);
-void three_arm_3r_mic_v(const cdv* const* arg, cdv* const* res);
-void three_arm_3r_aoc_v(const cdv* const* arg, cdv* const* res);
-void three_arm_3r_oic_v(const cdv* const* arg, cdv* const* res);
 /* ---------------------------------------------------------------------------------------------
  * Helpers shared by the time loops of three_arm_3r_RFR, scalar and batch (template derive/templates/run_common.c).
  * ------------------------------------------------------------------------------------------- */
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
+#endif
+#ifndef CD_LAW_DEFINED
+#define CD_LAW_DEFINED
+/* A control law as the loops see it (coopdyn.laws binds it from the law's own library and its
+ * manifest entry): its kernel f (scalar; derive/law.py LAW_INPUTS -> LAW_OUTPUTS) and f_v (the
+ * same over SIMD lanes, used by batch libraries only), its numbers of states, signals and
+ * parameters, the kernel's work sizes and the anti-windup flag of each state (held while a joint
+ * saturates). */
+typedef int (*cd_law_fn)(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+typedef struct {
+  cd_law_fn f;
+  void* f_v;
+  long long nx, nsig, nlp, sz_arg, sz_res, sz_iw, sz_w;
+  const long long* anti_windup;
+} cd_law_t;
+#ifdef CD_VECTOR
+typedef void (*cd_law_v_fn)(const cdv* const* arg, cdv* const* res);
+#endif
 #endif
 #define three_arm_3r_RFR_NA 3
 #define three_arm_3r_RFR_NQ 12
@@ -8347,7 +8362,7 @@ static void three_arm_3r_RFR_acc_row(three_arm_3r_RFR_acc* a, const casadi_real*
   const casadi_real *mq = row0, *mf = row0 + 2 * NQ, *mt = mf + NF, *mres = mt + NL + 1;
   const casadi_real *mee = mres + 1, *mfc = mee + 2 * NA, *mpen = mfc + 4;
   const casadi_real *pose_des = row0 + 46, *ee_des = pose_des + 9, *t_des = ee_des + 2 * NA;
-  const casadi_real *tau = t_des + 2 * NL + NJ, *mqd = row0 + NQ, *vel_des = pose_des + 3, energy = mt[NL];
+  const casadi_real *tau = t_des + NL + NJ, *mqd = row0 + NQ, *vel_des = pose_des + 3, energy = mt[NL];
   casadi_real ex = pose_des[0] - mq[NQ - 3], ey = pose_des[1] - mq[NQ - 2], ephi = pose_des[2] - mq[NQ - 1];
   casadi_real pe = sqrt(ex * ex + ey * ey), fc = sqrt(mfc[0] * mfc[0] + mfc[1] * mfc[1]);
   int late = t >= mpar[2] - mpar[1], after = t >= mpar[0], i, j;
@@ -8415,36 +8430,41 @@ static void three_arm_3r_RFR_acc_finish(const three_arm_3r_RFR_acc* a, const cas
     if (sat_time[i] > metrics[24 + NA + three_arm_3r_RFR_arm_of[i]]) metrics[24 + NA + three_arm_3r_RFR_arm_of[i]] = sat_time[i];
 }
 /* ---------------------------------------------------------------------------------------------
- * Batch of controlled runs of three_arm_3r_RFR with the mic law (template derive/templates/batch_loop.c).
+ * Batch of controlled runs of three_arm_3r_RFR with a control law (template derive/templates/batch_loop.c):
+ * law->f_v is the law's lane kernel (its own library, compiled with the same lane count).
  * Members run CD_LANES at a time in lock-step, one per SIMD lane of the *_v kernels, and each
- * does exactly what three_arm_3r_RFR_mic_run does for it (same kernels printed over lanes, same helpers),
+ * does exactly what three_arm_3r_RFR_law_run does for it (same kernels printed over lanes, same helpers),
  * so its outputs equal a single run's bit for bit.
- * Member m's inputs are rows m of (member-major) y0 (NY), qref0 (2n), p (NP), cp (NCP), pp (NPP),
- * wp (NWP), w_ext (3), tau_max (2n), measure (1), mpar (4); dt, n_steps, n_sub, every and
- * sing_tol are shared. Outputs per member m, as three_arm_3r_RFR_mic_run's: rec_t[m * rec_rows + r] and
- * rec[(m * rec_rows + r) * NREC + j] (rec NULL: nothing per sample), sat_time (2n), y_final (NY),
+ * Member m's inputs are rows m of (member-major) y0 (NY), qref0 (NJ), p (NP), lp (law->nlp), sched (NSCH), pp (NPP),
+ * wp (NWP), w_ext (3), tau_max (NJ), measure (1), mpar (4); dt, n_steps, n_sub, every and
+ * sing_tol are shared. Outputs per member m, as three_arm_3r_RFR_law_run's: rec_t[m * rec_rows + r] and
+ * rec[(m * rec_rows + r) * NREC + j] (rec NULL: nothing per sample), sat_time (NJ), y_final (NY),
  * info (4), metrics (NMET, or metrics NULL). A member that fails stops alone; the others go on.
  * ------------------------------------------------------------------------------------------- */
-CASADI_SYMBOL_EXPORT int three_arm_3r_RFR_mic_batch(
-    long long n_mem, const casadi_real* y0, const casadi_real* qref0, const casadi_real* p,
-    const casadi_real* cp, const casadi_real* pp, const casadi_real* wp, const casadi_real* w_ext,
+CASADI_SYMBOL_EXPORT int three_arm_3r_RFR_law_batch(
+    const cd_law_t* law, long long n_mem, const casadi_real* y0, const casadi_real* qref0, const casadi_real* p,
+    const casadi_real* lp, const casadi_real* sched, const casadi_real* pp, const casadi_real* wp, const casadi_real* w_ext,
     const casadi_real* tau_max, const long long* measure, const casadi_real* mpar,
     casadi_real dt, long long n_steps, long long n_sub, long long every, casadi_real sing_tol,
     long long rec_rows, casadi_real* rec_t, casadi_real* rec, casadi_real* sat_time,
     casadi_real* y_final, long long* info, casadi_real* metrics)
 {
-  enum { W = CD_LANES, NA = 3, NJ = 9, NF = 6, NQ = 12, NY = 2 * 8, NL = 3, NREC = 94, NPLANT = 46,
-         NP = 88, NCP = 26, NPP = 7, NWP = 8, NMET = 30 };
+  enum { W = CD_LANES, NA = 3, NJ = 9, NF = 6, NQ = 12, NY = 2 * 8, NL = 3, NBASE = 91, NPLANT = 46,
+         NP = 88, NSCH = 8, NPP = 7, NWP = 8, NMET = 30 };
+  const long long NX = law->nx, NSIG = law->nsig, NLP = law->nlp, NREC = NBASE + law->nsig;
+  const long long* anti_windup = law->anti_windup;
+  cd_law_v_fn law_v = (cd_law_v_fn)law->f_v;
   long long m0, n_failed = 0;
   for (m0 = 0; m0 < n_mem; m0 += W) {
     cdv y[NY], y_new[NY], qref[NJ], q[NQ], qd[NQ], s2[NA], tau[NJ], tau_cmd[NJ];
     cdv wall_f[2], wall_w[3], wall_p[2], wall_d[1], f_meas[NF];
-    cdv t_int[NL], t_cmd[NL], t_des[NL], t_meas[NL], t_err[NL], F_cmd[NF], pose_des[3];
-    cdv ee_des[2 * NA], path_x[3], path_v[3], path_a[3], row[NPLANT];
-    cdv P[NP], CP[NCP], PP[NPP], WP[NWP], WX[3], tv, dtv = cd_splat(dt);
-    casadi_real sat[NJ][W], t_ctrl = dt * (casadi_real)n_sub, rowbuf[NREC];
+    cdv xs[NX > 0 ? NX : 1], xs_next[NX > 0 ? NX : 1], sig[NSIG > 0 ? NSIG : 1], t_des[NL > 0 ? NL : 1], task[9], Q0[NJ], meas;
+    cdv ee_des[2 * NA], row[NPLANT];
+    cdv P[NP], LP[NLP > 0 ? NLP : 1], SCH[NSCH], PP[NPP], WP[NWP], WX[3], tv, dtv = cd_splat(dt), tcv = cd_splat(dt * (casadi_real)n_sub);
+    casadi_real sat[NJ][W], rowbuf[NREC];
     long long mem[W], r[W], k = 0, any_meas = 0;
-    int active[W], n_active = 0, l, i, rec_now, met_now;
+    int active[W], n_active = 0, l, rec_now, met_now;
+    long long i;
     three_arm_3r_RFR_acc acc[W];
     for (l = 0; l < W; ++l) {
       long long m = m0 + l < n_mem ? m0 + l : n_mem - 1;  /* the last block's spare lanes repeat a member */
@@ -8452,12 +8472,14 @@ CASADI_SYMBOL_EXPORT int three_arm_3r_RFR_mic_batch(
       three_arm_3r_RFR_acc_init(&acc[l]);
       for (i = 0; i < NY; ++i) y[i][l] = y0[m * NY + i];
       for (i = 0; i < NJ; ++i) {
-        qref[i][l] = qref0[m * NJ + i]; tau[i][l] = 0; tau_cmd[i][l] = 0; sat[i][l] = 0;
+        qref[i][l] = qref0[m * NJ + i]; Q0[i][l] = qref0[m * NJ + i]; tau[i][l] = 0; tau_cmd[i][l] = 0; sat[i][l] = 0;
         if (active[l]) sat_time[m * NJ + i] = 0;
       }
-      for (i = 0; i < NL; ++i) t_int[i][l] = 0;
+      for (i = 0; i < NX; ++i) xs[i][l] = 0;
       for (i = 0; i < NP; ++i) P[i][l] = p[m * NP + i];
-      for (i = 0; i < NCP; ++i) CP[i][l] = cp[m * NCP + i];
+      for (i = 0; i < NLP; ++i) LP[i][l] = lp[m * NLP + i];
+      for (i = 0; i < NSCH; ++i) SCH[i][l] = sched[m * NSCH + i];
+      meas[l] = measure[m] ? 1.0 : 0.0;
       for (i = 0; i < NPP; ++i) PP[i][l] = pp[m * NPP + i];
       for (i = 0; i < NWP; ++i) WP[i][l] = wp[m * NWP + i];
       for (i = 0; i < 3; ++i) WX[i][l] = w_ext[m * 3 + i];
@@ -8495,10 +8517,10 @@ CASADI_SYMBOL_EXPORT int three_arm_3r_RFR_mic_batch(
         } else {
           for (i = 0; i < NF; ++i) f_meas[i] = cd_splat(0.0);
         }
-        { const cdv* a[9] = {&tv, q, qd, wall_w, f_meas, t_int, P, CP, PP};
-          cdv* o[8] = {tau_cmd, t_cmd, t_des, t_meas, t_err, F_cmd, pose_des, ee_des};
-          three_arm_3r_mic_v(a, o); }
-        { const cdv* a[2] = {&tv, PP}; cdv* o[3] = {path_x, path_v, path_a}; three_arm_3r_path_v(a, o); }
+        { const cdv* a[2] = {&tv, PP}; cdv* o[3] = {task, task + 3, task + 6}; three_arm_3r_path_v(a, o); }
+        { const cdv* a[13] = {&tv, &tcv, q, qd, wall_w, f_meas, &meas, xs, P, LP, task, SCH, Q0};
+          cdv* o[5] = {tau_cmd, xs_next, ee_des, t_des, sig};
+          law_v(a, o); }
         for (l = 0; l < W; ++l) {
           long long m = mem[l];
           int bad_cmd = 0, any_sat = 0;
@@ -8511,7 +8533,7 @@ CASADI_SYMBOL_EXPORT int three_arm_3r_RFR_mic_batch(
             any_sat |= sat[i][l] > 0;
             tau[i][l] = c > tm ? tm : (c < -tm ? -tm : c);
           }
-          if (measure[m] && !any_sat) for (i = 0; i < NL; ++i) t_int[i][l] += t_err[i][l] * t_ctrl;
+          for (i = 0; i < NX; ++i) if (!(any_sat && anti_windup[i])) xs[i][l] = xs_next[i][l];
         }
         if (!n_active) break;
       }
@@ -8525,321 +8547,13 @@ CASADI_SYMBOL_EXPORT int three_arm_3r_RFR_mic_batch(
           if (!active[l]) continue;
           rw = rw0 = rec && rec_now ? rec + (m * rec_rows + r[l]) * NREC : rowbuf;
           for (i = 0; i < NPLANT; ++i) *rw++ = row[i][l];
-          for (i = 0; i < 3; ++i) *rw++ = pose_des[i][l];
-          for (i = 0; i < 3; ++i) *rw++ = path_v[i][l];
-          for (i = 0; i < 3; ++i) *rw++ = path_a[i][l];
+          for (i = 0; i < 9; ++i) *rw++ = task[i][l];
           for (i = 0; i < 2 * NA; ++i) *rw++ = ee_des[i][l];
           for (i = 0; i < NL; ++i) *rw++ = t_des[i][l];
-          for (i = 0; i < NL; ++i) *rw++ = measure[m] ? t_meas[i][l] : NAN;
           for (i = 0; i < NJ; ++i) *rw++ = tau_cmd[i][l];
           for (i = 0; i < NJ; ++i) *rw++ = tau[i][l];
           for (i = 0; i < NJ; ++i) *rw++ = sat[i][l];
-          if (rec_now) {
-            if (rec) rec_t[m * rec_rows + r[l]] = t;
-            ++r[l];
-          }
-          if (met_now) three_arm_3r_RFR_acc_row(&acc[l], rw0, t, mpar + 4 * m);
-        }
-      }
-      if (k == n_steps) {
-        for (l = 0; l < W; ++l) if (active[l]) three_arm_3r_RFR_FINISH(l, 0, -1);
-        break;
-      }
-      for (l = 0; l < W; ++l)
-        if (active[l]) for (i = 0; i < NJ; ++i) if (sat[i][l] > 0) sat_time[mem[l] * NJ + i] += dt;
-      { const cdv* a[6] = {y, tau, WX, P, WP, &dtv}; cdv* o[1] = {y_new}; three_arm_3r_RFR_cstep_v(a, o); }
-      for (l = 0; l < W; ++l) {
-        int bad_y = 0;
-        if (!active[l]) continue;
-        for (i = 0; i < NY; ++i) if (!isfinite(y_new[i][l])) bad_y = 1;
-        if (bad_y) {
-          casadi_real s2l[NA];
-          long long bad = -1, st;
-          for (i = 0; i < NA; ++i) s2l[i] = s2[i][l];
-          st = three_arm_3r_RFR_blame_divergence(s2l, &bad);
-          three_arm_3r_RFR_FINISH(l, st, bad);
-        } else {
-          for (i = 0; i < NY; ++i) y[i][l] = y_new[i][l];
-        }
-      }
-    }
-#undef three_arm_3r_RFR_FINISH
-  }
-  return (int)n_failed;
-}
-/* ---------------------------------------------------------------------------------------------
- * Batch of controlled runs of three_arm_3r_RFR with the aoc law (template derive/templates/batch_loop.c).
- * Members run CD_LANES at a time in lock-step, one per SIMD lane of the *_v kernels, and each
- * does exactly what three_arm_3r_RFR_aoc_run does for it (same kernels printed over lanes, same helpers),
- * so its outputs equal a single run's bit for bit.
- * Member m's inputs are rows m of (member-major) y0 (NY), qref0 (2n), p (NP), cp (NCP), pp (NPP),
- * wp (NWP), w_ext (3), tau_max (2n), measure (1), mpar (4); dt, n_steps, n_sub, every and
- * sing_tol are shared. Outputs per member m, as three_arm_3r_RFR_aoc_run's: rec_t[m * rec_rows + r] and
- * rec[(m * rec_rows + r) * NREC + j] (rec NULL: nothing per sample), sat_time (2n), y_final (NY),
- * info (4), metrics (NMET, or metrics NULL). A member that fails stops alone; the others go on.
- * ------------------------------------------------------------------------------------------- */
-CASADI_SYMBOL_EXPORT int three_arm_3r_RFR_aoc_batch(
-    long long n_mem, const casadi_real* y0, const casadi_real* qref0, const casadi_real* p,
-    const casadi_real* cp, const casadi_real* pp, const casadi_real* wp, const casadi_real* w_ext,
-    const casadi_real* tau_max, const long long* measure, const casadi_real* mpar,
-    casadi_real dt, long long n_steps, long long n_sub, long long every, casadi_real sing_tol,
-    long long rec_rows, casadi_real* rec_t, casadi_real* rec, casadi_real* sat_time,
-    casadi_real* y_final, long long* info, casadi_real* metrics)
-{
-  enum { W = CD_LANES, NA = 3, NJ = 9, NF = 6, NQ = 12, NY = 2 * 8, NL = 3, NREC = 94, NPLANT = 46,
-         NP = 88, NCP = 26, NPP = 7, NWP = 8, NMET = 30 };
-  long long m0, n_failed = 0;
-  for (m0 = 0; m0 < n_mem; m0 += W) {
-    cdv y[NY], y_new[NY], qref[NJ], q[NQ], qd[NQ], s2[NA], tau[NJ], tau_cmd[NJ];
-    cdv wall_f[2], wall_w[3], wall_p[2], wall_d[1], f_meas[NF];
-    cdv t_int[NL], t_cmd[NL], t_des[NL], t_meas[NL], t_err[NL], F_cmd[NF], pose_des[3];
-    cdv ee_des[2 * NA], path_x[3], path_v[3], path_a[3], row[NPLANT];
-    cdv P[NP], CP[NCP], PP[NPP], WP[NWP], WX[3], tv, dtv = cd_splat(dt);
-    casadi_real sat[NJ][W], t_ctrl = dt * (casadi_real)n_sub, rowbuf[NREC];
-    long long mem[W], r[W], k = 0, any_meas = 0;
-    int active[W], n_active = 0, l, i, rec_now, met_now;
-    three_arm_3r_RFR_acc acc[W];
-    for (l = 0; l < W; ++l) {
-      long long m = m0 + l < n_mem ? m0 + l : n_mem - 1;  /* the last block's spare lanes repeat a member */
-      mem[l] = m; active[l] = m0 + l < n_mem; n_active += active[l]; r[l] = 0;
-      three_arm_3r_RFR_acc_init(&acc[l]);
-      for (i = 0; i < NY; ++i) y[i][l] = y0[m * NY + i];
-      for (i = 0; i < NJ; ++i) {
-        qref[i][l] = qref0[m * NJ + i]; tau[i][l] = 0; tau_cmd[i][l] = 0; sat[i][l] = 0;
-        if (active[l]) sat_time[m * NJ + i] = 0;
-      }
-      for (i = 0; i < NL; ++i) t_int[i][l] = 0;
-      for (i = 0; i < NP; ++i) P[i][l] = p[m * NP + i];
-      for (i = 0; i < NCP; ++i) CP[i][l] = cp[m * NCP + i];
-      for (i = 0; i < NPP; ++i) PP[i][l] = pp[m * NPP + i];
-      for (i = 0; i < NWP; ++i) WP[i][l] = wp[m * NWP + i];
-      for (i = 0; i < 3; ++i) WX[i][l] = w_ext[m * 3 + i];
-      any_meas |= measure[m] != 0;
-    }
-#define three_arm_3r_RFR_FINISH(L, ST, BAD) do { \
-      long long m_ = mem[L]; int i_; \
-      for (i_ = 0; i_ < NY; ++i_) y_final[m_ * NY + i_] = y[i_][L]; \
-      info[m_ * 4] = r[L]; info[m_ * 4 + 1] = (ST); info[m_ * 4 + 2] = (BAD); info[m_ * 4 + 3] = k; \
-      if (metrics) three_arm_3r_RFR_acc_finish(&acc[L], sat_time + m_ * NJ, metrics + m_ * NMET); \
-      if (ST) ++n_failed; \
-      active[L] = 0; --n_active; } while (0)
-    for (k = 0; n_active > 0; ++k) {
-      casadi_real t = (casadi_real)k * dt;
-      tv = cd_splat(t);
-      { const cdv* a[3] = {y, qref, P}; cdv* o[3] = {q, qd, s2}; three_arm_3r_RFR_state_v(a, o); }
-      for (l = 0; l < W; ++l) {
-        casadi_real ql[NQ], qdl[NQ], s2l[NA];
-        long long bad = -1, st;
-        if (!active[l]) continue;
-        for (i = 0; i < NQ; ++i) { ql[i] = q[i][l]; qdl[i] = qd[i][l]; }
-        for (i = 0; i < NA; ++i) s2l[i] = s2[i][l];
-        st = three_arm_3r_RFR_check_state(ql, qdl, s2l, sing_tol, &bad);
-        if (st) three_arm_3r_RFR_FINISH(l, st, bad);
-      }
-      if (!n_active) break;
-      for (i = 0; i < NJ; ++i) qref[i] = q[i];
-      if (k % n_sub == 0) {
-        { const cdv* a[3] = {q + NJ, qd + NJ, WP}; cdv* o[4] = {wall_f, wall_w, wall_p, wall_d};
-          three_arm_3r_wall_v(a, o); }
-        if (any_meas) {
-          const cdv* a[5] = {y, tau, WX, P, WP}; cdv* o[1] = {f_meas};
-          three_arm_3r_RFR_fmeas_v(a, o);
-          for (l = 0; l < W; ++l) if (!measure[mem[l]]) for (i = 0; i < NF; ++i) f_meas[i][l] = 0;
-        } else {
-          for (i = 0; i < NF; ++i) f_meas[i] = cd_splat(0.0);
-        }
-        { const cdv* a[9] = {&tv, q, qd, wall_w, f_meas, t_int, P, CP, PP};
-          cdv* o[8] = {tau_cmd, t_cmd, t_des, t_meas, t_err, F_cmd, pose_des, ee_des};
-          three_arm_3r_aoc_v(a, o); }
-        { const cdv* a[2] = {&tv, PP}; cdv* o[3] = {path_x, path_v, path_a}; three_arm_3r_path_v(a, o); }
-        for (l = 0; l < W; ++l) {
-          long long m = mem[l];
-          int bad_cmd = 0, any_sat = 0;
-          if (!active[l]) continue;
-          for (i = 0; i < NJ; ++i) if (!isfinite(tau_cmd[i][l])) bad_cmd = 1;  /* before clipping hides it */
-          if (bad_cmd) { three_arm_3r_RFR_FINISH(l, 1, -1); continue; }
-          for (i = 0; i < NJ; ++i) {
-            casadi_real c = tau_cmd[i][l], tm = tau_max[m * NJ + i];
-            sat[i][l] = (c > tm || c < -tm) ? 1.0 : 0.0;
-            any_sat |= sat[i][l] > 0;
-            tau[i][l] = c > tm ? tm : (c < -tm ? -tm : c);
-          }
-          if (measure[m] && !any_sat) for (i = 0; i < NL; ++i) t_int[i][l] += t_err[i][l] * t_ctrl;
-        }
-        if (!n_active) break;
-      }
-      rec_now = k % every == 0 || k == n_steps;
-      met_now = metrics && (k % n_sub == 0 || k == n_steps);
-      if (rec_now || met_now) {
-        { const cdv* a[6] = {y, qref, tau, WX, P, WP}; cdv* o[1] = {row}; three_arm_3r_RFR_crecord_v(a, o); }
-        for (l = 0; l < W; ++l) {
-          long long m = mem[l];
-          casadi_real *rw, *rw0;
-          if (!active[l]) continue;
-          rw = rw0 = rec && rec_now ? rec + (m * rec_rows + r[l]) * NREC : rowbuf;
-          for (i = 0; i < NPLANT; ++i) *rw++ = row[i][l];
-          for (i = 0; i < 3; ++i) *rw++ = pose_des[i][l];
-          for (i = 0; i < 3; ++i) *rw++ = path_v[i][l];
-          for (i = 0; i < 3; ++i) *rw++ = path_a[i][l];
-          for (i = 0; i < 2 * NA; ++i) *rw++ = ee_des[i][l];
-          for (i = 0; i < NL; ++i) *rw++ = t_des[i][l];
-          for (i = 0; i < NL; ++i) *rw++ = measure[m] ? t_meas[i][l] : NAN;
-          for (i = 0; i < NJ; ++i) *rw++ = tau_cmd[i][l];
-          for (i = 0; i < NJ; ++i) *rw++ = tau[i][l];
-          for (i = 0; i < NJ; ++i) *rw++ = sat[i][l];
-          if (rec_now) {
-            if (rec) rec_t[m * rec_rows + r[l]] = t;
-            ++r[l];
-          }
-          if (met_now) three_arm_3r_RFR_acc_row(&acc[l], rw0, t, mpar + 4 * m);
-        }
-      }
-      if (k == n_steps) {
-        for (l = 0; l < W; ++l) if (active[l]) three_arm_3r_RFR_FINISH(l, 0, -1);
-        break;
-      }
-      for (l = 0; l < W; ++l)
-        if (active[l]) for (i = 0; i < NJ; ++i) if (sat[i][l] > 0) sat_time[mem[l] * NJ + i] += dt;
-      { const cdv* a[6] = {y, tau, WX, P, WP, &dtv}; cdv* o[1] = {y_new}; three_arm_3r_RFR_cstep_v(a, o); }
-      for (l = 0; l < W; ++l) {
-        int bad_y = 0;
-        if (!active[l]) continue;
-        for (i = 0; i < NY; ++i) if (!isfinite(y_new[i][l])) bad_y = 1;
-        if (bad_y) {
-          casadi_real s2l[NA];
-          long long bad = -1, st;
-          for (i = 0; i < NA; ++i) s2l[i] = s2[i][l];
-          st = three_arm_3r_RFR_blame_divergence(s2l, &bad);
-          three_arm_3r_RFR_FINISH(l, st, bad);
-        } else {
-          for (i = 0; i < NY; ++i) y[i][l] = y_new[i][l];
-        }
-      }
-    }
-#undef three_arm_3r_RFR_FINISH
-  }
-  return (int)n_failed;
-}
-/* ---------------------------------------------------------------------------------------------
- * Batch of controlled runs of three_arm_3r_RFR with the oic law (template derive/templates/batch_loop.c).
- * Members run CD_LANES at a time in lock-step, one per SIMD lane of the *_v kernels, and each
- * does exactly what three_arm_3r_RFR_oic_run does for it (same kernels printed over lanes, same helpers),
- * so its outputs equal a single run's bit for bit.
- * Member m's inputs are rows m of (member-major) y0 (NY), qref0 (2n), p (NP), cp (NCP), pp (NPP),
- * wp (NWP), w_ext (3), tau_max (2n), measure (1), mpar (4); dt, n_steps, n_sub, every and
- * sing_tol are shared. Outputs per member m, as three_arm_3r_RFR_oic_run's: rec_t[m * rec_rows + r] and
- * rec[(m * rec_rows + r) * NREC + j] (rec NULL: nothing per sample), sat_time (2n), y_final (NY),
- * info (4), metrics (NMET, or metrics NULL). A member that fails stops alone; the others go on.
- * ------------------------------------------------------------------------------------------- */
-CASADI_SYMBOL_EXPORT int three_arm_3r_RFR_oic_batch(
-    long long n_mem, const casadi_real* y0, const casadi_real* qref0, const casadi_real* p,
-    const casadi_real* cp, const casadi_real* pp, const casadi_real* wp, const casadi_real* w_ext,
-    const casadi_real* tau_max, const long long* measure, const casadi_real* mpar,
-    casadi_real dt, long long n_steps, long long n_sub, long long every, casadi_real sing_tol,
-    long long rec_rows, casadi_real* rec_t, casadi_real* rec, casadi_real* sat_time,
-    casadi_real* y_final, long long* info, casadi_real* metrics)
-{
-  enum { W = CD_LANES, NA = 3, NJ = 9, NF = 6, NQ = 12, NY = 2 * 8, NL = 3, NREC = 94, NPLANT = 46,
-         NP = 88, NCP = 26, NPP = 7, NWP = 8, NMET = 30 };
-  long long m0, n_failed = 0;
-  for (m0 = 0; m0 < n_mem; m0 += W) {
-    cdv y[NY], y_new[NY], qref[NJ], q[NQ], qd[NQ], s2[NA], tau[NJ], tau_cmd[NJ];
-    cdv wall_f[2], wall_w[3], wall_p[2], wall_d[1], f_meas[NF];
-    cdv t_int[NL], t_cmd[NL], t_des[NL], t_meas[NL], t_err[NL], F_cmd[NF], pose_des[3];
-    cdv ee_des[2 * NA], path_x[3], path_v[3], path_a[3], row[NPLANT];
-    cdv P[NP], CP[NCP], PP[NPP], WP[NWP], WX[3], tv, dtv = cd_splat(dt);
-    casadi_real sat[NJ][W], t_ctrl = dt * (casadi_real)n_sub, rowbuf[NREC];
-    long long mem[W], r[W], k = 0, any_meas = 0;
-    int active[W], n_active = 0, l, i, rec_now, met_now;
-    three_arm_3r_RFR_acc acc[W];
-    for (l = 0; l < W; ++l) {
-      long long m = m0 + l < n_mem ? m0 + l : n_mem - 1;  /* the last block's spare lanes repeat a member */
-      mem[l] = m; active[l] = m0 + l < n_mem; n_active += active[l]; r[l] = 0;
-      three_arm_3r_RFR_acc_init(&acc[l]);
-      for (i = 0; i < NY; ++i) y[i][l] = y0[m * NY + i];
-      for (i = 0; i < NJ; ++i) {
-        qref[i][l] = qref0[m * NJ + i]; tau[i][l] = 0; tau_cmd[i][l] = 0; sat[i][l] = 0;
-        if (active[l]) sat_time[m * NJ + i] = 0;
-      }
-      for (i = 0; i < NL; ++i) t_int[i][l] = 0;
-      for (i = 0; i < NP; ++i) P[i][l] = p[m * NP + i];
-      for (i = 0; i < NCP; ++i) CP[i][l] = cp[m * NCP + i];
-      for (i = 0; i < NPP; ++i) PP[i][l] = pp[m * NPP + i];
-      for (i = 0; i < NWP; ++i) WP[i][l] = wp[m * NWP + i];
-      for (i = 0; i < 3; ++i) WX[i][l] = w_ext[m * 3 + i];
-      any_meas |= measure[m] != 0;
-    }
-#define three_arm_3r_RFR_FINISH(L, ST, BAD) do { \
-      long long m_ = mem[L]; int i_; \
-      for (i_ = 0; i_ < NY; ++i_) y_final[m_ * NY + i_] = y[i_][L]; \
-      info[m_ * 4] = r[L]; info[m_ * 4 + 1] = (ST); info[m_ * 4 + 2] = (BAD); info[m_ * 4 + 3] = k; \
-      if (metrics) three_arm_3r_RFR_acc_finish(&acc[L], sat_time + m_ * NJ, metrics + m_ * NMET); \
-      if (ST) ++n_failed; \
-      active[L] = 0; --n_active; } while (0)
-    for (k = 0; n_active > 0; ++k) {
-      casadi_real t = (casadi_real)k * dt;
-      tv = cd_splat(t);
-      { const cdv* a[3] = {y, qref, P}; cdv* o[3] = {q, qd, s2}; three_arm_3r_RFR_state_v(a, o); }
-      for (l = 0; l < W; ++l) {
-        casadi_real ql[NQ], qdl[NQ], s2l[NA];
-        long long bad = -1, st;
-        if (!active[l]) continue;
-        for (i = 0; i < NQ; ++i) { ql[i] = q[i][l]; qdl[i] = qd[i][l]; }
-        for (i = 0; i < NA; ++i) s2l[i] = s2[i][l];
-        st = three_arm_3r_RFR_check_state(ql, qdl, s2l, sing_tol, &bad);
-        if (st) three_arm_3r_RFR_FINISH(l, st, bad);
-      }
-      if (!n_active) break;
-      for (i = 0; i < NJ; ++i) qref[i] = q[i];
-      if (k % n_sub == 0) {
-        { const cdv* a[3] = {q + NJ, qd + NJ, WP}; cdv* o[4] = {wall_f, wall_w, wall_p, wall_d};
-          three_arm_3r_wall_v(a, o); }
-        if (any_meas) {
-          const cdv* a[5] = {y, tau, WX, P, WP}; cdv* o[1] = {f_meas};
-          three_arm_3r_RFR_fmeas_v(a, o);
-          for (l = 0; l < W; ++l) if (!measure[mem[l]]) for (i = 0; i < NF; ++i) f_meas[i][l] = 0;
-        } else {
-          for (i = 0; i < NF; ++i) f_meas[i] = cd_splat(0.0);
-        }
-        { const cdv* a[9] = {&tv, q, qd, wall_w, f_meas, t_int, P, CP, PP};
-          cdv* o[8] = {tau_cmd, t_cmd, t_des, t_meas, t_err, F_cmd, pose_des, ee_des};
-          three_arm_3r_oic_v(a, o); }
-        { const cdv* a[2] = {&tv, PP}; cdv* o[3] = {path_x, path_v, path_a}; three_arm_3r_path_v(a, o); }
-        for (l = 0; l < W; ++l) {
-          long long m = mem[l];
-          int bad_cmd = 0, any_sat = 0;
-          if (!active[l]) continue;
-          for (i = 0; i < NJ; ++i) if (!isfinite(tau_cmd[i][l])) bad_cmd = 1;  /* before clipping hides it */
-          if (bad_cmd) { three_arm_3r_RFR_FINISH(l, 1, -1); continue; }
-          for (i = 0; i < NJ; ++i) {
-            casadi_real c = tau_cmd[i][l], tm = tau_max[m * NJ + i];
-            sat[i][l] = (c > tm || c < -tm) ? 1.0 : 0.0;
-            any_sat |= sat[i][l] > 0;
-            tau[i][l] = c > tm ? tm : (c < -tm ? -tm : c);
-          }
-          if (measure[m] && !any_sat) for (i = 0; i < NL; ++i) t_int[i][l] += t_err[i][l] * t_ctrl;
-        }
-        if (!n_active) break;
-      }
-      rec_now = k % every == 0 || k == n_steps;
-      met_now = metrics && (k % n_sub == 0 || k == n_steps);
-      if (rec_now || met_now) {
-        { const cdv* a[6] = {y, qref, tau, WX, P, WP}; cdv* o[1] = {row}; three_arm_3r_RFR_crecord_v(a, o); }
-        for (l = 0; l < W; ++l) {
-          long long m = mem[l];
-          casadi_real *rw, *rw0;
-          if (!active[l]) continue;
-          rw = rw0 = rec && rec_now ? rec + (m * rec_rows + r[l]) * NREC : rowbuf;
-          for (i = 0; i < NPLANT; ++i) *rw++ = row[i][l];
-          for (i = 0; i < 3; ++i) *rw++ = pose_des[i][l];
-          for (i = 0; i < 3; ++i) *rw++ = path_v[i][l];
-          for (i = 0; i < 3; ++i) *rw++ = path_a[i][l];
-          for (i = 0; i < 2 * NA; ++i) *rw++ = ee_des[i][l];
-          for (i = 0; i < NL; ++i) *rw++ = t_des[i][l];
-          for (i = 0; i < NL; ++i) *rw++ = measure[m] ? t_meas[i][l] : NAN;
-          for (i = 0; i < NJ; ++i) *rw++ = tau_cmd[i][l];
-          for (i = 0; i < NJ; ++i) *rw++ = tau[i][l];
-          for (i = 0; i < NJ; ++i) *rw++ = sat[i][l];
+          for (i = 0; i < NSIG; ++i) *rw++ = sig[i][l];
           if (rec_now) {
             if (rec) rec_t[m * rec_rows + r[l]] = t;
             ++r[l];
@@ -9033,40 +8747,47 @@ CASADI_SYMBOL_EXPORT void three_arm_3r_RFR_stepper_observe_v(three_arm_3r_RFR_st
   }
 }
 /* ---------------------------------------------------------------------------------------------
- * Control sample of the mic law for every running member of a three_arm_3r_RFR stepper, over SIMD lanes
+ * Control sample of a control law for every running member of a three_arm_3r_RFR stepper, over SIMD lanes
  * (template derive/templates/stepper_law_batch.c; coopdyn.envs' vector environment). What the
  * controlled-run loop (templates/control_loop.c) computes at a control sample, for each member at
  * its own time t[m]: the wall's wrench at (q, qd), if measure the grasp forces under the torques
- * still applied (three_arm_3r_RFR_fmeas), the law (three_arm_3r_mic) and the path (three_arm_3r_path). cp (NCP) and
- * pp (NPP) are shared; t_int is (n, NL) member-major. Outputs, member-major, written for running
- * members only (status 0): law_tau (n, NT), t_des, t_err (n, NL), ee_des (n, 6),
- * pose_des, vel_des (n, 3).
+ * still applied (three_arm_3r_RFR_fmeas), the path (three_arm_3r_path) and the law's lane kernel law->f_v. lp (law->nlp),
+ * sched (NSCH), pp (NPP) and q0 (NT) are shared; xs (n, NX) holds the law's states, member-major.
+ * Outputs, member-major, written for running members only (status 0): law_tau (n, NT), xs_next
+ * (n, NX), t_des (n, NL), ee_des (n, NEE), task (n, 9): desired pose, velocity, acceleration.
  * ------------------------------------------------------------------------------------------- */
-CASADI_SYMBOL_EXPORT void three_arm_3r_RFR_mic_sample_v(three_arm_3r_RFR_stepper_t* c, long long measure, const casadi_real* cp,
-    const casadi_real* pp, const casadi_real* t_int, casadi_real* law_tau, casadi_real* t_des, casadi_real* t_err,
-    casadi_real* ee_des, casadi_real* pose_des, casadi_real* vel_des)
+CASADI_SYMBOL_EXPORT void three_arm_3r_RFR_law_sample_v(three_arm_3r_RFR_stepper_t* c, const cd_law_t* law, long long measure, const casadi_real* lp,
+    const casadi_real* sched, const casadi_real* pp, const casadi_real* q0, const casadi_real* xs,
+    casadi_real* law_tau, casadi_real* xs_next, casadi_real* t_des, casadi_real* ee_des, casadi_real* task_out)
 {
   enum { W = CD_LANES, NY = 16, NQ = 12, NT = 9, NP = 88, NWP = 8, NL = 3,
-         NF = 6, NEE = 6, NCP = 26, NPP = 7 };
+         NF = 6, NEE = 2 * 3, NSCH = 8, NPP = 7 };
+  const long long NX = law->nx, NLP = law->nlp, NSIG = law->nsig;
+  cd_law_v_fn law_v = (cd_law_v_fn)law->f_v;
   long long m0;
   for (m0 = 0; m0 < c->n_mem; m0 += W) {
-    cdv tv, y[NY], q[NQ], qd[NQ], tau[NT], P[NP], WP[NWP], WX[3], TI[NL], CP[NCP], PP[NPP];
+    cdv tv, tcv, y[NY], q[NQ], qd[NQ], tau[NT], P[NP], WP[NWP], WX[3], XS[NX > 0 ? NX : 1], LP[NLP > 0 ? NLP : 1], SCH[NSCH], PP[NPP];
+    cdv Q0[NT], meas = cd_splat(measure ? 1.0 : 0.0);
     cdv wall_f[2], wall_w[3], wall_p[2], wall_d[1], f_meas[NF];
-    cdv tau_cmd[NT], t_cmd[NL], td[NL], t_meas[NL], te[NL], F_cmd[NF], pd[3], ee[NEE], px[3], pv[3], pa[3];
-    int l, i, any = 0;
-    for (i = 0; i < NCP; ++i) CP[i] = cd_splat(cp[i]);
+    cdv tau_cmd[NT], xn[NX > 0 ? NX : 1], td[NL > 0 ? NL : 1], ee[NEE], sig[NSIG > 0 ? NSIG : 1], task[9];
+    int l, any = 0;
+    long long i;
+    for (i = 0; i < NLP; ++i) LP[i] = cd_splat(lp[i]);
+    for (i = 0; i < NSCH; ++i) SCH[i] = cd_splat(sched[i]);
     for (i = 0; i < NPP; ++i) PP[i] = cd_splat(pp[i]);
+    for (i = 0; i < NT; ++i) Q0[i] = cd_splat(q0[i]);
     for (l = 0; l < W; ++l) {
       long long m = m0 + l < c->n_mem ? m0 + l : c->n_mem - 1;
       any |= m0 + l < c->n_mem && !c->status[m];
       tv[l] = c->t[m];
+      tcv[l] = c->dt * (casadi_real)c->n_sub;
       for (i = 0; i < NY; ++i) y[i][l] = c->y[m * NY + i];
       for (i = 0; i < NQ; ++i) { q[i][l] = c->q[m * NQ + i]; qd[i][l] = c->qd[m * NQ + i]; }
       for (i = 0; i < NT; ++i) tau[i][l] = c->tau[m * NT + i];
       for (i = 0; i < NP; ++i) P[i][l] = c->p[m * NP + i];
       for (i = 0; i < NWP; ++i) WP[i][l] = c->wp[m * NWP + i];
       for (i = 0; i < 3; ++i) WX[i][l] = c->w_ext[m * 3 + i];
-      for (i = 0; i < NL; ++i) TI[i][l] = t_int[m * NL + i];
+      for (i = 0; i < NX; ++i) XS[i][l] = xs[m * NX + i];
     }
     if (!any) continue;
     { const cdv* a[3] = {q + NQ - 3, qd + NQ - 3, WP}; cdv* o[4] = {wall_f, wall_w, wall_p, wall_d};
@@ -9077,135 +8798,18 @@ CASADI_SYMBOL_EXPORT void three_arm_3r_RFR_mic_sample_v(three_arm_3r_RFR_stepper
     } else {
       for (i = 0; i < NF; ++i) f_meas[i] = cd_splat(0.0);
     }
-    { const cdv* a[9] = {&tv, q, qd, wall_w, f_meas, TI, P, CP, PP};
-      cdv* o[8] = {tau_cmd, t_cmd, td, t_meas, te, F_cmd, pd, ee};
-      three_arm_3r_mic_v(a, o); }
-    { const cdv* a[2] = {&tv, PP}; cdv* o[3] = {px, pv, pa}; three_arm_3r_path_v(a, o); }
+    { const cdv* a[2] = {&tv, PP}; cdv* o[3] = {task, task + 3, task + 6}; three_arm_3r_path_v(a, o); }
+    { const cdv* a[13] = {&tv, &tcv, q, qd, wall_w, f_meas, &meas, XS, P, LP, task, SCH, Q0};
+      cdv* o[5] = {tau_cmd, xn, ee, td, sig};
+      law_v(a, o); }
     for (l = 0; l < W && m0 + l < c->n_mem; ++l) {
       long long m = m0 + l;
       if (c->status[m]) continue;
       for (i = 0; i < NT; ++i) law_tau[m * NT + i] = tau_cmd[i][l];
-      for (i = 0; i < NL; ++i) { t_des[m * NL + i] = td[i][l]; t_err[m * NL + i] = te[i][l]; }
+      for (i = 0; i < NX; ++i) xs_next[m * NX + i] = xn[i][l];
+      for (i = 0; i < NL; ++i) t_des[m * NL + i] = td[i][l];
       for (i = 0; i < NEE; ++i) ee_des[m * NEE + i] = ee[i][l];
-      for (i = 0; i < 3; ++i) { pose_des[m * 3 + i] = px[i][l]; vel_des[m * 3 + i] = pv[i][l]; }
-    }
-  }
-}
-/* ---------------------------------------------------------------------------------------------
- * Control sample of the aoc law for every running member of a three_arm_3r_RFR stepper, over SIMD lanes
- * (template derive/templates/stepper_law_batch.c; coopdyn.envs' vector environment). What the
- * controlled-run loop (templates/control_loop.c) computes at a control sample, for each member at
- * its own time t[m]: the wall's wrench at (q, qd), if measure the grasp forces under the torques
- * still applied (three_arm_3r_RFR_fmeas), the law (three_arm_3r_aoc) and the path (three_arm_3r_path). cp (NCP) and
- * pp (NPP) are shared; t_int is (n, NL) member-major. Outputs, member-major, written for running
- * members only (status 0): law_tau (n, NT), t_des, t_err (n, NL), ee_des (n, 6),
- * pose_des, vel_des (n, 3).
- * ------------------------------------------------------------------------------------------- */
-CASADI_SYMBOL_EXPORT void three_arm_3r_RFR_aoc_sample_v(three_arm_3r_RFR_stepper_t* c, long long measure, const casadi_real* cp,
-    const casadi_real* pp, const casadi_real* t_int, casadi_real* law_tau, casadi_real* t_des, casadi_real* t_err,
-    casadi_real* ee_des, casadi_real* pose_des, casadi_real* vel_des)
-{
-  enum { W = CD_LANES, NY = 16, NQ = 12, NT = 9, NP = 88, NWP = 8, NL = 3,
-         NF = 6, NEE = 6, NCP = 26, NPP = 7 };
-  long long m0;
-  for (m0 = 0; m0 < c->n_mem; m0 += W) {
-    cdv tv, y[NY], q[NQ], qd[NQ], tau[NT], P[NP], WP[NWP], WX[3], TI[NL], CP[NCP], PP[NPP];
-    cdv wall_f[2], wall_w[3], wall_p[2], wall_d[1], f_meas[NF];
-    cdv tau_cmd[NT], t_cmd[NL], td[NL], t_meas[NL], te[NL], F_cmd[NF], pd[3], ee[NEE], px[3], pv[3], pa[3];
-    int l, i, any = 0;
-    for (i = 0; i < NCP; ++i) CP[i] = cd_splat(cp[i]);
-    for (i = 0; i < NPP; ++i) PP[i] = cd_splat(pp[i]);
-    for (l = 0; l < W; ++l) {
-      long long m = m0 + l < c->n_mem ? m0 + l : c->n_mem - 1;
-      any |= m0 + l < c->n_mem && !c->status[m];
-      tv[l] = c->t[m];
-      for (i = 0; i < NY; ++i) y[i][l] = c->y[m * NY + i];
-      for (i = 0; i < NQ; ++i) { q[i][l] = c->q[m * NQ + i]; qd[i][l] = c->qd[m * NQ + i]; }
-      for (i = 0; i < NT; ++i) tau[i][l] = c->tau[m * NT + i];
-      for (i = 0; i < NP; ++i) P[i][l] = c->p[m * NP + i];
-      for (i = 0; i < NWP; ++i) WP[i][l] = c->wp[m * NWP + i];
-      for (i = 0; i < 3; ++i) WX[i][l] = c->w_ext[m * 3 + i];
-      for (i = 0; i < NL; ++i) TI[i][l] = t_int[m * NL + i];
-    }
-    if (!any) continue;
-    { const cdv* a[3] = {q + NQ - 3, qd + NQ - 3, WP}; cdv* o[4] = {wall_f, wall_w, wall_p, wall_d};
-      three_arm_3r_wall_v(a, o); }
-    if (measure) {
-      const cdv* a[5] = {y, tau, WX, P, WP}; cdv* o[1] = {f_meas};
-      three_arm_3r_RFR_fmeas_v(a, o);
-    } else {
-      for (i = 0; i < NF; ++i) f_meas[i] = cd_splat(0.0);
-    }
-    { const cdv* a[9] = {&tv, q, qd, wall_w, f_meas, TI, P, CP, PP};
-      cdv* o[8] = {tau_cmd, t_cmd, td, t_meas, te, F_cmd, pd, ee};
-      three_arm_3r_aoc_v(a, o); }
-    { const cdv* a[2] = {&tv, PP}; cdv* o[3] = {px, pv, pa}; three_arm_3r_path_v(a, o); }
-    for (l = 0; l < W && m0 + l < c->n_mem; ++l) {
-      long long m = m0 + l;
-      if (c->status[m]) continue;
-      for (i = 0; i < NT; ++i) law_tau[m * NT + i] = tau_cmd[i][l];
-      for (i = 0; i < NL; ++i) { t_des[m * NL + i] = td[i][l]; t_err[m * NL + i] = te[i][l]; }
-      for (i = 0; i < NEE; ++i) ee_des[m * NEE + i] = ee[i][l];
-      for (i = 0; i < 3; ++i) { pose_des[m * 3 + i] = px[i][l]; vel_des[m * 3 + i] = pv[i][l]; }
-    }
-  }
-}
-/* ---------------------------------------------------------------------------------------------
- * Control sample of the oic law for every running member of a three_arm_3r_RFR stepper, over SIMD lanes
- * (template derive/templates/stepper_law_batch.c; coopdyn.envs' vector environment). What the
- * controlled-run loop (templates/control_loop.c) computes at a control sample, for each member at
- * its own time t[m]: the wall's wrench at (q, qd), if measure the grasp forces under the torques
- * still applied (three_arm_3r_RFR_fmeas), the law (three_arm_3r_oic) and the path (three_arm_3r_path). cp (NCP) and
- * pp (NPP) are shared; t_int is (n, NL) member-major. Outputs, member-major, written for running
- * members only (status 0): law_tau (n, NT), t_des, t_err (n, NL), ee_des (n, 6),
- * pose_des, vel_des (n, 3).
- * ------------------------------------------------------------------------------------------- */
-CASADI_SYMBOL_EXPORT void three_arm_3r_RFR_oic_sample_v(three_arm_3r_RFR_stepper_t* c, long long measure, const casadi_real* cp,
-    const casadi_real* pp, const casadi_real* t_int, casadi_real* law_tau, casadi_real* t_des, casadi_real* t_err,
-    casadi_real* ee_des, casadi_real* pose_des, casadi_real* vel_des)
-{
-  enum { W = CD_LANES, NY = 16, NQ = 12, NT = 9, NP = 88, NWP = 8, NL = 3,
-         NF = 6, NEE = 6, NCP = 26, NPP = 7 };
-  long long m0;
-  for (m0 = 0; m0 < c->n_mem; m0 += W) {
-    cdv tv, y[NY], q[NQ], qd[NQ], tau[NT], P[NP], WP[NWP], WX[3], TI[NL], CP[NCP], PP[NPP];
-    cdv wall_f[2], wall_w[3], wall_p[2], wall_d[1], f_meas[NF];
-    cdv tau_cmd[NT], t_cmd[NL], td[NL], t_meas[NL], te[NL], F_cmd[NF], pd[3], ee[NEE], px[3], pv[3], pa[3];
-    int l, i, any = 0;
-    for (i = 0; i < NCP; ++i) CP[i] = cd_splat(cp[i]);
-    for (i = 0; i < NPP; ++i) PP[i] = cd_splat(pp[i]);
-    for (l = 0; l < W; ++l) {
-      long long m = m0 + l < c->n_mem ? m0 + l : c->n_mem - 1;
-      any |= m0 + l < c->n_mem && !c->status[m];
-      tv[l] = c->t[m];
-      for (i = 0; i < NY; ++i) y[i][l] = c->y[m * NY + i];
-      for (i = 0; i < NQ; ++i) { q[i][l] = c->q[m * NQ + i]; qd[i][l] = c->qd[m * NQ + i]; }
-      for (i = 0; i < NT; ++i) tau[i][l] = c->tau[m * NT + i];
-      for (i = 0; i < NP; ++i) P[i][l] = c->p[m * NP + i];
-      for (i = 0; i < NWP; ++i) WP[i][l] = c->wp[m * NWP + i];
-      for (i = 0; i < 3; ++i) WX[i][l] = c->w_ext[m * 3 + i];
-      for (i = 0; i < NL; ++i) TI[i][l] = t_int[m * NL + i];
-    }
-    if (!any) continue;
-    { const cdv* a[3] = {q + NQ - 3, qd + NQ - 3, WP}; cdv* o[4] = {wall_f, wall_w, wall_p, wall_d};
-      three_arm_3r_wall_v(a, o); }
-    if (measure) {
-      const cdv* a[5] = {y, tau, WX, P, WP}; cdv* o[1] = {f_meas};
-      three_arm_3r_RFR_fmeas_v(a, o);
-    } else {
-      for (i = 0; i < NF; ++i) f_meas[i] = cd_splat(0.0);
-    }
-    { const cdv* a[9] = {&tv, q, qd, wall_w, f_meas, TI, P, CP, PP};
-      cdv* o[8] = {tau_cmd, t_cmd, td, t_meas, te, F_cmd, pd, ee};
-      three_arm_3r_oic_v(a, o); }
-    { const cdv* a[2] = {&tv, PP}; cdv* o[3] = {px, pv, pa}; three_arm_3r_path_v(a, o); }
-    for (l = 0; l < W && m0 + l < c->n_mem; ++l) {
-      long long m = m0 + l;
-      if (c->status[m]) continue;
-      for (i = 0; i < NT; ++i) law_tau[m * NT + i] = tau_cmd[i][l];
-      for (i = 0; i < NL; ++i) { t_des[m * NL + i] = td[i][l]; t_err[m * NL + i] = te[i][l]; }
-      for (i = 0; i < NEE; ++i) ee_des[m * NEE + i] = ee[i][l];
-      for (i = 0; i < 3; ++i) { pose_des[m * 3 + i] = px[i][l]; vel_des[m * 3 + i] = pv[i][l]; }
+      for (i = 0; i < 9; ++i) task_out[m * 9 + i] = task[i][l];
     }
   }
 }

@@ -43,8 +43,9 @@ def _ops(system, *suffixes, mode=None):
     """n_instructions from the manifest, keyed by kernel name, for <sys>[_<mode>]_<suffix>."""
     pre = system._kname + (f"_{mode}" if mode else "")
     want = {f"{pre}_{s}" for s in suffixes}
-    return {f"n_instructions[{k['name']}]": k["n_instructions"] for k in system.manifest["kernels"]
-            if k["name"] in want}
+    kernels = system.manifest["kernels"] + [e["kernel"] for e in system.manifest["laws"].values()]
+    return {f"n_instructions[{k['name']}]": k["n_instructions"] for k in kernels
+            if k["name"] in want or k["name"] in {f"{pre}_law_{s}" for s in suffixes}}
 
 
 def _median(benchmark):
@@ -178,16 +179,15 @@ def test_controlled_run(benchmark, system, scenario, record_every, metrics):
 
 
 def test_run_setup_overhead(benchmark, system):
-    """The pre-run path check each controlled run does in Python (400 samples of the desired path
-    through the ctypes path/state kernels), to subtract from test_controlled_run's per-step cost."""
+    """The pre-run path check each controlled run does in Python (512 samples of the desired path
+    through the path kernel, one reach-kernel call), to subtract from test_controlled_run's per-step cost."""
     sc = coopdyn.load_scenario("mic_flexible_contact")
     mode, duration = system.mode(sc.get("grasps")), float(sc["duration"])
     q0, _ = system.initial_state()
     pp = coopdyn.control.path_params(system, q0, dict(sc["path"]))
-    cp = coopdyn.control.control_params(system, dict(sc["gains"]), dict(sc["internal"]))
-    ok = benchmark(coopdyn.control.check_path, system, mode, pp, duration, cp)
+    ok = benchmark(coopdyn.control.check_path, system, mode, pp, duration, q0)
     assert ok is True
-    n_samples = 400  # check_path's default
+    n_samples = system.kernels(mode)["reach"].inputs[0][1] // 3
     benchmark.extra_info.update(grasps=mode, n_samples=n_samples, n_steps_equiv=N_STEPS)
     if (m := _median(benchmark)) is not None:
         benchmark.extra_info.update(us_per_call=m * 1e6, us_per_sample=m / n_samples * 1e6,
@@ -210,7 +210,7 @@ def test_first_use_compile(benchmark, system, monkeypatch, tmp_path_factory):
     lib_path = benchmark.pedantic(build.compile_source, setup=setup, rounds=1, iterations=1)
     assert lib_path.parent == dirs[-1] and lib_path.is_file()
     lib = ctypes.CDLL(str(lib_path))
-    for suffix in ("rhs", "step", "simulate", "repeat_rhs", "mic_run"):
+    for suffix in ("rhs", "step", "simulate", "repeat_rhs", "law_run"):
         getattr(lib, f"{system._kname}_RRR_{suffix}")  # AttributeError if missing
     names = {f.name for f in srcs}
     ops = {k["name"]: k["n_instructions"] for k in system.manifest["kernels"] if k["file"] in names}
@@ -263,7 +263,7 @@ def test_batch_rollout(benchmark, system, threads, engine, members):
     med = _median(benchmark)
     if med is not None:
         benchmark.extra_info["us_per_trajectory_step"] = med / (members * (N_STEPS + 1)) * 1e6
-        benchmark.extra_info["lanes"] = system.batch_function("FFF", "mic")[1]
+        benchmark.extra_info["lanes"] = system.batch_loop("FFF")[1]
 
 
 # Peak RSS from /proc/self/status VmHWM: this process's own high-water mark (ru_maxrss would start
@@ -277,7 +277,7 @@ def hwm():
             return next(int(l.split()[1]) for l in f if l.startswith("VmHWM:"))
     except (OSError, StopIteration):
         return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
-s = coopdyn.load_system(); s.batch_function("FFF", "mic")
+s = coopdyn.load_system(); s.batch_loop("FFF")
 base = hwm()
 t = time.perf_counter()
 run_sweep(sys.argv[1], sys.argv[2], confirm=True, progress=False, threads=2)
@@ -291,7 +291,7 @@ def test_sweep_peak_memory(benchmark, members, tmp_path):
     process, against the same process before the sweep. Metrics-only memory does not depend on
     the duration (nothing is kept per sample), so the members run 0.5 s of the 40 s scenario."""
     _skip_unless_benchmarking(benchmark)
-    coopdyn.load_system().batch_function("FFF", "mic")  # compiled here, so the measured process only loads it
+    coopdyn.load_system().batch_loop("FFF")  # compiled here, so the measured process only loads it
     sweep = tmp_path / "peak.toml"
     sweep.write_text(f'name = "peak"\nscenario = "mic_flexible_contact"\nset = {{duration = 0.5}}\n'
                      f'[lhs]\nn = {members}\nseed = 1\nKp = {{ low = 30.0, high = 3000.0, log = true }}\n'

@@ -55,7 +55,7 @@ def test_stepper_batch(benchmark, system, state, members):
     if (m := _median_us(benchmark)) is not None:
         benchmark.extra_info["us_per_call"] = m
         benchmark.extra_info["us_per_member_step"] = m / members
-        benchmark.extra_info["lanes"] = system.batch_function("RRR", "mic")[1]
+        benchmark.extra_info["lanes"] = system.batch_loop("RRR")[1]
 
 
 @pytest.mark.parametrize("path", ["fast", "checked"])

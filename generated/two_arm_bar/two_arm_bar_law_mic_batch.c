@@ -1,0 +1,1016 @@
+/* coopdyn generated file: DO NOT EDIT. Control law 'mic' (mic.py, sha256 d5443ddb75ea0618) for system 'two_arm_bar'. SIMD lanes.
+ * inputs hash 3e678b26a9e2d3fb; regenerated from derive/ and the law file. */
+/* Lane (SIMD) versions of the kernels, printed by derive/simd.py from the same CasADi functions as
+ * the scalar file; compiled with the host's vector instructions (coopdyn.build.SIMD_FLAGS). */
+#define CD_VECTOR
+#include <math.h>
+/* ---------------------------------------------------------------------------------------------
+ * coopdyn math helpers (template derive/templates/cd_math.h), used instead of libm's sin, cos,
+ * fmax and fmin by every generated kernel, scalar (cd_sin, ...) and across SIMD lanes (cd_vsin,
+ * ... in the batch files). Both versions do the same IEEE operations in the same order, so a lane
+ * of a batch equals the scalar run bit for bit (no fast-math, no FMA contraction: the runtime
+ * compiles with -ffp-contract=off). libm's own sin could not be vectorised that way.
+ * sin/cos: x = n pi/2 + r with n = nearest integer (Cody-Waite, pi/2 in three parts, the first
+ * two exact in 33 bits so n * part is exact for |n| < 2^20, plus a fourth tail term), then Cephes'
+ * minimax polynomials on |r| <= pi/4 (within 2 ulp of libm, tested); sin x = x for |x| < 2^-27. |x| > CD_TRIG_MAX, inf and NaN go to libm.
+ * ------------------------------------------------------------------------------------------- */
+#ifndef CD_MATH_H
+#define CD_MATH_H
+#include <float.h>
+#include <math.h>
+#include <stdint.h>
+#include <string.h>
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD != 0
+#error "coopdyn's kernels need double arithmetic evaluated in double (SSE2), not in x87 extended precision"
+#endif
+
+#define CD_TRIG_MAX 1.0e5
+#define CD_2_PI 6.36619772367581382433e-01
+#define CD_MAGIC 6755399441055744.0 /* 1.5 * 2^52: x + CD_MAGIC - CD_MAGIC rounds x to an integer */
+#define CD_PIO2_1 1.57079632673412561417e+00
+#define CD_PIO2_2 6.07710050630396597660e-11
+#define CD_PIO2_3 2.02226624871116645580e-21
+#define CD_PIO2_3T 8.47842766036889956997e-32
+#define CD_TINY 7.450580596923828125e-9 /* 2^-27: sin x rounds to x below it (keeps -0) */
+#define CD_S0 1.58962301576546568060e-10
+#define CD_S1 -2.50507477628578072866e-8
+#define CD_S2 2.75573136213857245213e-6
+#define CD_S3 -1.98412698295895385996e-4
+#define CD_S4 8.33333333332211858878e-3
+#define CD_S5 -1.66666666666666307295e-1
+#define CD_C0 -1.13585365213876817300e-11
+#define CD_C1 2.08757008419747316778e-9
+#define CD_C2 -2.75573141792967388112e-7
+#define CD_C3 2.48015872888517045348e-5
+#define CD_C4 -1.38888888888730564116e-3
+#define CD_C5 4.16666666666665929218e-2
+
+/* r = x - n pi/2, its square z, the quadrant n mod 4; then sin r and cos r */
+static inline void cd_reduce(double x, double* r, double* z, long long* q)
+{
+  double nb = x * CD_2_PI + CD_MAGIC, n = nb - CD_MAGIC, rr;
+  uint64_t bits;
+  memcpy(&bits, &nb, sizeof bits);
+  *q = (long long)(bits & 3u);
+  rr = x - n * CD_PIO2_1;
+  rr = rr - n * CD_PIO2_2;
+  rr = rr - n * CD_PIO2_3;
+  rr = rr - n * CD_PIO2_3T;
+  *r = rr;
+  *z = rr * rr;
+}
+
+static inline double cd_sin_r(double r, double z)
+{
+  return r + r * z * (((((CD_S0 * z + CD_S1) * z + CD_S2) * z + CD_S3) * z + CD_S4) * z + CD_S5);
+}
+
+static inline double cd_cos_r(double z)
+{
+  return 1.0 - 0.5 * z + z * z * (((((CD_C0 * z + CD_C1) * z + CD_C2) * z + CD_C3) * z + CD_C4) * z + CD_C5);
+}
+
+static inline double cd_sin(double x)
+{
+  double r, z, v;
+  long long q;
+  if (!(fabs(x) <= CD_TRIG_MAX)) return sin(x);
+  cd_reduce(x, &r, &z, &q);
+  v = (q & 1) ? cd_cos_r(z) : cd_sin_r(r, z);
+  v = (q & 2) ? -v : v;
+  return fabs(x) < CD_TINY ? x : v;
+}
+
+static inline double cd_cos(double x)
+{
+  double r, z, v;
+  long long q;
+  if (!(fabs(x) <= CD_TRIG_MAX)) return cos(x);
+  cd_reduce(x, &r, &z, &q);
+  v = (q & 1) ? cd_sin_r(r, z) : cd_cos_r(z);
+  return ((q + 1) & 2) ? -v : v;
+}
+
+/* x86's maxsd semantics with C99's NaN rule: the larger; the other one if either is NaN. */
+static inline double cd_fmax(double x, double y) { return (x > y || y != y) ? x : y; }
+static inline double cd_fmin(double x, double y) { return (x < y || y != y) ? x : y; }
+
+#ifdef CD_VECTOR
+/* ---- the same across CD_LANES members: GCC/Clang vector extensions, lane l = member l ---- */
+#ifndef CD_LANES
+#if defined(__AVX512F__)
+#define CD_LANES 8
+#else
+#define CD_LANES 4
+#endif
+#endif
+typedef double cdv __attribute__((vector_size(8 * CD_LANES)));
+typedef long long cdl __attribute__((vector_size(8 * CD_LANES)));
+
+static inline cdv cd_splat(double x)
+{
+  cdv v;
+  int l;
+  for (l = 0; l < CD_LANES; ++l) v[l] = x;
+  return v;
+}
+static inline cdl cd_lsplat(long long x)
+{
+  cdl v;
+  int l;
+  for (l = 0; l < CD_LANES; ++l) v[l] = x;
+  return v;
+}
+/* m: lane masks (-1 true, 0 false) from a vector comparison */
+static inline cdv cd_sel(cdl m, cdv a, cdv b) { return (cdv)((m & (cdl)a) | (~m & (cdl)b)); }
+static inline cdv cd_b2d(cdl m) { return (cdv)(m & (cdl)cd_splat(1.0)); }            /* 1.0 / 0.0 */
+static inline cdv cd_vif0(cdv c, cdv x) { return (cdv)((c != cd_splat(0.0)) & (cdl)x); } /* c ? x : 0 */
+static inline cdv cd_vfabs(cdv x) { return (cdv)((cdl)x & cd_lsplat(0x7fffffffffffffffLL)); }
+static inline cdv cd_vfmax(cdv x, cdv y) { return cd_sel((x > y) | (y != y), x, y); }
+static inline cdv cd_vfmin(cdv x, cdv y) { return cd_sel((x < y) | (y != y), x, y); }
+static inline cdv cd_vsqrt(cdv x)
+{
+  cdv v;
+  int l;
+  for (l = 0; l < CD_LANES; ++l) v[l] = sqrt(x[l]);  /* vectorised: -fno-math-errno */
+  return v;
+}
+static inline cdv cd_vfloor(cdv x)
+{
+  cdv v;
+  int l;
+  for (l = 0; l < CD_LANES; ++l) v[l] = floor(x[l]);
+  return v;
+}
+static inline cdv cd_vatan2(cdv y, cdv x)
+{
+  cdv v;
+  int l;
+  for (l = 0; l < CD_LANES; ++l) v[l] = atan2(y[l], x[l]);
+  return v;
+}
+
+static inline cdv cd_vsin_r(cdv r, cdv z)
+{
+  return r + r * z * (((((cd_splat(CD_S0) * z + cd_splat(CD_S1)) * z + cd_splat(CD_S2)) * z + cd_splat(CD_S3)) * z
+                       + cd_splat(CD_S4)) * z + cd_splat(CD_S5));
+}
+static inline cdv cd_vcos_r(cdv z)
+{
+  return cd_splat(1.0) - cd_splat(0.5) * z + z * z * (((((cd_splat(CD_C0) * z + cd_splat(CD_C1)) * z
+         + cd_splat(CD_C2)) * z + cd_splat(CD_C3)) * z + cd_splat(CD_C4)) * z + cd_splat(CD_C5));
+}
+
+/* which = 0 sin, 1 cos */
+static inline cdv cd_vtrig(cdv x, int which)
+{
+  cdv nb = x * cd_splat(CD_2_PI) + cd_splat(CD_MAGIC), n = nb - cd_splat(CD_MAGIC), r, z, s, c, v;
+  cdl q = (cdl)nb & cd_lsplat(3), big = ~(cd_vfabs(x) <= cd_splat(CD_TRIG_MAX));
+  int l, any = 0;
+  r = x - n * cd_splat(CD_PIO2_1);
+  r = r - n * cd_splat(CD_PIO2_2);
+  r = r - n * cd_splat(CD_PIO2_3);
+  r = r - n * cd_splat(CD_PIO2_3T);
+  z = r * r;
+  s = cd_vsin_r(r, z);
+  c = cd_vcos_r(z);
+  if (which == 0) {
+    v = cd_sel((q & cd_lsplat(1)) != cd_lsplat(0), c, s);
+    v = cd_sel((q & cd_lsplat(2)) != cd_lsplat(0), -v, v);
+    v = cd_sel(cd_vfabs(x) < cd_splat(CD_TINY), x, v);
+  } else {
+    v = cd_sel((q & cd_lsplat(1)) != cd_lsplat(0), s, c);
+    v = cd_sel(((q + cd_lsplat(1)) & cd_lsplat(2)) != cd_lsplat(0), -v, v);
+  }
+  for (l = 0; l < CD_LANES; ++l) any |= big[l] != 0;
+  if (any)
+    for (l = 0; l < CD_LANES; ++l)
+      if (big[l]) v[l] = which == 0 ? sin(x[l]) : cos(x[l]);
+  return v;
+}
+static inline cdv cd_vsin(cdv x) { return cd_vtrig(x, 0); }
+static inline cdv cd_vcos(cdv x) { return cd_vtrig(x, 1); }
+#endif /* CD_VECTOR */
+#endif /* CD_MATH_H */
+#define casadi_real double
+#define casadi_int long long int
+#ifndef CASADI_SYMBOL_EXPORT
+#if defined(__GNUC__)
+#define CASADI_SYMBOL_EXPORT __attribute__((visibility("default")))
+#else
+#define CASADI_SYMBOL_EXPORT
+#endif
+#endif
+
+void two_arm_bar_law_mic_v(const cdv* const* arg, cdv* const* res)
+{
+  cdv a0, a1, a2, a3, a4, a5, a6, a7, a8, a9, a10, a11, a12, a13, a14, a15;
+  cdv a16, a17, a18, a19, a20, a21, a22, a23, a24, a25, a26, a27, a28, a29, a30, a31;
+  cdv a32, a33, a34, a35, a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  cdv a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59, a60, a61, a62, a63;
+  cdv a64, a65, a66, a67, a68, a69, a70, a71, a72, a73;
+  a0 = arg[8][6];
+  a1 = arg[8][8];
+  a2 = a1 * a1;
+  a3 = arg[8][4];
+  a4 = arg[2][0];
+  a5 = cd_vcos(a4);
+  a6 = a5 * a5;
+  a7 = a3 * a6;
+  a8 = a2 * a7;
+  a0 = a0 + a8;
+  a8 = arg[8][9];
+  a9 = a8 * a8;
+  a7 = a7 * a9;
+  a0 = a0 + a7;
+  a7 = cd_vsin(a4);
+  a10 = a7 * a7;
+  a11 = a3 * a10;
+  a2 = a2 * a11;
+  a0 = a0 + a2;
+  a9 = a9 * a11;
+  a0 = a0 + a9;
+  a9 = arg[8][2];
+  a11 = a9 * a9;
+  a2 = arg[8][5];
+  a11 = a11 * a2;
+  a6 = a6 * a11;
+  a0 = a0 + a6;
+  a10 = a10 * a11;
+  a0 = a0 + a10;
+  a10 = a5 * a9;
+  a11 = arg[8][11];
+  a6 = arg[2][1];
+  a4 = a4 + a6;
+  a6 = cd_vsin(a4);
+  a12 = a2 * a6;
+  a13 = a11 * a12;
+  a14 = a10 * a13;
+  a15 = cd_splat(2.0) * a14;
+  a0 = a0 - a15;
+  a15 = arg[8][10];
+  a4 = cd_vcos(a4);
+  a16 = a4 * a2;
+  a17 = a15 * a16;
+  a18 = a10 * a17;
+  a19 = cd_splat(2.0) * a18;
+  a0 = a0 + a19;
+  a19 = a9 * a7;
+  a16 = a11 * a16;
+  a20 = a19 * a16;
+  a21 = cd_splat(2.0) * a20;
+  a0 = a0 + a21;
+  a12 = a15 * a12;
+  a21 = a19 * a12;
+  a22 = cd_splat(2.0) * a21;
+  a0 = a0 + a22;
+  a22 = arg[8][7];
+  a23 = a15 * a15;
+  a24 = a4 * a4;
+  a24 = a24 * a2;
+  a25 = a23 * a24;
+  a22 = a22 + a25;
+  a25 = a11 * a11;
+  a24 = a24 * a25;
+  a22 = a22 + a24;
+  a24 = a6 * a6;
+  a24 = a2 * a24;
+  a23 = a23 * a24;
+  a22 = a22 + a23;
+  a25 = a25 * a24;
+  a22 = a22 + a25;
+  a0 = a0 + a22;
+  a25 = arg[8][19];
+  a0 = a0 + a25;
+  a25 = arg[8][3];
+  a24 = a4 * a25;
+  a25 = a25 * a6;
+  a23 = a10 + a24;
+  a26 = a25 * a23;
+  a27 = a19 + a25;
+  a28 = a27 * a24;
+  a26 = a26 - a28;
+  a28 = a24 / a26;
+  a29 = arg[10][6];
+  a30 = arg[10][8];
+  a31 = arg[10][2];
+  a32 = cd_vsin(a31);
+  a33 = arg[8][12];
+  a34 = a32 * a33;
+  a35 = cd_vcos(a31);
+  a36 = arg[8][13];
+  a37 = a35 * a36;
+  a34 = a34 + a37;
+  a37 = a30 * a34;
+  a37 = a29 - a37;
+  a38 = arg[10][5];
+  a39 = a38 * a38;
+  a40 = a35 * a33;
+  a41 = a32 * a36;
+  a40 = a40 - a41;
+  a41 = a39 * a40;
+  a37 = a37 - a41;
+  a41 = arg[9][2];
+  a42 = arg[10][3];
+  a43 = a38 * a34;
+  a43 = a42 - a43;
+  a44 = arg[3][0];
+  a45 = a27 * a44;
+  a46 = arg[3][1];
+  a47 = a25 * a46;
+  a45 = a45 + a47;
+  a43 = a43 + a45;
+  a43 = a41 * a43;
+  a45 = arg[9][1];
+  a47 = arg[10][0];
+  a48 = a47 + a40;
+  a49 = arg[8][0];
+  a49 = a49 + a23;
+  a49 = a48 - a49;
+  a49 = a45 * a49;
+  a43 = a43 + a49;
+  a49 = arg[9][0];
+  a43 = a43 / a49;
+  a37 = a37 + a43;
+  a43 = arg[4][0];
+  a50 = a43 / a49;
+  a51 = arg[2][6];
+  a52 = cd_vsin(a51);
+  a53 = a52 * a33;
+  a54 = cd_vcos(a51);
+  a55 = a54 * a36;
+  a53 = a53 + a55;
+  a55 = arg[4][2];
+  a56 = cd_splat(0.0);
+  a57 = arg[9][3];
+  a58 = cd_b2d(a56 < a57);
+  a57 = cd_vif0(a58, a57);
+  a58 = cd_b2d(a58 == cd_splat(0.0));
+  a59 = arg[8][43];
+  a60 = arg[8][42];
+  a61 = a59 / a60;
+  a61 = cd_vsqrt(a61);
+  a58 = cd_vif0(a58, a61);
+  a57 = a57 + a58;
+  a57 = a57 * a57;
+  a58 = a49 * a57;
+  a61 = a55 / a58;
+  a62 = a53 * a61;
+  a62 = a50 - a62;
+  a37 = a37 + a62;
+  a62 = a44 * a46;
+  a62 = cd_splat(2.0) * a62;
+  a63 = a24 * a62;
+  a64 = a44 * a44;
+  a65 = a24 * a64;
+  a63 = a63 + a65;
+  a65 = a46 * a46;
+  a66 = a24 * a65;
+  a63 = a63 + a66;
+  a66 = a10 * a64;
+  a63 = a63 + a66;
+  a37 = a37 + a63;
+  a28 = a28 * a37;
+  a63 = a25 / a26;
+  a67 = arg[10][7];
+  a68 = a30 * a40;
+  a68 = a67 + a68;
+  a69 = a39 * a34;
+  a68 = a68 - a69;
+  a69 = arg[10][4];
+  a40 = a38 * a40;
+  a40 = a69 + a40;
+  a70 = a23 * a44;
+  a71 = a24 * a46;
+  a70 = a70 + a71;
+  a40 = a40 - a70;
+  a40 = a41 * a40;
+  a70 = arg[10][1];
+  a34 = a70 + a34;
+  a71 = arg[8][1];
+  a71 = a71 + a27;
+  a71 = a34 - a71;
+  a71 = a45 * a71;
+  a40 = a40 + a71;
+  a40 = a40 / a49;
+  a68 = a68 + a40;
+  a40 = arg[4][1];
+  a71 = a40 / a49;
+  a33 = a54 * a33;
+  a36 = a52 * a36;
+  a33 = a33 - a36;
+  a36 = a33 * a61;
+  a36 = a71 + a36;
+  a68 = a68 + a36;
+  a36 = a62 * a25;
+  a72 = a19 * a64;
+  a36 = a36 + a72;
+  a64 = a25 * a64;
+  a36 = a36 + a64;
+  a64 = a25 * a65;
+  a36 = a36 + a64;
+  a68 = a68 + a36;
+  a63 = a63 * a68;
+  a28 = a28 + a63;
+  a0 = a0 * a28;
+  a18 = a18 - a14;
+  a18 = a18 + a20;
+  a18 = a18 + a21;
+  a18 = a18 + a22;
+  a21 = a23 / a26;
+  a21 = a21 * a37;
+  a26 = a27 / a26;
+  a26 = a26 * a68;
+  a21 = a21 + a26;
+  a26 = a18 * a21;
+  a0 = a0 - a26;
+  a26 = a5 * a8;
+  a68 = arg[8][44];
+  a26 = a26 * a68;
+  a26 = a26 * a3;
+  a37 = arg[8][45];
+  a20 = a37 * a3;
+  a20 = a1 * a20;
+  a5 = a5 * a20;
+  a26 = a26 - a5;
+  a5 = cd_splat(2.0) * a4;
+  a5 = a5 * a15;
+  a5 = a5 * a9;
+  a5 = a5 * a2;
+  a5 = a5 * a7;
+  a5 = a5 * a44;
+  a5 = a5 * a46;
+  a26 = a26 + a5;
+  a5 = a4 * a15;
+  a5 = a5 * a9;
+  a5 = a5 * a2;
+  a5 = a5 * a7;
+  a5 = a5 * a65;
+  a26 = a26 + a5;
+  a5 = a4 * a11;
+  a20 = a5 * a68;
+  a20 = a20 * a2;
+  a26 = a26 + a20;
+  a1 = a1 * a68;
+  a1 = a1 * a3;
+  a1 = a1 * a7;
+  a26 = a26 + a1;
+  a8 = a8 * a37;
+  a8 = a8 * a3;
+  a8 = a8 * a7;
+  a26 = a26 + a8;
+  a8 = a15 * a68;
+  a8 = a8 * a2;
+  a8 = a8 * a6;
+  a26 = a26 + a8;
+  a8 = a11 * a37;
+  a8 = a8 * a2;
+  a8 = a8 * a6;
+  a26 = a26 + a8;
+  a9 = a68 * a9;
+  a9 = a9 * a2;
+  a9 = a9 * a7;
+  a26 = a26 + a9;
+  a9 = a37 * a2;
+  a7 = a10 * a9;
+  a26 = a26 - a7;
+  a7 = a62 * a13;
+  a7 = a7 * a19;
+  a26 = a26 - a7;
+  a19 = a13 * a19;
+  a19 = a19 * a65;
+  a26 = a26 - a19;
+  a65 = a10 * a65;
+  a19 = a16 * a65;
+  a26 = a26 - a19;
+  a10 = a10 * a62;
+  a62 = a16 * a10;
+  a26 = a26 - a62;
+  a65 = a12 * a65;
+  a26 = a26 - a65;
+  a10 = a12 * a10;
+  a26 = a26 - a10;
+  a10 = a15 * a9;
+  a4 = a4 * a10;
+  a26 = a26 - a4;
+  a10 = arg[8][17];
+  a10 = a10 * a44;
+  a26 = a26 + a10;
+  a0 = a0 + a26;
+  a26 = arg[8][33];
+  a10 = a52 * a26;
+  a44 = arg[8][34];
+  a65 = a54 * a44;
+  a10 = a10 + a65;
+  a65 = a53 + a10;
+  a62 = cd_splat(2.0);
+  a65 = a65 / a62;
+  a19 = a53 * a53;
+  a7 = a33 * a33;
+  a19 = a19 + a7;
+  a7 = a10 * a10;
+  a19 = a19 + a7;
+  a54 = a54 * a26;
+  a52 = a52 * a44;
+  a54 = a54 - a52;
+  a52 = a54 * a54;
+  a19 = a19 + a52;
+  a52 = a65 * a65;
+  a52 = cd_splat(2.0) * a52;
+  a7 = a33 + a54;
+  a7 = a7 / a62;
+  a62 = a7 * a7;
+  a62 = cd_splat(2.0) * a62;
+  a52 = a52 + a62;
+  a19 = a19 - a52;
+  a52 = a65 / a19;
+  a62 = a33 * a52;
+  a8 = a7 * a52;
+  a62 = a62 - a8;
+  a3 = arg[3][4];
+  a3 = a42 - a3;
+  a3 = a41 * a3;
+  a1 = arg[2][4];
+  a1 = a47 - a1;
+  a1 = a45 * a1;
+  a3 = a3 + a1;
+  a3 = a3 + a43;
+  a3 = a3 / a49;
+  a3 = a29 + a3;
+  a3 = a60 * a3;
+  a1 = a60 * a68;
+  a3 = a3 - a1;
+  a3 = a3 - a43;
+  a62 = a62 * a3;
+  a43 = cd_splat(0.5);
+  a1 = a7 / a19;
+  a7 = a7 * a1;
+  a7 = a43 + a7;
+  a20 = a33 * a1;
+  a20 = a7 - a20;
+  a14 = arg[3][5];
+  a14 = a69 - a14;
+  a14 = a41 * a14;
+  a63 = arg[2][5];
+  a63 = a70 - a63;
+  a63 = a45 * a63;
+  a14 = a14 + a63;
+  a14 = a14 + a40;
+  a14 = a14 / a49;
+  a14 = a67 + a14;
+  a14 = a60 * a14;
+  a60 = a60 * a37;
+  a14 = a14 - a60;
+  a14 = a14 - a40;
+  a20 = a20 * a14;
+  a62 = a62 + a20;
+  a20 = a33 / a19;
+  a20 = a20 - a1;
+  a40 = a41 * a57;
+  a60 = arg[3][6];
+  a60 = a38 - a60;
+  a40 = a40 * a60;
+  a57 = a45 * a57;
+  a31 = a31 - a51;
+  a57 = a57 * a31;
+  a40 = a40 + a57;
+  a40 = a40 + a55;
+  a40 = a40 / a58;
+  a40 = a30 + a40;
+  a59 = a59 * a40;
+  a59 = a59 - a55;
+  a20 = a20 * a59;
+  a62 = a62 + a20;
+  a20 = a10 - a53;
+  a33 = a54 - a33;
+  a55 = a33 * a33;
+  a40 = a20 * a20;
+  a55 = a55 + a40;
+  a55 = cd_vsqrt(a55);
+  a20 = a20 / a55;
+  a40 = arg[11][2];
+  a58 = arg[11][1];
+  a57 = cd_b2d(a56 < a58);
+  a31 = arg[0][0];
+  a51 = arg[11][0];
+  a60 = a31 - a51;
+  a60 = a60 / a58;
+  a60 = cd_vfmax(a60, a56);
+  a58 = cd_splat(1.0);
+  a60 = cd_vfmin(a60, a58);
+  a60 = cd_vif0(a57, a60);
+  a57 = cd_b2d(a57 == cd_splat(0.0));
+  a31 = cd_b2d(a31 < a51);
+  a31 = cd_b2d(a31 == cd_splat(0.0));
+  a31 = cd_vif0(a31, a58);
+  a57 = cd_vif0(a57, a31);
+  a60 = a60 + a57;
+  a57 = arg[11][3];
+  a57 = a57 - a40;
+  a60 = a60 * a57;
+  a40 = a40 + a60;
+  a60 = arg[9][4];
+  a33 = a33 / a55;
+  a55 = a33 * a33;
+  a57 = a20 * a20;
+  a31 = a55 + a57;
+  a31 = a31 + a55;
+  a31 = a31 + a57;
+  a57 = a33 / a31;
+  a55 = arg[5][2];
+  a55 = a57 * a55;
+  a58 = arg[5][0];
+  a57 = a57 * a58;
+  a31 = a20 / a31;
+  a58 = arg[5][1];
+  a58 = a31 * a58;
+  a57 = a57 + a58;
+  a55 = a55 - a57;
+  a57 = arg[5][3];
+  a31 = a31 * a57;
+  a55 = a55 + a31;
+  a31 = a40 - a55;
+  a60 = a60 * a31;
+  a60 = a40 + a60;
+  a57 = arg[9][5];
+  a58 = arg[7][0];
+  a51 = arg[1][0];
+  a31 = a31 * a51;
+  a31 = a58 + a31;
+  a57 = a57 * a31;
+  a60 = a60 + a57;
+  a20 = a20 * a60;
+  a62 = a62 - a20;
+  a23 = a23 * a62;
+  a57 = a65 * a52;
+  a43 = a43 + a57;
+  a57 = a53 * a52;
+  a57 = a43 - a57;
+  a57 = a57 * a3;
+  a51 = a53 * a1;
+  a65 = a65 * a1;
+  a51 = a51 - a65;
+  a51 = a51 * a14;
+  a57 = a57 + a51;
+  a53 = a53 / a19;
+  a53 = a52 - a53;
+  a53 = a53 * a59;
+  a57 = a57 + a53;
+  a33 = a33 * a60;
+  a57 = a57 - a33;
+  a27 = a27 * a57;
+  a23 = a23 - a27;
+  a0 = a0 + a23;
+  res[0][0] = a0;
+  a18 = a18 * a28;
+  a28 = arg[8][20];
+  a22 = a22 + a28;
+  a22 = a22 * a21;
+  a18 = a18 - a22;
+  a2 = a68 * a2;
+  a5 = a5 * a2;
+  a15 = a15 * a2;
+  a15 = a6 * a15;
+  a5 = a5 + a15;
+  a11 = a11 * a9;
+  a6 = a6 * a11;
+  a5 = a5 + a6;
+  a13 = a72 * a13;
+  a5 = a5 + a13;
+  a72 = a72 * a17;
+  a5 = a5 - a72;
+  a16 = a16 * a66;
+  a5 = a5 + a16;
+  a12 = a12 * a66;
+  a5 = a5 + a12;
+  a5 = a5 - a4;
+  a4 = arg[8][18];
+  a4 = a4 * a46;
+  a5 = a5 + a4;
+  a18 = a18 + a5;
+  a24 = a24 * a62;
+  a25 = a25 * a57;
+  a24 = a24 - a25;
+  a18 = a18 + a24;
+  res[0][1] = a18;
+  a18 = arg[8][27];
+  a24 = arg[8][29];
+  a25 = a24 * a24;
+  a57 = arg[8][25];
+  a62 = arg[2][2];
+  a5 = cd_vcos(a62);
+  a4 = a5 * a5;
+  a46 = a57 * a4;
+  a12 = a25 * a46;
+  a18 = a18 + a12;
+  a12 = arg[8][30];
+  a66 = a12 * a12;
+  a46 = a46 * a66;
+  a18 = a18 + a46;
+  a46 = cd_vsin(a62);
+  a16 = a46 * a46;
+  a72 = a57 * a16;
+  a25 = a25 * a72;
+  a18 = a18 + a25;
+  a66 = a66 * a72;
+  a18 = a18 + a66;
+  a66 = arg[8][23];
+  a72 = a66 * a66;
+  a25 = arg[8][26];
+  a72 = a72 * a25;
+  a4 = a4 * a72;
+  a18 = a18 + a4;
+  a16 = a16 * a72;
+  a18 = a18 + a16;
+  a16 = a5 * a66;
+  a72 = arg[8][32];
+  a4 = arg[2][3];
+  a62 = a62 + a4;
+  a4 = cd_vsin(a62);
+  a17 = a25 * a4;
+  a13 = a72 * a17;
+  a6 = a16 * a13;
+  a11 = cd_splat(2.0) * a6;
+  a18 = a18 - a11;
+  a11 = arg[8][31];
+  a62 = cd_vcos(a62);
+  a9 = a62 * a25;
+  a15 = a11 * a9;
+  a2 = a16 * a15;
+  a22 = cd_splat(2.0) * a2;
+  a18 = a18 + a22;
+  a22 = a66 * a46;
+  a9 = a72 * a9;
+  a21 = a22 * a9;
+  a28 = cd_splat(2.0) * a21;
+  a18 = a18 + a28;
+  a17 = a11 * a17;
+  a28 = a22 * a17;
+  a0 = cd_splat(2.0) * a28;
+  a18 = a18 + a0;
+  a0 = arg[8][28];
+  a23 = a11 * a11;
+  a27 = a62 * a62;
+  a27 = a27 * a25;
+  a60 = a23 * a27;
+  a0 = a0 + a60;
+  a60 = a72 * a72;
+  a27 = a27 * a60;
+  a0 = a0 + a27;
+  a27 = a4 * a4;
+  a27 = a25 * a27;
+  a23 = a23 * a27;
+  a0 = a0 + a23;
+  a60 = a60 * a27;
+  a0 = a0 + a60;
+  a18 = a18 + a0;
+  a60 = arg[8][40];
+  a18 = a18 + a60;
+  a60 = arg[8][24];
+  a27 = a62 * a60;
+  a60 = a60 * a4;
+  a23 = a16 + a27;
+  a53 = a60 * a23;
+  a51 = a22 + a60;
+  a63 = a51 * a27;
+  a53 = a53 - a63;
+  a63 = a27 / a53;
+  a36 = a32 * a26;
+  a64 = a35 * a44;
+  a36 = a36 + a64;
+  a64 = a30 * a36;
+  a29 = a29 - a64;
+  a35 = a35 * a26;
+  a32 = a32 * a44;
+  a35 = a35 - a32;
+  a32 = a39 * a35;
+  a29 = a29 - a32;
+  a32 = a38 * a36;
+  a42 = a42 - a32;
+  a32 = arg[3][2];
+  a44 = a51 * a32;
+  a26 = arg[3][3];
+  a64 = a60 * a26;
+  a44 = a44 + a64;
+  a42 = a42 + a44;
+  a42 = a41 * a42;
+  a47 = a47 + a35;
+  a44 = arg[8][21];
+  a44 = a44 + a23;
+  a44 = a47 - a44;
+  a44 = a45 * a44;
+  a42 = a42 + a44;
+  a42 = a42 / a49;
+  a29 = a29 + a42;
+  a42 = a10 * a61;
+  a50 = a50 - a42;
+  a29 = a29 + a50;
+  a50 = a32 * a26;
+  a50 = cd_splat(2.0) * a50;
+  a42 = a27 * a50;
+  a44 = a32 * a32;
+  a64 = a27 * a44;
+  a42 = a42 + a64;
+  a64 = a26 * a26;
+  a73 = a27 * a64;
+  a42 = a42 + a73;
+  a73 = a16 * a44;
+  a42 = a42 + a73;
+  a29 = a29 + a42;
+  a63 = a63 * a29;
+  a42 = a60 / a53;
+  a30 = a30 * a35;
+  a67 = a67 + a30;
+  a39 = a39 * a36;
+  a67 = a67 - a39;
+  a38 = a38 * a35;
+  a69 = a69 + a38;
+  a38 = a23 * a32;
+  a35 = a27 * a26;
+  a38 = a38 + a35;
+  a69 = a69 - a38;
+  a41 = a41 * a69;
+  a70 = a70 + a36;
+  a36 = arg[8][22];
+  a36 = a36 + a51;
+  a36 = a70 - a36;
+  a45 = a45 * a36;
+  a41 = a41 + a45;
+  a41 = a41 / a49;
+  a67 = a67 + a41;
+  a61 = a54 * a61;
+  a71 = a71 + a61;
+  a67 = a67 + a71;
+  a71 = a50 * a60;
+  a61 = a22 * a44;
+  a71 = a71 + a61;
+  a44 = a60 * a44;
+  a71 = a71 + a44;
+  a44 = a60 * a64;
+  a71 = a71 + a44;
+  a67 = a67 + a71;
+  a42 = a42 * a67;
+  a63 = a63 + a42;
+  a18 = a18 * a63;
+  a2 = a2 - a6;
+  a2 = a2 + a21;
+  a2 = a2 + a28;
+  a2 = a2 + a0;
+  a28 = a23 / a53;
+  a28 = a28 * a29;
+  a53 = a51 / a53;
+  a53 = a53 * a67;
+  a28 = a28 + a53;
+  a53 = a2 * a28;
+  a18 = a18 - a53;
+  a53 = a5 * a12;
+  a53 = a53 * a68;
+  a53 = a53 * a57;
+  a67 = a37 * a57;
+  a67 = a24 * a67;
+  a5 = a5 * a67;
+  a53 = a53 - a5;
+  a5 = cd_splat(2.0) * a62;
+  a5 = a5 * a11;
+  a5 = a5 * a66;
+  a5 = a5 * a25;
+  a5 = a5 * a46;
+  a5 = a5 * a32;
+  a5 = a5 * a26;
+  a53 = a53 + a5;
+  a5 = a62 * a11;
+  a5 = a5 * a66;
+  a5 = a5 * a25;
+  a5 = a5 * a46;
+  a5 = a5 * a64;
+  a53 = a53 + a5;
+  a5 = a62 * a72;
+  a67 = a5 * a68;
+  a67 = a67 * a25;
+  a53 = a53 + a67;
+  a24 = a24 * a68;
+  a24 = a24 * a57;
+  a24 = a24 * a46;
+  a53 = a53 + a24;
+  a12 = a12 * a37;
+  a12 = a12 * a57;
+  a12 = a12 * a46;
+  a53 = a53 + a12;
+  a12 = a11 * a68;
+  a12 = a12 * a25;
+  a12 = a12 * a4;
+  a53 = a53 + a12;
+  a12 = a72 * a37;
+  a12 = a12 * a25;
+  a12 = a12 * a4;
+  a53 = a53 + a12;
+  a66 = a68 * a66;
+  a66 = a66 * a25;
+  a66 = a66 * a46;
+  a53 = a53 + a66;
+  a37 = a37 * a25;
+  a66 = a16 * a37;
+  a53 = a53 - a66;
+  a66 = a50 * a13;
+  a66 = a66 * a22;
+  a53 = a53 - a66;
+  a22 = a13 * a22;
+  a22 = a22 * a64;
+  a53 = a53 - a22;
+  a64 = a16 * a64;
+  a22 = a9 * a64;
+  a53 = a53 - a22;
+  a16 = a16 * a50;
+  a50 = a9 * a16;
+  a53 = a53 - a50;
+  a64 = a17 * a64;
+  a53 = a53 - a64;
+  a16 = a17 * a16;
+  a53 = a53 - a16;
+  a16 = a11 * a37;
+  a62 = a62 * a16;
+  a53 = a53 - a62;
+  a16 = arg[8][38];
+  a16 = a16 * a32;
+  a53 = a53 + a16;
+  a18 = a18 + a53;
+  a53 = a54 * a52;
+  a53 = a53 - a8;
+  a53 = a53 * a3;
+  a8 = a54 * a1;
+  a7 = a7 - a8;
+  a7 = a7 * a14;
+  a53 = a53 + a7;
+  a54 = a54 / a19;
+  a54 = a54 - a1;
+  a54 = a54 * a59;
+  a53 = a53 + a54;
+  a53 = a53 + a20;
+  a23 = a23 * a53;
+  a20 = a10 * a52;
+  a43 = a43 - a20;
+  a43 = a43 * a3;
+  a1 = a10 * a1;
+  a1 = a1 - a65;
+  a1 = a1 * a14;
+  a43 = a43 + a1;
+  a10 = a10 / a19;
+  a52 = a52 - a10;
+  a52 = a52 * a59;
+  a43 = a43 + a52;
+  a43 = a43 + a33;
+  a51 = a51 * a43;
+  a23 = a23 - a51;
+  a18 = a18 + a23;
+  res[0][2] = a18;
+  a2 = a2 * a63;
+  a63 = arg[8][41];
+  a0 = a0 + a63;
+  a0 = a0 * a28;
+  a2 = a2 - a0;
+  a68 = a68 * a25;
+  a5 = a5 * a68;
+  a11 = a11 * a68;
+  a11 = a4 * a11;
+  a5 = a5 + a11;
+  a72 = a72 * a37;
+  a4 = a4 * a72;
+  a5 = a5 + a4;
+  a13 = a61 * a13;
+  a5 = a5 + a13;
+  a61 = a61 * a15;
+  a5 = a5 - a61;
+  a9 = a9 * a73;
+  a5 = a5 + a9;
+  a17 = a17 * a73;
+  a5 = a5 + a17;
+  a5 = a5 - a62;
+  a62 = arg[8][39];
+  a62 = a62 * a26;
+  a5 = a5 + a62;
+  a2 = a2 + a5;
+  a27 = a27 * a53;
+  a60 = a60 * a43;
+  a27 = a27 - a60;
+  a2 = a2 + a27;
+  res[0][3] = a2;
+  a2 = arg[6][0];
+  a2 = cd_b2d(a2 != a56);
+  a31 = cd_vif0(a2, a31);
+  a56 = cd_b2d(a2 == cd_splat(0.0));
+  a58 = cd_vif0(a56, a58);
+  a31 = a31 + a58;
+  res[1][0] = a31;
+  res[2][0] = a48;
+  res[2][1] = a34;
+  res[2][2] = a47;
+  res[2][3] = a70;
+  res[3][0] = a40;
+  a2 = cd_vif0(a2, a55);
+  a55 = cd_splat(NAN);
+  a56 = cd_vif0(a56, a55);
+  a2 = a2 + a56;
+  res[4][0] = a2;
+}
+
+CASADI_SYMBOL_EXPORT int two_arm_bar_law_mic_lanes(void) { return CD_LANES; }

@@ -1,0 +1,217 @@
+"""Control laws as files (coopdyn.load_law, docs/laws.md): the built-ins on the law API give the
+paper's numbers exactly; a user's law runs in the compiled loop, the SIMD batch, sweeps,
+scenarios and the stepper, with its parameters, states and signals; a wrong law file is refused
+with its file, line and what is wrong."""
+import textwrap
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import coopdyn
+from coopdyn.control import run
+
+DATA = Path(__file__).resolve().parent / "data"
+pytest.importorskip("casadi")  # generating a user's law needs the generator
+
+# A PD law on the object pose through the grasp map's pseudo-inverse and J^T, with an integral of
+# the pose error (a state), the commanded wrench as a signal, and gravity compensation of arms
+# and object: simple enough to check its numbers by hand from the record.
+PD_LAW = '''
+import casadi as ca
+PARAMS = {"Kp": 400.0, "Kd": 80.0, "Ki": 0.0}
+STATES = {"integral": 3}
+SIGNALS = {"wrench_cmd": {"size": 3, "unit": "N, N m", "description": "commanded object wrench"}}
+
+
+def control(c):
+    e = c.pose_des - c.pose
+    F = c.p["Kp"] * e + c.p["Kd"] * (c.twist_des - c.twist) + c.p["Ki"] * c.states["integral"] + c.b_o
+    f = c.grasp_map_pinv @ F + c.E @ c.t_des
+    tau = c.jacobian_transpose_times(f) + ca.vertcat(*[c.C[i] for i in range(c.n_arms)])
+    return {"tau": tau, "states": {"integral": c.states["integral"] + e * c.dt}, "signals": {"wrench_cmd": F}}
+'''
+
+
+def _law(tmp_path, text, name="my_law.py"):
+    p = tmp_path / name
+    p.write_text(textwrap.dedent(text))
+    return p
+
+
+def test_paper_scenarios_give_the_numbers_of_the_laws_before_the_law_api():
+    """Every bundled scenario, every recorded signal (every 2000th sample) and the per-run values:
+    equal to the numbers the hand-written MIC/AOC/OIC kernels gave before the built-ins became law
+    files (tests/data/regression_signals.npz, recorded with commit c9776d3), to 1e-12 relative."""
+    ref = np.load(DATA / "regression_signals.npz")
+    names = sorted({k.split("/")[0] for k in ref.files})
+    assert set(names) == set(coopdyn.bundled_scenarios())
+    for nm in names:
+        r = coopdyn.run_scenario(nm)
+        for key in (k for k in ref.files if k.startswith(nm + "/")):
+            sig = key.split("/", 1)[1]
+            want = ref[key]
+            got = r.signals[sig] if sig in ("saturation_time", "y_final") else r.signals[sig][::2000]
+            assert got.shape == want.shape, (nm, sig)
+            fin = np.isfinite(want)
+            assert np.array_equal(fin, np.isfinite(got)), (nm, sig)
+            scale = max(np.abs(want[fin]).max(initial=0.0), 1e-300)
+            assert np.abs(got[fin] - want[fin]).max(initial=0.0) <= 1e-12 * scale, (nm, sig)
+
+
+def test_builtin_law_declarations(three_arm):
+    law = coopdyn.load_law("mic", three_arm)
+    assert law.builtin and law.params == ("m_des", "Kp", "Kd", "rho", "Kt", "Kti", "Kp_null", "Kd_null")
+    assert law.states == [("t_int", 3, True)] and law.signals[0][:2] == ("internal_meas", 3)
+    assert [nm for nm, _ in law.record_layout(three_arm)][-1] == "internal_meas"
+    assert coopdyn.load_law(law, three_arm) is law
+    with pytest.raises(coopdyn.LawError, match="no built-in law 'pid'"):
+        coopdyn.load_law("pid", three_arm)
+
+
+def test_a_copy_of_mic_as_a_user_law_equals_the_builtin(three_arm, tmp_path):
+    """The same law file loaded as a user's law (own generated files, own library) gives the
+    built-in's run bit for bit: one code path for every law."""
+    src = Path(coopdyn.__file__).parent / "laws" / "mic.py"
+    p = _law(tmp_path, src.read_text(), "mic_copy.py")
+    kw = dict(duration=3.0, grasps="FFF", internal={"mode": "closed", "Kt": 2.0, "Kti": 20.0, "t_des": [1.0, -2.0, 0.5]},
+              path={"L": 0.2, "A": 0.05, "T": 3.0})
+    a = run(three_arm, "mic", **kw)
+    b = run(three_arm, str(p), **kw)
+    assert not b.attrs["law_file"] is None and b.attrs["controller"] == "mic_copy"
+    for k, v in a.signals.items():
+        assert np.array_equal(v, b.signals[k], equal_nan=True), k
+
+
+def test_user_law_runs_with_its_parameters_states_and_signals(three_arm, tmp_path):
+    p = _law(tmp_path, PD_LAW)
+    law = coopdyn.load_law(p, three_arm)
+    assert law.params == ("Kp", "Kd", "Ki") and law.states == [("integral", 3, False)]
+    assert not law.uses_f_meas
+    q0, _ = three_arm.initial_state()
+    start = q0[-3:] + np.array([0.01, -0.01, 0.02])
+    ini = three_arm.consistent_state(start)
+    r = run(three_arm, law, duration=2.0, grasps="FFF", initial=ini, params={"Kp": 300.0, "Kd": 60.0},
+            path={"L": 0.0, "A": 0.0, "start": q0[-3:].tolist()}, record_every=1)
+    assert r.success and r.wrench_cmd.shape == (len(r), 3)
+    assert r.attrs["law_params"] == {"Kp": 300.0, "Kd": 60.0, "Ki": 0.0}
+    # the recorded command is the law's formula on the recorded pose and twist (+ gravity term 0)
+    e, ed = r.pose_des - r.pose, r.vel_des - r.qd[:, -3:]
+    assert np.allclose(r.wrench_cmd, 300.0 * e + 60.0 * ed, atol=1e-9)
+    # the pose error decays (PD on a flexibly held object)
+    assert np.abs(e[-1]).max() < 0.3 * np.abs(e[0]).max()
+    # undeclared parameters are refused, naming the law and its parameters
+    with pytest.raises(coopdyn.StateError, match="has no parameter 'Kq'.*Kp, Kd, Ki"):
+        run(three_arm, law, duration=0.1, params={"Kq": 1.0})
+    with pytest.warns(UserWarning, match=r"\['m_des'\] are not parameters of law 'my_law'"):
+        run(three_arm, law, duration=0.1, gains={"m_des": 3.0})
+
+
+def test_state_integrates_and_anti_windup_holds_it_while_saturated(three_arm, tmp_path):
+    """A state s' = s + e dt recorded as a signal: it is the running sum of the recorded errors;
+    declared anti-windup, it stops while a joint saturates (torque limit forced by a huge gain)."""
+    law_text = PD_LAW.replace('STATES = {"integral": 3}', 'STATES = {"integral": {"size": 3, "anti_windup": AW}}')
+    law_text = law_text.replace('SIGNALS = {"wrench_cmd": {"size": 3, "unit": "N, N m", "description": "commanded object wrench"}}',
+                                'SIGNALS = {"wrench_cmd": 3, "integral_now": 3}')
+    law_text = law_text.replace('"signals": {"wrench_cmd": F}', '"signals": {"wrench_cmd": F, "integral_now": c.states["integral"]}')
+    q0, _ = three_arm.initial_state()
+    ini = three_arm.consistent_state(q0[-3:] + np.array([0.01, 0.0, 0.0]))
+    out = {}
+    for aw in (False, True):
+        p = _law(tmp_path, law_text.replace("AW", str(aw)), f"pd_aw_{aw}.py")
+        out[aw] = run(three_arm, str(p), duration=0.5, grasps="FFF", initial=ini, record_every=1,
+                      params={"Kp": 3e4, "Kd": 600.0} if aw else {"Kp": 300.0},
+                      path={"L": 0.0, "A": 0.0, "start": q0[-3:].tolist()})
+    r = out[False]
+    e = r.pose_des - r.pose
+    # integral_now at sample k is the sum of e * dt over the samples before k
+    want = np.vstack([np.zeros(3), np.cumsum(e[:-1] * 1e-3, axis=0)])
+    assert np.allclose(r.integral_now, want, atol=1e-15)
+    r = out[True]
+    sat = r.saturated.any(axis=1)
+    assert sat.any() and not sat.all()
+    e = r.pose_des - r.pose
+    steps = np.diff(r.integral_now, axis=0)
+    held = sat[:-1]
+    assert np.array_equal(steps[held], np.zeros_like(steps[held]))
+    assert np.allclose(steps[~held], e[:-1][~held] * 1e-3, atol=1e-15)
+
+
+@pytest.mark.filterwarnings("ignore:.*are not parameters of law:UserWarning")
+@pytest.mark.filterwarnings("ignore:.*declares no Kt/Kti:UserWarning")
+def test_user_law_in_batch_equals_single_runs_and_sweeps_by_name(three_arm, tmp_path):
+    p = _law(tmp_path, PD_LAW)
+    sc = tmp_path / "pd.toml"
+    sc.write_text(textwrap.dedent(f'''
+        name = "pd"
+        base = "mic_flexible"
+        controller = "{p.name}"
+        duration = 1.0
+        [params]
+        Kp = 250.0
+    '''))
+    single = coopdyn.run_scenario(sc, record_every=10)
+    assert single.attrs["law_params"]["Kp"] == 250.0 and single.attrs["controller"] == "my_law"
+    b = coopdyn.rollout(sc, params={"Kp": [250.0, 500.0], "arm2.k": [120.0, 150.0]}, record=10)
+    assert list(b.metrics["Kp"]) == [250.0, 500.0] and b.metrics["success"].all()
+    for k, v in single.signals.items():
+        assert np.array_equal(v, b.signals[0].signals[k], equal_nan=True), k
+    s = coopdyn.rollout(sc, params={"Kp": [250.0, 500.0], "arm2.k": [120.0, 150.0]}, record=10,
+                        engine="scalar")
+    for x, y in zip(b.signals, s.signals):
+        for k, v in x.signals.items():
+            assert np.array_equal(v, y.signals[k], equal_nan=True), k
+    with pytest.raises(coopdyn.StateError, match="law 'my_law'"):
+        coopdyn.rollout(sc, params={"m_des": [1.0, 2.0]})
+    # a sweep file over the law's gains
+    sw = tmp_path / "pd_sweep.toml"
+    sw.write_text(textwrap.dedent(f'''
+        name = "pd_sweep"
+        scenario = "{sc.name}"
+        [grid]
+        Kp = [100.0, 400.0]
+        Kd = [40.0, 80.0]
+    '''))
+    from coopdyn.sweep import load_sweep, read_sweep, run_sweep
+    d = load_sweep(sw)
+    assert d["n_members"] == 4
+    table = read_sweep(run_sweep(sw, tmp_path / "out", progress=False))
+    assert len(table) == 4 and table["success"].all() and sorted(set(table["Kd"])) == [40.0, 80.0]
+
+
+BAD_LAWS = [
+    ("PARAMS = {}\n", "must define a function control"),
+    ("PARAMS = {'Kp': 'high'}\ndef control(c):\n    return {'tau': 0}\n", "default must be a finite number"),
+    ("PARAMS = {}\ndef control(c):\n    return {'tau': [1.0, 2.0]}\n", "'tau' has shape 2x1, expected 6 joint torques"),
+    ("PARAMS = {}\ndef control(c):\n    return {'torque': 0}\n", "must return a dict with 'tau'"),
+    ("PARAMS = {}\ndef control(c):\n    return {'tau': c.p['Kp'] * c.q[:6]}\n", "c.p\\['Kp'\\] is used but not declared in PARAMS"),
+    ("PARAMS = {}\nSTATES = {'s': 2}\ndef control(c):\n    return {'tau': c.q[:6], 'states': {'s': c.q[:3]}}\n",
+     "state 's' has shape 3x1, expected 2 values"),
+    ("PARAMS = {}\nSTATES = {'s': 2}\ndef control(c):\n    return {'tau': c.q[:6], 'states': {'u': c.q[:2]}}\n",
+     "updates \\['u'\\], not declared in STATES"),
+    ("PARAMS = {}\nSIGNALS = {'w': 3}\ndef control(c):\n    return {'tau': c.q[:6]}\n", "declares \\['w'\\] but"),
+    ("PARAMS = {}\ndef control(c):\n    x = 1\n    y = x / 0\n    return {'tau': c.q[:6]}\n",
+     "ZeroDivisionError: division by zero \\(line 4: y = x / 0\\)"),
+    ("PARAMS = {}\ndef control(c):\n    import casadi as ca\n    return {'tau': ca.SX.sym('k', 6)}\n",
+     "depends on symbols that are not inputs"),
+    ("PARAMS = {}\nSTATES = {'s': 'n_bogus'}\ndef control(c):\n    return {'tau': c.q[:6]}\n", "size must be"),
+    ("PARAMS = {}\ndef control(c)\n    return 1\n", "not valid Python"),
+    ("import nosuchmodule\n", "ModuleNotFoundError"),
+]
+
+
+@pytest.mark.parametrize("text,match", BAD_LAWS, ids=[m[:30] for _, m in BAD_LAWS])
+def test_wrong_law_files_are_refused_with_file_and_reason(three_arm, tmp_path, text, match):
+    p = _law(tmp_path, text, "bad_law.py")
+    with pytest.raises(coopdyn.LawError, match=match) as e:
+        coopdyn.load_law(p, three_arm)
+    assert "bad_law.py" in str(e.value)
+
+
+def test_a_law_file_that_is_missing_is_named(three_arm, tmp_path):
+    with pytest.raises(coopdyn.LawError, match="nope.py: law file not found"):
+        coopdyn.load_law(tmp_path / "nope.py", three_arm)
+    sc = tmp_path / "s.toml"
+    sc.write_text('name = "s"\nbase = "mic_flexible"\ncontroller = "gone.py"\n')
+    with pytest.raises(coopdyn.SpecError, match="controller.*gone.py does not exist"):
+        coopdyn.load_scenario(sc)
