@@ -141,7 +141,8 @@ def _check_times(t, where, names):
     """names(k): the field/row name of sample k for messages."""
     for k in range(1, len(t)):
         if not t[k] > t[k - 1]:
-            raise StateError(f"{names(k)}: expected times strictly increasing, got {float(t[k])!r} after {float(t[k - 1])!r}")
+            raise StateError(f"{names(k)}: expected times strictly increasing, "
+                             f"got {float(t[k])!r} after {float(t[k - 1])!r}")
 
 
 def _plan_waypoints(path):
@@ -220,7 +221,8 @@ def _read_csv(file: Path, shown: str):
             try:
                 x = float(c)
             except ValueError:
-                raise StateError(f"path.file: {shown} row {i} column {nm}: expected a number, got {c.strip()!r}") from None
+                raise StateError(f"path.file: {shown} row {i} column {nm}: expected a number, "
+                                 f"got {c.strip()!r}") from None
             if not math.isfinite(x):
                 raise StateError(f"path.file: {shown} row {i} column {nm}: expected a finite number, got {c.strip()!r}")
             vals.append(x)
@@ -256,8 +258,9 @@ def _plan_table(path, base_dir):
         for k in (0, len(t) - 1):
             for j, nm in enumerate(("vx", "vy", "omega")):
                 if abs(v[k, j]) > END_RATE_TOL:
-                    raise StateError(f"path.file: {fname} row {rownum[k]} column {nm}: expected 0 at the first and "
-                                     f"last row (the pose is held at rest before and after the table), got {float(v[k, j])!r}")
+                    raise StateError(f"path.file: {fname} row {rownum[k]} column {nm}: expected 0 at the first "
+                                     f"and last row (the pose is held at rest before and after the table), "
+                                     f"got {float(v[k, j])!r}")
         v[[0, -1]] = 0.0
         # accelerations: the derivative of a clamped cubic spline of each rate column (0 at both ends)
         a = CubicSpline(t, v, axis=0, bc_type="clamped")(t, 1)
