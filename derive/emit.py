@@ -24,6 +24,7 @@ from . import kernels as K
 from . import law as L
 from . import simd
 from . import stepper
+from .contact import PAIR_PARAMS
 from .task import PATH_PARAMS, WALL_PARAMS
 
 DERIVE_DIR = Path(__file__).resolve().parent
@@ -53,8 +54,15 @@ def laws_apply(spec: SystemSpec) -> bool:
     return all(a.can_be_rigid for a in spec.arms)
 
 
-def inputs_hash(spec: SystemSpec) -> str:
-    return stamp.inputs_hash(spec.name, spec.structure(), modes_for(spec), DERIVE_DIR, stamp.tool_versions())
+def variant_name(name: str, n_pairs=None) -> str:
+    """Folder and C prefix of a system's kernels: the system's name for the single legacy wall,
+    `<name>_contacts<n>` for n wall/point pairs with friction (generated on demand)."""
+    return name if n_pairs is None else f"{name}_contacts{int(n_pairs)}"
+
+
+def inputs_hash(spec: SystemSpec, n_pairs=None) -> str:
+    return stamp.inputs_hash(variant_name(spec.name, n_pairs), spec.structure(), modes_for(spec), DERIVE_DIR,
+                             stamp.tool_versions())
 
 
 def _stamp(h: str, what: str) -> str:
@@ -86,31 +94,34 @@ def _kernel_entry(k: K.Kernel, file: str) -> dict:
                      "iw": int(k.fn.sz_iw()), "w": int(k.fn.sz_w())}}
 
 
-def generate(spec: SystemSpec, out_root: Path) -> Path:
-    """Write generated/<spec.name>/ and return that directory. Deterministic."""
+def generate(spec: SystemSpec, out_root: Path, n_pairs=None) -> Path:
+    """Write generated/<name>/ and return that directory (deterministic): name = the system's, or
+    with n_pairs wall/point contact pairs (derive/contact.py) `<system>_contacts<n_pairs>`."""
     n, links = spec.n_arms, spec.links
     arms = spec.structure()["arms"]
     laws = laws_apply(spec)
     controllers = list(L.BUILTIN_LAWS) if laws else []
-    h = inputs_hash(spec)
-    out = Path(out_root) / spec.name
-    tmp = Path(out_root) / f".{spec.name}.tmp"
+    h = inputs_hash(spec, n_pairs)
+    name = variant_name(spec.name, n_pairs)
+    nwp = K.contact_model(n_pairs)[0]
+    out = Path(out_root) / name
+    tmp = Path(out_root) / f".{name}.tmp"
     shutil.rmtree(tmp, ignore_errors=True)
     tmp.mkdir(parents=True)
     entries = []
 
-    common = K.common_kernels(spec.name, arms, links)
-    fname = f"{spec.name}.c"
-    (tmp / fname).write_text(_stamp(h, f"Common kernels of system '{spec.name}'.") + _codegen(common, fname))
+    common = K.common_kernels(name, arms, links)
+    fname = f"{name}.c"
+    (tmp / fname).write_text(_stamp(h, f"Common kernels of system '{name}'.") + _codegen(common, fname))
     entries += [_kernel_entry(k, fname) for k in common]
 
-    ctrl = K.control_kernels(spec.name, arms, links) if laws else []
-    ctrl_file = f"{spec.name}_control.c"
+    ctrl = K.control_kernels(name, arms, links, n_pairs) if laws else []
+    ctrl_file = f"{name}_control.c"
     if laws:
-        (tmp / ctrl_file).write_text(_stamp(h, f"Task environment and controllers of system '{spec.name}'.")
+        (tmp / ctrl_file).write_text(_stamp(h, f"Task environment and controllers of system '{name}'.")
                                      + _codegen(ctrl, ctrl_file))
     entries += [_kernel_entry(k, ctrl_file) for k in ctrl]
-    layout = K.record_layout(arms, len(links))
+    layout = K.record_layout(arms, len(links), n_pairs)
     n_plant = sum(sz for nm, sz in layout[:len(K.RECORD_PLANT)])
 
     tdir = DERIVE_DIR / "templates"
@@ -119,36 +130,37 @@ def generate(spec: SystemSpec, out_root: Path) -> Path:
     # lane versions of the task and law kernels: one file shared by every mode's batch library,
     # as <sys>_control.c is for the scalar ones
     ctrl_sx = [k for k in ctrl if k.fn.is_a("SXFunction")]
-    ctrl_batch_file = f"{spec.name}_control_batch.c"
+    ctrl_batch_file = f"{name}_control_batch.c"
     if laws:
         (tmp / ctrl_batch_file).write_text(
-        _stamp(h, f"SIMD lane versions of the task and law kernels of system '{spec.name}'.") + BATCH_PREAMBLE
+        _stamp(h, f"SIMD lane versions of the task and law kernels of system '{name}'.") + BATCH_PREAMBLE
         + "".join(simd.vector_kernel(k.fn, f"{k.name}_v", static=False) for k in ctrl_sx))
     ctrl_v = (f"/* Lane kernels of {ctrl_batch_file} (linked into the same library). */\n"
               + "".join(simd.vector_prototype(f"{k.name}_v", static=False) + ";\n" for k in ctrl_sx))
     P = K.M.Params(arms)
     ni = len(links) + len(P.welds)
     law_entries = {}
-    for name in controllers:  # the built-in laws, as any law: a kernel file and a lane file each
-        law_entries[name] = emit_law.generate_law(L.load_law_file(L.builtin_path(name)), spec.name, arms, links,
+    for law in controllers:  # the built-in laws, as any law: a kernel file and a lane file each
+        law_entries[law] = emit_law.generate_law(L.load_law_file(L.builtin_path(law)), name, arms, links,
                                                   tmp, h, builtin=True, batch_preamble=BATCH_PREAMBLE)
     sample_t = (tdir / "stepper_law_batch.c").read_text()
     modes = {}
     for mode in modes_for(spec):
-        ks = K.mode_kernels(spec.name, arms, links, mode) + K.contact_mode_kernels(spec.name, arms, links, mode)
-        pre = f"{spec.name}_{mode}"
+        ks = K.mode_kernels(name, arms, links, mode) + K.contact_mode_kernels(name, arms, links, mode, n_pairs)
+        pre = f"{name}_{mode}"
         fname = f"{pre}.c"
         work = {key: max(getattr(k.fn, f"sz_{key}")() for k in ks + ctrl) for key in ("arg", "res", "iw", "w")}
-        subs = {"@PRE@": pre, "@SYS@": spec.name, "@NA@": n, "@NQ@": P.nq, "@NZ@": K.nz_of(mode, P),
+        subs = {"@PRE@": pre, "@SYS@": name, "@NA@": n, "@NQ@": P.nq, "@NZ@": K.nz_of(mode, P),
                 "@NJ@": P.nj, "@NF@": P.nw,
                 "@ARMOF@": ", ".join(str(i) for i, a in enumerate(P.arms) for _ in range(a.n)),
                 "@WOFF@": ", ".join(str(a.w_off) for a in P.arms),
                 "@NL@": ni, "@NP@": len(param_names(arms)),
                 "@RIGID@": ", ".join("1" if m == "R" else "0" for m in mode),
                 "@NREC@": sum(sz for _, sz in layout), "@NPLANT@": n_plant, "@NMET@": len(K.metric_names(n)),
-                "@NSCH@": 2 + 2 * ni, "@NPP@": len(PATH_PARAMS), "@NWP@": len(WALL_PARAMS),
+                "@NSCH@": 2 + 2 * ni, "@NPP@": len(PATH_PARAMS), "@NWP@": nwp, "@NPAIR@": n_pairs or 1,
                 "@WORK_W@": max(work["w"], 1), "@WORK_IW@": work["iw"],
-                "@WORK_ARG@": max(work["arg"], 9), "@WORK_RES@": max(work["res"], 9)}
+                "@WORK_ARG@": max(work["arg"], 9), "@WORK_RES@": max(work["res"], 9),
+                "@TASK_EVAL@": (tdir / "task_eval.c").read_text() if laws else ""}
         protos = "".join(f"int {k.name}(const casadi_real** arg, casadi_real** res, casadi_int* iw, "
                          f"casadi_real* w, int mem);\n" for k in ctrl)
         loops = common_t + template
@@ -157,7 +169,7 @@ def generate(spec: SystemSpec, out_root: Path) -> Path:
         loops += stepper.scalar(ks)  # coopdyn.Stepper (derive/stepper.py)
         for key, val in subs.items():
             loops = loops.replace(key, str(val))
-        (tmp / fname).write_text(_stamp(h, f"Kernels of system '{spec.name}', grasps {mode}.")
+        (tmp / fname).write_text(_stamp(h, f"Kernels of system '{name}', grasps {mode}.")
                                  + _codegen(ks, fname) + "\n" + loops)
         entries += [_kernel_entry(k, fname) for k in ks]
         nz = K.nz_of(mode, P)
@@ -176,19 +188,21 @@ def generate(spec: SystemSpec, out_root: Path) -> Path:
         batch += f"\nCASADI_SYMBOL_EXPORT int {pre}_batch_lanes(void) {{ return CD_LANES; }}\n"
         for key, val in subs.items():
             batch = batch.replace(key, str(val))
-        (tmp / bname).write_text(_stamp(h, f"SIMD batch loops of system '{spec.name}', grasps {mode}.") + batch)
+        (tmp / bname).write_text(_stamp(h, f"SIMD batch loops of system '{name}', grasps {mode}.") + batch)
         modes[mode] = {"file": fname, "sources": [fname, ctrl_file], "nz": nz,
                        "flexible_arms": flex, "simulate": f"{pre}_simulate",
                        "stepper": step | {"init_v": f"{pre}_stepper_init_v", "step_v": f"{pre}_stepper_step_v",
                                           "observe_v": f"{pre}_stepper_observe_v",
                                           "law_sample_v": f"{pre}_law_sample_v"},
-                       "run": {"symbol": f"{pre}_law_run", "args": loop_args("run", P, nz, layout)},
+                       "task_eval": f"{pre}_task_eval",
+                       "run": {"symbol": f"{pre}_law_run", "args": loop_args("run", P, nz, layout, nwp)},
                        "batch": {"sources": [bname, ctrl_batch_file], "lanes": f"{pre}_batch_lanes",
-                                 "symbol": f"{pre}_law_batch", "args": loop_args("batch", P, nz, layout)}}
+                                 "symbol": f"{pre}_law_batch", "args": loop_args("batch", P, nz, layout, nwp)}}
 
     manifest = {
         "manifest_version": stamp.MANIFEST_VERSION,
-        "system": spec.name,
+        "system": name,
+        "n_pairs": n_pairs,
         "inputs_hash": h,
         "structure": spec.structure(),
         "structure_hash": spec.structure_hash(),
@@ -200,7 +214,8 @@ def generate(spec: SystemSpec, out_root: Path) -> Path:
         "schedule_names": ["t_switch", "t_ramp"] + [f"t_des_a{k + 1}" for k in range(ni)]
                           + [f"t_des_b{k + 1}" for k in range(ni)],
         "path_param_names": list(PATH_PARAMS),
-        "wall_param_names": list(WALL_PARAMS),
+        "wall_param_names": (list(WALL_PARAMS) if n_pairs is None else
+                             [f"{nm}{k + 1}" for k in range(n_pairs) for nm in PAIR_PARAMS]),
         "record_layout": [[nm, sz] for nm, sz in layout],
         "metric_names": K.metric_names(n),
         "modes": modes,
@@ -227,17 +242,17 @@ def generate(spec: SystemSpec, out_root: Path) -> Path:
 # name, C type, and the number of values an array holds per run (per member in a batch; strings are
 # resolved at run time: "law.nlp" the law's parameters, "rows" record rows, "rows*nrec" the record,
 # nrec = the manifest's record_layout plus the law's signals).
-def loop_args(kind: str, P, nz: int, layout) -> list:
+def loop_args(kind: str, P, nz: int, layout, nwp: int) -> list:
     nl = dict(layout)["internal"]
     run = [["law", "law", 1], ["y0", "f64*", 2 * nz], ["qref0", "f64*", P.nj], ["p", "f64*", P.p.numel()],
-           ["lp", "f64*", "law.nlp"], ["sched", "f64*", 2 + 2 * nl], ["pp", "f64*", len(PATH_PARAMS)],
-           ["wp", "f64*", len(WALL_PARAMS)], ["w_ext", "f64*", 3], ["tau_max", "f64*", P.nj]]
+           ["lp", "f64*", "law.nlp"], ["sched", "f64*", 2 + 2 * nl], ["task_data", "f64*", "ntask"],
+           ["wp", "f64*", nwp], ["w_ext", "f64*", 3], ["tau_max", "f64*", P.nj]]
     if kind == "run":
         return run + [["dt", "f64", 1], ["n_steps", "i64", 1], ["n_sub", "i64", 1], ["every", "i64", 1],
                       ["sing_tol", "f64", 1], ["measure_forces", "i64", 1], ["rec_t", "f64*", "rows"],
                       ["rec", "f64*", "rows*nrec"], ["sat_time", "f64*", P.nj], ["y_final", "f64*", 2 * nz],
                       ["info", "i64*", 4], ["mpar", "f64*", 4], ["metrics", "f64*", len(K.metric_names(P.n))]]
-    return ([["law", "law", 1], ["n_mem", "i64", 1]] + run[1:]
+    return ([["law", "law", 1], ["n_mem", "i64", 1]] + run[1:6] + [["ntask", "i64", 1]] + run[6:]
             + [["measure", "i64*", 1], ["mpar", "f64*", 4], ["dt", "f64", 1], ["n_steps", "i64", 1],
                ["n_sub", "i64", 1], ["every", "i64", 1], ["sing_tol", "f64", 1], ["rec_rows", "i64", 1],
                ["rec_t", "f64*", "rows"], ["rec", "f64*", "rows*nrec"], ["sat_time", "f64*", P.nj],

@@ -277,13 +277,28 @@ def mode_kernels(sys_name, structure, links, mode):
 N_REACH = 512
 
 
-def control_kernels(sys_name, structure, links):
-    from .task import PATH_PARAMS, WALL_PARAMS, path_expressions, wall_wrench
+def contact_model(n_pairs):
+    """(number of parameters, f(pose, twist, params) -> force, wrench, point, depth) of the contact
+    environment: None the single legacy wall (task.wall_wrench, WALL_PARAMS), else n_pairs
+    wall/point pairs with friction (derive/contact.py), forces, points and depths pair after pair."""
+    from .task import WALL_PARAMS, wall_wrench
+    if n_pairs is None:
+        return len(WALL_PARAMS), wall_wrench
+    from . import contact
+    def f(pose, twist, wp):
+        F, pc, d, wr = contact.contacts(pose, twist, wp, n_pairs)
+        return F, wr, pc, d
+    return n_pairs * contact.N_PAIR, f
+
+
+def control_kernels(sys_name, structure, links, n_pairs=None):
+    from .task import PATH_PARAMS, path_expressions
     P = M.Params(structure)
     n, nj = P.n, P.nj
     ks = []
     t = ca.SX.sym("t")
-    pp, wp = ca.SX.sym("pp", len(PATH_PARAMS)), ca.SX.sym("wp", len(WALL_PARAMS))
+    nwp, wall_wrench = contact_model(n_pairs)
+    pp, wp = ca.SX.sym("pp", len(PATH_PARAMS)), ca.SX.sym("wp", nwp)
     pose, vel, acc = path_expressions(t, pp)
     ks.append(Kernel(f"{sys_name}_path", _finish(f"{sys_name}_path", [t, pp], [pose, vel, acc],
                                                  ["t", "path"], ["pose", "vel", "acc"]),
@@ -292,8 +307,9 @@ def control_kernels(sys_name, structure, links):
     F, wr, pc, delta = wall_wrench(x, v, wp)
     ks.append(Kernel(f"{sys_name}_wall", _finish(f"{sys_name}_wall", [x, v, wp], [F, wr, pc, delta],
                                                  ["pose", "twist", "wall"], ["force", "wrench", "point", "depth"]),
-                     "Penalty wall: its force on the object (2), that force as a wrench at the centre of mass "
-                     "(3), the world contact point (2), the penetration (1, m, > 0 in contact)."))
+                     "Penalty wall(s): the force on the object (2 per pair), their resultant as a wrench at the "
+                     "centre of mass (3), the world contact points (2 per pair), the penetrations (1 per pair, m, "
+                     "> 0 in contact)."))
     # workspace check of a desired path: the sine of every arm's recovered elbow holding the desired
     # grasp points (redundant arms: their independent joints at the posture q0), at N_REACH poses
     # in one call (CasADi map)
@@ -319,8 +335,8 @@ def control_kernels(sys_name, structure, links):
 
 
 RECORD_PLANT = (("q", "nq"), ("qd", "nq"), ("f_grasp", "nw"), ("internal", "ni"), ("energy", "1"),
-                ("constraint_residual", "1"), ("ee_pos", "2n"), ("f_contact", "2"), ("contact_point", "2"),
-                ("penetration", "1"))
+                ("constraint_residual", "1"), ("ee_pos", "2n"), ("f_contact", "2c"), ("contact_point", "2c"),
+                ("penetration", "c"))  # c contact pairs (1 for the single legacy wall)
 # then the law's own SIGNALS (derive/law.py), in their declaration order
 RECORD_CTRL = (("pose_des", "3"), ("vel_des", "3"), ("acc_des", "3"), ("ee_pos_des", "2n"), ("internal_des", "ni"),
                ("tau_cmd", "nj"), ("tau", "nj"), ("saturated", "nj"))
@@ -341,22 +357,25 @@ def metric_names(n):
         [f"saturation_time_arm{i + 1}" for i in range(n)]
 
 
-def record_layout(structure, nl):
+def record_layout(structure, nl, n_pairs=None):
     """(name, size) of each signal of a controlled run's record row. structure: the number of
-    2-link point-grasp arms or SystemSpec.structure()["arms"]; nl: virtual links."""
+    2-link point-grasp arms or SystemSpec.structure()["arms"]; nl: virtual links; n_pairs: contact
+    pairs (None: the single legacy wall)."""
     P = M.Params(structure)
-    size = {"nq": P.nq, "nj": P.nj, "nw": P.nw, "2n": 2 * P.n, "ni": nl + len(P.welds), "1": 1, "2": 2, "3": 3}
+    c = n_pairs or 1
+    size = {"nq": P.nq, "nj": P.nj, "nw": P.nw, "2n": 2 * P.n, "ni": nl + len(P.welds), "1": 1, "2": 2, "3": 3,
+            "2c": 2 * c, "c": c}
     return [(name, size[s]) for name, s in RECORD_PLANT + RECORD_CTRL]
 
 
-def contact_mode_kernels(sys_name, structure, links, mode):
-    from .task import WALL_PARAMS, wall_wrench
+def contact_mode_kernels(sys_name, structure, links, mode, n_pairs=None):
+    nwp, wall_wrench = contact_model(n_pairs)
     P = M.Params(structure)
     nz = nz_of(mode, P)
     pre = f"{sys_name}_{mode}"
     y = ca.SX.sym("y", 2 * nz)
     tau, w = ca.SX.sym("tau", P.nj), ca.SX.sym("w", 3)
-    wp = ca.SX.sym("wp", len(WALL_PARAMS))
+    wp = ca.SX.sym("wp", nwp)
     ks = []
 
     def rhs_of(yy):

@@ -10,7 +10,7 @@
 
 Conventions (shapes, signs, units) are in the README and in `coopdyn.system`.
 """
-from . import metrics, plots
+from . import environment, metrics, plots, tasks
 from .batch import Batch, rollout
 from .control import RUN_SIGNALS, RunResult, run
 from .errors import CoopdynError, KernelError, LawError, SimulationError, SpecError, StateError

@@ -215,7 +215,7 @@ def rollout(scenario, *, params: dict | None = None, initial=None, record="metri
                          f"{', '.join(sorted(law_names, key=lambda k: (k not in law.params, k)))}, "
                          f"internal {', '.join(tdes_names)}, obstacle {', '.join(WALL_PARAMS)}, "
                          f"or a plant parameter ({', '.join(system.param_names[:4])}, ...)")
-    if any(k in cols for k in WALL_PARAMS) and not kw["obstacle"]:
+    if any(k in cols for k in WALL_PARAMS) and not (kw["obstacle"] or kw.get("obstacles")):
         raise StateError(f"params: {[k for k in WALL_PARAMS if k in cols]} vary the obstacle, but scenario "
                          f"'{kw['attrs']['scenario']}' has none")
     plans, rows = [None] * n, [None] * n
@@ -228,7 +228,9 @@ def rollout(scenario, *, params: dict | None = None, initial=None, record="metri
                           ("internal", {k: float(cols[k][i]) for k in INTERNAL_PARAMS if k in cols and law.builtin}),
                           ("params", {k: float(cols[k][i]) for k in own if k in cols}),
                           ("obstacle", {WALL_PARAMS[k]: float(cols[k][i]) for k in WALL_PARAMS if k in cols})):
-            if vals:
+            if vals and key == "obstacle" and kw.get("obstacles"):  # every wall of [[obstacles]] alike
+                mkw["obstacles"] = [{**w, **vals} for w in kw["obstacles"]]
+            elif vals:
                 mkw[key] = {**(mkw[key] or {}), **vals}
         if any(k in cols for k in tdes_names):
             internal = dict(mkw["internal"] or {})
@@ -267,7 +269,7 @@ def rollout(scenario, *, params: dict | None = None, initial=None, record="metri
         groups = {}
         for i in todo:
             p = plans[i]
-            groups.setdefault((p.mode, id(p.law), p.dt, p.n_steps, p.n_sub, p.record_every, p.sing_tol),
+            groups.setdefault((p.mode, id(p.law), p.pp.size, p.dt, p.n_steps, p.n_sub, p.record_every, p.sing_tol),
                               []).append(i)
         for members in groups.values():
             _run_group([plans[i] for i in members], members, keep, threads, rows, results)
@@ -300,7 +302,7 @@ def _run_group(plans, members, keep, threads, rows, results):
     rec = np.zeros((m, rows_per, n_rec_row)) if keep else None
     sat_time, y_final = np.zeros((m, tau_max.shape[1])), np.zeros_like(y0)
     info, metrics = np.zeros((m, 4), dtype=np.int64), np.full((m, n_met), np.nan)
-    sizes = {"law.nlp": len(law.params), "rows": rows_per, "nrec": n_rec_row}
+    sizes = {"law.nlp": len(law.params), "rows": rows_per, "nrec": n_rec_row, "ntask": pp.shape[1]}
 
     def part(a, start, stop):
         return None if a is None else a[start:stop]
@@ -308,7 +310,7 @@ def _run_group(plans, members, keep, threads, rows, results):
     def chunk(bounds):
         a, b = bounds
         f(sizes, members=b - a, law=claw, n_mem=b - a, y0=y0[a:b], qref0=qref[a:b], p=par[a:b], lp=lp[a:b],
-          sched=sched[a:b], pp=pp[a:b], wp=wp[a:b], w_ext=w[a:b], tau_max=tau_max[a:b], measure=measure[a:b],
+          sched=sched[a:b], ntask=pp.shape[1], task_data=pp[a:b], wp=wp[a:b], w_ext=w[a:b], tau_max=tau_max[a:b], measure=measure[a:b],
           mpar=mpar[a:b], dt=p0.dt, n_steps=p0.n_steps, n_sub=p0.n_sub, every=p0.record_every,
           sing_tol=p0.sing_tol, rec_rows=rows_per, rec_t=part(rec_t, a, b), rec=part(rec, a, b),
           sat_time=sat_time[a:b], y_final=y_final[a:b], info=info[a:b], metrics=metrics[a:b])

@@ -70,9 +70,10 @@ def generated_roots(extra=None) -> list[Path]:
     return roots
 
 
-def find_manifest(structure_hash: str, name: str, extra=None) -> tuple[Path, dict]:
+def find_manifest(structure_hash: str, name: str, extra=None, n_pairs=None) -> tuple[Path, dict]:
     """The generated folder for a structure: one generated for a system of this name first,
-    else any with the same structure. Raises KernelError saying how to generate it."""
+    else any with the same structure; n_pairs: the contact-pair variant (None: the single legacy
+    wall). Raises KernelError saying how to generate it."""
     candidates = []
     for root in generated_roots(extra):
         if not root.is_dir():
@@ -82,8 +83,9 @@ def find_manifest(structure_hash: str, name: str, extra=None) -> tuple[Path, dic
                 man = json.loads(m.read_text())
             except (OSError, json.JSONDecodeError):
                 continue
-            if man.get("structure_hash") == structure_hash:
-                candidates.append((man.get("system") != name, m.parent, man))
+            if man.get("structure_hash") == structure_hash and man.get("n_pairs") == n_pairs:
+                own = name if n_pairs is None else f"{name}_contacts{n_pairs}"
+                candidates.append((man.get("system") != own, m.parent, man))
     if not candidates:
         raise KernelError(
             f"no generated kernels for system '{name}' (structure {structure_hash}); searched "

@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from .errors import SimulationError, StateError
+from . import environment, tasks
 from .law import load_law
 from .loops import Loop
 from .metrics import stability
@@ -28,7 +29,7 @@ DEFAULT_GAINS = {"m_des": 10.0, "Kp": 3000.0, "Kd": 600.0}  # the paper's MIC ga
 # Null-space posture impedance of redundant arms (N m/rad, N m s/rad); posture = the run's initial joints
 DEFAULT_NULL_GAINS = {"Kp_null": 50.0, "Kd_null": 20.0}
 INTERNAL_NAMES = ("mode", "Kt", "Kti", "t_des", "t_des_after", "t_switch", "t_ramp")
-PATH_NAMES = ("L", "A", "t0", "T", "start")
+PATH_NAMES = ("kind", "L", "A", "t0", "T", "start", "times", "poses", "velocity", "file")  # coopdyn.tasks
 WALL_NAMES = ("normal", "point", "contact_point", "stiffness", "damping")
 _dp = ctypes.POINTER(ctypes.c_double)
 _lp = ctypes.POINTER(ctypes.c_longlong)
@@ -262,17 +263,13 @@ def law_inputs(system, law, gains: dict, internal: dict, params: dict | None = N
 
 
 def path_params(system, q0, path: dict) -> np.ndarray:
-    """(x0, y0, phi0, L, A, t0, T): the S path from the object's initial pose."""
-    _unknown(path, PATH_NAMES, "path")
-    start = _floats(path.get("start", q0[-3:]), "path.start")
-    L, A = _num(path, "L", "path", 0.0), _num(path, "A", "path", 0.0)
-    if L < 0 or (L == 0 and A != 0):
-        raise StateError(f"path.L: the S path needs L > 0 (it leaves and arrives heading along +x), got {L}; "
-                         "use L = A = 0 to hold a fixed pose")
-    if start.shape != (3,) or not np.all(np.isfinite(start)):
-        raise StateError(f"path.start: expected the start pose (x, y, phi), 3 finite numbers, got {path.get('start')!r}")
-    return np.array([start[0], start[1], start[2], _num(path, "L", "path", 0.0), _num(path, "A", "path", 0.0),
-                     _num(path, "t0", "path", 0.0, nonneg=True), _num(path, "T", "path", 1.0, positive=True)])
+    """(x0, y0, phi0, L, A, t0, T): the S path's parameters (the path kernel's input) from the
+    object's initial pose; other kinds of task: coopdyn.tasks.plan_path."""
+    data = tasks.plan_path(path, np.asarray(q0, dtype=float)[-3:])
+    if data[0] != 0.0:
+        raise StateError(f"path.kind: path_params gives the S path's parameters; kind {path.get('kind')!r} has "
+                         f"knots (coopdyn.tasks.plan_path)")
+    return data[1:]
 
 
 def _wall_enabled(wall) -> dict | None:
@@ -305,23 +302,24 @@ def wall_params(wall) -> np.ndarray:
                      _num(wall, "damping", "obstacle", nonneg=True)])
 
 
-def check_path(system, mode, pp, duration, q0, margin=0.02):
+def check_path(system, mode, task, duration, q0, margin=0.02):
     """Refuse a desired path whose grasp points leave an arm's reach or come within `margin` of the
     singularity of its recovered joints (absolute sine of the elbow < margin; redundant arms with their
     independent joints at the posture q0 (n_joints,), the run's initial joints): names the time and
-    the arm. Every arm is checked: a flexible arm's end-effector is commanded to its grasp point too."""
+    the arm. Every arm is checked: a flexible arm's end-effector is commanded to its grasp point too.
+    task: the task data vector (coopdyn.tasks.plan_path); every knot time of a knotted task is
+    checked too, besides the evenly spaced samples."""
     n = system.n_arms
-    ks = system.kernels(mode)
-    reach = ks["reach"]  # every end-effector is commanded to its grasp point, flexible or not
+    reach = system.kernels(mode)["reach"]  # every end-effector is commanded to its grasp point, flexible or not
     n_t = reach.inputs[0][1] // 3
     ts = np.linspace(0.0, duration, n_t)
-    path = ks["path"].fixed()
-    path.ins[1][:] = pp
-    poses = np.empty((n_t, 3))
-    for k, t in enumerate(ts):
-        path.ins[0][0] = t
-        path.call()
-        poses[k] = path.outs[0]
+    task = np.asarray(task, dtype=float)
+    if task[0] != 0.0:  # the knots themselves, in place of the nearest samples
+        knots = task[2::tasks.KNOT_WIDTH][:int(task[1])]
+        knots = knots[knots <= duration]
+        idx = np.clip(np.searchsorted(ts, knots), 0, n_t - 1)
+        ts[idx] = knots
+    poses = tasks.evaluate(task, ts)[0]
     s2 = reach(poses, system.params, np.asarray(q0, dtype=float)[:system.nj])[0].reshape(n_t, n)
     bad = ~np.isfinite(s2) | (np.abs(s2) < margin)
     if bad.any():
@@ -356,7 +354,7 @@ class RunPlan:
     qref: np.ndarray      # (n_joints,) joint angles the rigid arms' recovered angles are kept near
     lp: np.ndarray        # the law's parameters (law.params order)
     sched: np.ndarray     # desired internal-force schedule (manifest schedule_names)
-    pp: np.ndarray        # path parameters
+    pp: np.ndarray        # task data (coopdyn.tasks.plan_path: the S path's parameters or knots)
     wp: np.ndarray        # wall parameters
     w: np.ndarray         # (3,) constant external wrench
     mpar: np.ndarray      # (4,) metric windows: settle, tail, end, inflection [s]
@@ -381,14 +379,27 @@ def controls(system, mode, law, gains, internal, params, obstacle, control_dt):
 
 def plan_run(system, controller="mic", *, duration: float = 40.0, dt: float = 1e-3,
              control_dt: float | None = None, grasps=None, gains: dict | None = None, internal: dict | None = None,
-             params: dict | None = None, path: dict | None = None, obstacle: dict | None = None, initial=None,
+             params: dict | None = None, path: dict | None = None, obstacle: dict | None = None,
+             obstacles: list | None = None, contact_points=None, initial=None,
              wrench=(0.0, 0.0, 0.0), record_every: int | None = None, sing_tol: float = 1e-3,
-             attrs: dict | None = None, _cache: dict | None = None) -> RunPlan:
+             attrs: dict | None = None, base_dir=None, _cache: dict | None = None) -> RunPlan:
     """Validate a run's arguments (as `run`'s) into a RunPlan. _cache: a dict shared by the members
     of a batch, so members with the same system, start and path check them once."""
     if not isinstance(controller, (str, Path)) and type(controller).__name__ != "Law":
         raise StateError(f"controller: expected a law name ({', '.join(CONTROLLERS)}), a law file or a Law, "
                          f"got {controller!r}")
+    pairs = None
+    if obstacles or contact_points is not None:  # wall/point pairs with friction (coopdyn.environment)
+        pairs = environment.plan_contacts(obstacles, _wall_enabled(_table(obstacle, "obstacle", {})), contact_points)
+        ekey = ("contacts", len(pairs), id(system._shared))
+        if _cache is not None and ekey in _cache:
+            variant = _cache[ekey][1]
+            system = type(variant)(variant.spec, params=system.params, _shared=variant._shared)
+        else:
+            variant = system.with_contacts(len(pairs))
+            if _cache is not None:
+                _cache[ekey] = (system, variant)
+            system = variant
     lkey = ("law", str(controller) if isinstance(controller, (str, Path)) else id(controller), id(system._shared))
     if _cache is not None and lkey in _cache:
         law = _cache[lkey]
@@ -415,6 +426,8 @@ def plan_run(system, controller="mic", *, duration: float = 40.0, dt: float = 1e
     if not (isinstance(record_every, numbers.Integral) and record_every >= 1):
         raise StateError(f"record_every: expected an integer >= 1, got {record_every!r}")
     lp, sched, measure, values, wp = controls(system, mode, law, gains, internal, params, obstacle, control_dt)
+    if pairs is not None:
+        wp = np.ascontiguousarray(pairs.reshape(-1))
     key = None
     if _cache is not None:
         ini = None if initial is None else tuple(np.asarray(v, dtype=float).tobytes() for v in initial)
@@ -424,7 +437,7 @@ def plan_run(system, controller="mic", *, duration: float = 40.0, dt: float = 1e
     else:
         q0, qd0 = system.initial_state() if initial is None else initial
         q0, qd0 = system.check_state(q0, qd0, mode, 1e-6)
-        pp = path_params(system, q0, _table(path, "path", {}))
+        pp = tasks.plan_path(_table(path, "path", {}), q0[-3:], base_dir=base_dir)
         check_path(system, mode, pp, duration, q0)
         y0 = np.ascontiguousarray(system.to_minimal(q0, qd0, mode))
         qref = np.ascontiguousarray(q0[:system.nj])
@@ -433,8 +446,8 @@ def plan_run(system, controller="mic", *, duration: float = 40.0, dt: float = 1e
     w = _floats(wrench, "wrench")
     if w.size != 3:
         raise StateError(f"wrench: expected (fx, fy, mz), got {wrench!r}")
-    pdict = dict(zip(system.manifest["path_param_names"], pp))
-    mpar = np.array([2.0, 2.0, n_steps * dt, pdict["t0"] + 0.5 * pdict["T"]])  # settle, tail, end, inflection
+    # metric windows: settle, tail, end, and the middle of the motion (the S path's inflection)
+    mpar = np.array([2.0, 2.0, n_steps * dt, tasks.middle_time(pp)])
     skey = ("system", id(system))
     if _cache is None or skey not in _cache:
         fixed = {"params": system.param_dict(), "inputs_hash": system.inputs_hash,
@@ -452,9 +465,12 @@ def plan_run(system, controller="mic", *, duration: float = 40.0, dt: float = 1e
              "internal": {k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in dict(internal or {}).items()},
              "params": dict(params or {}), "law_params": values,
              "schedule": dict(zip(system.manifest["schedule_names"], sched.tolist())),
-             "path_params": dict(zip(system.manifest["path_param_names"], pp.tolist())),
+             "path_params": (dict(zip(system.manifest["path_param_names"], pp[1:].tolist())) if pp[0] == 0.0
+                             else {"kind": "knots", "knots": int(pp[1])}),
              "wall_params": (dict(zip(system.manifest["wall_param_names"], wp.tolist()))
-                             if _wall_enabled(_table(obstacle, "obstacle", {})) else None),
+                             if pairs is not None or _wall_enabled(_table(obstacle, "obstacle", {})) else None),
+             "contact_pairs": (environment.pair_names(obstacles, _wall_enabled(_table(obstacle, "obstacle", {})),
+                                                      contact_points) if pairs is not None else None),
              **{k: (dict(v) if isinstance(v, dict) else list(v) if isinstance(v, list) else v)
                 for k, v in fixed.items()}, **(attrs or {})}
     return RunPlan(system, law.name, law, mode, dt, control_dt, duration, n_steps, n_sub, record_every, sing_tol,
@@ -468,8 +484,8 @@ def record_rows(plan: RunPlan) -> int:
 
 def run(system, controller="mic", *, duration: float = 40.0, dt: float = 1e-3, control_dt: float | None = None,
         grasps=None, gains: dict | None = None, internal: dict | None = None, params: dict | None = None,
-        path: dict | None = None,
-        obstacle: dict | None = None, initial=None, wrench=(0.0, 0.0, 0.0), record_every: int | None = None,
+        path: dict | None = None, obstacle: dict | None = None, obstacles: list | None = None,
+        contact_points=None, initial=None, wrench=(0.0, 0.0, 0.0), record_every: int | None = None,
         sing_tol: float = 1e-3, raise_on_failure: bool = True, attrs: dict | None = None,
         store: bool = True, metrics: bool = True) -> RunResult:
     """Run one closed loop (controller, saturation, contact, plant) in compiled code.
@@ -504,7 +520,18 @@ def run(system, controller="mic", *, duration: float = 40.0, dt: float = 1e-3, c
         holds the pose).
     obstacle : dict, optional
         ``normal``, ``point`` [m], ``contact_point`` (object frame) [m], ``stiffness`` [N/m],
-        ``damping`` [N s/m], ``enabled``; None or ``enabled=False``: no wall.
+        ``damping`` [N s/m], ``enabled``; None or ``enabled=False``: no wall. The single legacy
+        wall (no friction): the bundled kernels.
+    obstacles : list of dict, optional
+        Any number of walls (docs/contacts.md): ``normal``, ``point`` [m], ``stiffness`` [N/m],
+        ``damping`` [N s/m], optional Coulomb friction ``mu`` and its regularisation ``v_eps``
+        [m/s], ``enabled``, and (without `contact_points`) each wall's own ``contact_point(s)``.
+        Every (wall, contact point) pair is a penalty contact; ``f_contact`` (T, pairs, 2),
+        ``contact_point`` (T, pairs, 2) and ``penetration`` (T, pairs) record each, the law sees
+        their resultant wrench as ``c.F_c``. Needs kernels for that many pairs: generated on first
+        use (``pip install coopdyn[derive]``).
+    contact_points : list of (float, float), optional
+        Object points [m] (object frame) that touch every wall, e.g. the corners of its outline.
     initial : (ndarray, ndarray), optional
         ``(q, qd)``, each (nq,) = (n_joints + 3,), consistent with the rigid grasps; default the file's start.
     wrench : (float, float, float)
@@ -553,7 +580,8 @@ def run(system, controller="mic", *, duration: float = 40.0, dt: float = 1e-3, c
     (True, (101, 3), (101, 3, 2))
     """
     plan = plan_run(system, controller, duration=duration, dt=dt, control_dt=control_dt, grasps=grasps,
-                    gains=gains, internal=internal, params=params, path=path, obstacle=obstacle, initial=initial, wrench=wrench,
+                    gains=gains, internal=internal, params=params, path=path, obstacle=obstacle, obstacles=obstacles,
+                    contact_points=contact_points, initial=initial, wrench=wrench,
                     record_every=record_every, sing_tol=sing_tol, attrs=attrs)
     return execute(plan, store=store, raise_on_failure=raise_on_failure, metrics=metrics)
 
@@ -570,8 +598,8 @@ def execute(plan: RunPlan, *, store: bool = True, raise_on_failure: bool = True,
     info = np.zeros(4, dtype=np.int64)
     metrics_out = np.full(len(system.manifest["metric_names"]), np.nan)
     f = run_loop(system, plan.mode)
-    f({"law.nlp": len(law.params), "rows": n_rec, "nrec": nrec_row},
-      law=law.c_law(), y0=plan.y0, qref0=plan.qref, p=system.params, lp=plan.lp, sched=plan.sched, pp=plan.pp,
+    f({"law.nlp": len(law.params), "rows": n_rec, "nrec": nrec_row, "ntask": plan.pp.size},
+      law=law.c_law(), y0=plan.y0, qref0=plan.qref, p=system.params, lp=plan.lp, sched=plan.sched, task_data=plan.pp,
       wp=plan.wp, w_ext=plan.w, tau_max=system.torque_limits, dt=plan.dt, n_steps=plan.n_steps, n_sub=plan.n_sub,
       every=plan.record_every, sing_tol=plan.sing_tol, measure_forces=plan.measure,
       rec_t=rec_t, rec=rec if store else None, sat_time=sat_time, y_final=y_final, info=info, mpar=plan.mpar,
@@ -609,6 +637,9 @@ def finish(plan: RunPlan, rec_t, rec, info, sat_time, metrics, y_final, *,
     off = 0
     welds = system.nw != 2 * n
     shapes = {"ee_pos": (n, 2), "ee_pos_des": (n, 2), "f_grasp": (n, 2)}
+    if system.n_pairs is not None:  # contact pairs: one force, point and depth per pair
+        c = system.n_pairs
+        shapes.update({"f_contact": (c, 2), "contact_point": (c, 2), "penetration": (c,)})
     for nm, sz in layout:
         block = rec[:r, off:off + sz]  # views: no second copy of the record
         off += sz

@@ -55,6 +55,9 @@ class _Plant:
     def __init__(self, scenario, n, residual, reward_weights, fail_penalty, start_noise, system, overrides):
         system, kw = scenario_args(scenario, system=system, **dict(overrides or {}))
         self.plan = plan = plan_run(system, **kw)
+        if plan.system.n_pairs is not None:
+            raise StateError("coopdyn.envs: the stepper takes the single [obstacle] wall; a scenario with "
+                             "[[obstacles]] / contact_points runs in coopdyn.run and coopdyn.rollout")
         self.system, self.n, self.residual = system, n, bool(residual)
         self.weights = dict(REWARD_WEIGHTS)
         unknown = set(reward_weights or {}) - set(REWARD_WEIGHTS)
@@ -71,7 +74,7 @@ class _Plant:
         self.n_ctrl = plan.n_steps // plan.n_sub
         ks = system.kernels(plan.mode)
         self.law = plan.law
-        self._kernels = plan.law.kernel, ks["wall"], ks["path"], ks["fmeas"]
+        self._kernels = plan.law.kernel, ks["wall"], _TaskKernel(system, plan.mode), ks["fmeas"]
         law_out = dict(plan.law.kernel.outputs)
         self.nl = law_out["t_des"]
         self.nx = max(plan.law.nx, 1)
@@ -98,13 +101,15 @@ class _Plant:
             import ctypes
             name = system.manifest["modes"][plan.mode]["stepper"]["law_sample_v"]
             f = getattr(system.batch_library(plan.mode), name)
-            f.argtypes, f.restype = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_longlong] + [ctypes.c_void_p] * 10, None
+            f.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_longlong, ctypes.c_void_p, ctypes.c_void_p,
+                          ctypes.c_longlong] + [ctypes.c_void_p] * 8
+            f.restype = None
             addr = lambda a: a.__array_interface__["data"][0]  # noqa: E731
             _, lanes = system.batch_loop(plan.mode)
             self._claw = plan.law.c_law(batch=True, lanes=lanes)
             self._sample_v = functools.partial(
                 f, self.sim._ctx_p, ctypes.addressof(self._claw), int(plan.measure), addr(plan.lp), addr(plan.sched),
-                addr(plan.pp), addr(plan.qref), addr(self.xs), addr(self.law_tau), addr(self.xs_next),
+                int(plan.pp.size), addr(plan.pp), addr(plan.qref), addr(self.xs), addr(self.law_tau), addr(self.xs_next),
                 addr(self.t_des), addr(self.ee_des), addr(self.task))
 
     def _bind_law(self):
@@ -137,7 +142,7 @@ class _Plant:
                    "f_meas": row(self._f_meas, m), "states": row(self.xs, m), "p": row(b["p"], m),
                    "dt": row(self._t_ctrl, 0), "measuring": row(self._measuring, 0), "params": row(plan.lp, 0),
                    "task": row(self.task, m), "sched": row(plan.sched, 0), "q0": row(plan.qref, 0),
-                   "path": row(plan.pp, 0), "pose": row(b["q"], m, nq - 3),
+                   "task_data": row(plan.pp, 0), "pose": row(b["q"], m, nq - 3),
                    "twist": row(b["qd"], m, nq - 3), "wall": row(b["wp"], m), "y": row(b["y"], m),
                    "tau": row(b["tau"], m), "w": row(b["w_ext"], m)}
             dst = {"tau": row(self.law_tau, m), "t_des": row(self.t_des, m), "states_next": row(self.xs_next, m),
@@ -244,6 +249,19 @@ class _Plant:
         else:
             for m in members:
                 self.sample_law(m)
+
+
+class _TaskKernel:
+    """The mode library's task evaluator (<sys>_<mode>_task_eval: t, task data -> pose, vel, acc)
+    in the shape `_bound` binds, like a generated kernel."""
+
+    def __init__(self, system, mode):
+        import ctypes
+        lib = system.kernels(mode)["_lib"]
+        self._f = ctypes.cast(getattr(lib, system.manifest["modes"][mode]["task_eval"]), ctypes.c_void_p)
+        self._sz = (2, 3, 1, 1)
+        self.inputs = [("t", 1), ("task_data", 0)]
+        self.outputs = [("pose", 3), ("vel", 3), ("acc", 3)]
 
 
 def _bound(kernel, ins, outs):

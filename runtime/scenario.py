@@ -16,7 +16,7 @@ from .errors import CoopdynError, SpecError, StateError
 from .system import load_system, resolve_system_file
 
 TOP = ("name", "description", "base", "system", "grasps", "controller", "duration", "dt", "control_dt",
-       "record_every", "gains", "internal", "params", "path", "obstacle", "notes")
+       "record_every", "gains", "internal", "params", "path", "obstacle", "obstacles", "contact_points", "notes")
 TABLES = {"gains": GAIN_NAMES, "internal": INTERNAL_NAMES, "path": PATH_NAMES, "obstacle": WALL_NAMES + ("enabled",)}
 
 
@@ -46,9 +46,14 @@ def _resolve(name_or_path) -> Path:
 
 
 def _merge(base: dict, over: dict) -> dict:
+    """base with over's fields; tables are merged key by key, except a [path] of another kind
+    (its fields are another kind's), which replaces the base's."""
     out = copy.deepcopy(base)
     for k, v in over.items():
-        if isinstance(v, dict) and isinstance(out.get(k), dict):
+        if (k == "path" and isinstance(v, dict) and isinstance(out.get(k), dict)
+                and v.get("kind", "s_curve") != out[k].get("kind", "s_curve")):
+            out[k] = copy.deepcopy(v)
+        elif isinstance(v, dict) and isinstance(out.get(k), dict):
             out[k] = _merge(out[k], v)
         else:
             out[k] = copy.deepcopy(v)
@@ -90,6 +95,9 @@ def load_scenario(name_or_path, _seen=()) -> dict:
     merged["_source"] = str(path)
     if "system" in data and str(data["system"]).endswith(".toml") and not Path(data["system"]).is_absolute():
         merged["system"] = str(path.parent / data["system"])
+    pf = data.get("path", {}).get("file") if isinstance(data.get("path"), dict) else None
+    if isinstance(pf, str) and not Path(pf).is_absolute():
+        merged["path"]["file"] = str(path.parent / pf)  # a trajectory table, relative to this scenario
     if "controller" in data and str(data["controller"]).endswith(".py") and not Path(data["controller"]).is_absolute():
         merged["controller"] = str(path.parent / data["controller"])  # a law file, relative to this scenario
     _validate(merged, path)
@@ -98,7 +106,8 @@ def load_scenario(name_or_path, _seen=()) -> dict:
 
 _TYPES = {"name": str, "description": str, "notes": str, "system": str, "grasps": str, "controller": str,
           "duration": float, "dt": float, "control_dt": float, "record_every": int,
-          "gains": dict, "internal": dict, "params": dict, "path": dict, "obstacle": dict}
+          "gains": dict, "internal": dict, "params": dict, "path": dict, "obstacle": dict, "obstacles": list,
+          "contact_points": list}
 
 
 def _validate(sc: dict, path):
@@ -115,7 +124,7 @@ def _validate(sc: dict, path):
             want = "an integer >= 1"
         else:
             ok = isinstance(v, typ)
-            want = {str: "a string", dict: "a table"}[typ]
+            want = {str: "a string", dict: "a table", list: "a list"}[typ]
         if not ok:
             problems.append(f"field '{k}': expected {want}, found {v!r}")
     if isinstance(sc.get("obstacle"), dict) and not isinstance(sc["obstacle"].get("enabled", True), bool):
@@ -175,6 +184,7 @@ def scenario_args(name_or_path, *, system=None, record_every=None, **overrides):
         controller=sc["controller"], duration=float(sc["duration"]), dt=float(sc.get("dt", 1e-3)),
         control_dt=sc.get("control_dt"), grasps=sc.get("grasps"), gains=sc.get("gains"),
         internal=sc.get("internal"), params=sc.get("params"), path=sc.get("path"), obstacle=obstacle or None,
+        obstacles=sc.get("obstacles"), contact_points=sc.get("contact_points"),
         record_every=record_every or sc.get("record_every"),
         attrs={"scenario": sc["name"], "scenario_file": Path(sc["_source"]).name,
                "description": sc.get("description", ""), "notes": sc.get("notes", "")})

@@ -172,7 +172,7 @@ class System:
         version (the message says how to regenerate them).
     """
 
-    def __init__(self, spec: SystemSpec, *, generated=None, params=None, _shared=None):
+    def __init__(self, spec: SystemSpec, *, generated=None, params=None, _shared=None, _n_pairs=None):
         self.spec = spec
         self.name = spec.name
         self.n_arms = n = spec.n_arms
@@ -189,7 +189,7 @@ class System:
         p.setflags(write=False)
         self._p = p
         if _shared is None:
-            folder, man = build.find_manifest(spec.structure_hash(), spec.name, generated)
+            folder, man = build.find_manifest(spec.structure_hash(), spec.name, generated, _n_pairs)
             _shared = {"folder": folder, "manifest": man, "modes": {}, "common": None}
             entries = [e for e in man["kernels"] if e["file"] == f"{man['system']}.c"]
             lib = build.load_library(folder / f"{man['system']}.c")
@@ -284,6 +284,57 @@ class System:
         if bad:
             raise StateError("with_params: " + "; ".join(bad))
         return System(self.spec, params=p, _shared=self._shared)
+
+    @property
+    def n_pairs(self):
+        """Contact pairs of these kernels: None for the single legacy wall, else the number of
+        wall/object-point pairs with friction (`with_contacts`)."""
+        return self.manifest.get("n_pairs")
+
+    def with_contacts(self, n_pairs) -> "System":
+        """This system (same parameters) with kernels for `n_pairs` wall/object-point contact pairs
+        with Coulomb friction (docs/contacts.md); None: the single legacy wall (this system).
+
+        The kernels are generated on first use into the compile cache (needs
+        ``pip install coopdyn[derive]``) and shared by every System of this structure.
+
+        Parameters
+        ----------
+        n_pairs : int or None
+            Number of (wall, contact point) pairs, >= 1.
+
+        Returns
+        -------
+        System
+
+        Raises
+        ------
+        KernelError
+            The kernels are not generated yet and coopdyn_derive is not installed, or they fail to build.
+        """
+        if n_pairs == self.n_pairs:
+            return self
+        if n_pairs is None:
+            return System(self.spec, params=self._p)
+        n_pairs = int(n_pairs)
+        variants = self._shared.setdefault("variants", {}) if self.n_pairs is None else None
+        if variants is not None and n_pairs in variants:
+            return System(self.spec, params=self._p, _shared=variants[n_pairs])
+        root = build.cache_dir() / "generated"
+        try:
+            other = System(self.spec, params=self._p, _n_pairs=n_pairs)
+        except KernelError:
+            try:
+                from coopdyn_derive import emit
+            except ImportError as e:
+                raise KernelError(f"{n_pairs} contact pairs need kernels generated for them: pip install "
+                                  f"'coopdyn[derive]' ({e})") from None
+            with build._lock:
+                emit.generate(self.spec, root, n_pairs)
+            other = System(self.spec, params=self._p, _n_pairs=n_pairs)
+        if variants is not None:
+            variants[n_pairs] = other._shared
+        return other
 
     # -- kernels ------------------------------------------------------------------------------
     def _common(self, name):

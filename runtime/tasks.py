@@ -460,3 +460,13 @@ def duration_hint(data) -> float:
     if data[0] == S_CURVE:
         return float(data[6] + data[7])
     return float(_knots(data)[-1, 0])
+
+
+def middle_time(data) -> float:
+    """The middle of the motion [s]: an s_curve's inflection t0 + T/2, else halfway between the
+    first and last knot (the window of the metric err_max_inflection)."""
+    data = _as_data(data)
+    if data[0] == S_CURVE:
+        return float(data[6] + 0.5 * data[7])
+    k = _knots(data)
+    return float(0.5 * (k[0, 0] + k[-1, 0]))

@@ -4,7 +4,8 @@
  * Members run CD_LANES at a time in lock-step, one per SIMD lane of the *_v kernels, and each
  * does exactly what @PRE@_law_run does for it (same kernels printed over lanes, same helpers),
  * so its outputs equal a single run's bit for bit.
- * Member m's inputs are rows m of (member-major) y0 (NY), qref0 (NJ), p (NP), lp (law->nlp), sched (NSCH), pp (NPP),
+ * Member m's inputs are rows m of (member-major) y0 (NY), qref0 (NJ), p (NP), lp (law->nlp), sched (NSCH), task_data (ntask, all members
+ * of one kind: runtime/tasks.py),
  * wp (NWP), w_ext (3), tau_max (NJ), measure (1), mpar (4); dt, n_steps, n_sub, every and
  * sing_tol are shared. Outputs per member m, as @PRE@_law_run's: rec_t[m * rec_rows + r] and
  * rec[(m * rec_rows + r) * NREC + j] (rec NULL: nothing per sample), sat_time (NJ), y_final (NY),
@@ -12,7 +13,7 @@
  * ------------------------------------------------------------------------------------------- */
 CASADI_SYMBOL_EXPORT int @PRE@_law_batch(
     const cd_law_t* law, long long n_mem, const casadi_real* y0, const casadi_real* qref0, const casadi_real* p,
-    const casadi_real* lp, const casadi_real* sched, const casadi_real* pp, const casadi_real* wp, const casadi_real* w_ext,
+    const casadi_real* lp, const casadi_real* sched, long long ntask, const casadi_real* task_data, const casadi_real* wp, const casadi_real* w_ext,
     const casadi_real* tau_max, const long long* measure, const casadi_real* mpar,
     casadi_real dt, long long n_steps, long long n_sub, long long every, casadi_real sing_tol,
     long long rec_rows, casadi_real* rec_t, casadi_real* rec, casadi_real* sat_time,
@@ -20,13 +21,14 @@ CASADI_SYMBOL_EXPORT int @PRE@_law_batch(
 {
   enum { W = CD_LANES, NA = @NA@, NJ = @NJ@, NF = @NF@, NQ = @NQ@, NY = 2 * @NZ@, NL = @NL@, NBASE = @NREC@, NPLANT = @NPLANT@,
          NP = @NP@, NSCH = @NSCH@, NPP = @NPP@, NWP = @NWP@, NMET = @NMET@ };
+  const int s_curve = ntask == NPP + 1;  /* else knots: each lane evaluates its own */
   const long long NX = law->nx, NSIG = law->nsig, NLP = law->nlp, NREC = NBASE + law->nsig;
   const long long* anti_windup = law->anti_windup;
   cd_law_v_fn law_v = (cd_law_v_fn)law->f_v;
   long long m0, n_failed = 0;
   for (m0 = 0; m0 < n_mem; m0 += W) {
     cdv y[NY], y_new[NY], qref[NJ], q[NQ], qd[NQ], s2[NA], tau[NJ], tau_cmd[NJ];
-    cdv wall_f[2], wall_w[3], wall_p[2], wall_d[1], f_meas[NF];
+    cdv wall_f[2 * @NPAIR@], wall_w[3], wall_p[2 * @NPAIR@], wall_d[@NPAIR@], f_meas[NF];
     cdv xs[NX > 0 ? NX : 1], xs_next[NX > 0 ? NX : 1], sig[NSIG > 0 ? NSIG : 1], t_des[NL > 0 ? NL : 1], task[9], Q0[NJ], meas;
     cdv ee_des[2 * NA], row[NPLANT];
     cdv P[NP], LP[NLP > 0 ? NLP : 1], SCH[NSCH], PP[NPP], WP[NWP], WX[3], tv, dtv = cd_splat(dt), tcv = cd_splat(dt * (casadi_real)n_sub);
@@ -49,7 +51,7 @@ CASADI_SYMBOL_EXPORT int @PRE@_law_batch(
       for (i = 0; i < NLP; ++i) LP[i][l] = lp[m * NLP + i];
       for (i = 0; i < NSCH; ++i) SCH[i][l] = sched[m * NSCH + i];
       meas[l] = measure[m] ? 1.0 : 0.0;
-      for (i = 0; i < NPP; ++i) PP[i][l] = pp[m * NPP + i];
+      if (s_curve) for (i = 0; i < NPP; ++i) PP[i][l] = task_data[m * ntask + 1 + i];
       for (i = 0; i < NWP; ++i) WP[i][l] = wp[m * NWP + i];
       for (i = 0; i < 3; ++i) WX[i][l] = w_ext[m * 3 + i];
       any_meas |= measure[m] != 0;
@@ -86,7 +88,12 @@ CASADI_SYMBOL_EXPORT int @PRE@_law_batch(
         } else {
           for (i = 0; i < NF; ++i) f_meas[i] = cd_splat(0.0);
         }
-        { const cdv* a[2] = {&tv, PP}; cdv* o[3] = {task, task + 3, task + 6}; @SYS@_path_v(a, o); }
+        if (s_curve) { const cdv* a[2] = {&tv, PP}; cdv* o[3] = {task, task + 3, task + 6}; @SYS@_path_v(a, o); }
+        else for (l = 0; l < W; ++l) {
+          casadi_real d[9];
+          cd_knots_eval(t, task_data + mem[l] * ntask, d, d + 3, d + 6);
+          for (i = 0; i < 9; ++i) task[i][l] = d[i];
+        }
         { const cdv* a[13] = {&tv, &tcv, q, qd, wall_w, f_meas, &meas, xs, P, LP, task, SCH, Q0};
           cdv* o[5] = {tau_cmd, xs_next, ee_des, t_des, sig};
           law_v(a, o); }

@@ -1,5 +1,38 @@
 
 /* ---------------------------------------------------------------------------------------------
+ * Desired object pose, velocity, acceleration (out: 9) at time t from the task data of
+ * runtime/tasks.py: data[0] = 0 the S path (@SYS@_path on data + 1), 1 knots (quintic Hermite
+ * segments, templates/task_eval.c). arg, res, iw, w: work arrays for @SYS@_path.
+ * ------------------------------------------------------------------------------------------- */
+static void @PRE@_task(casadi_real t, const casadi_real* data, casadi_real* out, const casadi_real** arg,
+                       casadi_real** res, casadi_int* iw, casadi_real* w)
+{
+  if (data[0] == 0.0) {
+    arg[0] = &t; arg[1] = data + 1;
+    res[0] = out; res[1] = out + 3; res[2] = out + 6;
+    @SYS@_path(arg, res, iw, w, 0);
+  } else {
+    cd_knots_eval(t, data, out, out + 3, out + 6);
+  }
+}
+
+/* @PRE@_task as a kernel for Python (coopdyn.envs): arg = (t (1), task data), res = (pose (3),
+ * vel (3), acc (3)); iw, w unused (its own work arrays). */
+CASADI_SYMBOL_EXPORT int @PRE@_task_eval(const casadi_real** arg, casadi_real** res, casadi_int* iw,
+                                         casadi_real* w, int mem)
+{
+  casadi_real out[9], ww[@WORK_W@];
+  casadi_int iww[@WORK_IW@ + 1];
+  const casadi_real* a[@WORK_ARG@];
+  casadi_real* r[@WORK_RES@];
+  int i;
+  (void)iw; (void)w; (void)mem;
+  @PRE@_task(arg[0][0], arg[1], out, a, r, iww, ww);
+  for (i = 0; i < 3; ++i) { res[0][i] = out[i]; res[1][i] = out[3 + i]; res[2][i] = out[6 + i]; }
+  return 0;
+}
+
+/* ---------------------------------------------------------------------------------------------
  * Controlled run of @PRE@ with a control law (template derive/templates/control_loop.c): law->f
  * is the law's kernel (derive/law.py: LAW_INPUTS -> LAW_OUTPUTS, its own library), cd_law_t in run_common.c.
  * Plant: RK4 steps of dt with the wall force inside every stage. Controller: sampled every n_sub
@@ -8,7 +41,7 @@
  * the torques still applied (a force sensor's reading just before the update); the task gives the
  * desired pose, velocity and acceleration; the law's states take their next values, except the
  * anti-windup ones while a joint saturated. Desired signals in the record are those of the last
- * control sample (what the controller is holding). lp (law->nlp): the law's parameters; sched
+ * control sample (what the controller is holding). task_data: runtime/tasks.py's vector (@PRE@_task). lp (law->nlp): the law's parameters; sched
  * (@NSCH@): the desired internal-force schedule; qref0 is also the law's q0.
  * Every `every` steps (and at the last) one record row of @NREC@ values goes to rec + r * @NREC@
  * (NBASE = @NREC@ values, layout: manifest "record_layout", then law->nsig law signals) and the time to rec_t[r].
@@ -20,8 +53,8 @@
  * ------------------------------------------------------------------------------------------- */
 CASADI_SYMBOL_EXPORT int @PRE@_law_run(
     const cd_law_t* law, const casadi_real* y0, const casadi_real* qref0, const casadi_real* p, const casadi_real* lp,
-    const casadi_real* sched,
-    const casadi_real* pp, const casadi_real* wp, const casadi_real* w_ext, const casadi_real* tau_max,
+    const casadi_real* sched, const casadi_real* task_data,
+    const casadi_real* wp, const casadi_real* w_ext, const casadi_real* tau_max,
     casadi_real dt, long long n_steps, long long n_sub, long long every, casadi_real sing_tol,
     long long measure_forces, casadi_real* rec_t, casadi_real* rec, casadi_real* sat_time,
     casadi_real* y_final, long long* info, const casadi_real* mpar, casadi_real* metrics)
@@ -34,7 +67,7 @@ CASADI_SYMBOL_EXPORT int @PRE@_law_run(
   const casadi_real* larg[law->sz_arg > 13 ? law->sz_arg : 13];
   casadi_real* lres[law->sz_res > 5 ? law->sz_res : 5];
   casadi_real y[NY], y_new[NY], qref[NJ], q[NQ], qd[NQ], s2[NA], tau[NJ], tau_cmd[NJ];
-  casadi_real sat[NJ], wall_f[2], wall_w[3], wall_p[2], wall_d, f_meas[NF];
+  casadi_real sat[NJ], wall_f[2 * @NPAIR@], wall_w[3], wall_p[2 * @NPAIR@], wall_d[@NPAIR@], f_meas[NF];
   casadi_real xs[NX > 0 ? NX : 1], xs_next[NX > 0 ? NX : 1], sig[NSIG > 0 ? NSIG : 1], t_des[NL > 0 ? NL : 1], task[9];
   casadi_real ee_des[2 * NA], dt_v = dt, t_ctrl = dt * (casadi_real)n_sub, meas = measure_forces ? 1.0 : 0.0;
   int any_sat = 0, rec_now, met_now;
@@ -59,7 +92,7 @@ CASADI_SYMBOL_EXPORT int @PRE@_law_run(
     for (i = 0; i < NJ; ++i) qref[i] = q[i];
     if (k % n_sub == 0) {
       arg[0] = q + NJ; arg[1] = qd + NJ; arg[2] = wp;
-      out[0] = wall_f; out[1] = wall_w; out[2] = wall_p; out[3] = &wall_d;
+      out[0] = wall_f; out[1] = wall_w; out[2] = wall_p; out[3] = wall_d;
       @SYS@_wall(arg, out, iw, w, 0);
       if (measure_forces) {
         arg[0] = y; arg[1] = tau; arg[2] = w_ext; arg[3] = p; arg[4] = wp;
@@ -68,9 +101,7 @@ CASADI_SYMBOL_EXPORT int @PRE@_law_run(
       } else {
         for (i = 0; i < NF; ++i) f_meas[i] = 0;
       }
-      arg[0] = &t; arg[1] = pp;
-      out[0] = task; out[1] = task + 3; out[2] = task + 6;
-      @SYS@_path(arg, out, iw, w, 0);
+      @PRE@_task(t, task_data, task, arg, out, iw, w);
       larg[0] = &t; larg[1] = &t_ctrl; larg[2] = q; larg[3] = qd; larg[4] = wall_w; larg[5] = f_meas; larg[6] = &meas;
       larg[7] = xs; larg[8] = p; larg[9] = lp; larg[10] = task; larg[11] = sched; larg[12] = qref0;
       lres[0] = tau_cmd; lres[1] = xs_next; lres[2] = ee_des; lres[3] = t_des; lres[4] = sig;

@@ -30,6 +30,7 @@ typedef void (*cd_law_v_fn)(const cdv* const* arg, cdv* const* res);
 #define @PRE@_NP @NP@
 
 static const int @PRE@_rigid[@NA@] = {@RIGID@};
+@TASK_EVAL@
 static const int @PRE@_arm_of[@NJ@] = {@ARMOF@};     /* arm of each joint */
 static const int @PRE@_wrench_of[@NA@] = {@WOFF@};  /* offset of each arm's grasp wrench */
 
@@ -83,12 +84,18 @@ static void @PRE@_acc_row(@PRE@_acc* a, const casadi_real* row0, casadi_real t, 
 {
   enum { NA = @NA@, NQ = @NQ@, NL = @NL@, NJ = @NJ@, NF = @NF@ };
   const casadi_real *mq = row0, *mf = row0 + 2 * NQ, *mt = mf + NF, *mres = mt + NL + 1;
-  const casadi_real *mee = mres + 1, *mfc = mee + 2 * NA, *mpen = mfc + 4;
+  enum { NC = @NPAIR@ };  /* contact pairs: f_contact (2 NC), contact_point (2 NC), penetration (NC) */
+  const casadi_real *mee = mres + 1, *mfc = mee + 2 * NA, *mpen = mfc + 4 * NC;
   const casadi_real *pose_des = row0 + @NPLANT@, *ee_des = pose_des + 9, *t_des = ee_des + 2 * NA;
   const casadi_real *tau = t_des + NL + NJ, *mqd = row0 + NQ, *vel_des = pose_des + 3, energy = mt[NL];
   casadi_real ex = pose_des[0] - mq[NQ - 3], ey = pose_des[1] - mq[NQ - 2], ephi = pose_des[2] - mq[NQ - 1];
-  casadi_real pe = sqrt(ex * ex + ey * ey), fc = sqrt(mfc[0] * mfc[0] + mfc[1] * mfc[1]);
+  casadi_real fcx = mfc[0], fcy = mfc[1], pen = mpen[0], pe = sqrt(ex * ex + ey * ey), fc;
   int late = t >= mpar[2] - mpar[1], after = t >= mpar[0], i, j;
+  for (i = 1; i < NC; ++i) {  /* the resultant contact force, the deepest penetration */
+    fcx += mfc[2 * i]; fcy += mfc[2 * i + 1];
+    if (mpen[i] > pen) pen = mpen[i];
+  }
+  fc = sqrt(fcx * fcx + fcy * fcy);
   ++a->n;
   if (pe > a->pe_max) a->pe_max = pe;
   a->pe_sq += pe * pe;
@@ -112,7 +119,7 @@ static void @PRE@_acc_row(@PRE@_acc* a, const casadi_real* row0, casadi_real t, 
     a->ee_sq += e * e;
     if (g > a->fg_max) a->fg_max = g;
   }
-  if (*mpen > 0 && a->t_on != a->t_on) a->t_on = t;
+  if (pen > 0 && a->t_on != a->t_on) a->t_on = t;
   if (after) {
     casadi_real ie = 0;
     int quiet = !(a->t_on == a->t_on && t >= a->t_on && t < a->t_on + 0.1);

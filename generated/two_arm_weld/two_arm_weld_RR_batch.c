@@ -1,5 +1,5 @@
 /* coopdyn generated file: DO NOT EDIT. SIMD batch loops of system 'two_arm_weld', grasps RR.
- * inputs hash f288866571830812; `make generate` rebuilds it from derive/ and the system file. */
+ * inputs hash 2f6e5a256bd4a5ca; `make generate` rebuilds it from derive/ and the system file. */
 /* Lane (SIMD) versions of the kernels, printed by derive/simd.py from the same CasADi functions as
  * the scalar file; compiled with the host's vector instructions (coopdyn.build.SIMD_FLAGS). */
 #define CD_VECTOR
@@ -7117,6 +7117,95 @@ typedef void (*cd_law_v_fn)(const cdv* const* arg, cdv* const* res);
 #define two_arm_weld_RR_NP 66
 
 static const int two_arm_weld_RR_rigid[2] = {1, 1};
+/* ---------------------------------------------------------------------------------------------
+ * coopdyn desired trajectory through knots (template derive/templates/task_eval.c; included
+ * textually into generated C files). Plain C99, no globals, no libm.
+ *
+ * data = [1.0, K, knot_0, ..., knot_{K-1}], each knot 10 doubles
+ *        t, x, y, phi, vx, vy, omega, ax, ay, alpha   (s; m, m, rad; per s; per s^2)
+ * Knot times strictly increasing. Between knots a and b (h = t_b - t_a, tau = t - t_a), per
+ * coordinate, the quintic Hermite segment matching position, rate and acceleration at both ends:
+ *   p = p0 + v0 tau + a0/2 tau^2 + b3 tau^3 + b4 tau^4 + b5 tau^5,  d = p1 - p0,
+ *   b3 h^3 = 10 d - (6 v0 + 4 v1) h - (1.5 a0 - 0.5 a1) h^2
+ *   b4 h^4 = -15 d + (8 v0 + 7 v1) h + (1.5 a0 - a1) h^2
+ *   b5 h^5 = 6 d - (3 v0 + 3 v1) h - (0.5 a0 - 0.5 a1) h^2
+ * A time exactly at a knot starts the next segment (tau = 0: the knot's values exactly).
+ * t < t_0: the first pose, zero rates and accelerations; t >= t_{K-1}: the last pose, zero rates.
+ * The operations are those of coopdyn.tasks (NumPy), in the same order.
+ * Reads data[0 .. 1 + 10 K] only; K < 2 (or not a count) gives NaN outputs without reading knots.
+ * ------------------------------------------------------------------------------------------- */
+#ifndef CD_TASK_EVAL_C
+#define CD_TASK_EVAL_C
+
+#define CD_KNOT_WIDTH 10
+
+static void cd_knots_hold(const double* knot, double* pose, double* vel, double* acc)
+{
+    int j;
+    for (j = 0; j < 3; ++j) {
+        pose[j] = knot[1 + j];
+        vel[j] = 0.0;
+        acc[j] = 0.0;
+    }
+}
+
+static void cd_knots_eval(double t, const double* data, double* pose, double* vel, double* acc)
+{
+    const double kd = data[1];
+    const double* kn = data + 2;
+    const double* k0;
+    const double* k1;
+    long long K, lo, hi, mid;
+    double h, hh, h2, h3, tau;
+    int j;
+    if (!(kd >= 2.0 && kd <= 1.0e15)) { /* also NaN */
+        for (j = 0; j < 3; ++j) {
+            pose[j] = vel[j] = acc[j] = 0.0 / 0.0;
+        }
+        return;
+    }
+    K = (long long)kd;
+    if (t < kn[0]) {
+        cd_knots_hold(kn, pose, vel, acc);
+        return;
+    }
+    if (t >= kn[(K - 1) * CD_KNOT_WIDTH]) {
+        cd_knots_hold(kn + (K - 1) * CD_KNOT_WIDTH, pose, vel, acc);
+        return;
+    }
+    /* invariant t_lo <= t < t_hi (a NaN t ends in segment 0 and gives NaN) */
+    lo = 0;
+    hi = K - 1;
+    while (hi - lo > 1) {
+        mid = lo + (hi - lo) / 2;
+        if (t >= kn[mid * CD_KNOT_WIDTH])
+            lo = mid;
+        else
+            hi = mid;
+    }
+    k0 = kn + lo * CD_KNOT_WIDTH;
+    k1 = k0 + CD_KNOT_WIDTH;
+    hh = k1[0] - k0[0];
+    h2 = hh * hh;
+    h3 = h2 * hh;
+    h = hh;
+    tau = t - k0[0];
+    for (j = 0; j < 3; ++j) {
+        const double p0 = k0[1 + j], v0 = k0[4 + j], a0 = k0[7 + j];
+        const double p1 = k1[1 + j], v1 = k1[4 + j], a1 = k1[7 + j];
+        const double d = p1 - p0;
+        const double c3 = 10.0 * d - (6.0 * v0 + 4.0 * v1) * h - (1.5 * a0 - 0.5 * a1) * h2;
+        const double c4 = -15.0 * d + (8.0 * v0 + 7.0 * v1) * h + (1.5 * a0 - a1) * h2;
+        const double c5 = 6.0 * d - (3.0 * v0 + 3.0 * v1) * h - (0.5 * a0 - 0.5 * a1) * h2;
+        const double b3 = c3 / h3, b4 = c4 / (h3 * h), b5 = c5 / (h3 * h2);
+        pose[j] = p0 + tau * (v0 + tau * (0.5 * a0 + tau * (b3 + tau * (b4 + tau * b5))));
+        vel[j] = v0 + tau * (a0 + tau * (3.0 * b3 + tau * (4.0 * b4 + tau * (5.0 * b5))));
+        acc[j] = a0 + tau * (6.0 * b3 + tau * (12.0 * b4 + tau * (20.0 * b5)));
+    }
+}
+
+#endif /* CD_TASK_EVAL_C */
+
 static const int two_arm_weld_RR_arm_of[6] = {0, 0, 0, 1, 1, 1};     /* arm of each joint */
 static const int two_arm_weld_RR_wrench_of[2] = {0, 3};  /* offset of each arm's grasp wrench */
 
@@ -7170,12 +7259,18 @@ static void two_arm_weld_RR_acc_row(two_arm_weld_RR_acc* a, const casadi_real* r
 {
   enum { NA = 2, NQ = 9, NL = 3, NJ = 6, NF = 6 };
   const casadi_real *mq = row0, *mf = row0 + 2 * NQ, *mt = mf + NF, *mres = mt + NL + 1;
-  const casadi_real *mee = mres + 1, *mfc = mee + 2 * NA, *mpen = mfc + 4;
+  enum { NC = 1 };  /* contact pairs: f_contact (2 NC), contact_point (2 NC), penetration (NC) */
+  const casadi_real *mee = mres + 1, *mfc = mee + 2 * NA, *mpen = mfc + 4 * NC;
   const casadi_real *pose_des = row0 + 38, *ee_des = pose_des + 9, *t_des = ee_des + 2 * NA;
   const casadi_real *tau = t_des + NL + NJ, *mqd = row0 + NQ, *vel_des = pose_des + 3, energy = mt[NL];
   casadi_real ex = pose_des[0] - mq[NQ - 3], ey = pose_des[1] - mq[NQ - 2], ephi = pose_des[2] - mq[NQ - 1];
-  casadi_real pe = sqrt(ex * ex + ey * ey), fc = sqrt(mfc[0] * mfc[0] + mfc[1] * mfc[1]);
+  casadi_real fcx = mfc[0], fcy = mfc[1], pen = mpen[0], pe = sqrt(ex * ex + ey * ey), fc;
   int late = t >= mpar[2] - mpar[1], after = t >= mpar[0], i, j;
+  for (i = 1; i < NC; ++i) {  /* the resultant contact force, the deepest penetration */
+    fcx += mfc[2 * i]; fcy += mfc[2 * i + 1];
+    if (mpen[i] > pen) pen = mpen[i];
+  }
+  fc = sqrt(fcx * fcx + fcy * fcy);
   ++a->n;
   if (pe > a->pe_max) a->pe_max = pe;
   a->pe_sq += pe * pe;
@@ -7199,7 +7294,7 @@ static void two_arm_weld_RR_acc_row(two_arm_weld_RR_acc* a, const casadi_real* r
     a->ee_sq += e * e;
     if (g > a->fg_max) a->fg_max = g;
   }
-  if (*mpen > 0 && a->t_on != a->t_on) a->t_on = t;
+  if (pen > 0 && a->t_on != a->t_on) a->t_on = t;
   if (after) {
     casadi_real ie = 0;
     int quiet = !(a->t_on == a->t_on && t >= a->t_on && t < a->t_on + 0.1);
@@ -7245,7 +7340,8 @@ static void two_arm_weld_RR_acc_finish(const two_arm_weld_RR_acc* a, const casad
  * Members run CD_LANES at a time in lock-step, one per SIMD lane of the *_v kernels, and each
  * does exactly what two_arm_weld_RR_law_run does for it (same kernels printed over lanes, same helpers),
  * so its outputs equal a single run's bit for bit.
- * Member m's inputs are rows m of (member-major) y0 (NY), qref0 (NJ), p (NP), lp (law->nlp), sched (NSCH), pp (NPP),
+ * Member m's inputs are rows m of (member-major) y0 (NY), qref0 (NJ), p (NP), lp (law->nlp), sched (NSCH), task_data (ntask, all members
+ * of one kind: runtime/tasks.py),
  * wp (NWP), w_ext (3), tau_max (NJ), measure (1), mpar (4); dt, n_steps, n_sub, every and
  * sing_tol are shared. Outputs per member m, as two_arm_weld_RR_law_run's: rec_t[m * rec_rows + r] and
  * rec[(m * rec_rows + r) * NREC + j] (rec NULL: nothing per sample), sat_time (NJ), y_final (NY),
@@ -7253,7 +7349,7 @@ static void two_arm_weld_RR_acc_finish(const two_arm_weld_RR_acc* a, const casad
  * ------------------------------------------------------------------------------------------- */
 CASADI_SYMBOL_EXPORT int two_arm_weld_RR_law_batch(
     const cd_law_t* law, long long n_mem, const casadi_real* y0, const casadi_real* qref0, const casadi_real* p,
-    const casadi_real* lp, const casadi_real* sched, const casadi_real* pp, const casadi_real* wp, const casadi_real* w_ext,
+    const casadi_real* lp, const casadi_real* sched, long long ntask, const casadi_real* task_data, const casadi_real* wp, const casadi_real* w_ext,
     const casadi_real* tau_max, const long long* measure, const casadi_real* mpar,
     casadi_real dt, long long n_steps, long long n_sub, long long every, casadi_real sing_tol,
     long long rec_rows, casadi_real* rec_t, casadi_real* rec, casadi_real* sat_time,
@@ -7261,13 +7357,14 @@ CASADI_SYMBOL_EXPORT int two_arm_weld_RR_law_batch(
 {
   enum { W = CD_LANES, NA = 2, NJ = 6, NF = 6, NQ = 9, NY = 2 * 3, NL = 3, NBASE = 72, NPLANT = 38,
          NP = 66, NSCH = 8, NPP = 7, NWP = 8, NMET = 28 };
+  const int s_curve = ntask == NPP + 1;  /* else knots: each lane evaluates its own */
   const long long NX = law->nx, NSIG = law->nsig, NLP = law->nlp, NREC = NBASE + law->nsig;
   const long long* anti_windup = law->anti_windup;
   cd_law_v_fn law_v = (cd_law_v_fn)law->f_v;
   long long m0, n_failed = 0;
   for (m0 = 0; m0 < n_mem; m0 += W) {
     cdv y[NY], y_new[NY], qref[NJ], q[NQ], qd[NQ], s2[NA], tau[NJ], tau_cmd[NJ];
-    cdv wall_f[2], wall_w[3], wall_p[2], wall_d[1], f_meas[NF];
+    cdv wall_f[2 * 1], wall_w[3], wall_p[2 * 1], wall_d[1], f_meas[NF];
     cdv xs[NX > 0 ? NX : 1], xs_next[NX > 0 ? NX : 1], sig[NSIG > 0 ? NSIG : 1], t_des[NL > 0 ? NL : 1], task[9], Q0[NJ], meas;
     cdv ee_des[2 * NA], row[NPLANT];
     cdv P[NP], LP[NLP > 0 ? NLP : 1], SCH[NSCH], PP[NPP], WP[NWP], WX[3], tv, dtv = cd_splat(dt), tcv = cd_splat(dt * (casadi_real)n_sub);
@@ -7290,7 +7387,7 @@ CASADI_SYMBOL_EXPORT int two_arm_weld_RR_law_batch(
       for (i = 0; i < NLP; ++i) LP[i][l] = lp[m * NLP + i];
       for (i = 0; i < NSCH; ++i) SCH[i][l] = sched[m * NSCH + i];
       meas[l] = measure[m] ? 1.0 : 0.0;
-      for (i = 0; i < NPP; ++i) PP[i][l] = pp[m * NPP + i];
+      if (s_curve) for (i = 0; i < NPP; ++i) PP[i][l] = task_data[m * ntask + 1 + i];
       for (i = 0; i < NWP; ++i) WP[i][l] = wp[m * NWP + i];
       for (i = 0; i < 3; ++i) WX[i][l] = w_ext[m * 3 + i];
       any_meas |= measure[m] != 0;
@@ -7327,7 +7424,12 @@ CASADI_SYMBOL_EXPORT int two_arm_weld_RR_law_batch(
         } else {
           for (i = 0; i < NF; ++i) f_meas[i] = cd_splat(0.0);
         }
-        { const cdv* a[2] = {&tv, PP}; cdv* o[3] = {task, task + 3, task + 6}; two_arm_weld_path_v(a, o); }
+        if (s_curve) { const cdv* a[2] = {&tv, PP}; cdv* o[3] = {task, task + 3, task + 6}; two_arm_weld_path_v(a, o); }
+        else for (l = 0; l < W; ++l) {
+          casadi_real d[9];
+          cd_knots_eval(t, task_data + mem[l] * ntask, d, d + 3, d + 6);
+          for (i = 0; i < 9; ++i) task[i][l] = d[i];
+        }
         { const cdv* a[13] = {&tv, &tcv, q, qd, wall_w, f_meas, &meas, xs, P, LP, task, SCH, Q0};
           cdv* o[5] = {tau_cmd, xs_next, ee_des, t_des, sig};
           law_v(a, o); }
@@ -7562,29 +7664,30 @@ CASADI_SYMBOL_EXPORT void two_arm_weld_RR_stepper_observe_v(two_arm_weld_RR_step
  * controlled-run loop (templates/control_loop.c) computes at a control sample, for each member at
  * its own time t[m]: the wall's wrench at (q, qd), if measure the grasp forces under the torques
  * still applied (two_arm_weld_RR_fmeas), the path (two_arm_weld_path) and the law's lane kernel law->f_v. lp (law->nlp),
- * sched (NSCH), pp (NPP) and q0 (NT) are shared; xs (n, NX) holds the law's states, member-major.
+ * sched (NSCH), task_data (ntask) and q0 (NT) are shared; xs (n, NX) holds the law's states, member-major.
  * Outputs, member-major, written for running members only (status 0): law_tau (n, NT), xs_next
  * (n, NX), t_des (n, NL), ee_des (n, NEE), task (n, 9): desired pose, velocity, acceleration.
  * ------------------------------------------------------------------------------------------- */
 CASADI_SYMBOL_EXPORT void two_arm_weld_RR_law_sample_v(two_arm_weld_RR_stepper_t* c, const cd_law_t* law, long long measure, const casadi_real* lp,
-    const casadi_real* sched, const casadi_real* pp, const casadi_real* q0, const casadi_real* xs,
+    const casadi_real* sched, long long ntask, const casadi_real* task_data, const casadi_real* q0, const casadi_real* xs,
     casadi_real* law_tau, casadi_real* xs_next, casadi_real* t_des, casadi_real* ee_des, casadi_real* task_out)
 {
   enum { W = CD_LANES, NY = 6, NQ = 9, NT = 6, NP = 66, NWP = 8, NL = 3,
          NF = 6, NEE = 2 * 2, NSCH = 8, NPP = 7 };
+  const int s_curve = ntask == NPP + 1;
   const long long NX = law->nx, NLP = law->nlp, NSIG = law->nsig;
   cd_law_v_fn law_v = (cd_law_v_fn)law->f_v;
   long long m0;
   for (m0 = 0; m0 < c->n_mem; m0 += W) {
     cdv tv, tcv, y[NY], q[NQ], qd[NQ], tau[NT], P[NP], WP[NWP], WX[3], XS[NX > 0 ? NX : 1], LP[NLP > 0 ? NLP : 1], SCH[NSCH], PP[NPP];
     cdv Q0[NT], meas = cd_splat(measure ? 1.0 : 0.0);
-    cdv wall_f[2], wall_w[3], wall_p[2], wall_d[1], f_meas[NF];
+    cdv wall_f[2 * 1], wall_w[3], wall_p[2 * 1], wall_d[1], f_meas[NF];
     cdv tau_cmd[NT], xn[NX > 0 ? NX : 1], td[NL > 0 ? NL : 1], ee[NEE], sig[NSIG > 0 ? NSIG : 1], task[9];
     int l, any = 0;
     long long i;
     for (i = 0; i < NLP; ++i) LP[i] = cd_splat(lp[i]);
     for (i = 0; i < NSCH; ++i) SCH[i] = cd_splat(sched[i]);
-    for (i = 0; i < NPP; ++i) PP[i] = cd_splat(pp[i]);
+    for (i = 0; i < NPP; ++i) PP[i] = cd_splat(s_curve ? task_data[1 + i] : 0.0);
     for (i = 0; i < NT; ++i) Q0[i] = cd_splat(q0[i]);
     for (l = 0; l < W; ++l) {
       long long m = m0 + l < c->n_mem ? m0 + l : c->n_mem - 1;
@@ -7608,7 +7711,12 @@ CASADI_SYMBOL_EXPORT void two_arm_weld_RR_law_sample_v(two_arm_weld_RR_stepper_t
     } else {
       for (i = 0; i < NF; ++i) f_meas[i] = cd_splat(0.0);
     }
-    { const cdv* a[2] = {&tv, PP}; cdv* o[3] = {task, task + 3, task + 6}; two_arm_weld_path_v(a, o); }
+    if (s_curve) { const cdv* a[2] = {&tv, PP}; cdv* o[3] = {task, task + 3, task + 6}; two_arm_weld_path_v(a, o); }
+    else for (l = 0; l < W; ++l) {
+      casadi_real d[9];
+      cd_knots_eval(tv[l], task_data, d, d + 3, d + 6);
+      for (i = 0; i < 9; ++i) task[i][l] = d[i];
+    }
     { const cdv* a[13] = {&tv, &tcv, q, qd, wall_w, f_meas, &meas, XS, P, LP, task, SCH, Q0};
       cdv* o[5] = {tau_cmd, xn, ee, td, sig};
       law_v(a, o); }

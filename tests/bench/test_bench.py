@@ -184,7 +184,7 @@ def test_run_setup_overhead(benchmark, system):
     sc = coopdyn.load_scenario("mic_flexible_contact")
     mode, duration = system.mode(sc.get("grasps")), float(sc["duration"])
     q0, _ = system.initial_state()
-    pp = coopdyn.control.path_params(system, q0, dict(sc["path"]))
+    pp = coopdyn.tasks.plan_path(dict(sc["path"]), q0[-3:])
     ok = benchmark(coopdyn.control.check_path, system, mode, pp, duration, q0)
     assert ok is True
     n_samples = system.kernels(mode)["reach"].inputs[0][1] // 3
