@@ -314,13 +314,16 @@ def check_path(system, mode, task, duration, q0, margin=0.02):
     n_t = reach.inputs[0][1] // 3
     ts = np.linspace(0.0, duration, n_t)
     task = np.asarray(task, dtype=float)
-    if task[0] != 0.0:  # the knots themselves, in place of the nearest samples
+    if task[0] != 0.0:  # and the knots themselves (a short excursion may fall between samples)
         knots = task[2::tasks.KNOT_WIDTH][:int(task[1])]
-        knots = knots[knots <= duration]
-        idx = np.clip(np.searchsorted(ts, knots), 0, n_t - 1)
-        ts[idx] = knots
+        ts = np.sort(np.concatenate([ts, knots[(knots >= 0) & (knots <= duration)]]))
     poses = tasks.evaluate(task, ts)[0]
-    s2 = reach(poses, system.params, np.asarray(q0, dtype=float)[:system.nj])[0].reshape(n_t, n)
+    q0 = np.asarray(q0, dtype=float)[:system.nj]
+    s2 = np.empty((ts.size, n))
+    for a in range(0, ts.size, n_t):  # the kernel takes n_t poses: the last chunk is padded
+        chunk = poses[a:a + n_t]
+        full = np.vstack([chunk, np.repeat(chunk[-1:], n_t - len(chunk), axis=0)])
+        s2[a:a + n_t] = reach(full, system.params, q0)[0].reshape(n_t, n)[:len(chunk)]
     bad = ~np.isfinite(s2) | (np.abs(s2) < margin)
     if bad.any():
         k, i = np.argwhere(bad)[0]
