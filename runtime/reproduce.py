@@ -335,6 +335,7 @@ def main(argv=None) -> int:
              f"{len(tables['internal_gain_flexible'])} settle.\n")
 
     L += beyond_the_paper(runs, m, out, figdir)
+    L += your_own_law(figdir)
 
     L.append("\n## All scenarios\n\n| scenario | completed | " + " | ".join(
         ("pos err max [mm]", "ee err max [mm]", "contact peak [N]", "inner err max [N]", "torque peak [N m]", "saturated [s]")) + " |\n|---|---|---|---|---|---|---|---|\n")
@@ -380,6 +381,101 @@ def beyond_the_paper(runs, m, out, figdir) -> list[str]:
                  f"[animation_{name}.gif](animation_{name}.gif).\n\n"
                  f"![paths](figures/{name}_paths.png)\n![forces](figures/{name}_forces.png)\n"
                  f"![internal forces and torques](figures/{name}_internal.png)\n")
+    return L
+
+
+EXAMPLE_LAWS = Path(__file__).resolve().parent.parent / "examples" / "laws"  # in a source checkout
+
+
+def your_own_law(figdir, laws_dir=EXAMPLE_LAWS) -> list[str]:
+    """Section on a law written as a file (docs/laws.md): the example hybrid position/force law
+    on its wall scenario and its Kf x Dn sweep, with a figure (figures/hybrid_force.png)."""
+    L = ["\n## Your own law: hybrid position/force control\n"]
+    scen, sweep = laws_dir / "hybrid_wall.toml", laws_dir / "hybrid_sweep.toml"
+    if not (scen.is_file() and sweep.is_file()):
+        return L + [f"Skipped: the example law's files (examples/laws/) are not in this installation.\n"]
+    import matplotlib.pyplot as plt
+
+    from .sweep import read_sweep, run_sweep
+    t0 = time.perf_counter()
+    r = run_scenario(scen)
+    with tempfile.TemporaryDirectory() as tmp:
+        df = read_sweep(run_sweep(sweep, Path(tmp) / "hybrid_sweep", progress=False))
+    elapsed = time.perf_counter() - t0
+    p = r.attrs["law_params"]
+    f_des, t, fn = p["F_des"], r.t, r.f_normal
+    late = t >= t[-1] - 2.0
+    x = run_metrics(r)
+    t_c = x["contact_start"]
+    settle = t[(t > t_c) & (np.abs(fn - f_des) > 1.0)]
+    t_settle = float(settle[-1] - t_c) if settle.size else 0.0
+    steady_err = float(np.abs(fn[late] - f_des).max())
+    tan_err = float(np.abs(r.pose_des[:, 1] - r.pose[:, 1]).max())
+    phi_err = float(np.degrees(np.abs(r.pose_des[:, 2] - r.pose[:, 2]).max()))
+    v_lim = p["Kf"] * f_des / p["Dn"]
+    df = df.sort_values(["Kf", "Dn"]).reset_index(drop=True)
+    df["force_err_steady"] = (df["contact_force_steady"] - f_des).abs()
+    df["bound"] = (df["Kf"] * 5.0e3 + df["Dn"]) * r.attrs["control_dt"] / p["m_des"]  # wall D = 5e3 N s/m
+    inside = df["bound"] < 2.0
+
+    fig, ax = plt.subplots(1, 3, figsize=(15, 4.2))
+    ax[0].plot(t, fn, lw=1.2, label="measured normal contact force")
+    ax[0].axhline(f_des, color="k", ls="--", lw=1, label=f"F_des = {f_des:g} N")
+    ax[0].axvline(p["t_force"], color="0.6", ls=":", lw=1, label=f"force control engaged (t_force = {p['t_force']:g} s)")
+    ax[0].set_xlim(p["t_force"] - 1.0, t[-1])
+    ax[0].set_xlabel("t [s]")
+    ax[0].set_ylabel("N")
+    ax[0].set_title("hybrid_wall: contact force")
+    ax[0].legend(fontsize=8, loc="lower right")
+    kfs, dns = sorted(df["Kf"].unique()), sorted(df["Dn"].unique())
+    for a, col, title in ((ax[1], "force_err_steady", "steady force error [N]"),
+                          (ax[2], "contact_force_peak", "peak contact force [N]")):
+        grid = df.pivot(index="Kf", columns="Dn", values=col).loc[kfs, dns].values
+        im = a.imshow(grid, origin="lower", cmap="viridis", aspect="auto")
+        for i in range(len(kfs)):
+            for j in range(len(dns)):
+                b = float(df[(df["Kf"] == kfs[i]) & (df["Dn"] == dns[j])]["bound"].iloc[0])
+                a.text(j, i, f"{grid[i, j]:.3g}\n({b:.2f})", ha="center", va="center", fontsize=8,
+                       color="w" if grid[i, j] < 0.5 * np.nanmax(grid) else "k")
+        a.set_xticks(range(len(dns)), [f"{v:g}" for v in dns])
+        a.set_yticks(range(len(kfs)), [f"{v:g}" for v in kfs])
+        a.set_xlabel("Dn [N s/m]")
+        a.set_ylabel("Kf")
+        a.set_title(f"sweep: {title}\n(in brackets (Kf D + Dn) T / m_des)", fontsize=10)
+        fig.colorbar(im, ax=a)
+    fig.tight_layout()
+    fig.savefig(figdir / "hybrid_force.png", dpi=90)
+    plt.close(fig)
+
+    L.append("A control law written as a Python file (docs/laws.md, \"A worked example\"): "
+             "examples/laws/hybrid_force.py controls the object's position along the wall's tangent and "
+             "its rotation, and from t_force (or the first touch) the normal contact force, by a PI on the "
+             "force error with velocity damping; scenario examples/laws/hybrid_wall.toml (the rigid-grasp "
+             "contact task of section 1), sweep examples/laws/hybrid_sweep.toml (Kf x Dn, 9 members). "
+             f"Both ran in {elapsed:.1f} s (a law file is generated and compiled on first use and cached, "
+             "docs/laws.md).\n")
+    L.append("| quantity | value | expected (docs/laws.md) |\n|---|---|---|\n"
+             f"| steady normal force (last 2 s), max error | {fn[late].mean():.4f} N, {steady_err:.1e} N | F_des = {f_des:g} N |\n"
+             f"| penetration in steady state | {1000 * r.penetration[-1]:.4f} mm | F_des / K = {1000 * f_des / 1e5:.4f} mm |\n"
+             f"| approach speed before contact | {r.qd[(t > p['t_force'] + 0.1) & (t < t_c), -3].max() * 100:.3f} cm/s | "
+             f"Kf F_des / Dn = {100 * v_lim:.3f} cm/s |\n"
+             f"| contact start, peak force (impact) | {t_c:.2f} s, {x['contact_force_peak']:.1f} N | about D v = {5e3 * v_lim:.1f} N |\n"
+             f"| time from contact to within 1 N of F_des for good | {t_settle:.2f} s | |\n"
+             f"| max tangential (y) / orientation tracking error, whole run | {1e6 * tan_err:.2f} um / {phi_err:.1e} deg | "
+             "0 on the exact model (ZOH residue) |\n"
+             f"| joints saturated | {x['saturation_time_max']:.3f} s | |\n")
+    out_err = df.loc[~inside, "force_err_steady"]
+    L.append(f"Sweep: {int(df['success'].sum())}/{len(df)} members completed; inside the sampled stability bound "
+             f"(Kf D + Dn) T / m_des < 2 ({int(inside.sum())} members) the steady force error is at most "
+             f"{df.loc[inside, 'force_err_steady'].max():.1e} N and the impact falls from "
+             f"{df.loc[inside, 'contact_force_peak'].max():.0f} N to {df.loc[inside, 'contact_force_peak'].min():.0f} N "
+             "as the approach speed Kf F_des / Dn falls; "
+             + (f"beyond it ({len(out_err)} members, Kf = {df.loc[~inside, 'Kf'].max():g}) the steady errors are "
+                + ", ".join(f"{e:.3g} N at {b:.2f}" for e, b in zip(out_err, df.loc[~inside, "bound"]))
+                + " (a large error: the force loop chatters in the torque limits; the bound comes from a "
+                "velocity-feedback model of the sampled loop and is approximate).\n" if len(out_err)
+                else "no member lies beyond it.\n"))
+    L.append("![Hybrid position/force law: contact force, sweep](figures/hybrid_force.png)\n")
     return L
 
 
