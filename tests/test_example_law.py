@@ -131,3 +131,15 @@ def test_the_sweep_runs_and_shows_the_sampled_stability_bound(tmp_path):
         assert np.all(np.diff(g.sort_values("Dn")["contact_force_peak"].values) < 0), kf
     s = read_series(out, 0)
     assert s["f_contact"].shape[1] == 2 and len(s["t"]) == 4001
+
+
+def test_the_minimal_law_of_the_docs_runs_and_regulates_the_pose(three_arm):
+    """examples/laws/object_pd.py (docs/laws.md, "A minimal law"): from a 1-2 cm / 0.02 rad offset
+    the PD pulls the object back to its fixed desired pose."""
+    q0, _ = three_arm.initial_state()
+    ini = three_arm.consistent_state(q0[-3:] + np.array([0.01, -0.02, 0.02]))
+    r = run(three_arm, str(LAWS / "object_pd.py"), duration=5.0, grasps="RRR", initial=ini,
+            params={"Kp": 300.0}, path={"L": 0.0, "A": 0.0, "start": q0[-3:].tolist()}, obstacle=None)
+    assert r.success and r.attrs["law_params"] == {"Kp": 300.0, "Kd": 80.0}
+    e = np.abs(r.pose_des - r.pose)
+    assert np.all(e[-1] < 0.1 * e[0])
