@@ -16,7 +16,7 @@ from pathlib import Path
 
 import casadi as ca
 
-from coopdyn import stamp
+from coopdyn import signals, stamp
 from coopdyn.spec import SystemSpec, param_names
 
 from . import emit_law
@@ -160,7 +160,8 @@ def generate(spec: SystemSpec, out_root: Path, n_pairs=None) -> Path:
                 "@NSCH@": 2 + 2 * ni, "@NPP@": len(PATH_PARAMS), "@NWP@": nwp, "@NPAIR@": n_pairs or 1,
                 "@WORK_W@": max(work["w"], 1), "@WORK_IW@": work["iw"],
                 "@WORK_ARG@": max(work["arg"], 9), "@WORK_RES@": max(work["res"], 9),
-                "@TASK_EVAL@": (tdir / "task_eval.c").read_text() if laws else ""}
+                "@TASK_EVAL@": (tdir / "task_eval.c").read_text() if laws else "",
+                "@RECORD_DEFS@": signals.c_defines(pre, layout)}
         protos = "".join(f"int {k.name}(const casadi_real** arg, casadi_real** res, casadi_int* iw, "
                          f"casadi_real* w, int mem);\n" for k in ctrl)
         loops = common_t + template

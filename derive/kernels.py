@@ -11,6 +11,8 @@ from dataclasses import dataclass
 
 import casadi as ca
 
+from coopdyn import signals
+
 from . import model as M
 
 
@@ -334,21 +336,12 @@ def control_kernels(sys_name, structure, links, n_pairs=None):
     return ks
 
 
-RECORD_PLANT = (("q", "nq"), ("qd", "nq"), ("f_grasp", "nw"), ("internal", "ni"), ("energy", "1"),
-                ("constraint_residual", "1"), ("ee_pos", "2n"), ("f_contact", "2c"), ("contact_point", "2c"),
-                ("penetration", "c"))  # c contact pairs (1 for the single legacy wall)
-# then the law's own SIGNALS (derive/law.py), in their declaration order
-RECORD_CTRL = (("pose_des", "3"), ("vel_des", "3"), ("acc_des", "3"), ("ee_pos_des", "2n"), ("internal_des", "ni"),
-               ("tau_cmd", "nj"), ("tau", "nj"), ("saturated", "nj"))
-
-
-# The summary metrics the compiled loop accumulates, in its output order (coopdyn.metrics defines them).
-METRIC_NAMES = ("pos_err_max", "pos_err_rms", "phi_err_max", "y_err_steady", "phi_err_steady", "ee_err_max",
-                "ee_err_rms", "contact_force_peak", "contact_force_steady", "contact_start", "internal_err_max",
-                "internal_err_rms", "internal_err_peak_time", "internal_err_max_post_impact",
-                "err_max_inflection", "grasp_force_peak", "torque_peak", "saturation_time_max",
-                "constraint_residual_max", "vel_err_steady_max", "omega_err_steady_max", "energy_max",
-                "energy_final", "phi_err_rms")
+# The record row (coopdyn.signals.RECORD, the one declaration): the plant kernel's part, then the
+# loop's; then the law's own SIGNALS (derive/law.py), in their declaration order.
+RECORD_PLANT = signals.record("plant")
+RECORD_CTRL = signals.record("control")
+# The summary metrics the compiled loop accumulates, in its output order (coopdyn.signals.METRICS).
+METRIC_NAMES = tuple(m.name for m in signals.METRICS)
 
 
 def metric_names(n):

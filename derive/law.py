@@ -32,6 +32,12 @@ from . import model as M
 LAW_INPUTS = ("t", "dt", "q", "qd", "F_c", "f_meas", "measuring", "states", "p", "params", "task", "sched", "q0")
 LAW_OUTPUTS = ("tau", "states_next", "ee_des", "t_des", "signals")
 SIZE_NAMES = ("n_arms", "n_joints", "n_internal", "n_wrench", "n_coords")
+# Names a law's SIGNALS may not take: the signals every controlled run records (coopdyn.RUN_SIGNALS,
+# its per-run values and aliases), so a law's signal never hides one of them.
+RESERVED_SIGNALS = ("t", "q", "qd", "pose", "pose_des", "vel_des", "acc_des", "ee_pos", "ee_pos_des", "f_grasp",
+                    "grasp_wrenches", "grasp_forces", "internal", "internal_forces", "internal_des", "f_contact",
+                    "contact_point", "penetration", "tau_cmd", "tau", "saturated", "energy", "constraint_residual",
+                    "saturation_time", "y_final")
 BUILTIN_LAWS = ("mic", "aoc", "oic")
 LAWS_DIR = Path(__file__).resolve().parent.parent / "runtime" / "laws"
 
@@ -99,6 +105,10 @@ def load_law_file(path) -> LawFile:
             problems.append(f"PARAMS[{k!r}]: the default must be a finite number, got {v!r}")
     states = _decls(ns.get("STATES", {}), "STATES", ("size", "anti_windup"), problems)
     signals = _decls(ns.get("SIGNALS", {}), "SIGNALS", ("size", "unit", "description"), problems)
+    clash = [d.name for d in signals if d.name in RESERVED_SIGNALS]
+    if clash:
+        problems.append(f"SIGNALS: {clash} are names of signals every run records; choose other names "
+                        f"(reserved: {', '.join(RESERVED_SIGNALS)})")
     seen = set(params)
     for d in states + signals:
         if d.name in seen:
@@ -183,6 +193,29 @@ class _Named:
         return len(self._values)
 
 
+class _PerArm:
+    """A per-arm term computed on first use: c.Lambda[i] (or c.Lambda(i)), i = 0 .. n-1."""
+
+    def __init__(self, fn, n, name):
+        self._fn, self._n, self._name, self._cache = fn, n, name, {}
+
+    def __getitem__(self, i):
+        if not isinstance(i, int) or not -self._n <= i < self._n:
+            raise IndexError(f"c.{self._name}[{i!r}]: expected an arm index 0..{self._n - 1}")
+        i %= self._n
+        if i not in self._cache:
+            self._cache[i] = self._fn(i)
+        return self._cache[i]
+
+    __call__ = __getitem__
+
+    def __len__(self):
+        return self._n
+
+    def __iter__(self):
+        return (self[i] for i in range(self._n))
+
+
 class Context:
     """The controller's view of the measured system at one control sample (CasADi SX).
 
@@ -196,6 +229,7 @@ class Context:
         self._P, self._links, self._law = P, links, law
         n, nj = P.n, P.nj
         self.n_arms, self.n_joints, self.n_internal, self.n_wrench = n, nj, sizes["n_internal"], P.nw
+        self.n_coords = P.nq
         self.t, self.dt = sym["t"], sym["dt"]
         self.q, self.qd = sym["q"], sym["qd"]
         self.pose, self.twist = self.q[nj:nj + 3], self.qd[nj:nj + 3]
@@ -265,17 +299,19 @@ class Context:
             self.is_weld.append(ai.kind == "weld")
             self.redundant.append(ai.n > ai.m)
         self._lam = {}
+        for nm in ("x_task", "v_task", "task_des", "Lambda", "J_bar_T", "null_T", "mu"):
+            setattr(self, nm, _PerArm(getattr(self, "_" + nm), n, nm))
 
     # -- task-space terms of each arm ---------------------------------------------------------
-    def x_task(self, i):
+    def _x_task(self, i):
         """Arm i's task position (m_i,): its end-effector, and for a weld the last link's angle."""
         return ca.vertcat(self.ee[i], self.psi[i]) if self.is_weld[i] else self.ee[i]
 
-    def v_task(self, i):
+    def _v_task(self, i):
         """Arm i's task velocity J_i qd_i (m_i,)."""
         return self.J[i] @ self.joint_rates[i]
 
-    def task_des(self, i):
+    def _task_des(self, i):
         """Desired task position, velocity, acceleration of arm i (m_i each): its grasp point on
         the desired object path, and for a weld the object's desired angle plus the grasp angle."""
         if not self.is_weld[i]:
@@ -300,15 +336,15 @@ class Context:
                 self._lam[i] = (Lam, JbT, NT, None)
         return self._lam[i]
 
-    def Lambda(self, i):
+    def _Lambda(self, i):
         """Arm i's task-space inertia (m_i x m_i): (J H^-1 J^T)^-1."""
         return self._terms(i)[0]
 
-    def J_bar_T(self, i):
+    def _J_bar_T(self, i):
         """Transpose of arm i's dynamically consistent inverse, Lambda J H^-1 (m_i x n_i)."""
         return self._terms(i)[1]
 
-    def null_T(self, i):
+    def _null_T(self, i):
         """Arm i's null-space projector of torques N^T = I - J^T J_bar^T (n_i x n_i); only for a
         redundant arm (more joints than task dimensions)."""
         if not self.redundant[i]:
@@ -316,7 +352,7 @@ class Context:
                            f"(check c.redundant[{i}] first)")
         return self._terms(i)[2]
 
-    def mu(self, i):
+    def _mu(self, i):
         """Arm i's task-space bias mu = J_bar^T C - Lambda Jdot qd (m_i,): with it,
         Lambda xdd + mu = J_bar^T tau - f."""
         Lam, JbT, _, Jinv = self._terms(i)

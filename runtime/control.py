@@ -16,7 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from .errors import SimulationError, StateError
-from . import environment, tasks
+from . import environment, signals, tasks
 from .law import load_law
 from .loops import Loop
 from .metrics import stability
@@ -139,29 +139,10 @@ def _json(o):
     raise TypeError(type(o))
 
 
-RUN_SIGNALS = {
-    "t": "(T,) s",
-    "q": "(T, nq) rad, m (nq = n_joints + 3)", "qd": "(T, nq)",
-    "pose": "(T, 3) object pose x, y [m], phi [rad]", "pose_des": "(T, 3) desired object pose",
-    "ee_pos": "(T, n, 2) end-effector positions [m]", "ee_pos_des": "(T, n, 2) desired end-effector positions",
-    "f_grasp": "(T, n, 2) force of each end-effector on the object [N]",
-    "grasp_wrenches": "(T, n, 3) force [N] and moment [N m] of each end-effector on the object (systems "
-                      "with weld grasps only)",
-    "internal": "(T, ni) virtual-link tensions [N], then weld internal moments [N m] (ni = 2n-3 + n_weld)",
-    "internal_des": "(T, ni) desired internal forces",
-    "internal_meas": "(T, ni) internal forces the controller measured at its last sample (NaN with the open loop)",
-    "vel_des": "(T, 3) desired object velocity", "acc_des": "(T, 3) desired object acceleration",
-    "f_contact": "(T, 2) force of the wall on the object [N]", "contact_point": "(T, 2) where it acts [m]",
-    "penetration": "(T,) depth of the contact point behind the wall [m] (> 0 in contact)",
-    "tau_cmd": "(T, n_joints) commanded torques before saturation [N m]", "tau": "(T, n_joints) applied torques",
-    "saturated": "(T, n_joints) 1 where the command exceeded the limit", "energy": "(T,) J",
-    "constraint_residual": "(T,) m",
-}
+# name: "(T, ...) unit: description" of every per-sample signal (declared in coopdyn.signals)
+RUN_SIGNALS = signals.run_signal_docs()
 # Per run, not per sample (no time axis): also in RunResult.signals.
-RUN_FINALS = {
-    "saturation_time": "(n_joints,) s each joint spent saturated",
-    "y_final": "(2 nz,) the minimal state (z, zdot) where the run stopped (its end, or the last good step)",
-}
+RUN_FINALS = dict(signals.FINALS)
 
 
 def _num(d, key, where, default=None, positive=False, nonneg=False):
@@ -235,12 +216,13 @@ def law_inputs(system, law, gains: dict, internal: dict, params: dict | None = N
             raise StateError("internal: Kt/Kti are gains of the closed loop; set internal.mode = 'closed' or drop them")
         if mode == "closed" and not (kt or kti):
             raise StateError("internal.mode = 'closed' needs Kt > 0 or Kti > 0")
-    if "Kt" in law.params:
-        vals["Kt"], vals["Kti"] = kt, kti
-    elif kt or kti:  # e.g. inherited from a bundled scenario: say it, do not refuse the run
-        warnings.warn(f"internal: Kt = {kt:g}, Kti = {kti:g} (internal.mode = {mode!r}) are gains of the built-in "
-                      f"laws' internal-force loop; law '{law.name}' declares no Kt/Kti and does not use them",
-                      UserWarning, stacklevel=4)
+    for k, v in (("Kt", kt), ("Kti", kti)):  # the internal-force loop's gains, where the law has them
+        if k in law.params and (law.builtin or k in internal):
+            vals[k] = v
+    unused = [k for k in ("Kt", "Kti") if k in internal and k not in law.params and internal[k]]
+    if unused:  # e.g. inherited from a bundled scenario: say it, do not refuse the run
+        warnings.warn(f"internal: {unused} (internal.mode = {mode!r}) are gains of the built-in laws' internal-force "
+                      f"loop; law '{law.name}' does not declare them and does not use them", UserWarning, stacklevel=4)
     if not law.builtin:  # gains of the built-ins (e.g. inherited from a bundled scenario) it does not declare
         bad = [k for k in vals if k not in law.params]
         if bad:

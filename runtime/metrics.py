@@ -3,39 +3,12 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import signals as _signals
 from .result import arm_joint_columns
 
-# In the compiled loop's output order (the manifest's metric_names).
-METRICS = {
-    "pos_err_max": "m, max |object position error|",
-    "pos_err_rms": "m, RMS object position error",
-    "phi_err_max": "deg, max |object orientation error|",
-    "y_err_steady": "m, mean object y error (desired - real) over the last 2 s",
-    "phi_err_steady": "deg, mean object orientation error over the last 2 s",
-    "ee_err_max": "m, max end-effector tracking error |p_des - p| over arms",
-    "ee_err_rms": "m, RMS end-effector tracking error",
-    "contact_force_peak": "N, peak |wall force|",
-    "contact_force_steady": "N, mean |wall force| over the last 2 s",
-    "contact_start": "s, first time in contact (NaN if never)",
-    "internal_err_max": "N, max |internal force error| after the first 2 s",
-    "internal_err_rms": "N, RMS internal force error after the first 2 s",
-    "internal_err_peak_time": "s, when the internal force error peaks (after 2 s)",
-    "internal_err_max_post_impact": "N, the same without the first 0.1 s of contact (the impact's one-sample spikes)",
-    "err_max_inflection": "m, max object position error within 2 s of the path's inflection point",
-    "grasp_force_peak": "N, peak |grasp force| over arms",
-    "torque_peak": "N m, peak |applied torque|",
-    "saturation_time_max": "s, longest time any joint spent saturated",
-    "constraint_residual_max": "m, max rigid-grasp residual",
-    "vel_err_steady_max": "m/s, max |object velocity error| (desired - real) over the last 2 s",
-    "omega_err_steady_max": "deg/s, max |object angular velocity error| over the last 2 s",
-    "energy_max": "J, max total mechanical energy (kinetic, gravity and grasp springs; the wall is outside it)",
-    "energy_final": "J, total mechanical energy at the last sample",
-    "phi_err_rms": "deg, RMS object orientation error",
-}
-PER_ARM = {
-    "torque_peak_arm{i}": "N m, peak |applied torque| of arm i's joints",
-    "saturation_time_arm{i}": "s, longest time one of arm i's joints spent saturated",
-}
+# In the compiled loop's output order (the manifest's metric_names): declared in coopdyn.signals.
+METRICS = {m.name: f"{m.unit}, {m.description}" for m in _signals.METRICS}
+PER_ARM = {m.name: f"{m.unit}, {m.description}" for m in _signals.PER_ARM}
 # A run is `stable` (1.0) if it completed and settled: over its last 2 s the object's velocity error
 # stays below STABLE_VEL and its angular velocity error below STABLE_OMEGA; 0.0 if it failed or kept
 # moving (an oscillation, a chattering saturation); NaN if it was refused before running.
@@ -63,7 +36,7 @@ def metric_names(n_arms: int) -> list:
     >>> from coopdyn.metrics import metric_names, describe
     >>> names = metric_names(3)
     >>> names[:2], names[-1], describe("contact_force_peak")
-    (['pos_err_max', 'pos_err_rms'], 'stable', 'N, peak |wall force|')
+    (['pos_err_max', 'pos_err_rms'], 'stable', 'N, peak |wall force| (the resultant over contact pairs)')
     """
     per = [k.format(i=i + 1) for k in PER_ARM for i in range(n_arms)]
     return list(METRICS) + per + list(DERIVED)

@@ -122,6 +122,8 @@ def load_sweep(path) -> dict:
     if isinstance(scen, str) and scen.endswith(".toml") and not Path(scen).is_absolute():
         scen = str(path.parent / scen)
     series = d.get("series")
+    series_unknown = []
+    known = []
     if series is not None:
         from .control import RUN_FINALS, RUN_SIGNALS
         if not isinstance(series, dict) or [k for k in series if k not in ("every", "signals")]:
@@ -136,10 +138,8 @@ def load_sweep(path) -> dict:
             known = list(RUN_SIGNALS) + list(RUN_FINALS)
             if not (isinstance(sigs, list) and sigs and all(isinstance(x, str) for x in sigs)):
                 problems.append(f"field 'series.signals': expected a list of signal names, found {sigs!r}")
-            elif [x for x in sigs if x not in known]:
-                problems.append(f"field 'series.signals': unknown {[x for x in sigs if x not in known]} "
-                                f"(known: {', '.join(known)})")
-            else:
+            else:  # names not recorded by every run may be the law's own SIGNALS (checked below)
+                series_unknown = [x for x in sigs if x not in known]
                 d["series"] = {"every": ev, "signals": sorted(set(sigs) | {"t"})}
     members = {}
     if len(kinds) == 1:
@@ -181,6 +181,10 @@ def load_sweep(path) -> dict:
                     problems.append(f"field 'set': {bad_set} are not scenario fields that a sweep may fix")
             sys_ = load_system(sc["system"])
             law = load_law((d.get("set") or {}).get("controller", sc["controller"]), sys_)
+            bad_sig = [x for x in series_unknown if x not in {nm for nm, *_ in law.signals}]
+            if bad_sig:
+                problems.append(f"field 'series.signals': unknown {bad_sig} (known: {', '.join(known)}, and law "
+                                f"'{law.name}''s signals {', '.join(nm for nm, *_ in law.signals) or '(none)'})")
             if not law.builtin:
                 allowed |= set(law.params)
             n_int = sys_.nw - 3  # virtual-link tensions, then one internal moment per weld

@@ -102,3 +102,17 @@ def test_the_readme_example_runs_and_prints_what_it_says(tmp_path):
     first = code.split("print(", 1)[1].split("# ", 1)[1].splitlines()[0].strip()  # the comment after print(...)
     assert r.stdout.splitlines()[0] == first
     assert (tmp_path / "forces.png").stat().st_size > 10000
+
+
+def test_signals_page_is_generated_from_the_declaration():
+    """docs/signals.md is what `python -m coopdyn.signals docs/signals.md` writes from the one
+    declaration of signals and metrics (coopdyn.signals): regenerate it when that changes."""
+    from coopdyn import signals
+    page = Path(__file__).resolve().parent.parent / "docs" / "signals.md"
+    assert page.read_text() == signals.markdown(), "docs/signals.md is stale: run python -m coopdyn.signals docs/signals.md"
+    # the declaration is what the manifests and results use
+    import coopdyn
+    s = coopdyn.load_system()
+    assert [nm for nm, _ in s.manifest["record_layout"]] == [sig.name for sig in signals.RECORD]
+    assert s.manifest["metric_names"][:len(signals.METRICS)] == [m.name for m in signals.METRICS]
+    assert set(coopdyn.RUN_SIGNALS) >= {sig.name for sig in signals.RECORD}

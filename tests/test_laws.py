@@ -138,7 +138,7 @@ def test_state_integrates_and_anti_windup_holds_it_while_saturated(three_arm, tm
 
 
 @pytest.mark.filterwarnings("ignore:.*are not parameters of law:UserWarning")
-@pytest.mark.filterwarnings("ignore:.*declares no Kt/Kti:UserWarning")
+@pytest.mark.filterwarnings("ignore:.*does not declare them:UserWarning")
 def test_user_law_in_batch_equals_single_runs_and_sweeps_by_name(three_arm, tmp_path):
     p = _law(tmp_path, PD_LAW)
     sc = tmp_path / "pd.toml"
@@ -197,6 +197,8 @@ BAD_LAWS = [
     ("PARAMS = {}\nSTATES = {'s': 'n_bogus'}\ndef control(c):\n    return {'tau': c.q[:6]}\n", "size must be"),
     ("PARAMS = {}\ndef control(c)\n    return 1\n", "not valid Python"),
     ("import nosuchmodule\n", "ModuleNotFoundError"),
+    ("PARAMS = {}\nSIGNALS = {'energy': 1}\ndef control(c):\n    return {'tau': c.q[:6]}\n",
+     "\\['energy'\\] are names of signals every run records"),
 ]
 
 
@@ -215,3 +217,28 @@ def test_a_law_file_that_is_missing_is_named(three_arm, tmp_path):
     sc.write_text('name = "s"\nbase = "mic_flexible"\ncontroller = "gone.py"\n')
     with pytest.raises(coopdyn.SpecError, match="controller.*gone.py does not exist"):
         coopdyn.load_scenario(sc)
+
+
+def test_a_user_laws_own_kt_default_is_kept_and_its_signals_are_sweep_series(three_arm, tmp_path):
+    """A law declaring Kt keeps its PARAMS default unless internal.Kt is given; a sweep's [series]
+    may record the law's own signals."""
+    p = _law(tmp_path, PD_LAW.replace('PARAMS = {"Kp": 400.0, "Kd": 80.0, "Ki": 0.0}',
+                                      'PARAMS = {"Kp": 400.0, "Kd": 80.0, "Ki": 0.0, "Kt": 0.25}'))
+    r = run(three_arm, str(p), duration=0.05, grasps="FFF", path={"L": 0.0, "A": 0.0})
+    assert r.attrs["law_params"]["Kt"] == 0.25
+    r = run(three_arm, str(p), duration=0.05, grasps="FFF", path={"L": 0.0, "A": 0.0},
+            internal={"mode": "closed", "Kt": 0.5, "Kti": 1.0})
+    assert r.attrs["law_params"]["Kt"] == 0.5
+    sc = tmp_path / "pd.toml"
+    sc.write_text(f'name = "pd"\nbase = "mic_flexible"\ncontroller = "{p.name}"\nduration = 0.2\n'
+                  f'[gains]\n[internal]\nmode = "open"\nKt = 0.0\nKti = 0.0\n')
+    sw = tmp_path / "sw.toml"
+    sw.write_text('name = "sw"\nscenario = "pd.toml"\n[grid]\nKp = [100.0, 200.0]\n'
+                  '[series]\nevery = 10\nsignals = ["pose", "wrench_cmd"]\n')
+    from coopdyn.sweep import load_sweep, read_series, run_sweep
+    assert load_sweep(sw)["series"]["signals"] == ["pose", "t", "wrench_cmd"]
+    out = run_sweep(sw, tmp_path / "out", progress=False)
+    assert read_series(out, 1)["wrench_cmd"].shape == (21, 3)
+    sw.write_text(sw.read_text().replace('"wrench_cmd"', '"wrench_cmdx"'))
+    with pytest.raises(coopdyn.SpecError, match="unknown \\['wrench_cmdx'\\].*law 'my_law''s signals wrench_cmd"):
+        load_sweep(sw)

@@ -29,6 +29,9 @@ typedef void (*cd_law_v_fn)(const cdv* const* arg, cdv* const* res);
 #define @PRE@_NL @NL@
 #define @PRE@_NP @NP@
 
+/* Record offsets (@PRE@_R_<signal>) and metric indices (@PRE@_M_<metric>), generated from the
+ * one declaration in coopdyn.signals. */
+@RECORD_DEFS@
 static const int @PRE@_rigid[@NA@] = {@RIGID@};
 @TASK_EVAL@
 static const int @PRE@_arm_of[@NJ@] = {@ARMOF@};     /* arm of each joint */
@@ -82,12 +85,13 @@ static void @PRE@_acc_init(@PRE@_acc* a)
 /* one record row (layout: manifest "record_layout") at time t */
 static void @PRE@_acc_row(@PRE@_acc* a, const casadi_real* row0, casadi_real t, const casadi_real* mpar)
 {
-  enum { NA = @NA@, NQ = @NQ@, NL = @NL@, NJ = @NJ@, NF = @NF@ };
-  const casadi_real *mq = row0, *mf = row0 + 2 * NQ, *mt = mf + NF, *mres = mt + NL + 1;
-  enum { NC = @NPAIR@ };  /* contact pairs: f_contact (2 NC), contact_point (2 NC), penetration (NC) */
-  const casadi_real *mee = mres + 1, *mfc = mee + 2 * NA, *mpen = mfc + 4 * NC;
-  const casadi_real *pose_des = row0 + @NPLANT@, *ee_des = pose_des + 9, *t_des = ee_des + 2 * NA;
-  const casadi_real *tau = t_des + NL + NJ, *mqd = row0 + NQ, *vel_des = pose_des + 3, energy = mt[NL];
+  enum { NA = @NA@, NQ = @NQ@, NL = @NL@, NJ = @NJ@, NF = @NF@, NC = @NPAIR@ };  /* NC contact pairs */
+  const casadi_real *mq = row0 + @PRE@_R_q, *mqd = row0 + @PRE@_R_qd, *mf = row0 + @PRE@_R_f_grasp;
+  const casadi_real *mt = row0 + @PRE@_R_internal, *mres = row0 + @PRE@_R_constraint_residual;
+  const casadi_real *mee = row0 + @PRE@_R_ee_pos, *mfc = row0 + @PRE@_R_f_contact, *mpen = row0 + @PRE@_R_penetration;
+  const casadi_real *pose_des = row0 + @PRE@_R_pose_des, *vel_des = row0 + @PRE@_R_vel_des;
+  const casadi_real *ee_des = row0 + @PRE@_R_ee_pos_des, *t_des = row0 + @PRE@_R_internal_des;
+  const casadi_real *tau = row0 + @PRE@_R_tau, energy = row0[@PRE@_R_energy];
   casadi_real ex = pose_des[0] - mq[NQ - 3], ey = pose_des[1] - mq[NQ - 2], ephi = pose_des[2] - mq[NQ - 1];
   casadi_real fcx = mfc[0], fcy = mfc[1], pen = mpen[0], pe = sqrt(ex * ex + ey * ey), fc;
   int late = t >= mpar[2] - mpar[1], after = t >= mpar[0], i, j;
@@ -146,16 +150,21 @@ static void @PRE@_acc_finish(const @PRE@_acc* a, const casadi_real* sat_time, ca
   casadi_real deg = 180.0 / M_PI, st = 0;
   int i;
   for (i = 0; i < NJ; ++i) if (sat_time[i] > st) st = sat_time[i];
-  metrics[0] = a->pe_max; metrics[1] = a->n ? sqrt(a->pe_sq / a->n) : NAN; metrics[2] = deg * a->phi_max;
-  metrics[3] = a->late ? a->y_late / a->late : NAN; metrics[4] = a->late ? deg * a->phi_late / a->late : NAN;
-  metrics[5] = a->ee_max; metrics[6] = a->n ? sqrt(a->ee_sq / (a->n * NA)) : NAN;
-  metrics[7] = a->fc_max; metrics[8] = a->late ? a->fc_late / a->late : NAN; metrics[9] = a->t_on;
-  metrics[10] = a->after ? a->ie_max : 0.0; metrics[11] = a->after ? sqrt(a->ie_sq / (a->after * NL)) : 0.0;
-  metrics[12] = a->ie_t; metrics[13] = a->ieq_max; metrics[14] = a->infl_n ? a->infl : NAN; metrics[15] = a->fg_max;
-  metrics[16] = a->tau_max; metrics[17] = st; metrics[18] = a->res_max;
-  metrics[19] = a->late ? a->v_late : NAN; metrics[20] = a->late ? deg * a->w_late : NAN;
-  metrics[21] = a->n ? a->e_max : NAN; metrics[22] = a->e_last; metrics[23] = a->n ? deg * sqrt(a->phi_sq / a->n) : NAN;
-  for (i = 0; i < NA; ++i) metrics[24 + i] = a->tau_arm[i], metrics[24 + NA + i] = 0;
+#define M_(name) metrics[@PRE@_M_##name]
+  M_(pos_err_max) = a->pe_max; M_(pos_err_rms) = a->n ? sqrt(a->pe_sq / a->n) : NAN; M_(phi_err_max) = deg * a->phi_max;
+  M_(y_err_steady) = a->late ? a->y_late / a->late : NAN; M_(phi_err_steady) = a->late ? deg * a->phi_late / a->late : NAN;
+  M_(ee_err_max) = a->ee_max; M_(ee_err_rms) = a->n ? sqrt(a->ee_sq / (a->n * NA)) : NAN;
+  M_(contact_force_peak) = a->fc_max; M_(contact_force_steady) = a->late ? a->fc_late / a->late : NAN;
+  M_(contact_start) = a->t_on;
+  M_(internal_err_max) = a->after ? a->ie_max : 0.0; M_(internal_err_rms) = a->after ? sqrt(a->ie_sq / (a->after * NL)) : 0.0;
+  M_(internal_err_peak_time) = a->ie_t; M_(internal_err_max_post_impact) = a->ieq_max;
+  M_(err_max_inflection) = a->infl_n ? a->infl : NAN; M_(grasp_force_peak) = a->fg_max;
+  M_(torque_peak) = a->tau_max; M_(saturation_time_max) = st; M_(constraint_residual_max) = a->res_max;
+  M_(vel_err_steady_max) = a->late ? a->v_late : NAN; M_(omega_err_steady_max) = a->late ? deg * a->w_late : NAN;
+  M_(energy_max) = a->n ? a->e_max : NAN; M_(energy_final) = a->e_last; M_(phi_err_rms) = a->n ? deg * sqrt(a->phi_sq / a->n) : NAN;
+#undef M_
+  /* then per arm (coopdyn.signals.PER_ARM): peak torque, longest saturation */
+  for (i = 0; i < NA; ++i) metrics[@PRE@_M_END + i] = a->tau_arm[i], metrics[@PRE@_M_END + NA + i] = 0;
   for (i = 0; i < NJ; ++i)
-    if (sat_time[i] > metrics[24 + NA + @PRE@_arm_of[i]]) metrics[24 + NA + @PRE@_arm_of[i]] = sat_time[i];
+    if (sat_time[i] > metrics[@PRE@_M_END + NA + @PRE@_arm_of[i]]) metrics[@PRE@_M_END + NA + @PRE@_arm_of[i]] = sat_time[i];
 }

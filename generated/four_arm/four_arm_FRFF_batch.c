@@ -1,5 +1,5 @@
 /* coopdyn generated file: DO NOT EDIT. SIMD batch loops of system 'four_arm', grasps FRFF.
- * inputs hash 1297368f81f55f8e; `make generate` rebuilds it from derive/ and the system file. */
+ * inputs hash 728120fa98724ceb; `make generate` rebuilds it from derive/ and the system file. */
 /* Lane (SIMD) versions of the kernels, printed by derive/simd.py from the same CasADi functions as
  * the scalar file; compiled with the host's vector instructions (coopdyn.build.SIMD_FLAGS). */
 #define CD_VECTOR
@@ -7029,6 +7029,53 @@ typedef void (*cd_law_v_fn)(const cdv* const* arg, cdv* const* res);
 #define four_arm_FRFF_NL 5
 #define four_arm_FRFF_NP 88
 
+/* Record offsets (four_arm_FRFF_R_<signal>) and metric indices (four_arm_FRFF_M_<metric>), generated from the
+ * one declaration in coopdyn.signals. */
+#define four_arm_FRFF_R_q 0
+#define four_arm_FRFF_R_qd 11
+#define four_arm_FRFF_R_f_grasp 22
+#define four_arm_FRFF_R_internal 30
+#define four_arm_FRFF_R_energy 35
+#define four_arm_FRFF_R_constraint_residual 36
+#define four_arm_FRFF_R_ee_pos 37
+#define four_arm_FRFF_R_f_contact 45
+#define four_arm_FRFF_R_contact_point 47
+#define four_arm_FRFF_R_penetration 49
+#define four_arm_FRFF_R_pose_des 50
+#define four_arm_FRFF_R_vel_des 53
+#define four_arm_FRFF_R_acc_des 56
+#define four_arm_FRFF_R_ee_pos_des 59
+#define four_arm_FRFF_R_internal_des 67
+#define four_arm_FRFF_R_tau_cmd 72
+#define four_arm_FRFF_R_tau 80
+#define four_arm_FRFF_R_saturated 88
+#define four_arm_FRFF_R_END 96
+#define four_arm_FRFF_M_pos_err_max 0
+#define four_arm_FRFF_M_pos_err_rms 1
+#define four_arm_FRFF_M_phi_err_max 2
+#define four_arm_FRFF_M_y_err_steady 3
+#define four_arm_FRFF_M_phi_err_steady 4
+#define four_arm_FRFF_M_ee_err_max 5
+#define four_arm_FRFF_M_ee_err_rms 6
+#define four_arm_FRFF_M_contact_force_peak 7
+#define four_arm_FRFF_M_contact_force_steady 8
+#define four_arm_FRFF_M_contact_start 9
+#define four_arm_FRFF_M_internal_err_max 10
+#define four_arm_FRFF_M_internal_err_rms 11
+#define four_arm_FRFF_M_internal_err_peak_time 12
+#define four_arm_FRFF_M_internal_err_max_post_impact 13
+#define four_arm_FRFF_M_err_max_inflection 14
+#define four_arm_FRFF_M_grasp_force_peak 15
+#define four_arm_FRFF_M_torque_peak 16
+#define four_arm_FRFF_M_saturation_time_max 17
+#define four_arm_FRFF_M_constraint_residual_max 18
+#define four_arm_FRFF_M_vel_err_steady_max 19
+#define four_arm_FRFF_M_omega_err_steady_max 20
+#define four_arm_FRFF_M_energy_max 21
+#define four_arm_FRFF_M_energy_final 22
+#define four_arm_FRFF_M_phi_err_rms 23
+#define four_arm_FRFF_M_END 24
+
 static const int four_arm_FRFF_rigid[4] = {0, 1, 0, 0};
 /* ---------------------------------------------------------------------------------------------
  * coopdyn desired trajectory through knots (template derive/templates/task_eval.c; included
@@ -7170,12 +7217,13 @@ static void four_arm_FRFF_acc_init(four_arm_FRFF_acc* a)
 /* one record row (layout: manifest "record_layout") at time t */
 static void four_arm_FRFF_acc_row(four_arm_FRFF_acc* a, const casadi_real* row0, casadi_real t, const casadi_real* mpar)
 {
-  enum { NA = 4, NQ = 11, NL = 5, NJ = 8, NF = 8 };
-  const casadi_real *mq = row0, *mf = row0 + 2 * NQ, *mt = mf + NF, *mres = mt + NL + 1;
-  enum { NC = 1 };  /* contact pairs: f_contact (2 NC), contact_point (2 NC), penetration (NC) */
-  const casadi_real *mee = mres + 1, *mfc = mee + 2 * NA, *mpen = mfc + 4 * NC;
-  const casadi_real *pose_des = row0 + 50, *ee_des = pose_des + 9, *t_des = ee_des + 2 * NA;
-  const casadi_real *tau = t_des + NL + NJ, *mqd = row0 + NQ, *vel_des = pose_des + 3, energy = mt[NL];
+  enum { NA = 4, NQ = 11, NL = 5, NJ = 8, NF = 8, NC = 1 };  /* NC contact pairs */
+  const casadi_real *mq = row0 + four_arm_FRFF_R_q, *mqd = row0 + four_arm_FRFF_R_qd, *mf = row0 + four_arm_FRFF_R_f_grasp;
+  const casadi_real *mt = row0 + four_arm_FRFF_R_internal, *mres = row0 + four_arm_FRFF_R_constraint_residual;
+  const casadi_real *mee = row0 + four_arm_FRFF_R_ee_pos, *mfc = row0 + four_arm_FRFF_R_f_contact, *mpen = row0 + four_arm_FRFF_R_penetration;
+  const casadi_real *pose_des = row0 + four_arm_FRFF_R_pose_des, *vel_des = row0 + four_arm_FRFF_R_vel_des;
+  const casadi_real *ee_des = row0 + four_arm_FRFF_R_ee_pos_des, *t_des = row0 + four_arm_FRFF_R_internal_des;
+  const casadi_real *tau = row0 + four_arm_FRFF_R_tau, energy = row0[four_arm_FRFF_R_energy];
   casadi_real ex = pose_des[0] - mq[NQ - 3], ey = pose_des[1] - mq[NQ - 2], ephi = pose_des[2] - mq[NQ - 1];
   casadi_real fcx = mfc[0], fcy = mfc[1], pen = mpen[0], pe = sqrt(ex * ex + ey * ey), fc;
   int late = t >= mpar[2] - mpar[1], after = t >= mpar[0], i, j;
@@ -7234,18 +7282,23 @@ static void four_arm_FRFF_acc_finish(const four_arm_FRFF_acc* a, const casadi_re
   casadi_real deg = 180.0 / M_PI, st = 0;
   int i;
   for (i = 0; i < NJ; ++i) if (sat_time[i] > st) st = sat_time[i];
-  metrics[0] = a->pe_max; metrics[1] = a->n ? sqrt(a->pe_sq / a->n) : NAN; metrics[2] = deg * a->phi_max;
-  metrics[3] = a->late ? a->y_late / a->late : NAN; metrics[4] = a->late ? deg * a->phi_late / a->late : NAN;
-  metrics[5] = a->ee_max; metrics[6] = a->n ? sqrt(a->ee_sq / (a->n * NA)) : NAN;
-  metrics[7] = a->fc_max; metrics[8] = a->late ? a->fc_late / a->late : NAN; metrics[9] = a->t_on;
-  metrics[10] = a->after ? a->ie_max : 0.0; metrics[11] = a->after ? sqrt(a->ie_sq / (a->after * NL)) : 0.0;
-  metrics[12] = a->ie_t; metrics[13] = a->ieq_max; metrics[14] = a->infl_n ? a->infl : NAN; metrics[15] = a->fg_max;
-  metrics[16] = a->tau_max; metrics[17] = st; metrics[18] = a->res_max;
-  metrics[19] = a->late ? a->v_late : NAN; metrics[20] = a->late ? deg * a->w_late : NAN;
-  metrics[21] = a->n ? a->e_max : NAN; metrics[22] = a->e_last; metrics[23] = a->n ? deg * sqrt(a->phi_sq / a->n) : NAN;
-  for (i = 0; i < NA; ++i) metrics[24 + i] = a->tau_arm[i], metrics[24 + NA + i] = 0;
+#define M_(name) metrics[four_arm_FRFF_M_##name]
+  M_(pos_err_max) = a->pe_max; M_(pos_err_rms) = a->n ? sqrt(a->pe_sq / a->n) : NAN; M_(phi_err_max) = deg * a->phi_max;
+  M_(y_err_steady) = a->late ? a->y_late / a->late : NAN; M_(phi_err_steady) = a->late ? deg * a->phi_late / a->late : NAN;
+  M_(ee_err_max) = a->ee_max; M_(ee_err_rms) = a->n ? sqrt(a->ee_sq / (a->n * NA)) : NAN;
+  M_(contact_force_peak) = a->fc_max; M_(contact_force_steady) = a->late ? a->fc_late / a->late : NAN;
+  M_(contact_start) = a->t_on;
+  M_(internal_err_max) = a->after ? a->ie_max : 0.0; M_(internal_err_rms) = a->after ? sqrt(a->ie_sq / (a->after * NL)) : 0.0;
+  M_(internal_err_peak_time) = a->ie_t; M_(internal_err_max_post_impact) = a->ieq_max;
+  M_(err_max_inflection) = a->infl_n ? a->infl : NAN; M_(grasp_force_peak) = a->fg_max;
+  M_(torque_peak) = a->tau_max; M_(saturation_time_max) = st; M_(constraint_residual_max) = a->res_max;
+  M_(vel_err_steady_max) = a->late ? a->v_late : NAN; M_(omega_err_steady_max) = a->late ? deg * a->w_late : NAN;
+  M_(energy_max) = a->n ? a->e_max : NAN; M_(energy_final) = a->e_last; M_(phi_err_rms) = a->n ? deg * sqrt(a->phi_sq / a->n) : NAN;
+#undef M_
+  /* then per arm (coopdyn.signals.PER_ARM): peak torque, longest saturation */
+  for (i = 0; i < NA; ++i) metrics[four_arm_FRFF_M_END + i] = a->tau_arm[i], metrics[four_arm_FRFF_M_END + NA + i] = 0;
   for (i = 0; i < NJ; ++i)
-    if (sat_time[i] > metrics[24 + NA + four_arm_FRFF_arm_of[i]]) metrics[24 + NA + four_arm_FRFF_arm_of[i]] = sat_time[i];
+    if (sat_time[i] > metrics[four_arm_FRFF_M_END + NA + four_arm_FRFF_arm_of[i]]) metrics[four_arm_FRFF_M_END + NA + four_arm_FRFF_arm_of[i]] = sat_time[i];
 }
 /* ---------------------------------------------------------------------------------------------
  * Batch of controlled runs of four_arm_FRFF with a control law (template derive/templates/batch_loop.c):

@@ -13,11 +13,11 @@ def control(c):
     M_aug, mu_aug = c.M_o, ca.SX.zeros(3)
     extra = {}
     for i in range(c.n_arms):
-        Lam, GT = c.Lambda(i), c.GT[i]
+        Lam, GT = c.Lambda[i], c.GT[i]
         if c.redundant[i]:  # the null-space posture impedance, plus the part of C the task cannot see
-            extra[i] = c.null_T(i) @ (c.C[i] + c.posture_torque(i, c.p["Kp_null"], c.p["Kd_null"]))
+            extra[i] = c.null_T[i] @ (c.C[i] + c.posture_torque(i, c.p["Kp_null"], c.p["Kd_null"]))
         M_aug = M_aug + GT.T @ Lam @ GT
-        mu_aug = mu_aug + GT.T @ (c.mu(i) + Lam @ c.grasp_acc_bias[i])
+        mu_aug = mu_aug + GT.T @ (c.mu[i] + Lam @ c.grasp_acc_bias[i])
     F_res = M_aug @ xdd_cmd + mu_aug + c.b_o - c.F_c
     F_cmd = c.grasp_map_pinv @ F_res + c.E @ t_cmd
     tau = []

@@ -13,9 +13,9 @@ def control(c):
     dv = c.F_c / imp.M3  # the object's impedance response to contact, reflected to each grasp
     tau = []
     for i in range(c.n_arms):
-        xd, vd, ad = c.task_des(i)
+        xd, vd, ad = c.task_des[i]
         mt, dt_, kt_ = imp.task(c.m_task[i])
-        acc = ad + (dt_ * (vd - c.v_task(i)) + kt_ * (xd - c.x_task(i))) / mt + c.GT[i] @ dv
+        acc = ad + (dt_ * (vd - c.v_task[i]) + kt_ * (xd - c.x_task[i])) / mt + c.GT[i] @ dv
         null = c.posture_torque(i, c.p["Kp_null"], c.p["Kd_null"]) if c.redundant[i] else None
         tau.append(c.task_torque(i, acc, c.arm_wrench(F_cmd, i), null))
     return {"tau": tau, "states": {"t_int": t_int}, "signals": {"internal_meas": measured_signal(c)}}

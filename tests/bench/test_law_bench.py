@@ -3,6 +3,7 @@ each built-in law and with a user's law file (a PD law with an integral state an
 single run and SIMD batch (64 members, 2 threads); the user law's generate+compile time into an
 empty cache. Assertions check results only, never timings."""
 import textwrap
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -86,3 +87,32 @@ def test_user_law_generation(benchmark, pd_law, monkeypatch, tmp_path_factory):
     system._shared.pop("laws", None)
     if (m := _median(benchmark)) is not None:
         benchmark.extra_info["us_per_generation"] = m * 1e6
+
+
+EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "laws"
+
+
+def test_example_hybrid_law_single_run(benchmark):
+    """The shipped hybrid position/force law on its scenario (40 s, 1 kHz, metrics only): us per step."""
+    system = coopdyn.load_system()
+    law = coopdyn.load_law(EXAMPLE / "hybrid_force.py", system)
+    r = benchmark(coopdyn.run_scenario, EXAMPLE / "hybrid_wall.toml", system=system, store=False)
+    assert r.success and r.metrics["contact_force_steady"] == pytest.approx(50.0, abs=0.05)
+    benchmark.extra_info.update(n_instructions_law=law.entry["kernel"]["n_instructions"], n_steps=N_STEPS)
+    if (m := _median(benchmark)) is not None:
+        benchmark.extra_info["us_per_step"] = m / N_STEPS * 1e6
+
+
+def test_example_hybrid_law_simd_batch(benchmark):
+    """64 members of the hybrid law's scenario (F_des 20..80 N), metrics only, 2 threads, 40 s:
+    us per trajectory-step."""
+    if benchmark.disabled:
+        pytest.skip("slow timing benchmark: runs only with --benchmark-enable (make bench)")
+    system = coopdyn.load_system()
+    b = benchmark.pedantic(coopdyn.rollout, args=(EXAMPLE / "hybrid_wall.toml",),
+                           kwargs=dict(system=system, params={"F_des": np.linspace(20.0, 80.0, 64)}, threads=2),
+                           rounds=2, iterations=1)
+    assert b.metrics["success"].all()
+    assert np.allclose(b.metrics["contact_force_steady"], np.linspace(20.0, 80.0, 64), atol=0.1)
+    if (m := _median(benchmark)) is not None:
+        benchmark.extra_info["us_per_traj_step"] = m / (64 * N_STEPS) * 1e6
