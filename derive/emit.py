@@ -177,9 +177,11 @@ def generate(spec: SystemSpec, out_root: Path, n_pairs=None) -> Path:
         flex = K.flex_arms(mode)
         step = {"sizes": stepper.sizes(ks), "init": f"{pre}_stepper_init", "step": f"{pre}_stepper_step",
                 "observe": f"{pre}_stepper_observe"}
+        sim = {"symbol": f"{pre}_simulate", "args": simulate_args(P, nz, ni)}
         if not laws:
             modes[mode] = {"file": fname, "sources": [fname], "nz": nz, "flexible_arms": flex,
-                           "simulate": f"{pre}_simulate", "run": None, "batch": None, "stepper": step}
+                           "simulate": f"{pre}_simulate", "simulate_loop": sim, "run": None, "batch": None,
+                           "stepper": step}
             continue
         bname = f"{pre}_batch.c"
         batch = BATCH_PREAMBLE + "".join(simd.vector_kernel(k.fn, f"{k.name}_v") for k in ks
@@ -191,7 +193,7 @@ def generate(spec: SystemSpec, out_root: Path, n_pairs=None) -> Path:
             batch = batch.replace(key, str(val))
         (tmp / bname).write_text(_stamp(h, f"SIMD batch loops of system '{name}', grasps {mode}.") + batch)
         modes[mode] = {"file": fname, "sources": [fname, ctrl_file], "nz": nz,
-                       "flexible_arms": flex, "simulate": f"{pre}_simulate",
+                       "flexible_arms": flex, "simulate": f"{pre}_simulate", "simulate_loop": sim,
                        "stepper": step | {"init_v": f"{pre}_stepper_init_v", "step_v": f"{pre}_stepper_step_v",
                                           "observe_v": f"{pre}_stepper_observe_v",
                                           "law_sample_v": f"{pre}_law_sample_v"},
@@ -258,6 +260,19 @@ def loop_args(kind: str, P, nz: int, layout, nwp: int) -> list:
                ["n_sub", "i64", 1], ["every", "i64", 1], ["sing_tol", "f64", 1], ["rec_rows", "i64", 1],
                ["rec_t", "f64*", "rows"], ["rec", "f64*", "rows*nrec"], ["sat_time", "f64*", P.nj],
                ["y_final", "f64*", 2 * nz], ["info", "i64*", 4], ["metrics", "f64*", len(K.metric_names(P.n))]])
+
+
+def simulate_args(P, nz: int, ni: int) -> list:
+    """The joint-PD loop's arguments (templates/loop.c), as loop_args."""
+    nj, nq = P.nj, P.nq
+    return [["y0", "f64*", 2 * nz], ["qref0", "f64*", nj], ["p", "f64*", P.p.numel()], ["w_ext", "f64*", 3],
+            ["tau_bias", "f64*", nj], ["kp", "f64*", nj], ["kd", "f64*", nj], ["q_hold", "f64*", nj],
+            ["tau_max", "f64*", nj], ["dt", "f64", 1], ["n_steps", "i64", 1], ["every", "i64", 1],
+            ["sing_tol", "f64", 1], ["rec_t", "f64*", "rows"], ["rec_q", "f64*", f"rows*{nq}"],
+            ["rec_qd", "f64*", f"rows*{nq}"], ["rec_qdd", "f64*", f"rows*{nq}"], ["rec_tau", "f64*", f"rows*{nj}"],
+            ["rec_f", "f64*", f"rows*{P.nw}"], ["rec_int", "f64*", f"rows*{ni}"], ["rec_res", "f64*", "rows"],
+            ["rec_energy", "f64*", "rows"], ["rec_power", "f64*", "rows"], ["rec_gap", "f64*", f"rows*{P.n}"],
+            ["y_final", "f64*", 2 * nz], ["info", "i64*", 4]]
 
 
 def coordinate_names(links) -> list[str]:

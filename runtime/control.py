@@ -15,6 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .checks import num as _num, unknown as _unknown
 from .errors import SimulationError, StateError
 from . import environment, signals, tasks
 from .law import load_law
@@ -145,19 +146,6 @@ RUN_SIGNALS = signals.run_signal_docs()
 RUN_FINALS = dict(signals.FINALS)
 
 
-def _num(d, key, where, default=None, positive=False, nonneg=False):
-    v = d.get(key, default)
-    if v is None:
-        raise StateError(f"{where}.{key}: missing (required)")
-    if isinstance(v, bool) or not isinstance(v, numbers.Real) or not math.isfinite(v):
-        raise StateError(f"{where}.{key}: expected a finite number, got {v!r}")
-    if positive and v <= 0:
-        raise StateError(f"{where}.{key}: expected a number > 0, got {v!r}")
-    if nonneg and v < 0:
-        raise StateError(f"{where}.{key}: expected a number >= 0, got {v!r}")
-    return float(v)
-
-
 def _floats(v, where) -> np.ndarray:
     try:
         a = np.asarray(v, dtype=float).reshape(-1)
@@ -174,12 +162,6 @@ def _table(v, where, default):
     if not isinstance(v, dict):
         raise StateError(f"{where}: expected a table (dict) of settings, got {v!r}")
     return dict(v)
-
-
-def _unknown(d, known, where):
-    bad = [k for k in d if k not in known]
-    if bad:
-        raise StateError(f"{where}: unknown {'key' if len(bad) == 1 else 'keys'} {bad} (known: {', '.join(known)})")
 
 
 def law_inputs(system, law, gains: dict, internal: dict, params: dict | None = None):

@@ -22,11 +22,10 @@ Rules:
 """
 from __future__ import annotations
 
-import math
-import numbers
 
 import numpy as np
 
+from .checks import num as _num, unknown as _unknown
 from .errors import StateError
 
 PAIR_PARAMS = ("nx", "ny", "wx", "wy", "cx", "cy", "K", "D", "mu", "v_eps")
@@ -39,19 +38,6 @@ OBSTACLE_NAMES = ("normal", "point", "stiffness", "damping", "mu", "v_eps", "ena
 
 
 # --- validation helpers (the style of coopdyn.control: every message names the field) -----------
-
-def _num(d, key, where, default=None, positive=False, nonneg=False):
-    v = d.get(key, default)
-    if v is None:
-        raise StateError(f"{where}.{key}: missing (required)")
-    if isinstance(v, (bool, np.bool_)) or not isinstance(v, numbers.Real) or not math.isfinite(v):
-        raise StateError(f"{where}.{key}: expected a finite number, got {v!r}")
-    if positive and v <= 0:
-        raise StateError(f"{where}.{key}: expected a number > 0, got {v!r}")
-    if nonneg and v < 0:
-        raise StateError(f"{where}.{key}: expected a number >= 0, got {v!r}")
-    return float(v)
-
 
 def _vec2(v, where, what="2 finite coordinates [m]"):
     bad = v is None or isinstance(v, (str, bytes, dict, bool))
@@ -78,12 +64,6 @@ def _table(v, where):
     if not isinstance(v, dict):
         raise StateError(f"{where}: expected a table (dict) of settings, got {v!r}")
     return v
-
-
-def _unknown(d, known, where):
-    bad = [k for k in d if k not in known]
-    if bad:
-        raise StateError(f"{where}: unknown {'key' if len(bad) == 1 else 'keys'} {bad} (known: {', '.join(known)})")
 
 
 def _enabled(d, where):

@@ -9,7 +9,6 @@ when the callback returns the same torques.
 """
 from __future__ import annotations
 
-import ctypes
 import math
 import numbers
 
@@ -21,7 +20,6 @@ from .spec import SINGULAR_SIN
 
 DEFAULT_KP = 400.0   # N m / rad
 DEFAULT_KD = 40.0    # N m s / rad
-_dp = ctypes.POINTER(ctypes.c_double)
 STATUS = {1: "the state became NaN or Inf (the integration diverged)",
           2: "a rigid arm reached the singularity of its recovered joints (|sine of the elbow| below "
              "sing_tol, or the step diverged with the sub-chain nearly stretched or folded)",
@@ -186,15 +184,16 @@ def _run_compiled(system, mode, y0, q0, w, tb, kp, kd, qh, dt, n_steps, every, s
     b = _buffers(system, nrec)
     y_final = np.zeros_like(y0)
     info = np.zeros(4, dtype=np.int64)
-    f = system.c_function(mode, "simulate")
-    f.restype = ctypes.c_int
-    P = lambda a: np.ascontiguousarray(a).ctypes.data_as(_dp)  # noqa: E731
-    qref = np.ascontiguousarray(q0[:system.nj])
-    f(P(y0), P(qref), P(system.params), P(w), P(tb), P(kp), P(kd), P(qh), P(system.torque_limits),
-      ctypes.c_double(dt), ctypes.c_longlong(n_steps), ctypes.c_longlong(every), ctypes.c_double(sing_tol),
-      P(b["t"]), P(b["q"]), P(b["qd"]), P(b["qdd"]), P(b["tau"]), P(b["f_grasp"]),
-      P(b["internal"]), P(b["constraint_residual"]), P(b["energy"]), P(b["power"]),
-      P(b["grasp_gap"]), P(y_final), info.ctypes.data_as(ctypes.POINTER(ctypes.c_longlong)))
+    loops = system._shared.setdefault("simulate_loops", {})
+    if mode not in loops:  # bound once from the manifest's argument description (coopdyn.loops)
+        from .loops import Loop
+        loops[mode] = Loop(system.kernels(mode)["_lib"], system.manifest["modes"][mode]["simulate_loop"])
+    C = lambda a: np.ascontiguousarray(a, dtype=float)  # noqa: E731
+    loops[mode]({"rows": nrec}, y0=C(y0), qref0=C(q0[:system.nj]), p=system.params, w_ext=C(w), tau_bias=C(tb),
+                kp=C(kp), kd=C(kd), q_hold=C(qh), tau_max=system.torque_limits, dt=dt, n_steps=n_steps,
+                every=every, sing_tol=sing_tol, rec_t=b["t"], rec_q=b["q"], rec_qd=b["qd"], rec_qdd=b["qdd"],
+                rec_tau=b["tau"], rec_f=b["f_grasp"], rec_int=b["internal"], rec_res=b["constraint_residual"],
+                rec_energy=b["energy"], rec_power=b["power"], rec_gap=b["grasp_gap"], y_final=y_final, info=info)
     return _trim(b, int(info[0]), system), [int(v) for v in info], y_final
 
 

@@ -32,6 +32,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .checks import num as _num, unknown as _unknown
 from .errors import StateError
 
 KNOT_WIDTH = 10  # t, x, y, phi, vx, vy, omega, ax, ay, alpha
@@ -46,25 +47,6 @@ END_RATE_TOL = 1e-9  # |rate| at a table's first and last row below which it cou
 
 
 # ------------------------------------------------------------------------------------------ validation
-def _unknown(d, known, where):
-    bad = [k for k in d if k not in known]
-    if bad:
-        raise StateError(f"{where}: unknown {'key' if len(bad) == 1 else 'keys'} {bad} (known: {', '.join(known)})")
-
-
-def _num(d, key, where, default=None, positive=False, nonneg=False):
-    v = d.get(key, default)
-    if v is None:
-        raise StateError(f"{where}.{key}: missing (required)")
-    if isinstance(v, bool) or not isinstance(v, numbers.Real) or not math.isfinite(v):
-        raise StateError(f"{where}.{key}: expected a finite number, got {v!r}")
-    if positive and v <= 0:
-        raise StateError(f"{where}.{key}: expected a number > 0, got {v!r}")
-    if nonneg and v < 0:
-        raise StateError(f"{where}.{key}: expected a number >= 0, got {v!r}")
-    return float(v)
-
-
 def _is_num(v):
     return not isinstance(v, (bool, np.bool_)) and isinstance(v, (numbers.Real, np.floating, np.integer))
 

@@ -242,3 +242,31 @@ def test_a_user_laws_own_kt_default_is_kept_and_its_signals_are_sweep_series(thr
     sw.write_text(sw.read_text().replace('"wrench_cmd"', '"wrench_cmdx"'))
     with pytest.raises(coopdyn.SpecError, match="unknown \\['wrench_cmdx'\\].*law 'my_law''s signals wrench_cmd"):
         load_sweep(sw)
+
+
+def test_compiled_loops_are_bound_from_the_manifest_and_check_their_arguments(three_arm):
+    """Every loop entry point (controlled run, SIMD batch, joint-PD simulate) is bound once with
+    the argument types and sizes the manifest describes; a call by name with a missing, wrongly
+    typed or too short argument is refused before C sees it."""
+    from coopdyn.loops import Loop
+    mode = three_arm.manifest["modes"]["RRR"]
+    for key in ("run", "simulate_loop"):
+        desc = mode[key]
+        loop = Loop(three_arm.kernels("RRR")["_lib"], desc)
+        assert loop.names == [a[0] for a in desc["args"]] and len(loop._f.argtypes) == len(desc["args"])
+    loop, lanes = three_arm.batch_loop("RRR")
+    assert lanes in (2, 4, 8) and loop.names[:2] == ["law", "n_mem"]
+    sim = Loop(three_arm.kernels("RRR")["_lib"], mode["simulate_loop"])
+    with pytest.raises(coopdyn.StateError, match="missing arguments"):
+        sim({"rows": 1}, y0=np.zeros(6))
+    args = {nm: (np.zeros(200) if t == "f64*" else np.zeros(4, dtype=np.int64) if t == "i64*" else 1)
+            for nm, t, _ in mode["simulate_loop"]["args"]}
+    args["rec_q"] = np.zeros(3)
+    with pytest.raises(coopdyn.StateError, match="'rec_q' needs 18 values, got 3"):
+        sim({"rows": 2}, **args)
+    args["rec_q"] = np.zeros(18, dtype=np.float32)
+    with pytest.raises(coopdyn.StateError, match="'rec_q' must be a C-contiguous float64"):
+        sim({"rows": 2}, **args)
+    bad = dict(mode["simulate_loop"], args=mode["simulate_loop"]["args"] + [["x", "f32*", 1]])
+    with pytest.raises(coopdyn.KernelError, match="unknown argument types"):
+        Loop(three_arm.kernels("RRR")["_lib"], bad)
