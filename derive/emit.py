@@ -94,9 +94,11 @@ def _kernel_entry(k: K.Kernel, file: str) -> dict:
                      "iw": int(k.fn.sz_iw()), "w": int(k.fn.sz_w())}}
 
 
-def generate(spec: SystemSpec, out_root: Path, n_pairs=None) -> Path:
+def generate(spec: SystemSpec, out_root: Path, n_pairs=None, replace: bool = True) -> Path:
     """Write generated/<name>/ and return that directory (deterministic): name = the system's, or
-    with n_pairs wall/point contact pairs (derive/contact.py) `<system>_contacts<n_pairs>`."""
+    with n_pairs wall/point contact pairs (derive/contact.py) `<system>_contacts<n_pairs>`.
+    The files are written into a fresh temporary folder and renamed into place; replace=False keeps
+    a folder another process put there first."""
     n, links = spec.n_arms, spec.links
     arms = spec.structure()["arms"]
     laws = laws_apply(spec)
@@ -105,9 +107,8 @@ def generate(spec: SystemSpec, out_root: Path, n_pairs=None) -> Path:
     name = variant_name(spec.name, n_pairs)
     nwp = K.contact_model(n_pairs)[0]
     out = Path(out_root) / name
-    tmp = Path(out_root) / f".{name}.tmp"
-    shutil.rmtree(tmp, ignore_errors=True)
-    tmp.mkdir(parents=True)
+    Path(out_root).mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{name}.", suffix=".tmp", dir=out_root))
     entries = []
 
     common = K.common_kernels(name, arms, links)
@@ -206,6 +207,7 @@ def generate(spec: SystemSpec, out_root: Path, n_pairs=None) -> Path:
         "manifest_version": stamp.MANIFEST_VERSION,
         "system": name,
         "n_pairs": n_pairs,
+        "base_inputs_hash": inputs_hash(spec) if n_pairs is not None else h,
         "inputs_hash": h,
         "structure": spec.structure(),
         "structure_hash": spec.structure_hash(),
@@ -236,8 +238,14 @@ def generate(spec: SystemSpec, out_root: Path, n_pairs=None) -> Path:
         },
     }
     (tmp / "manifest.json").write_text(json.dumps(manifest, indent=1, sort_keys=True) + "\n")
-    shutil.rmtree(out, ignore_errors=True)
-    tmp.rename(out)
+    if replace:
+        shutil.rmtree(out, ignore_errors=True)
+    try:
+        tmp.rename(out)
+    except OSError:  # replace=False and another process's folder is there: keep it
+        shutil.rmtree(tmp, ignore_errors=True)
+        if not (out / "manifest.json").is_file():
+            raise
     return out
 
 

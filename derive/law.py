@@ -21,6 +21,7 @@ from pathlib import Path
 import casadi as ca
 
 from coopdyn.errors import LawError
+from coopdyn.signals import FINALS, run_signal_docs
 
 from . import model as M
 
@@ -32,12 +33,10 @@ from . import model as M
 LAW_INPUTS = ("t", "dt", "q", "qd", "F_c", "f_meas", "measuring", "states", "p", "params", "task", "sched", "q0")
 LAW_OUTPUTS = ("tau", "states_next", "ee_des", "t_des", "signals")
 SIZE_NAMES = ("n_arms", "n_joints", "n_internal", "n_wrench", "n_coords")
-# Names a law's SIGNALS may not take: the signals every controlled run records (coopdyn.RUN_SIGNALS,
-# its per-run values and aliases), so a law's signal never hides one of them.
-RESERVED_SIGNALS = ("t", "q", "qd", "pose", "pose_des", "vel_des", "acc_des", "ee_pos", "ee_pos_des", "f_grasp",
-                    "grasp_wrenches", "grasp_forces", "internal", "internal_forces", "internal_des", "f_contact",
-                    "contact_point", "penetration", "tau_cmd", "tau", "saturated", "energy", "constraint_residual",
-                    "saturation_time", "y_final")
+# Names a law's SIGNALS may not take: the signals every controlled run records (coopdyn.signals: the
+# per-sample and per-run ones, the aliases) and what a saved RunResult keeps beside them.
+RESERVED_SIGNALS = tuple(sorted(set(run_signal_docs()) | set(FINALS) | {"grasp_forces", "internal_forces"}
+                               | {"success", "message", "attrs_json", "signals", "attrs", "metrics"}))
 BUILTIN_LAWS = ("mic", "aoc", "oic")
 LAWS_DIR = Path(__file__).resolve().parent.parent / "runtime" / "laws"
 

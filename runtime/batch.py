@@ -208,6 +208,10 @@ def rollout(scenario, *, params: dict | None = None, initial=None, record="metri
     law = load_law(kw["controller"], system)
     kw["controller"] = law
     law_names = set(GAIN_PARAMS + INTERNAL_PARAMS) if law.builtin else set(law.params)
+    shared = sorted(law_names & (set(tdes_names) | set(WALL_PARAMS) | plant_names))
+    if shared:  # one name, two meanings: refuse rather than set both
+        raise StateError(f"params: law '{law.name}' declares {shared}, which are also plant, wall or internal-force "
+                         f"parameter names; rename them in the law's PARAMS to vary them in a rollout")
     known = law_names | set(tdes_names) | set(WALL_PARAMS) | plant_names
     unknown = [k for k in cols if k not in known]
     if unknown:

@@ -193,7 +193,7 @@ def law_inputs(system, law, gains: dict, internal: dict, params: dict | None = N
         raise StateError(f"internal.mode: expected 'open' or 'closed', got {mode!r}")
     kt = _num(internal, "Kt", "internal", 0.0, nonneg=True)
     kti = _num(internal, "Kti", "internal", 0.0, nonneg=True)
-    if law.builtin or "Kt" in law.params:
+    if law.builtin:
         if mode == "open" and (kt or kti):
             raise StateError("internal: Kt/Kti are gains of the closed loop; set internal.mode = 'closed' or drop them")
         if mode == "closed" and not (kt or kti):
@@ -211,6 +211,11 @@ def law_inputs(system, law, gains: dict, internal: dict, params: dict | None = N
             warnings.warn(f"gains: {bad} are not parameters of law '{law.name}' and are not used (its parameters: "
                           f"{', '.join(law.params) or 'none'}; give them as params={{...}})", UserWarning, stacklevel=4)
             vals = {k: v for k, v in vals.items() if k in law.params}
+    if law.builtin:
+        loop = [k for k in ("Kt", "Kti") if k in (params or {})]
+        if loop:  # the loop's gains decide whether grasp forces are measured: one place for them
+            raise StateError(f"params: {loop} of the built-in law '{law.name}' are the internal-force loop's gains; "
+                             f"give them as internal={{'mode': 'closed', 'Kt': ..., 'Kti': ...}}")
     vals.update(dict(params or {}))  # the law's own table wins over gains/internal
     lp = law.param_vector(vals)
     t_a = _floats(internal.get("t_des", np.zeros(nl)), "internal.t_des")
@@ -367,6 +372,9 @@ def plan_run(system, controller="mic", *, duration: float = 40.0, dt: float = 1e
             if _cache is not None:
                 _cache[ekey] = (system, variant)
             system = variant
+    elif system.n_pairs is not None:
+        raise StateError(f"obstacles: system '{system.name}' has kernels for {system.n_pairs} contact pairs "
+                         f"(System.with_contacts); give obstacles=[...] (and contact_points), or run the base system")
     lkey = ("law", str(controller) if isinstance(controller, (str, Path)) else id(controller), id(system._shared))
     if _cache is not None and lkey in _cache:
         law = _cache[lkey]
@@ -428,9 +436,10 @@ def plan_run(system, controller="mic", *, duration: float = 40.0, dt: float = 1e
         fixed = _cache[skey][1]
     attrs = {"system": system.name, "coordinate_names": list(system.coordinate_names),
              "controller": law.name, "law_file": str(law.path) if law.path else None, "grasps": mode, "dt": dt, "control_dt": control_dt,
-             "duration": duration, "record_every": record_every, "gains": {**DEFAULT_GAINS, **dict(gains or {})},
+             "duration": duration, "record_every": record_every,
+             "gains": {**DEFAULT_GAINS, **dict(gains or {})} if law.builtin else dict(gains or {}),
              "internal": {k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in dict(internal or {}).items()},
-             "params": dict(params or {}), "law_params": values,
+             "law_params": values,
              "schedule": dict(zip(system.manifest["schedule_names"], sched.tolist())),
              "path_params": (dict(zip(system.manifest["path_param_names"], pp[1:].tolist())) if pp[0] == 0.0
                              else {"kind": "knots", "knots": int(pp[1])}),

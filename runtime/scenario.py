@@ -51,7 +51,7 @@ def _merge(base: dict, over: dict) -> dict:
     out = copy.deepcopy(base)
     for k, v in over.items():
         if (k == "path" and isinstance(v, dict) and isinstance(out.get(k), dict)
-                and v.get("kind", "s_curve") != out[k].get("kind", "s_curve")):
+                and v.get("kind", out[k].get("kind", "s_curve")) != out[k].get("kind", "s_curve")):
             out[k] = copy.deepcopy(v)
         elif isinstance(v, dict) and isinstance(out.get(k), dict):
             out[k] = _merge(out[k], v)

@@ -217,8 +217,17 @@ def _hash(d: dict) -> str:
     body = {"scenario": d["scenario"], "set": d.get("set"), "series": d.get("series"),
             "members": {k: np.asarray(v).tolist() for k, v in d["members"].items()},
             "scenario_text": Path(sc["_source"]).read_text(),
-            "kernels": load_system(sc["system"]).inputs_hash}  # new code never resumes old results
+            "kernels": load_system(sc["system"]).inputs_hash,  # new code never resumes old results
+            "law": _law_source(sc, d)}
     return hashlib.sha256(json.dumps(body, sort_keys=True).encode()).hexdigest()[:16]
+
+
+def _law_source(sc: dict, d: dict) -> str:
+    """The sweep's law: a built-in's name, or the hash of a law file's text (an edited law never
+    resumes results of the old one)."""
+    ctrl = (d.get("set") or {}).get("controller", sc["controller"])
+    p = Path(str(ctrl))
+    return hashlib.sha256(p.read_bytes()).hexdigest() if p.suffix == ".py" and p.is_file() else str(ctrl)
 
 
 def _chunk_rows(scenario, params, threads, fixed=None, series=None, system=None):

@@ -315,25 +315,36 @@ class System:
         if n_pairs == self.n_pairs:
             return self
         if n_pairs is None:
-            return System(self.spec, params=self._p)
+            base = self._shared.get("base")
+            return System(self.spec, params=self._p, _shared=base) if base else System(self.spec, params=self._p)
         n_pairs = int(n_pairs)
+        if n_pairs < 1:
+            raise StateError(f"with_contacts: expected a number of contact pairs >= 1, got {n_pairs}")
         variants = self._shared.setdefault("variants", {}) if self.n_pairs is None else None
         if variants is not None and n_pairs in variants:
             return System(self.spec, params=self._p, _shared=variants[n_pairs])
+        base_hash = self.manifest.get("base_inputs_hash", self.inputs_hash)
         root = build.cache_dir() / "generated"
-        try:
-            other = System(self.spec, params=self._p, _n_pairs=n_pairs)
-        except KernelError:
+        root.mkdir(parents=True, exist_ok=True)
+        import fcntl
+        with open(root / f".{self.name}_contacts{n_pairs}.lock", "w") as lock:
+            fcntl.flock(lock, fcntl.LOCK_EX)  # one process generates, the others wait and load it
             try:
-                from coopdyn_derive import emit
-            except ImportError as e:
-                raise KernelError(f"{n_pairs} contact pairs need kernels generated for them: pip install "
-                                  f"'coopdyn[derive]' ({e})") from None
-            with build._lock:
+                other = System(self.spec, params=self._p, _n_pairs=n_pairs)
+                fresh = other.manifest.get("base_inputs_hash") == base_hash
+            except KernelError:
+                other, fresh = None, False
+            if not fresh:  # missing, or generated for other kernels (another coopdyn): (re)generate
+                try:
+                    from coopdyn_derive import emit
+                except ImportError as e:
+                    raise KernelError(f"{n_pairs} contact pairs need kernels generated for them: pip install "
+                                      f"'coopdyn[derive]' ({e})") from None
                 emit.generate(self.spec, root, n_pairs)
-            other = System(self.spec, params=self._p, _n_pairs=n_pairs)
+                other = System(self.spec, params=self._p, _n_pairs=n_pairs)
         if variants is not None:
             variants[n_pairs] = other._shared
+            other._shared["base"] = self._shared
         return other
 
     # -- kernels ------------------------------------------------------------------------------

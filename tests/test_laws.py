@@ -270,3 +270,27 @@ def test_compiled_loops_are_bound_from_the_manifest_and_check_their_arguments(th
     bad = dict(mode["simulate_loop"], args=mode["simulate_loop"]["args"] + [["x", "f32*", 1]])
     with pytest.raises(coopdyn.KernelError, match="unknown argument types"):
         Loop(three_arm.kernels("RRR")["_lib"], bad)
+
+
+def test_builtin_loop_gains_go_through_internal_and_clashing_names_are_refused(three_arm, tmp_path):
+    """A built-in law's Kt/Kti decide whether grasp forces are measured: given as params they are
+    refused (internal.mode/Kt/Kti is their one place); a law parameter named like a plant parameter
+    cannot be varied in a rollout (it would set both)."""
+    with pytest.raises(coopdyn.StateError, match=r"\['Kt'\] of the built-in law 'mic'.*internal="):
+        run(three_arm, "mic", duration=0.1, params={"Kt": 0.5})
+    p = _law(tmp_path, PD_LAW.replace('PARAMS = {"Kp": 400.0, "Kd": 80.0, "Ki": 0.0}',
+                                      'PARAMS = {"Kp": 400.0, "Kd": 80.0, "Ki": 0.0, "m_obj": 1.0}'), "clash.py")
+    with pytest.raises(coopdyn.StateError, match=r"law 'clash' declares \['m_obj'\], which are also plant"):
+        coopdyn.rollout("mic_flexible", system=three_arm, params={"m_obj": [2.0, 3.0]},
+                        overrides={"controller": str(p), "duration": 0.1})
+
+
+def test_a_sweep_does_not_resume_results_of_an_edited_law(three_arm, tmp_path):
+    from coopdyn.sweep import _hash, load_sweep
+    p = _law(tmp_path, PD_LAW)
+    (tmp_path / "pd.toml").write_text(f'name = "pd"\nbase = "mic_flexible"\ncontroller = "{p.name}"\nduration = 0.1\n')
+    sw = tmp_path / "sw.toml"
+    sw.write_text('name = "sw"\nscenario = "pd.toml"\n[grid]\nKp = [100.0, 200.0]\n')
+    h1 = _hash(load_sweep(sw))
+    p.write_text(PD_LAW.replace('"Kd": 80.0', '"Kd": 81.0'))
+    assert _hash(load_sweep(sw)) != h1

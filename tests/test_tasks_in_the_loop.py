@@ -160,3 +160,39 @@ def test_contact_settings_are_checked(three_arm):
     with pytest.raises(coopdyn.StateError, match=r"obstacles\[0\].mu"):
         coopdyn.run_scenario("mic_rigid_contact", duration=0.1, system=three_arm, obstacle={"enabled": False},
                              obstacles=[dict(ob, contact_point=cp, mu=-1.0)])
+
+
+@pytest.mark.slow
+def test_processes_creating_the_same_contact_variant_share_one(tmp_path):
+    """Three processes ask for the same contact-pair kernels on an empty cache at once: one
+    generates them (under a file lock), the others wait and load the same folder."""
+    import os
+    import subprocess
+    import sys
+    code = ("import coopdyn; s = coopdyn.load_system('two_arm_bar').with_contacts(2); "
+            "print(s.name, s.n_pairs, s._shared['folder'])")
+    env = dict(os.environ, COOPDYN_CACHE_DIR=str(tmp_path / "cache"))
+    procs = [subprocess.Popen([sys.executable, "-c", code], env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                              text=True) for _ in range(3)]
+    outs = [p.communicate(timeout=600) for p in procs]
+    assert all(p.returncode == 0 for p in procs), [e[-2000:] for _, e in outs]
+    lines = {o.strip() for o, _ in outs}
+    assert len(lines) == 1 and lines.pop().startswith("two_arm_bar 2 ")
+    assert len(list((tmp_path / "cache" / "generated").glob("two_arm_bar_contacts2*"))) == 1
+
+
+def test_a_child_path_table_without_kind_keeps_the_bases_kind(tmp_path, three_arm):
+    x0 = three_arm.initial_state()[0][-3:]
+    (tmp_path / "base.toml").write_text(textwrap.dedent(f'''
+        name = "base"
+        base = "mic_flexible"
+        duration = 4.0
+        [path]
+        kind = "waypoints"
+        times = [0.5, 2.0, 3.5]
+        poses = [{x0.tolist()}, {(x0 + [0.06, 0.03, 0.08]).tolist()}, {(x0 + [0.1, 0.0, 0.0]).tolist()}]
+    '''))
+    (tmp_path / "child.toml").write_text('name = "child"\nbase = "base.toml"\n[path]\nvelocity = "through"\n')
+    sc = coopdyn.load_scenario(tmp_path / "child.toml")
+    assert sc["path"]["kind"] == "waypoints" and sc["path"]["velocity"] == "through" and len(sc["path"]["times"]) == 3
+    assert coopdyn.run_scenario(tmp_path / "child.toml", system=three_arm, duration=1.0).success

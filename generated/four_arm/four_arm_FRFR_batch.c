@@ -1,5 +1,5 @@
 /* coopdyn generated file: DO NOT EDIT. SIMD batch loops of system 'four_arm', grasps FRFR.
- * inputs hash f94e1a0e230a7f1b; `make generate` rebuilds it from derive/ and the system file. */
+ * inputs hash 75343ef088532e32; `make generate` rebuilds it from derive/ and the system file. */
 /* Lane (SIMD) versions of the kernels, printed by derive/simd.py from the same CasADi functions as
  * the scalar file; compiled with the host's vector instructions (coopdyn.build.SIMD_FLAGS). */
 #define CD_VECTOR
