@@ -123,6 +123,12 @@ def generate(spec: SystemSpec, out_root: Path, n_pairs=None, replace: bool = Tru
                                      + _codegen(ctrl, ctrl_file))
     entries += [_kernel_entry(k, ctrl_file) for k in ctrl]
     layout = K.record_layout(arms, len(links), n_pairs)
+    # the loop templates write the control part of the record row in this order (control_loop.c,
+    # batch_loop.c): a reordered declaration (coopdyn.signals) must reorder them too
+    want = ["pose_des", "vel_des", "acc_des", "ee_pos_des", "internal_des", "tau_cmd", "tau", "saturated"]
+    if [nm for nm, _ in K.RECORD_CTRL] != want:
+        raise RuntimeError(f"coopdyn.signals orders the record's control part {[nm for nm, _ in K.RECORD_CTRL]}; "
+                           f"templates/control_loop.c and batch_loop.c write {want}: change them together")
     n_plant = sum(sz for nm, sz in layout[:len(K.RECORD_PLANT)])
 
     tdir = DERIVE_DIR / "templates"

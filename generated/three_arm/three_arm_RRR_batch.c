@@ -1,5 +1,5 @@
 /* coopdyn generated file: DO NOT EDIT. SIMD batch loops of system 'three_arm', grasps RRR.
- * inputs hash 857434090a9a5a31; `make generate` rebuilds it from derive/ and the system file. */
+ * inputs hash 5f94c109b0ff3bf9; `make generate` rebuilds it from derive/ and the system file. */
 /* Lane (SIMD) versions of the kernels, printed by derive/simd.py from the same CasADi functions as
  * the scalar file; compiled with the host's vector instructions (coopdyn.build.SIMD_FLAGS). */
 #define CD_VECTOR

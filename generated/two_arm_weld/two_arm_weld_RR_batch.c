@@ -1,5 +1,5 @@
 /* coopdyn generated file: DO NOT EDIT. SIMD batch loops of system 'two_arm_weld', grasps RR.
- * inputs hash 77f3af9973cf245b; `make generate` rebuilds it from derive/ and the system file. */
+ * inputs hash 3892e4860800520a; `make generate` rebuilds it from derive/ and the system file. */
 /* Lane (SIMD) versions of the kernels, printed by derive/simd.py from the same CasADi functions as
  * the scalar file; compiled with the host's vector instructions (coopdyn.build.SIMD_FLAGS). */
 #define CD_VECTOR
