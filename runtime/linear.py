@@ -251,8 +251,9 @@ def stability_map(scenario, grid: dict, *, at=None, system=None, overrides=None,
     at, system, overrides :
         As for `linearize`.
     settle : float
-        Seconds of the compiled loop holding the pose at the grid's first point; every point
-        then starts Newton's method from there.
+        Seconds of the compiled loop holding the pose with the scenario's own parameters; the
+        grid's points then start Newton's method from their neighbour's fixed point (or from that
+        one). Points without a fixed point nearby get NaN.
 
     Returns
     -------
@@ -270,15 +271,12 @@ def stability_map(scenario, grid: dict, *, at=None, system=None, overrides=None,
     axes = {k: np.asarray(v, dtype=float).reshape(-1) for k, v in grid.items()}
     mesh = np.meshgrid(*axes.values(), indexing="ij")
     first = {k: float(m.reshape(-1)[0]) for k, m in zip(axes, mesh)}
-    from .law import load_law
-    law = load_law(kw["controller"], system)
-    if law.builtin and ("Kt" in first or "Kti" in first):  # the built-ins' loop gains go through `internal`
-        internal = dict(kw.get("internal") or {}, mode="closed")
-        internal.update({k: first.pop(k) for k in ("Kt", "Kti") if k in first})
-        kw = dict(kw, internal=internal)
-    plan = plan_run(system, initial=ini, params=dict(kw.get("params") or {}, **first),
-                    **{k: v for k, v in kw.items() if k != "params"})
-    bad = [k for k in axes if k not in plan.law.params]
+    for k in ("Kt", "Kti"):  # the built-ins' loop gains are checked with the others below
+        first.pop(k, None)
+    # the equilibrium of the scenario's own gains (settled by the compiled loop, then Newton), then
+    # each grid point by Newton's method from its neighbour's solution (continuation along the grid)
+    plan = plan_run(system, initial=ini, **kw)
+    bad = [k for k in list(first) + [k for k in ("Kt", "Kti") if k in axes] if k not in plan.law.params]
     if bad:
         raise StateError(f"stability_map: {bad} are not parameters of law '{plan.law.name}' ({', '.join(plan.law.params)})")
     lin0 = _linearize_plan(plan, 20)
@@ -286,21 +284,28 @@ def stability_map(scenario, grid: dict, *, at=None, system=None, overrides=None,
     args = _inputs(plan)
     idx = [plan.law.params.index(k) for k in axes]
     rho = np.full(mesh[0].size, np.nan)
+    x_prev = lin0.x_star.copy()
     for m in range(mesh[0].size):
         lp = plan.lp.copy()
         lp[idx] = [g.reshape(-1)[m] for g in mesh]
         a = dict(args, lp=lp)
-        x = lin0.x_star.copy()
-        for _ in range(8):
+        if plan.law.builtin and ("Kt" in axes or "Kti" in axes):
+            a["measuring"] = float(lp[plan.law.params.index("Kt")] > 0 or lp[plan.law.params.index("Kti")] > 0)
+        found = False
+        for start in (x_prev, lin0.x_star):
+            x = start.copy()
+            for _ in range(12):
+                fx, A = period(x, **a)
+                if not np.all(np.isfinite(A)) or np.abs(fx - x).max() < 1e-10 * max(1.0, np.abs(x).max()):
+                    break
+                x = x - np.linalg.lstsq(A - np.eye(len(x)), fx - x, rcond=None)[0]
             fx, A = period(x, **a)
-            if not np.all(np.isfinite(A)):
+            if np.all(np.isfinite(A)) and np.abs(fx - x).max() < 1e-6 * max(1.0, np.abs(x).max()):
+                keep = _live(A)
+                rho[m] = np.abs(np.linalg.eigvals(A[np.ix_(keep, keep)])).max()
+                x_prev, found = x, True
                 break
-            if np.abs(fx - x).max() < 1e-10 * max(1.0, np.abs(x).max()):
-                break
-            x = x - np.linalg.lstsq(A - np.eye(len(x)), fx - x, rcond=None)[0]
-        fx, A = period(x, **a)
-        if np.all(np.isfinite(A)) and np.abs(fx - x).max() < 1e-6 * max(1.0, np.abs(x).max()):
-            keep = _live(A)
-            rho[m] = np.abs(np.linalg.eigvals(A[np.ix_(keep, keep)])).max()
+        if not found:
+            x_prev = lin0.x_star.copy()
     rho = rho.reshape(mesh[0].shape)
     return {"axes": axes, "spectral_radius": rho, "stable": rho < 1.0, "seconds": time.perf_counter() - t0}

@@ -93,7 +93,7 @@ def test_stability_map_is_the_spectral_radius_of_linearize_over_a_grid(rigid):
     assert m["spectral_radius"].shape == (2, 3) and m["stable"].all()
     one = coopdyn.linearize("mic_rigid_contact", overrides=NO_WALL, system=system, params={"Kp": 300.0, "Kd": 6000.0})
     assert m["spectral_radius"][0, 2] == pytest.approx(one.spectral_radius, rel=1e-9)
-    with pytest.raises(coopdyn.StateError, match="law 'mic' has no parameter 'Kq'"):
+    with pytest.raises(coopdyn.StateError, match=r"\['Kq'\] are not parameters of law 'mic'"):
         coopdyn.stability_map("mic_rigid_contact", {"Kq": [1.0]}, overrides=NO_WALL, system=system)
 
 
