@@ -276,16 +276,18 @@ def check_path(system, mode, task, duration, q0, margin=0.02):
     singularity of its recovered joints (absolute sine of the elbow < margin; redundant arms with their
     independent joints at the posture q0 (n_joints,), the run's initial joints): names the time and
     the arm. Every arm is checked: a flexible arm's end-effector is commanded to its grasp point too.
-    task: the task data vector (coopdyn.tasks.plan_path); every knot time of a knotted task is
-    checked too, besides the evenly spaced samples."""
+    task: the task data vector (coopdyn.tasks.plan_path); a knotted task is also checked at its
+    knots and at 16 points of every segment, besides the evenly spaced samples."""
     n = system.n_arms
     reach = system.kernels(mode)["reach"]  # every end-effector is commanded to its grasp point, flexible or not
     n_t = reach.inputs[0][1] // 3
     ts = np.linspace(0.0, duration, n_t)
     task = np.asarray(task, dtype=float)
-    if task[0] != 0.0:  # and the knots themselves (a short excursion may fall between samples)
+    if task[0] != 0.0:  # and every segment between knots at 16 points of its own (a short excursion,
+        # or a through-velocity overshoot, may fall between the evenly spaced samples)
         knots = task[2::tasks.KNOT_WIDTH][:int(task[1])]
-        ts = np.sort(np.concatenate([ts, knots[(knots >= 0) & (knots <= duration)]]))
+        seg = np.concatenate([np.linspace(a, b, 17) for a, b in zip(knots[:-1], knots[1:])])
+        ts = np.unique(np.concatenate([ts, seg[(seg >= 0) & (seg <= duration)]]))
     poses = tasks.evaluate(task, ts)[0]
     q0 = np.asarray(q0, dtype=float)[:system.nj]
     s2 = np.empty((ts.size, n))
