@@ -331,7 +331,7 @@ class RunPlan:
     pp: np.ndarray        # task data (coopdyn.tasks.plan_path: the S path's parameters or knots)
     wp: np.ndarray        # wall parameters
     w: np.ndarray         # (3,) constant external wrench
-    mpar: np.ndarray      # (4,) metric windows: settle, tail, end, inflection [s]
+    mpar: np.ndarray      # (6,) metric windows: settle, tail, end, inflection [s]; rho^2 [m^2], control period [s]
     measure: int          # 1: the tension loop is closed (grasp forces are measured)
     attrs: dict
 
@@ -424,7 +424,11 @@ def plan_run(system, controller="mic", *, duration: float = 40.0, dt: float = 1e
     if w.size != 3:
         raise StateError(f"wrench: expected (fx, fy, mz), got {wrench!r}")
     # metric windows: settle, tail, end, and the middle of the motion (the S path's inflection)
-    mpar = np.array([2.0, 2.0, n_steps * dt, tasks.middle_time(pp)])
+    # and the integral costs' rho^2 (the law's rho, else the object's radius of gyration) and weight
+    rho = values.get("rho", 0.0)
+    P = system.param_dict()
+    rho2 = rho * rho if rho > 0 else P["I_obj"] / P["m_obj"]
+    mpar = np.array([2.0, 2.0, n_steps * dt, tasks.middle_time(pp), rho2, dt * n_sub])
     skey = ("system", id(system))
     if _cache is None or skey not in _cache:
         fixed = {"params": system.param_dict(), "inputs_hash": system.inputs_hash,

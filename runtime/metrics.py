@@ -73,7 +73,7 @@ def run_metrics(r, settle: float = 2.0, tail: float = 2.0) -> dict:
     """Every metric of a `RunResult`, computed in NumPy from its recorded signals.
 
     The compiled loop accumulates the same metrics (``result.metrics``); the two agree to 1e-10 on
-    a full-rate record. This is their definition.
+    a record of every control period. This is their definition.
 
     Parameters
     ----------
@@ -97,11 +97,13 @@ def run_metrics(r, settle: float = 2.0, tail: float = 2.0) -> dict:
     cols = arm_joint_columns(r.attrs.get("coordinate_names"), n)  # each arm's joints
     pe = np.linalg.norm(e[:, :2], axis=1)
     ee = np.linalg.norm(r.ee_pos_des - r.ee_pos, axis=2)
-    fc = np.linalg.norm(r.f_contact, axis=1)
+    f_c = r.f_contact.sum(axis=1) if r.f_contact.ndim == 3 else r.f_contact  # the resultant over pairs
+    fc = np.linalg.norm(f_c, axis=1)
     late = t >= t[-1] - tail
     after = t >= settle
     ie = np.abs(r.internal - r.internal_des)[after]
-    on = np.flatnonzero(r.penetration > 0)
+    pen = r.penetration.max(axis=1) if r.penetration.ndim == 2 else r.penetration
+    on = np.flatnonzero(pen > 0)
     ie_max = ie.max(axis=1) if ie.size else np.zeros(1)
     if on.size:
         quiet = after & ~((t >= t[on[0]]) & (t < t[on[0]] + 0.1))
@@ -110,6 +112,17 @@ def run_metrics(r, settle: float = 2.0, tail: float = 2.0) -> dict:
     ieq = np.abs(r.internal - r.internal_des)[quiet]
     pp = r.attrs.get("path_params") or {}
     t_infl = pp.get("t0", 0.0) + 0.5 * pp.get("T", 0.0)
+    # integral costs: the control samples before the end (a record of every control period)
+    tc = float(r.attrs.get("control_dt", 0.0))
+    k = t < float(r.attrs.get("duration", t[-1])) - 1e-12 * max(1.0, float(t[-1]))
+    P = r.attrs.get("params", {})
+    rho = (r.attrs.get("law_params") or {}).get("rho", 0.0)
+    rho2 = rho * rho if rho > 0 else P.get("I_obj", 0.0) / P.get("m_obj", 1.0)
+    costs = {"pose_err_sq": float(np.sum(e[k, 0] ** 2 + e[k, 1] ** 2 + rho2 * e[k, 2] ** 2) * tc),
+             "ee_err_sq": float(np.sum((r.ee_pos_des - r.ee_pos)[k] ** 2) * tc),
+             "internal_err_sq": float(np.sum((r.internal - r.internal_des)[k] ** 2) * tc),
+             "torque_sq": float(np.sum(r.tau[k] ** 2) * tc),
+             "contact_force_sq": float(np.sum(fc[k] ** 2) * tc)}
     near = np.abs(t - t_infl) <= 2.0
     return {
         "internal_err_max_post_impact": float(ieq.max()) if ieq.size else 0.0,
@@ -129,7 +142,7 @@ def run_metrics(r, settle: float = 2.0, tail: float = 2.0) -> dict:
         "constraint_residual_max": float(r.constraint_residual.max()),
         "vel_err_steady_max": float(np.linalg.norm(dv[late, :2], axis=1).max()),
         "omega_err_steady_max": float(np.degrees(np.abs(dv[late, 2]).max())),
-        "energy_max": float(r.energy.max()), "energy_final": float(r.energy[-1]),
+        "energy_max": float(r.energy.max()), "energy_final": float(r.energy[-1]), **costs,
         **{f"torque_peak_arm{i + 1}": float(np.abs(r.tau[:, cols[i]]).max()) for i in range(n)},
         **{f"saturation_time_arm{i + 1}": float(max(sat[j] for j in cols[i])) for i in range(n)},
         "stable": stability({"vel_err_steady_max": float(np.linalg.norm(dv[late, :2], axis=1).max()),

@@ -104,6 +104,14 @@ METRICS = (
            "outside it)"),
     Metric("energy_final", "J", "total mechanical energy at the last sample"),
     Metric("phi_err_rms", "deg", "RMS object orientation error"),
+    # integral costs (the objectives' terms of coopdyn's gradients, issue 10): the left rectangle
+    # sum over the control samples before the end, each weighted by the control period
+    Metric("pose_err_sq", "m^2 s", "integral of ex^2 + ey^2 + rho^2 ephi^2 over the run (rho the law's rho, "
+           "else the object's radius of gyration)"),
+    Metric("ee_err_sq", "m^2 s", "integral of the sum over arms of |p_des - p|^2"),
+    Metric("internal_err_sq", "N^2 s", "integral of |internal force error|^2 (weld moments in N m)"),
+    Metric("torque_sq", "N^2 m^2 s", "integral of |applied torques|^2"),
+    Metric("contact_force_sq", "N^2 s", "integral of |contact force|^2 (the resultant over contact pairs)"),
 )
 PER_ARM = (
     Metric("torque_peak_arm{i}", "N m", "peak |applied torque| of arm i's joints"),
@@ -143,6 +151,10 @@ def c_defines(prefix: str, layout) -> str:
     return "\n".join(lines) + "\n"
 
 
+def _cell(text: str) -> str:
+    return text.replace("|", "\\|")  # a bar inside a table cell (|x|) would end the cell
+
+
 def markdown() -> str:
     """docs/signals.md: the tables of signals and metrics."""
     L = ["# Signals and metrics", "",
@@ -153,7 +165,7 @@ def markdown() -> str:
          "## Recorded signals (`RunResult.signals`, time first)", "",
          "| name | per sample | unit | description |", "|---|---|---|---|"]
     for s in RECORD:
-        L.append(f"| `{s.name}` | {s.shape} | {s.unit} | {s.description} |")
+        L.append(f"| `{s.name}` | {s.shape} | {s.unit} | {_cell(s.description)} |")
     for k, v in DERIVED_SIGNALS.items():
         L.append(f"| `{k}` | {v} | | derived from the record |")
     L += ["", "## Per run", "", "| name | value |", "|---|---|"]
@@ -161,7 +173,7 @@ def markdown() -> str:
     L += ["", "## Metrics (`RunResult.metrics`, rollout and sweep tables)", "",
           "Accumulated in the compiled loop at every control period and at the last step.", "",
           "| name | unit | description |", "|---|---|---|"]
-    L += [f"| `{m.name}` | {m.unit} | {m.description} |" for m in METRICS + PER_ARM]
+    L += [f"| `{m.name}` | {m.unit} | {_cell(m.description)} |" for m in METRICS + PER_ARM]
     L.append("| `stable` | 1 | 1 completed and settled, 0 failed or not settled, NaN refused (coopdyn.metrics) |")
     return "\n".join(L) + "\n"
 

@@ -294,3 +294,26 @@ def test_a_sweep_does_not_resume_results_of_an_edited_law(three_arm, tmp_path):
     h1 = _hash(load_sweep(sw))
     p.write_text(PD_LAW.replace('"Kd": 80.0', '"Kd": 81.0'))
     assert _hash(load_sweep(sw)) != h1
+
+
+@pytest.mark.parametrize("law", ["mic", "aoc"])
+def test_integral_costs_are_the_sums_over_the_control_samples(three_arm, law):
+    """pose_err_sq, ee_err_sq, internal_err_sq, torque_sq and contact_force_sq (the cost terms of
+    issue 10) accumulated in the compiled loop equal NumPy's left rectangle sums over the recorded
+    control samples (control_dt = 2 dt: every other recorded step), rho^2 = I_obj / m_obj."""
+    r = run(three_arm, law, duration=3.0, grasps="FFF", dt=5e-4, control_dt=1e-3, record_every=1,
+            path={"L": 0.1, "A": 0.02, "T": 2.5}, internal={"t_des": [1.0, -1.0, 0.5]},
+            obstacle={"normal": [-1.0, 0.0], "point": [0.35 + 0.26, 0.0], "contact_point": [0.35, 0.0],
+                      "stiffness": 1e5, "damping": 5e3})
+    k = (np.arange(len(r)) % 2 == 0) & (r.t < 3.0 - 1e-12)
+    T = 1e-3
+    P = r.attrs["params"]
+    e = (r.pose_des - r.pose)[k]
+    want = {"pose_err_sq": np.sum(e[:, 0] ** 2 + e[:, 1] ** 2 + P["I_obj"] / P["m_obj"] * e[:, 2] ** 2) * T,
+            "ee_err_sq": np.sum((r.ee_pos_des - r.ee_pos)[k] ** 2) * T,
+            "internal_err_sq": np.sum((r.internal - r.internal_des)[k] ** 2) * T,
+            "torque_sq": np.sum(r.tau[k] ** 2) * T,
+            "contact_force_sq": np.sum(r.f_contact[k] ** 2) * T}
+    assert want["contact_force_sq"] > 0 and want["internal_err_sq"] > 0  # the run touches the wall
+    for nm, v in want.items():
+        assert r.metrics[nm] == pytest.approx(v, rel=1e-12), nm

@@ -6,7 +6,7 @@
  * so its outputs equal a single run's bit for bit.
  * Member m's inputs are rows m of (member-major) y0 (NY), qref0 (NJ), p (NP), lp (law->nlp), sched (NSCH), task_data (ntask, all members
  * of one kind: runtime/tasks.py),
- * wp (NWP), w_ext (3), tau_max (NJ), measure (1), mpar (4); dt, n_steps, n_sub, every and
+ * wp (NWP), w_ext (3), tau_max (NJ), measure (1), mpar (6); dt, n_steps, n_sub, every and
  * sing_tol are shared. Outputs per member m, as @PRE@_law_run's: rec_t[m * rec_rows + r] and
  * rec[(m * rec_rows + r) * NREC + j] (rec NULL: nothing per sample), sat_time (NJ), y_final (NY),
  * info (4), metrics (NMET, or metrics NULL). A member that fails stops alone; the others go on.
@@ -134,7 +134,7 @@ CASADI_SYMBOL_EXPORT int @PRE@_law_batch(
             if (rec) rec_t[m * rec_rows + r[l]] = t;
             ++r[l];
           }
-          if (met_now) @PRE@_acc_row(&acc[l], rw0, t, mpar + 4 * m);
+          if (met_now) @PRE@_acc_row(&acc[l], rw0, t, mpar + 6 * m);
         }
       }
       if (k == n_steps) {

@@ -47,8 +47,8 @@ CASADI_SYMBOL_EXPORT int @PRE@_task_eval(const casadi_real** arg, casadi_real** 
  * (NBASE = @NREC@ values, layout: manifest "record_layout", then law->nsig law signals) and the time to rec_t[r].
  * sat_time (2n): seconds each joint spent saturated. info as in @PRE@_simulate.
  * metrics (NULL or @NMET@ values, manifest "metric_names"): summary metrics accumulated at every
- * control sample and the last step, whatever `every` is (docs: coopdyn.metrics), mpar = (settle,
- * tail, t_end, t_inflection) in s.
+ * control sample and the last step, whatever `every` is (docs: coopdyn.signals), mpar = (settle,
+ * tail, t_end, t_inflection) in s, rho^2 [m^2], the control period [s].
  * rec NULL: nothing is stored per sample (metrics only; memory independent of the duration).
  * ------------------------------------------------------------------------------------------- */
 CASADI_SYMBOL_EXPORT int @PRE@_law_run(

@@ -67,11 +67,13 @@ static long long @PRE@_blame_divergence(const casadi_real* s2, long long* bad)
   return status;
 }
 
-/* Summary metrics (manifest "metric_names", definitions: coopdyn.metrics) accumulated over the
- * record rows of a controlled run; mpar = (settle, tail, t_end, t_inflection) in s. */
+/* Summary metrics (manifest "metric_names", definitions: coopdyn.signals) accumulated over the
+ * record rows of a controlled run; mpar = (settle, tail, t_end, t_inflection) in s, rho^2 of the
+ * pose cost [m^2], the control period [s] (the weight of a control sample in the integral costs). */
 typedef struct {
   casadi_real pe_max, pe_sq, phi_max, y_late, phi_late, ee_max, ee_sq, fc_max, fc_late, t_on;
   casadi_real ie_max, ie_sq, ie_t, ieq_max, infl, fg_max, tau_max, res_max, v_late, w_late, e_max, e_last, phi_sq;
+  casadi_real j_pose, j_ee, j_int, j_tau, j_fc;  /* integral costs */
   casadi_real tau_arm[@NA@];
   long long n, late, after, ieq_n, infl_n;
 } @PRE@_acc;
@@ -100,6 +102,17 @@ static void @PRE@_acc_row(@PRE@_acc* a, const casadi_real* row0, casadi_real t, 
     if (mpen[i] > pen) pen = mpen[i];
   }
   fc = sqrt(fcx * fcx + fcy * fcy);
+  if (t < mpar[2]) {  /* integral costs: a control sample before the end, weight = the control period */
+    casadi_real wq = mpar[5], s_ee = 0, s_int = 0, s_tau = 0;
+    for (i = 0; i < NA; ++i) {
+      casadi_real dx = ee_des[2 * i] - mee[2 * i], dy = ee_des[2 * i + 1] - mee[2 * i + 1];
+      s_ee += dx * dx + dy * dy;
+    }
+    for (j = 0; j < NL; ++j) s_int += (mt[j] - t_des[j]) * (mt[j] - t_des[j]);
+    for (j = 0; j < NJ; ++j) s_tau += tau[j] * tau[j];
+    a->j_pose += wq * (ex * ex + ey * ey + mpar[4] * ephi * ephi);
+    a->j_ee += wq * s_ee; a->j_int += wq * s_int; a->j_tau += wq * s_tau; a->j_fc += wq * fc * fc;
+  }
   ++a->n;
   if (pe > a->pe_max) a->pe_max = pe;
   a->pe_sq += pe * pe;
@@ -162,6 +175,8 @@ static void @PRE@_acc_finish(const @PRE@_acc* a, const casadi_real* sat_time, ca
   M_(torque_peak) = a->tau_max; M_(saturation_time_max) = st; M_(constraint_residual_max) = a->res_max;
   M_(vel_err_steady_max) = a->late ? a->v_late : NAN; M_(omega_err_steady_max) = a->late ? deg * a->w_late : NAN;
   M_(energy_max) = a->n ? a->e_max : NAN; M_(energy_final) = a->e_last; M_(phi_err_rms) = a->n ? deg * sqrt(a->phi_sq / a->n) : NAN;
+  M_(pose_err_sq) = a->j_pose; M_(ee_err_sq) = a->j_ee; M_(internal_err_sq) = a->j_int;
+  M_(torque_sq) = a->j_tau; M_(contact_force_sq) = a->j_fc;
 #undef M_
   /* then per arm (coopdyn.signals.PER_ARM): peak torque, longest saturation */
   for (i = 0; i < NA; ++i) metrics[@PRE@_M_END + i] = a->tau_arm[i], metrics[@PRE@_M_END + NA + i] = 0;

@@ -1,5 +1,5 @@
 /* coopdyn generated file: DO NOT EDIT. SIMD batch loops of system 'four_arm', grasps FFRR.
- * inputs hash 414cce89e4f94761; `make generate` rebuilds it from derive/ and the system file. */
+ * inputs hash 0d8f663c5270176f; `make generate` rebuilds it from derive/ and the system file. */
 /* Lane (SIMD) versions of the kernels, printed by derive/simd.py from the same CasADi functions as
  * the scalar file; compiled with the host's vector instructions (coopdyn.build.SIMD_FLAGS). */
 #define CD_VECTOR
@@ -7882,7 +7882,12 @@ typedef void (*cd_law_v_fn)(const cdv* const* arg, cdv* const* res);
 #define four_arm_FFRR_M_energy_max 21
 #define four_arm_FFRR_M_energy_final 22
 #define four_arm_FFRR_M_phi_err_rms 23
-#define four_arm_FFRR_M_END 24
+#define four_arm_FFRR_M_pose_err_sq 24
+#define four_arm_FFRR_M_ee_err_sq 25
+#define four_arm_FFRR_M_internal_err_sq 26
+#define four_arm_FFRR_M_torque_sq 27
+#define four_arm_FFRR_M_contact_force_sq 28
+#define four_arm_FFRR_M_END 29
 
 static const int four_arm_FFRR_rigid[4] = {0, 0, 1, 1};
 /* ---------------------------------------------------------------------------------------------
@@ -8007,11 +8012,13 @@ static long long four_arm_FFRR_blame_divergence(const casadi_real* s2, long long
   return status;
 }
 
-/* Summary metrics (manifest "metric_names", definitions: coopdyn.metrics) accumulated over the
- * record rows of a controlled run; mpar = (settle, tail, t_end, t_inflection) in s. */
+/* Summary metrics (manifest "metric_names", definitions: coopdyn.signals) accumulated over the
+ * record rows of a controlled run; mpar = (settle, tail, t_end, t_inflection) in s, rho^2 of the
+ * pose cost [m^2], the control period [s] (the weight of a control sample in the integral costs). */
 typedef struct {
   casadi_real pe_max, pe_sq, phi_max, y_late, phi_late, ee_max, ee_sq, fc_max, fc_late, t_on;
   casadi_real ie_max, ie_sq, ie_t, ieq_max, infl, fg_max, tau_max, res_max, v_late, w_late, e_max, e_last, phi_sq;
+  casadi_real j_pose, j_ee, j_int, j_tau, j_fc;  /* integral costs */
   casadi_real tau_arm[4];
   long long n, late, after, ieq_n, infl_n;
 } four_arm_FFRR_acc;
@@ -8040,6 +8047,17 @@ static void four_arm_FFRR_acc_row(four_arm_FFRR_acc* a, const casadi_real* row0,
     if (mpen[i] > pen) pen = mpen[i];
   }
   fc = sqrt(fcx * fcx + fcy * fcy);
+  if (t < mpar[2]) {  /* integral costs: a control sample before the end, weight = the control period */
+    casadi_real wq = mpar[5], s_ee = 0, s_int = 0, s_tau = 0;
+    for (i = 0; i < NA; ++i) {
+      casadi_real dx = ee_des[2 * i] - mee[2 * i], dy = ee_des[2 * i + 1] - mee[2 * i + 1];
+      s_ee += dx * dx + dy * dy;
+    }
+    for (j = 0; j < NL; ++j) s_int += (mt[j] - t_des[j]) * (mt[j] - t_des[j]);
+    for (j = 0; j < NJ; ++j) s_tau += tau[j] * tau[j];
+    a->j_pose += wq * (ex * ex + ey * ey + mpar[4] * ephi * ephi);
+    a->j_ee += wq * s_ee; a->j_int += wq * s_int; a->j_tau += wq * s_tau; a->j_fc += wq * fc * fc;
+  }
   ++a->n;
   if (pe > a->pe_max) a->pe_max = pe;
   a->pe_sq += pe * pe;
@@ -8102,6 +8120,8 @@ static void four_arm_FFRR_acc_finish(const four_arm_FFRR_acc* a, const casadi_re
   M_(torque_peak) = a->tau_max; M_(saturation_time_max) = st; M_(constraint_residual_max) = a->res_max;
   M_(vel_err_steady_max) = a->late ? a->v_late : NAN; M_(omega_err_steady_max) = a->late ? deg * a->w_late : NAN;
   M_(energy_max) = a->n ? a->e_max : NAN; M_(energy_final) = a->e_last; M_(phi_err_rms) = a->n ? deg * sqrt(a->phi_sq / a->n) : NAN;
+  M_(pose_err_sq) = a->j_pose; M_(ee_err_sq) = a->j_ee; M_(internal_err_sq) = a->j_int;
+  M_(torque_sq) = a->j_tau; M_(contact_force_sq) = a->j_fc;
 #undef M_
   /* then per arm (coopdyn.signals.PER_ARM): peak torque, longest saturation */
   for (i = 0; i < NA; ++i) metrics[four_arm_FFRR_M_END + i] = a->tau_arm[i], metrics[four_arm_FFRR_M_END + NA + i] = 0;
@@ -8116,7 +8136,7 @@ static void four_arm_FFRR_acc_finish(const four_arm_FFRR_acc* a, const casadi_re
  * so its outputs equal a single run's bit for bit.
  * Member m's inputs are rows m of (member-major) y0 (NY), qref0 (NJ), p (NP), lp (law->nlp), sched (NSCH), task_data (ntask, all members
  * of one kind: runtime/tasks.py),
- * wp (NWP), w_ext (3), tau_max (NJ), measure (1), mpar (4); dt, n_steps, n_sub, every and
+ * wp (NWP), w_ext (3), tau_max (NJ), measure (1), mpar (6); dt, n_steps, n_sub, every and
  * sing_tol are shared. Outputs per member m, as four_arm_FFRR_law_run's: rec_t[m * rec_rows + r] and
  * rec[(m * rec_rows + r) * NREC + j] (rec NULL: nothing per sample), sat_time (NJ), y_final (NY),
  * info (4), metrics (NMET, or metrics NULL). A member that fails stops alone; the others go on.
@@ -8130,7 +8150,7 @@ CASADI_SYMBOL_EXPORT int four_arm_FFRR_law_batch(
     casadi_real* y_final, long long* info, casadi_real* metrics)
 {
   enum { W = CD_LANES, NA = 4, NJ = 8, NF = 8, NQ = 11, NY = 2 * 7, NL = 5, NBASE = 96, NPLANT = 50,
-         NP = 88, NSCH = 12, NPP = 7, NWP = 8, NMET = 32 };
+         NP = 88, NSCH = 12, NPP = 7, NWP = 8, NMET = 37 };
   const int s_curve = ntask == NPP + 1;  /* else knots: each lane evaluates its own */
   const long long NX = law->nx, NSIG = law->nsig, NLP = law->nlp, NREC = NBASE + law->nsig;
   const long long* anti_windup = law->anti_windup;
@@ -8244,7 +8264,7 @@ CASADI_SYMBOL_EXPORT int four_arm_FFRR_law_batch(
             if (rec) rec_t[m * rec_rows + r[l]] = t;
             ++r[l];
           }
-          if (met_now) four_arm_FFRR_acc_row(&acc[l], rw0, t, mpar + 4 * m);
+          if (met_now) four_arm_FFRR_acc_row(&acc[l], rw0, t, mpar + 6 * m);
         }
       }
       if (k == n_steps) {
