@@ -48,7 +48,7 @@ def modes_for(spec: SystemSpec) -> list[str]:
 
 
 def laws_apply(spec: SystemSpec) -> bool:
-    """The built-in laws (derive/control.py) need every arm able to hold its grasp rigidly (at
+    """The built-in laws (runtime/laws/*.py) need every arm able to hold its grasp rigidly (at
     least as many joints as grasp equations); other systems get the plant kernels and the
     joint-PD loop only."""
     return all(a.can_be_rigid for a in spec.arms)

@@ -1,5 +1,5 @@
 /* coopdyn generated file: DO NOT EDIT. SIMD batch loops of system 'two_arm_weld', grasps FR.
- * inputs hash a9ada4b074df8a12; `make generate` rebuilds it from derive/ and the system file. */
+ * inputs hash 48974dd5669f8fb0; `make generate` rebuilds it from derive/ and the system file. */
 /* Lane (SIMD) versions of the kernels, printed by derive/simd.py from the same CasADi functions as
  * the scalar file; compiled with the host's vector instructions (coopdyn.build.SIMD_FLAGS). */
 #define CD_VECTOR
