@@ -135,3 +135,20 @@ def test_registered_with_gymnasium(three_arm):
     assert isinstance(venv, envs.CooperativeCarryVector) and venv.num_envs == 3
     venv.close()
     env.close()
+
+
+def test_saturating_run_with_the_closed_tension_loop_reproduces_the_compiled_run(three_arm):
+    """High gains saturate the joints most of the time: the environment holds the law's
+    anti-windup states (the tension integral) exactly as the compiled loop does."""
+    kw = dict(duration=0.3, gains={"Kp": 3e5, "Kd": 3e3}, path={"L": 0.3, "A": 0.1, "T": 0.3})
+    res = coopdyn.run_scenario(SCEN, system=three_arm, record_every=1, **kw)
+    sat = res.saturated.any(axis=1)
+    assert 0.5 < sat.mean() < 1.0 and res.attrs["internal"]["mode"] == "closed"
+    env = envs.CooperativeCarry(SCEN, residual=True, system=three_arm, **kw)
+    env.reset(seed=0)
+    qs, done = [env.sim.q[0].copy()], False
+    while not done:
+        _, _, term, trunc, _ = env.step(np.zeros(env.action_space.shape))
+        qs.append(env.sim.q[0].copy())
+        done = term or trunc
+    assert _eq(np.asarray(res.signals["q"]), np.array(qs))
