@@ -268,7 +268,8 @@ def loop_args(kind: str, P, nz: int, layout, nwp: int) -> list:
         return run + [["dt", "f64", 1], ["n_steps", "i64", 1], ["n_sub", "i64", 1], ["every", "i64", 1],
                       ["sing_tol", "f64", 1], ["measure_forces", "i64", 1], ["rec_t", "f64*", "rows"],
                       ["rec", "f64*", "rows*nrec"], ["sat_time", "f64*", P.nj], ["y_final", "f64*", 2 * nz],
-                      ["info", "i64*", 4], ["mpar", "f64*", 6], ["metrics", "f64*", len(K.metric_names(P.n))]]
+                      ["info", "i64*", 4], ["mpar", "f64*", 6], ["metrics", "f64*", len(K.metric_names(P.n))],
+                      ["sens", "sens", 1]]
     return ([["law", "law", 1], ["n_mem", "i64", 1]] + run[1:6] + [["ntask", "i64", 1]] + run[6:]
             + [["measure", "i64*", 1], ["mpar", "f64*", 6], ["dt", "f64", 1], ["n_steps", "i64", 1],
                ["n_sub", "i64", 1], ["every", "i64", 1], ["sing_tol", "f64", 1], ["rec_rows", "i64", 1],

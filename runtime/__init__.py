@@ -16,6 +16,7 @@ from .control import RUN_SIGNALS, RunResult, run
 from .errors import CoopdynError, KernelError, LawError, SimulationError, SpecError, StateError
 from .law import Law, load_law
 from .linear import Linearization, linearize, stability_map
+from .sensitivity import Sensitivity, sensitivity, sensitivity_batch
 from .result import SIGNALS, SimulationResult
 from .scenario import bundled_scenarios, load_scenario, run_scenario
 from .simulate import simulate
@@ -27,4 +28,5 @@ __version__ = "0.1.0"
 __all__ = ["load_system", "simulate", "Stepper", "run", "run_scenario", "rollout", "Batch", "load_scenario", "bundled_scenarios",
            "RunResult", "RUN_SIGNALS", "System", "SystemSpec", "SimulationResult", "Dynamics", "SIGNALS",
            "load_spec", "param_names", "bundled_systems", "CoopdynError", "SpecError", "KernelError",
-           "StateError", "SimulationError", "LawError", "Law", "load_law", "linearize", "stability_map", "Linearization"]
+           "StateError", "SimulationError", "LawError", "Law", "load_law", "linearize", "stability_map", "Linearization",
+           "sensitivity", "sensitivity_batch", "Sensitivity"]

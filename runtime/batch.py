@@ -202,48 +202,13 @@ def rollout(scenario, *, params: dict | None = None, initial=None, record="metri
     nq = system.nq
     ini = _initial(initial, nq)
     n, cols = _members(dict(params or {}), 0 if ini is None else ini[0].shape[0])
-    plant_names = set(system.param_names)
-    nl = system.nw - 3  # internal forces: virtual-link tensions, then one moment per weld
-    tdes_names = tuple(f"t_des{j + 1}" for j in range(nl))
     law = load_law(kw["controller"], system)
     kw["controller"] = law
-    law_names = set(GAIN_PARAMS + INTERNAL_PARAMS) if law.builtin else set(law.params)
-    shared = sorted(law_names & (set(tdes_names) | set(WALL_PARAMS) | plant_names))
-    if shared:  # one name, two meanings: refuse rather than set both
-        raise StateError(f"params: law '{law.name}' declares {shared}, which are also plant, wall or internal-force "
-                         f"parameter names; rename them in the law's PARAMS to vary them in a rollout")
-    known = law_names | set(tdes_names) | set(WALL_PARAMS) | plant_names
-    unknown = [k for k in cols if k not in known]
-    if unknown:
-        raise StateError(f"params: unknown parameter(s) {unknown}; known: law '{law.name}' "
-                         f"{', '.join(sorted(law_names, key=lambda k: (k not in law.params, k)))}, "
-                         f"internal {', '.join(tdes_names)}, obstacle {', '.join(WALL_PARAMS)}, "
-                         f"or a plant parameter ({', '.join(system.param_names[:4])}, ...)")
-    if any(k in cols for k in WALL_PARAMS) and not (kw["obstacle"] or kw.get("obstacles")):
-        raise StateError(f"params: {[k for k in WALL_PARAMS if k in cols]} vary the obstacle, but scenario "
-                         f"'{kw['attrs']['scenario']}' has none")
+    names = parameter_names(system, law, kw, list(cols))
     plans, rows = [None] * n, [None] * n
     systems, cache = {}, {}
     for i in range(n):
-        plant = {k: float(cols[k][i]) for k in cols if k in plant_names}
-        mkw = dict(kw)
-        own = () if law.builtin else law.params  # a user's law takes its parameters as params
-        for key, vals in (("gains", {k: float(cols[k][i]) for k in GAIN_PARAMS if k in cols and law.builtin}),
-                          ("internal", {k: float(cols[k][i]) for k in INTERNAL_PARAMS if k in cols and law.builtin}),
-                          ("params", {k: float(cols[k][i]) for k in own if k in cols}),
-                          ("obstacle", {WALL_PARAMS[k]: float(cols[k][i]) for k in WALL_PARAMS if k in cols})):
-            if vals and key == "obstacle" and kw.get("obstacles"):  # every wall of [[obstacles]] alike
-                mkw["obstacles"] = [{**w, **vals} for w in kw["obstacles"]]
-            elif vals:
-                mkw[key] = {**(mkw[key] or {}), **vals}
-        if any(k in cols for k in tdes_names):
-            internal = dict(mkw["internal"] or {})
-            t = np.array(internal.get("t_des", np.zeros(nl)), dtype=float).reshape(-1).copy()
-            for j, k in enumerate(tdes_names):
-                if k in cols and j < t.size:
-                    t[j] = cols[k][i]
-            internal["t_des"] = t
-            mkw["internal"] = internal
+        plant, mkw = member_args(system, law, kw, {k: float(cols[k][i]) for k in cols}, names)
         try:
             key = tuple(sorted(plant.items()))
             if key not in systems:
@@ -285,6 +250,81 @@ def rollout(scenario, *, params: dict | None = None, initial=None, record="metri
     table = pd.DataFrame([{**{k: float(cols[k][i]) for k in cols}, **rows[i]} for i in range(n)])
     return Batch(metrics=table, signals=results if keep else None,
                  params={k: np.asarray(v).tolist() for k, v in cols.items()})
+
+
+
+def parameter_names(system, law, kw: dict, given) -> dict:
+    """The names a member may set (rollout's params, sensitivity's values and params), checked.
+
+    Parameters
+    ----------
+    system : System
+    law : Law
+        The scenario's law.
+    kw : dict
+        The scenario's run arguments (scenario_args).
+    given : list of str
+        The names to check.
+
+    Returns
+    -------
+    dict
+        ``law``, ``tdes``, ``wall``, ``plant``: the sets (tuple for tdes) of names of each kind.
+
+    Raises
+    ------
+    StateError
+        A name is unknown (the known ones are listed), a law parameter shares its name with a
+        plant, wall or internal-force parameter, or a wall parameter is given for a scenario
+        without an obstacle.
+    """
+    plant_names = set(system.param_names)
+    nl = system.nw - 3  # internal forces: virtual-link tensions, then one moment per weld
+    tdes_names = tuple(f"t_des{j + 1}" for j in range(nl))
+    law_names = set(GAIN_PARAMS + INTERNAL_PARAMS) if law.builtin else set(law.params)
+    shared = sorted(law_names & (set(tdes_names) | set(WALL_PARAMS) | plant_names))
+    if shared:  # one name, two meanings: refuse rather than set both
+        raise StateError(f"params: law '{law.name}' declares {shared}, which are also plant, wall or internal-force "
+                         f"parameter names; rename them in the law's PARAMS to vary them in a rollout")
+    known = law_names | set(tdes_names) | set(WALL_PARAMS) | plant_names
+    unknown = [k for k in given if k not in known]
+    if unknown:
+        raise StateError(f"params: unknown parameter(s) {unknown}; known: law '{law.name}' "
+                         f"{', '.join(sorted(law_names, key=lambda k: (k not in law.params, k)))}, "
+                         f"internal {', '.join(tdes_names)}, obstacle {', '.join(WALL_PARAMS)}, "
+                         f"or a plant parameter ({', '.join(system.param_names[:4])}, ...)")
+    if any(k in given for k in WALL_PARAMS) and not (kw["obstacle"] or kw.get("obstacles")):
+        raise StateError(f"params: {[k for k in WALL_PARAMS if k in given]} vary the obstacle, but scenario "
+                         f"'{kw['attrs']['scenario']}' has none")
+    return {"law": law_names, "tdes": tdes_names, "wall": set(WALL_PARAMS), "plant": plant_names}
+
+
+def member_args(system, law, kw: dict, values: dict, names: dict) -> tuple[dict, dict]:
+    """(plant parameters, run arguments) of one member: `values` (name: float, checked by
+    parameter_names into `names`) put where `plan_run` takes them: the built-ins' gains and
+    tension gains, a user law's params, the wall(s), the desired internal forces t_des<j>, and
+    the plant's parameters (returned apart: the member's system is ``system.with_params(plant)``)."""
+    plant = {k: v for k, v in values.items() if k in names["plant"]}
+    mkw = dict(kw)
+    own = () if law.builtin else law.params  # a user's law takes its parameters as params
+    for key, vals in (("gains", {k: values[k] for k in GAIN_PARAMS if k in values and law.builtin}),
+                      ("internal", {k: values[k] for k in INTERNAL_PARAMS if k in values and law.builtin}),
+                      ("params", {k: values[k] for k in own if k in values}),
+                      ("obstacle", {WALL_PARAMS[k]: values[k] for k in WALL_PARAMS if k in values})):
+        if vals and key == "obstacle" and kw.get("obstacles"):  # every wall of [[obstacles]] alike
+            mkw["obstacles"] = [{**w, **vals} for w in kw["obstacles"]]
+        elif vals:
+            mkw[key] = {**(mkw[key] or {}), **vals}
+    tdes_names = names["tdes"]
+    if any(k in values for k in tdes_names):
+        internal = dict(mkw["internal"] or {})
+        t = np.array(internal.get("t_des", np.zeros(len(tdes_names))), dtype=float).reshape(-1).copy()
+        for j, k in enumerate(tdes_names):
+            if k in values and j < t.size:
+                t[j] = values[k]
+        internal["t_des"] = t
+        mkw["internal"] = internal
+    return plant, mkw
 
 
 def _run_group(plans, members, keep, threads, rows, results):

@@ -568,8 +568,10 @@ def run(system, controller="mic", *, duration: float = 40.0, dt: float = 1e-3, c
     return execute(plan, store=store, raise_on_failure=raise_on_failure, metrics=metrics)
 
 
-def execute(plan: RunPlan, *, store: bool = True, raise_on_failure: bool = True, metrics: bool = True) -> RunResult:
-    """Run a RunPlan with the scalar compiled loop (metrics=False: no metrics, see run)."""
+def execute(plan: RunPlan, *, store: bool = True, raise_on_failure: bool = True, metrics: bool = True,
+            sens=None) -> RunResult:
+    """Run a RunPlan with the scalar compiled loop (metrics=False: no metrics, see run; sens: the
+    forward sensitivities' cd_sens_t structure of coopdyn.sensitivity, or None)."""
     system, law = plan.system, plan.law
     nrec_row = sum(sz for _, sz in law.record_layout(system))
     n_rec = record_rows(plan) if store else 1
@@ -585,7 +587,7 @@ def execute(plan: RunPlan, *, store: bool = True, raise_on_failure: bool = True,
       wp=plan.wp, w_ext=plan.w, tau_max=system.torque_limits, dt=plan.dt, n_steps=plan.n_steps, n_sub=plan.n_sub,
       every=plan.record_every, sing_tol=plan.sing_tol, measure_forces=plan.measure,
       rec_t=rec_t, rec=rec if store else None, sat_time=sat_time, y_final=y_final, info=info, mpar=plan.mpar,
-      metrics=metrics_out if metrics else None)
+      metrics=metrics_out if metrics else None, sens=sens)
     return finish(plan, rec_t if store else None, rec if store else None, info, sat_time,
                   metrics_out if metrics else None, y_final, raise_on_failure=raise_on_failure)
 

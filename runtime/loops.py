@@ -10,9 +10,9 @@ import numpy as np
 
 from .errors import KernelError, StateError
 
-NULLABLE = ("rec_t", "rec", "metrics")  # the loops write nothing there when given NULL
+NULLABLE = ("rec_t", "rec", "metrics", "sens")  # the loops write nothing there when given NULL
 _CTYPES = {"f64": ctypes.c_double, "i64": ctypes.c_longlong, "f64*": ctypes.c_void_p, "i64*": ctypes.c_void_p,
-           "law": ctypes.c_void_p}
+           "law": ctypes.c_void_p, "sens": ctypes.c_void_p}
 _DTYPES = {"f64*": np.float64, "i64*": np.int64}
 
 
@@ -56,7 +56,8 @@ class Loop:
         **kw
             One value per argument: numpy arrays (C-contiguous, float64 or int64 as declared;
             None for the record and metrics outputs, which the loops then skip), numbers, or
-            the law (a `coopdyn.law.CLaw`).
+            the law (a `coopdyn.law.CLaw`), the sensitivities (a `coopdyn.sensitivity` cd_sens_t
+            structure, or None).
 
         Returns
         -------
@@ -75,8 +76,10 @@ class Loop:
         vals = []
         for name, typ, size in self.args:
             v = kw[name]
-            if typ == "law":
+            if typ == "law" or (typ == "sens" and v is not None):
                 vals.append(ctypes.addressof(v))
+            elif typ == "sens":
+                vals.append(None)
             elif typ in ("f64", "i64"):
                 vals.append(v)
             elif v is None:

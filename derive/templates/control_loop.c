@@ -57,7 +57,7 @@ CASADI_SYMBOL_EXPORT int @PRE@_law_run(
     const casadi_real* wp, const casadi_real* w_ext, const casadi_real* tau_max,
     casadi_real dt, long long n_steps, long long n_sub, long long every, casadi_real sing_tol,
     long long measure_forces, casadi_real* rec_t, casadi_real* rec, casadi_real* sat_time,
-    casadi_real* y_final, long long* info, const casadi_real* mpar, casadi_real* metrics)
+    casadi_real* y_final, long long* info, const casadi_real* mpar, casadi_real* metrics, const cd_sens_t* sens)
 {
   enum { NA = @NA@, NJ = @NJ@, NF = @NF@, NQ = @NQ@, NY = 2 * @NZ@, NL = @NL@, NBASE = @NREC@, NPLANT = @NPLANT@ };
   const long long NX = law->nx, NSIG = law->nsig, NREC = NBASE + law->nsig;
@@ -76,7 +76,8 @@ CASADI_SYMBOL_EXPORT int @PRE@_law_run(
   const casadi_real* arg[@WORK_ARG@];
   casadi_real* out[@WORK_RES@];
   long long k, r = 0, status = 0, bad = -1, i;
-  casadi_real rowbuf[NREC];
+  casadi_real rowbuf[NREC], xs_prev[NX > 0 ? NX : 1], u_prev[NJ], hold;
+  const casadi_real* sin_[18];
   @PRE@_acc acc;
   for (i = 0; i < NY; ++i) y[i] = y0[i];
   for (i = 0; i < NJ; ++i) { qref[i] = qref0[i]; tau[i] = 0; tau_cmd[i] = 0; sat[i] = 0; sat_time[i] = 0; }
@@ -102,6 +103,10 @@ CASADI_SYMBOL_EXPORT int @PRE@_law_run(
         for (i = 0; i < NF; ++i) f_meas[i] = 0;
       }
       @PRE@_task(t, task_data, task, arg, out, iw, w);
+      if (sens) {  /* the state before the sample, for the sensitivities */
+        for (i = 0; i < NX; ++i) xs_prev[i] = xs[i];
+        for (i = 0; i < NJ; ++i) u_prev[i] = tau[i];
+      }
       larg[0] = &t; larg[1] = &t_ctrl; larg[2] = q; larg[3] = qd; larg[4] = wall_w; larg[5] = f_meas; larg[6] = &meas;
       larg[7] = xs; larg[8] = p; larg[9] = lp; larg[10] = task; larg[11] = sched; larg[12] = qref0;
       lres[0] = tau_cmd; lres[1] = xs_next; lres[2] = ee_des; lres[3] = t_des; lres[4] = sig;
@@ -117,6 +122,13 @@ CASADI_SYMBOL_EXPORT int @PRE@_law_run(
       }
       /* the law's states; anti-windup ones are held while any joint is saturated */
       for (i = 0; i < NX; ++i) if (!(any_sat && anti_windup[i])) xs[i] = xs_next[i];
+      if (sens) {
+        hold = any_sat ? 1.0 : 0.0;
+        sin_[0] = y; sin_[1] = xs_prev; sin_[2] = u_prev; sin_[3] = p; sin_[4] = lp; sin_[5] = wp; sin_[6] = sched;
+        sin_[7] = task; sin_[8] = w_ext; sin_[9] = qref0; sin_[10] = qref; sin_[11] = tau_max; sin_[12] = &t;
+        sin_[13] = &t_ctrl; sin_[14] = &meas; sin_[15] = sat; sin_[16] = &hold; sin_[17] = tau;
+        sens->sample(sens->ctx, sin_);
+      }
     }
     rec_now = k % every == 0 || k == n_steps;
     met_now = metrics && (k % n_sub == 0 || k == n_steps);
@@ -142,6 +154,10 @@ CASADI_SYMBOL_EXPORT int @PRE@_law_run(
     }
     if (k == n_steps) break;
     for (i = 0; i < NJ; ++i) if (sat[i] > 0) sat_time[i] += dt;
+    if (sens) {
+      sin_[0] = y; sin_[1] = tau; sin_[2] = w_ext; sin_[3] = p; sin_[4] = wp; sin_[5] = &dt_v;
+      sens->step(sens->ctx, sin_);
+    }
     arg[0] = y; arg[1] = tau; arg[2] = w_ext; arg[3] = p; arg[4] = wp; arg[5] = &dt_v;
     out[0] = y_new;
     @PRE@_cstep(arg, out, iw, w, 0);

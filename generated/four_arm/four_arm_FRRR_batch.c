@@ -1,5 +1,5 @@
 /* coopdyn generated file: DO NOT EDIT. SIMD batch loops of system 'four_arm', grasps FRRR.
- * inputs hash 73f2f491d31b5640; `make generate` rebuilds it from derive/ and the system file. */
+ * inputs hash 797d4f7004f8aada; `make generate` rebuilds it from derive/ and the system file. */
 /* Lane (SIMD) versions of the kernels, printed by derive/simd.py from the same CasADi functions as
  * the scalar file; compiled with the host's vector instructions (coopdyn.build.SIMD_FLAGS). */
 #define CD_VECTOR
@@ -8636,6 +8636,17 @@ typedef struct {
   long long nx, nsig, nlp, sz_arg, sz_res, sz_iw, sz_w;
   const long long* anti_windup;
 } cd_law_t;
+/* Forward sensitivities (coopdyn.sensitivity; derive/sensitivity.py writes the functions): NULL
+ * in a plain run. The scalar loop calls sample(ctx, in) at every control sample after the law and
+ * the saturation, in = (y, the law's states and the torques before the sample, p, lp, wp, sched,
+ * task, w, q0, qref, tau_max, t, dt_c, measuring, the saturation flags, hold (1.0: the anti-windup
+ * states were held), the applied torques), and step(ctx, in) before every RK4 step, in = (y, tau,
+ * w, p, wp, dt). They only read: the trajectory is the plain run's. */
+typedef struct {
+  void* ctx;
+  int (*sample)(void* ctx, const casadi_real* const* in);
+  int (*step)(void* ctx, const casadi_real* const* in);
+} cd_sens_t;
 #ifdef CD_VECTOR
 typedef void (*cd_law_v_fn)(const cdv* const* arg, cdv* const* res);
 #endif

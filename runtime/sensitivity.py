@@ -1,0 +1,386 @@
+"""Exact gradients of closed-loop costs by forward sensitivity propagation through the compiled
+loop (issue 10, docs/sensitivity.md).
+
+    s = coopdyn.sensitivity("mic_flexible", params=["Kp", "Kd", "m_des", "arm1.k"],
+                            objective={"pose_err_sq": 1.0, "torque_sq": 1e-6})
+    s.value, s.gradient, s.terms["pose_err_sq"], s.term_gradients["torque_peak"]
+
+The scalar compiled loop runs as in `coopdyn.run` and, beside it, the tangent kernels of
+derive/sensitivity.py (the law, the saturation, the zero-order hold, the law's states, the wall
+and every RK4 step, differentiated by CasADi and printed as C over SIMD lanes, one direction per
+lane) carry S = dx/dtheta along the run and sum the integral costs' derivatives. No finite
+differences, no Python per step; the trajectory is the plain run's bit for bit.
+
+Generating the tangent kernels needs ``pip install coopdyn[derive]`` (once per system, grasp
+mode, law and contact pairs; cached by content hash like a user's law).
+"""
+from __future__ import annotations
+
+import ctypes
+import hashlib
+import json
+import os
+import shutil
+import tempfile
+import time
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from . import build
+from .batch import WALL_PARAMS, member_args, parameter_names
+from .control import execute, plan_run
+from .errors import KernelError, StateError
+from .law import load_law
+from .scenario import scenario_args
+
+COST_TERMS = ("pose_err_sq", "ee_err_sq", "internal_err_sq", "torque_sq", "contact_force_sq")
+GRADIENT_TERMS = COST_TERMS + ("torque_peak",)
+# The wall parameter each of rollout's names varies, by its index in a contact pair's row
+# (coopdyn.environment.PAIR_PARAMS) and in the legacy wall's (manifest wall_param_names).
+_WALL_INDEX = {"wall_K": "K", "wall_D": "D"}
+
+
+@dataclass
+class Sensitivity:
+    """An objective of one closed-loop run and its gradient.
+
+    Attributes
+    ----------
+    value : float
+        The objective: sum of weight * term over `objective` (units of the terms times weights).
+    gradient : ndarray, (p,)
+        d value / d params, in `names` order (per unit of each parameter).
+    names : list of str
+        The parameters differentiated.
+    values : ndarray, (p,)
+        Their values in this run (SI units).
+    terms : dict of str to float
+        Every integral cost over the window (pose_err_sq [m^2 s], ee_err_sq [m^2 s],
+        internal_err_sq [N^2 s], torque_sq [N^2 m^2 s], contact_force_sq [N^2 s]) and
+        torque_peak [N m] (over the whole run).
+    term_gradients : dict of str to ndarray (p,)
+        The gradient of each of `terms`; torque_peak's is the derivative of the applied torque at
+        the first sample where the peak occurs (a subgradient of the maximum).
+    metrics : dict
+        The run's metrics, as `coopdyn.run(...).metrics` (the whole run; no window).
+    result : RunResult or None
+        The run's signals when ``store=True``.
+    success : bool
+        The run completed. If not, the terms and gradients cover the samples before it stopped.
+    message : str
+    n_simulations : int
+        Closed-loop runs this took (1).
+    seconds : float
+        Wall time of the run with sensitivities [s].
+    """
+    value: float
+    gradient: np.ndarray
+    names: list
+    values: np.ndarray
+    terms: dict
+    term_gradients: dict
+    metrics: dict
+    result: object = None
+    success: bool = True
+    message: str = "completed"
+    n_simulations: int = 1
+    seconds: float = 0.0
+    attrs: dict = field(default_factory=dict)
+
+
+class _Ctx(ctypes.Structure):
+    """derive/sensitivity.py's cd_sens_ctx."""
+    _fields_ = [("nd", ctypes.c_longlong), ("S", ctypes.c_void_p), ("seed", ctypes.c_void_p),
+                ("drho2", ctypes.c_void_p), ("rho2", ctypes.c_double), ("w0", ctypes.c_double),
+                ("w1", ctypes.c_double), ("t_end", ctypes.c_double), ("wq", ctypes.c_double),
+                ("J", ctypes.c_void_p), ("dJ", ctypes.c_void_p), ("tpk", ctypes.c_void_p),
+                ("dtpk", ctypes.c_void_p), ("n_samples", ctypes.c_longlong), ("n_steps", ctypes.c_longlong)]
+
+
+class _Hooks(ctypes.Structure):
+    """templates/run_common.c's cd_sens_t."""
+    _fields_ = [("ctx", ctypes.c_void_p), ("sample", ctypes.c_void_p), ("step", ctypes.c_void_p)]
+
+
+class _Tangents:
+    """The compiled tangent kernels and driver of (system, grasp mode, law, contact pairs)."""
+
+    def __init__(self, system, plan):
+        law = plan.law
+        key = hashlib.sha256(json.dumps({"sys": system.inputs_hash, "law": law.entry["source_hash"],
+                                         "mode": plan.mode, "pairs": system.n_pairs}).encode()).hexdigest()[:16]
+        folder = build.cache_dir() / "sensitivity" / f"{system.name}_{plan.mode}_{law.name}_{key}"
+        if not (folder / "sens.json").is_file():
+            _generate(system, plan, folder)
+        self.meta = json.loads((folder / "sens.json").read_text())
+        self.lib = build.load_library(folder / "sens.c", build.SIMD_FLAGS)
+        self.sample = ctypes.cast(self.lib.cd_sens_sample, ctypes.c_void_p).value
+        self.step = ctypes.cast(self.lib.cd_sens_step, ctypes.c_void_p).value
+
+
+def _generate(system, plan, folder: Path):
+    try:
+        from coopdyn_derive import law as L
+        from coopdyn_derive import sensitivity as D
+    except ImportError as e:
+        raise KernelError(f"sensitivity: generating the tangent kernels needs the generator: pip install "
+                          f"'coopdyn[derive]' ({e})") from None
+    law = plan.law
+    lf = L.load_law_file(law.path if law.path else L.builtin_path(law.name))
+    sample, step, meta = D.tangent_functions(system.name, lf, system.spec.structure()["arms"], system.spec.links,
+                                             plan.mode, system.n_pairs)
+    folder.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=folder.name + ".", suffix=".tmp", dir=folder.parent))
+    try:
+        (tmp / "sens.c").write_text(D.driver_c(sample, step, meta))
+        meta = dict(meta, n_instructions={"sample": int(sample.n_instructions()), "step": int(step.n_instructions())})
+        (tmp / "sens.json").write_text(json.dumps(meta, indent=1, sort_keys=True))
+        try:
+            os.replace(tmp, folder)
+        except OSError:
+            if not (folder / "sens.json").is_file():
+                raise
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
+def _tangents(plan) -> _Tangents:
+    cache = plan.system._shared.setdefault("sensitivity", {})
+    k = (plan.mode, plan.law.name, plan.law.entry["source_hash"])
+    if k not in cache:
+        cache[k] = _Tangents(plan.system, plan)
+    return cache[k]
+
+
+def _check_objective(objective) -> dict:
+    if not isinstance(objective, dict) or not objective:
+        raise StateError(f"objective: expected {{term: weight}} with terms among {', '.join(COST_TERMS)}, "
+                         f"got {objective!r}")
+    bad = [k for k in objective if k not in COST_TERMS]
+    if bad:
+        raise StateError(f"objective: {bad} are not integral cost terms (known: {', '.join(COST_TERMS)}; "
+                         f"torque_peak and the other metrics are not smooth: use them as tune's constraints)")
+    out = {}
+    for k, v in objective.items():
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not np.isfinite(v):
+            raise StateError(f"objective.{k}: expected a finite weight, got {v!r}")
+        out[k] = float(v)
+    return out
+
+
+def _check_window(window, duration):
+    if window is None:
+        return 0.0, np.inf
+    try:
+        w0, w1 = (float(v) for v in window)
+    except (TypeError, ValueError):
+        raise StateError(f"window: expected (t0, t1) in s, got {window!r}") from None
+    if not (0.0 <= w0 < w1):
+        raise StateError(f"window: expected 0 <= t0 < t1, got ({w0}, {w1})")
+    if w0 >= duration:
+        raise StateError(f"window: starts at {w0} s, after the run's end ({duration} s)")
+    return w0, w1
+
+
+def _setup(scenario, params, values, system, overrides):
+    """(plan, names, seed matrix (nd, nth), drho2 (nd,), parameter values (nd,))."""
+    if isinstance(params, str):
+        params = [params]
+    params = list(params or [])
+    if len(set(params)) != len(params):
+        raise StateError(f"params: a name is given twice in {params}")
+    values = dict(values or {})
+    system, kw = scenario_args(scenario, system=system, **dict(overrides or {}))
+    law = load_law(kw["controller"], system)
+    kw["controller"] = law
+    kinds = parameter_names(system, law, kw, list(params) + list(values))
+    tdes = [k for k in params if k in kinds["tdes"]]
+    if tdes:
+        raise StateError(f"params: {tdes} are desired internal forces (the schedule, not a parameter of the law's "
+                         f"kernel); coopdyn.sensitivity differentiates gains, plant and wall parameters")
+    plant, mkw = member_args(system, law, kw, {k: float(v) for k, v in values.items()}, kinds)
+    msys = system.with_params(plant) if plant else system
+    plan = plan_run(msys, **mkw)
+    geo = [k for k in params if k in kinds["plant"] and _moves_start(msys, plan, k, mkw)]
+    if geo:
+        raise StateError(f"params: {geo} change the run's initial state (geometric parameters: the closed chain "
+                         f"closes elsewhere); coopdyn.sensitivity keeps the initial state fixed, so it differentiates "
+                         f"masses, inertias, stiffnesses, damping, gains and wall parameters only")
+    P = plan.system.param_dict()
+    np_, nlp, nwp = plan.system.params.size, plan.lp.size, plan.wp.size
+    nth = np_ + nlp + nwp
+    seed = np.zeros((len(params), nth))
+    drho2 = np.zeros(len(params))
+    own = np.zeros(len(params))
+    pnames = list(plan.system.param_names)
+    rho = plan.attrs["law_params"].get("rho", 0.0)
+    for j, k in enumerate(params):
+        if k in kinds["plant"]:
+            seed[j, pnames.index(k)] = 1.0
+            own[j] = P[k]
+        elif k in kinds["wall"]:
+            idx = _wall_indices(plan, k)
+            seed[j, np_ + nlp + idx] = 1.0
+            own[j] = plan.wp[idx[0]]
+        else:
+            if k not in law.params:
+                raise StateError(f"params: '{k}' is not a parameter of law '{law.name}' ({', '.join(law.params)})")
+            seed[j, np_ + law.params.index(k)] = 1.0
+            own[j] = plan.lp[law.params.index(k)]
+        # rho^2 of the pose cost: the law's rho, else the object's radius of gyration (plan_run)
+        if k == "rho" and rho > 0:
+            drho2[j] = 2.0 * rho
+        elif not rho > 0 and k == "I_obj":
+            drho2[j] = 1.0 / P["m_obj"]
+        elif not rho > 0 and k == "m_obj":
+            drho2[j] = -P["I_obj"] / P["m_obj"] ** 2
+    return plan, params, seed, drho2, own
+
+
+def _wall_indices(plan, name):
+    sub = _WALL_INDEX[name]
+    if plan.system.n_pairs is None:
+        return [plan.system.manifest["wall_param_names"].index(sub)]
+    from .environment import N_PAIR, PAIR_PARAMS
+    return [k * N_PAIR + PAIR_PARAMS.index(sub) for k in range(plan.system.n_pairs)]
+
+
+def _moves_start(system, plan, name, mkw) -> bool:
+    """Whether changing plant parameter `name` moves the run's initial minimal state."""
+    v = system.param_dict()[name]
+    h = 1e-6 * max(abs(v), 1e-3)
+    try:
+        other = plan_run(system.with_params({name: v + h}), **mkw)
+    except Exception:  # noqa: BLE001 - a start that does not even close is a moved start
+        return True
+    return not (np.array_equal(other.y0, plan.y0) and np.array_equal(other.qref, plan.qref))
+
+
+def sensitivity(scenario, params=(), objective=None, *, values: dict | None = None, window=None, system=None,
+                overrides: dict | None = None, store: bool = False) -> Sensitivity:
+    """An objective of a closed-loop run and its exact gradient by forward sensitivities.
+
+    Parameters
+    ----------
+    scenario : str or path
+        A bundled scenario name or a scenario ``.toml`` (as for `run_scenario`).
+    params : sequence of str
+        The parameters to differentiate with respect to, by the names `coopdyn.rollout` takes:
+        the law's parameters (the built-ins' ``m_des``, ``Kp``, ``Kd``, ``rho``, ``Kt``, ``Kti``;
+        a user's law's PARAMS), the wall's ``wall_K``, ``wall_D`` (every wall alike with
+        [[obstacles]]), and plant parameters (``m_obj``, ``I_obj``, ``arm1.k``, ``arm2.m1``,
+        ...). Parameters that move the initial state (link lengths, bases, grasp points) are
+        refused; so are the desired internal forces.
+    objective : dict of str to float
+        ``{term: weight}`` over COST_TERMS: pose_err_sq, ee_err_sq, internal_err_sq, torque_sq,
+        contact_force_sq (integrals over the run, docs/signals.md).
+    values : dict of str to float, optional
+        Parameter values of this run by the same names (any of them, differentiated or not).
+    window : (float, float), optional
+        ``(t0, t1)`` [s]: the integral costs are summed over the control samples with
+        t0 <= t < t1 only (and before the end). Default: the whole run.
+    system : System, optional
+        A loaded system to reuse.
+    overrides : dict, optional
+        Scenario fields (as `run_scenario`'s keywords, e.g. ``{"duration": 5.0}``).
+    store : bool
+        Keep the run's signals in ``result``.
+
+    Returns
+    -------
+    Sensitivity
+        ``value``, ``gradient`` (p,), every term and its gradient, the run's metrics.
+
+    Raises
+    ------
+    StateError
+        An unknown or refused parameter name, a bad objective or window.
+    KernelError
+        The tangent kernels are not generated yet and coopdyn_derive is not installed.
+
+    Notes
+    -----
+    The gradient is the derivative of the sampled loop along the run's own switching pattern:
+    a torque saturated at a sample does not respond to the parameters there, an anti-windup
+    state held at a sample stays held, the contact force is differentiated on the side of its
+    kink the run is on. Where a small change of a parameter would change that pattern (a torque
+    reaching its limit, contact beginning one sample earlier), the objective has a kink or a
+    small jump that the gradient does not see (docs/sensitivity.md).
+    """
+    objective = _check_objective(objective)
+    plan, names, seed, drho2, own = _setup(scenario, params, values, system, overrides)
+    w0, w1 = _check_window(window, plan.duration)
+    return _run(plan, names, seed, drho2, own, objective, w0, w1, store)
+
+
+def _run(plan, names, seed, drho2, own, objective, w0, w1, store) -> Sensitivity:
+    tg = _tangents(plan)
+    m = tg.meta
+    nd = len(names)
+    ns = m["ny"] + m["nx"] + m["nj"]
+    if seed.shape[1] != m["nth"]:
+        raise KernelError(f"sensitivity: the tangent kernels take {m['nth']} parameters, the run has "
+                          f"{seed.shape[1]}: delete the cache folder {build.cache_dir() / 'sensitivity'}")
+    S = np.zeros((max(nd, 1), ns))
+    seed_c = np.ascontiguousarray(seed if nd else np.zeros((1, m["nth"])))
+    drho2_c = np.ascontiguousarray(drho2 if nd else np.zeros(1))
+    J, dJ = np.zeros(len(COST_TERMS)), np.zeros((max(nd, 1), len(COST_TERMS)))
+    tpk, dtpk = np.zeros(1), np.zeros(max(nd, 1))
+    ctx = _Ctx(nd, S.ctypes.data, seed_c.ctypes.data, drho2_c.ctypes.data, plan.mpar[4], w0, w1, plan.mpar[2],
+               plan.mpar[5], J.ctypes.data, dJ.ctypes.data, tpk.ctypes.data, dtpk.ctypes.data, 0, 0)
+    hooks = _Hooks(ctypes.addressof(ctx), tg.sample, tg.step)
+    t0 = time.perf_counter()
+    r = execute(plan, store=store, raise_on_failure=False, metrics=True, sens=hooks)
+    seconds = time.perf_counter() - t0
+    dJ = dJ[:nd]
+    terms = dict(zip(COST_TERMS, J.tolist()))
+    terms["torque_peak"] = float(tpk[0])
+    grads = {k: dJ[:, i].copy() for i, k in enumerate(COST_TERMS)}
+    grads["torque_peak"] = dtpk[:nd].copy()
+    value = float(sum(w * terms[k] for k, w in objective.items()))
+    grad = sum((w * grads[k] for k, w in objective.items()), np.zeros(nd))
+    return Sensitivity(value, grad, list(names), own.copy(), terms, grads, dict(r.metrics), r if store else None,
+                       bool(r.success), r.message, 1, seconds,
+                       {"objective": dict(objective), "window": [w0, w1], "samples": int(ctx.n_samples),
+                        "steps": int(ctx.n_steps), "law": plan.law.name, "mode": plan.mode,
+                        "lanes": int(tg.lib.cd_sens_lanes())})
+
+
+def sensitivity_batch(scenario, params=(), objective=None, *, members=(), window=None, system=None,
+                      overrides: dict | None = None, threads: int | None = None) -> list:
+    """`sensitivity` for several members (parameter values) of one scenario, on threads.
+
+    Parameters
+    ----------
+    scenario, params, objective, window, system, overrides :
+        As for `sensitivity`.
+    members : sequence of dict
+        One ``values`` dict per member.
+    threads : int, optional
+        Worker threads (default: the CPU count); each member is one compiled run.
+
+    Returns
+    -------
+    list of Sensitivity
+        In the order of `members`; each equals `sensitivity(..., values=member)` bit for bit.
+
+    Raises
+    ------
+    StateError
+        As `sensitivity`, for the first bad member.
+    """
+    objective = _check_objective(objective)
+    setups = [_setup(scenario, params, mv, system, overrides) for mv in members]
+    if not setups:
+        return []
+    w0, w1 = _check_window(window, setups[0][0].duration)
+    _tangents(setups[0][0])  # generate and compile once, before the threads
+    threads = threads or os.cpu_count() or 1
+    with ThreadPoolExecutor(max_workers=threads) as ex:
+        return list(ex.map(lambda s: _run(*s, objective, w0, w1, False), setups))
+
+
+__all__ = ["Sensitivity", "sensitivity", "sensitivity_batch", "COST_TERMS", "GRADIENT_TERMS", "WALL_PARAMS"]
