@@ -223,7 +223,7 @@ def _setup(scenario, params, values, system, overrides):
             own[j] = P[k]
         elif k in kinds["wall"]:
             idx = _wall_indices(plan, k)
-            seed[j, np_ + nlp + idx] = 1.0
+            seed[j, [np_ + nlp + i for i in idx]] = 1.0
             own[j] = plan.wp[idx[0]]
         else:
             if k not in law.params:

@@ -1,0 +1,214 @@
+"""Exact gradients through the compiled closed loop (coopdyn.sensitivity, issue 10).
+
+Every gradient is checked against central finite differences of the compiled simulation (step
+h = 1e-4 of the parameter's value; the simulation's own rounding limits smaller steps to about
+1e-7 relative, larger ones see the curvature) to 1e-5 relative on smooth runs: gains, tension
+gains, plant parameters and wall parameters (in persistent contact), one run and in the batch
+engine. Where the derivative does not exist in the classical sense (saturated torques, anti-windup
+holds, contact onset) the returned gradient is that of the run's own switching pattern: checked
+against finite differences whose step leaves the pattern unchanged, and the saturated peak
+torque's derivative is exactly zero. The sensitivity run's trajectory is the plain run's bit for
+bit, and the integral costs equal the compiled metrics and an independent NumPy sum.
+"""
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import coopdyn
+from coopdyn.errors import StateError
+from coopdyn.sensitivity import COST_TERMS
+
+pytest.importorskip("casadi")  # the tangent kernels are generated on first use
+
+H = 1e-4      # relative step of the central differences
+TOL = 1e-5    # relative agreement required on smooth runs
+# A fast S path (2 s) with softer gains than the paper's: errors and torques large enough that
+# every cost has a well-conditioned derivative in a 3 s run.
+FAST = {"duration": 3.0, "path": {"L": 0.2, "A": 0.1, "T": 2.0}, "gains": {"Kp": 300.0, "Kd": 60.0}}
+# Persistent contact: a soft, well-damped wall 2 mm into the object's leading point at the start,
+# a straight push of 5 cm into it (penetration stays between 0.3 and 2 mm: no onset, no release).
+CONTACT = {**FAST, "path": {"L": 0.05, "A": 0.0, "T": 2.0},
+           "obstacle": {"point": [0.6053, 0.0], "stiffness": 1.0e4, "damping": 2000.0}}
+# Saturating: the paper's Kp with a 1 s path: 100 N m limits reached for about 0.2 s.
+SATURATING = {"duration": 2.0, "path": {"L": 0.3, "A": 0.1, "T": 1.0}, "gains": {"Kp": 3000.0, "Kd": 300.0}}
+ALL = {k: 1.0 for k in COST_TERMS}
+
+
+def _fd(scenario, name, value, overrides, terms=COST_TERMS + ("torque_peak",), h=H, **kw):
+    d = h * abs(value)
+    sp = coopdyn.sensitivity(scenario, [], ALL, values={name: value + d}, overrides=overrides, **kw)
+    sm = coopdyn.sensitivity(scenario, [], ALL, values={name: value - d}, overrides=overrides, **kw)
+    return {t: (sp.terms[t] - sm.terms[t]) / (2 * d) for t in terms}, sp, sm
+
+
+def _agree(g, fd, tol=TOL, floor=0.0):
+    return abs(g - fd) <= tol * abs(fd) + floor
+
+
+@pytest.fixture(scope="module")
+def fast():
+    names = ["Kp", "Kd", "m_des", "Kt", "Kti", "arm1.k", "arm2.d", "m_obj", "I_obj"]
+    return names, coopdyn.sensitivity("mic_flexible", names, ALL, overrides=FAST, store=True)
+
+
+def test_gradients_equal_central_differences_of_the_compiled_run(fast):
+    names, s = fast
+    assert s.success and s.terms["pose_err_sq"] > 1e-4 and s.terms["torque_sq"] > 1e3
+    for j, k in enumerate(names):
+        fd, _, _ = _fd("mic_flexible", k, s.values[j], FAST)
+        for t in COST_TERMS:
+            if t == "contact_force_sq":  # no wall here: zero, and so are its derivatives
+                assert s.terms[t] == 0.0 and s.term_gradients[t][j] == 0.0 and fd[t] == 0.0
+                continue
+            assert _agree(s.term_gradients[t][j], fd[t]), (k, t, s.term_gradients[t][j], fd[t])
+        # the peak torque is smooth where its sample does not change: it does not here
+        assert _agree(s.term_gradients["torque_peak"][j], fd["torque_peak"], 1e-4), (k, fd["torque_peak"])
+
+
+def test_the_objective_is_the_weighted_sum_and_its_gradient_too(fast):
+    names, s = fast
+    w = {"pose_err_sq": 1.0, "ee_err_sq": 0.1, "internal_err_sq": 10.0, "torque_sq": 1e-6}
+    o = coopdyn.sensitivity("mic_flexible", names, w, overrides=FAST)
+    assert o.value == pytest.approx(sum(v * s.terms[k] for k, v in w.items()), rel=1e-14)
+    np.testing.assert_allclose(o.gradient, sum(v * s.term_gradients[k] for k, v in w.items()), rtol=1e-13)
+    assert o.names == names and o.values.shape == (len(names),) and o.n_simulations == 1
+
+
+def test_the_trajectory_is_the_plain_runs_bit_for_bit(fast):
+    names, s = fast
+    plain = coopdyn.run_scenario("mic_flexible", **FAST)
+    for k in ("q", "qd", "tau", "internal", "ee_pos", "f_grasp", "t"):
+        assert np.array_equal(s.result.signals[k], plain.signals[k]), k
+    for k, v in plain.metrics.items():
+        assert s.metrics[k] == v or (v != v and s.metrics[k] != s.metrics[k]), k
+
+
+def test_the_costs_equal_the_compiled_metrics_and_a_numpy_sum(fast):
+    names, s = fast
+    for t in COST_TERMS:
+        assert s.terms[t] == pytest.approx(s.metrics[t], rel=1e-12, abs=1e-300), t
+    assert s.terms["torque_peak"] == s.metrics["torque_peak"]
+    # a window: the left rectangle sum over the control samples in [0.5, 1.5) s, from the record
+    w = coopdyn.sensitivity("mic_flexible", names, {"pose_err_sq": 1.0}, overrides=FAST, window=(0.5, 1.5))
+    r = s.result
+    t = r.t
+    e = r.signals["pose_des"] - r.pose
+    P = r.attrs["params"]
+    rho2 = P["I_obj"] / P["m_obj"]  # the built-in MIC's rho is the radius of gyration (rho = 0 given)
+    inside = (t >= 0.5 - 1e-12) & (t < 1.5 - 1e-12)
+    ref = float(np.sum((e[inside, 0] ** 2 + e[inside, 1] ** 2 + rho2 * e[inside, 2] ** 2)) * 1e-3)
+    assert w.terms["pose_err_sq"] == pytest.approx(ref, rel=1e-9)
+    assert 0 < w.terms["pose_err_sq"] < s.terms["pose_err_sq"]
+    fd, _, _ = _fd("mic_flexible", "Kd", s.values[1], FAST, terms=COST_TERMS, window=(0.5, 1.5))
+    assert _agree(w.gradient[1], fd["pose_err_sq"])
+
+
+def test_wall_parameters_in_persistent_contact():
+    names = ["wall_K", "wall_D", "Kp", "arm3.k"]
+    s = coopdyn.sensitivity("mic_flexible_contact", names, ALL, overrides=CONTACT, store=True)
+    assert s.success and s.result.signals["penetration"].min() > 1e-4  # never leaves the wall
+    assert s.terms["contact_force_sq"] > 10.0
+    for j, k in enumerate(names):
+        fd, _, _ = _fd("mic_flexible_contact", k, s.values[j], CONTACT)
+        for t in COST_TERMS:
+            assert _agree(s.term_gradients[t][j], fd[t]), (k, t, s.term_gradients[t][j], fd[t])
+
+
+def test_saturation_the_gradient_of_the_runs_own_switching_pattern():
+    names = ["Kp", "Kd", "m_des", "Kti"]
+    s = coopdyn.sensitivity("mic_flexible", names, ALL, overrides=SATURATING, store=True)
+    sat = s.result.signals["saturated"]
+    assert s.metrics["saturation_time_max"] > 0.1 and s.terms["torque_peak"] == 100.0
+    # the peak is a clipped torque: it does not respond to anything
+    assert np.all(s.term_gradients["torque_peak"] == 0.0)
+    for j, k in enumerate(names):
+        # a step small enough that no sample changes side of the limit: the map is smooth there
+        fd, sp, sm = _fd("mic_flexible", k, s.values[j], SATURATING, store=True)
+        assert np.array_equal(sp.result.signals["saturated"], sat) and np.array_equal(sm.result.signals["saturated"], sat)
+        for t in ("pose_err_sq", "ee_err_sq", "internal_err_sq", "torque_sq"):
+            assert _agree(s.term_gradients[t][j], fd[t]), (k, t, s.term_gradients[t][j], fd[t])
+
+
+def test_anti_windup_holds_are_differentiated_as_held():
+    # MIC's tension integral t_int is an anti-windup state: held at every saturated sample. Its
+    # gain Kti acts only through it; the saturating run holds it for about 0.2 s.
+    s = coopdyn.sensitivity("mic_flexible", ["Kti"], {"internal_err_sq": 1.0}, overrides=SATURATING)
+    fd, _, _ = _fd("mic_flexible", "Kti", s.values[0], SATURATING, terms=("internal_err_sq",))
+    assert _agree(s.gradient[0], fd["internal_err_sq"])
+    assert s.metrics["saturation_time_max"] > 0.1  # the holds happened
+    assert ("t_int", 3, True) in coopdyn.load_law("mic", coopdyn.load_system("three_arm")).states
+
+
+def test_contact_onset_the_gradient_keeps_the_onset_sample():
+    # the fast path into a wall placed 3 cm ahead: contact begins at about 1 s
+    ov = {**FAST, "path": {"L": 0.1, "A": 0.0, "T": 2.0},
+          "obstacle": {"point": [0.6373, 0.0], "stiffness": 1.0e4, "damping": 200.0}}
+    s = coopdyn.sensitivity("mic_flexible_contact", ["wall_K", "Kp"], ALL, overrides=ov)
+    t_on = s.metrics["contact_start"]
+    assert 0.3 < t_on < 2.5
+    for j, k in enumerate(("wall_K", "Kp")):
+        fd, sp, sm = _fd("mic_flexible_contact", k, s.values[j], ov, h=1e-6)
+        assert sp.metrics["contact_start"] == sm.metrics["contact_start"] == t_on
+        for t in ("pose_err_sq", "contact_force_sq", "torque_sq"):
+            assert _agree(s.term_gradients[t][j], fd[t], 1e-4), (k, t, s.term_gradients[t][j], fd[t])
+
+
+def test_rigid_grasps_and_the_batch_engine():
+    ov = {**FAST, "internal": {"Kt": 0.5, "Kti": 20.0}}
+    names = ["Kp", "Kd", "m_des", "m_obj"]
+    s = coopdyn.sensitivity("mic_rigid_contact", names, ALL, overrides={**ov, "obstacle": {"enabled": False}})
+    assert s.success
+    # central differences from the SIMD batch engine: all 2p perturbed runs in one rollout
+    cols = {k: np.full(2 * len(names), s.values[j]) for j, k in enumerate(names)}
+    for j, k in enumerate(names):
+        cols[k][2 * j] += H * abs(s.values[j])
+        cols[k][2 * j + 1] -= H * abs(s.values[j])
+    b = coopdyn.rollout("mic_rigid_contact", params=cols, overrides={**ov, "obstacle": {"enabled": False}},
+                        engine="simd")
+    assert b.metrics["success"].all()
+    for j, k in enumerate(names):
+        for t in ("pose_err_sq", "ee_err_sq", "internal_err_sq", "torque_sq"):
+            m = b.metrics[t].to_numpy()
+            fd = (m[2 * j] - m[2 * j + 1]) / (2 * H * abs(s.values[j]))
+            assert _agree(s.term_gradients[t][j], fd), (k, t, s.term_gradients[t][j], fd)
+    # sensitivities of several members on threads: each equals its single run bit for bit
+    members = [{"Kp": 250.0}, {"Kp": 350.0, "Kd": 50.0}, {"m_obj": 4.0}]
+    batch = coopdyn.sensitivity_batch("mic_rigid_contact", names, ALL, members=members, threads=2,
+                                      overrides={**ov, "obstacle": {"enabled": False}})
+    for m, got in zip(members, batch):
+        one = coopdyn.sensitivity("mic_rigid_contact", names, ALL, values=m,
+                                  overrides={**ov, "obstacle": {"enabled": False}})
+        assert got.value == one.value and np.array_equal(got.gradient, one.gradient)
+        assert np.array_equal(got.values, one.values)
+
+
+@pytest.mark.filterwarnings("ignore:gains")  # the base scenario's m_des: not this law's
+def test_a_users_law():
+    law = Path(__file__).resolve().parent.parent / "examples" / "laws" / "object_pd.py"
+    ov = {**FAST, "controller": str(law), "internal": {"mode": "open", "Kt": 0.0, "Kti": 0.0},
+          "gains": {}, "params": {"Kp": 400.0, "Kd": 80.0}}
+    names = ["Kp", "Kd", "arm1.k", "m_obj"]
+    s = coopdyn.sensitivity("mic_flexible", names, ALL, overrides=ov)
+    assert s.success and s.attrs["law"] == "object_pd"
+    for j, k in enumerate(names):
+        fd, _, _ = _fd("mic_flexible", k, s.values[j], ov)
+        for t in ("pose_err_sq", "ee_err_sq", "internal_err_sq", "torque_sq"):
+            assert _agree(s.term_gradients[t][j], fd[t]), (k, t, s.term_gradients[t][j], fd[t])
+
+
+def test_bad_input_is_refused_with_the_fix():
+    with pytest.raises(StateError, match="Kq"):
+        coopdyn.sensitivity("mic_flexible", ["Kq"], ALL, overrides=FAST)
+    with pytest.raises(StateError, match="initial state"):
+        coopdyn.sensitivity("mic_flexible", ["arm1.l1"], ALL, overrides=FAST)
+    with pytest.raises(StateError, match="not integral cost terms"):
+        coopdyn.sensitivity("mic_flexible", ["Kp"], {"torque_peak": 1.0}, overrides=FAST)
+    with pytest.raises(StateError, match="window"):
+        coopdyn.sensitivity("mic_flexible", ["Kp"], ALL, overrides=FAST, window=(2.0, 1.0))
+    with pytest.raises(StateError, match="wall_K"):
+        coopdyn.sensitivity("mic_flexible", ["wall_K"], ALL, overrides=FAST)  # no obstacle
+    with pytest.raises(StateError, match="desired internal forces"):
+        coopdyn.sensitivity("mic_flexible", ["t_des1"], ALL, overrides=FAST)
+    with pytest.raises(StateError, match="twice"):
+        coopdyn.sensitivity("mic_flexible", ["Kp", "Kp"], ALL, overrides=FAST)
