@@ -22,9 +22,11 @@ from .simulate import simulate
 from .spec import SystemSpec, load_spec, param_names
 from .stepper import Stepper
 from .system import Dynamics, System, bundled_systems, load_system
+from .tune import TuneResult, tune
 
 __version__ = "0.1.0"
 __all__ = ["load_system", "simulate", "Stepper", "run", "run_scenario", "rollout", "Batch", "load_scenario", "bundled_scenarios",
            "RunResult", "RUN_SIGNALS", "System", "SystemSpec", "SimulationResult", "Dynamics", "SIGNALS",
            "load_spec", "param_names", "bundled_systems", "CoopdynError", "SpecError", "KernelError",
-           "StateError", "SimulationError", "LawError", "Law", "load_law", "linearize", "stability_map", "Linearization"]
+           "StateError", "SimulationError", "LawError", "Law", "load_law", "linearize", "stability_map", "Linearization",
+           "tune", "TuneResult"]

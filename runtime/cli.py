@@ -171,6 +171,48 @@ def _cmd_sweep(a):
     return 0
 
 
+def _cmd_tune(a):
+    from .tune import TUNE_ARGS, load_tune, tune
+    spec = load_tune(a.tune)
+    out = Path(a.out or Path("out") / "tune" / spec["name"])
+    if out.suffix:
+        raise CoopdynError(f"argument '--out': expected a folder for the history, best parameters and figure, "
+                           f"got '{a.out}'")
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise CoopdynError(f"cannot create '{out}': {e}") from None
+    res = tune(**{k: spec[k] for k in TUNE_ARGS if k in spec}, progress=not a.quiet)
+    written = []
+    try:
+        written.append(("history", res.to_csv(out / "history.csv")))
+        written.append(("best", res.to_toml(out / "best.toml")))
+        if not a.no_plot:
+            res.plot(out / "tune.png")
+            written.append(("figure", out / "tune.png"))
+    except OSError as e:
+        raise CoopdynError(f"cannot write into '{out}': {e}") from None
+    n = len(res.starts)
+    print(f"{spec['name']}: {res.method} on {spec['scenario']}, {n} start{'s' if n != 1 else ''}, "
+          f"{res.n_simulations} simulations in {res.seconds:.1f} s")
+    print(f"  objective {res.start_objective:.6g} (start) -> {res.objective:.6g} (best)")
+    w = max(len("parameter"), *(len(k) for k in res.best))
+    print(f"  {'parameter':{w}s}  {'start':>10s}  {'best':>10s}  bounds")
+    for k in res.best:
+        lo, hi = res.bounds[k]
+        print(f"  {k:{w}s}  {res.start[k]:10.4g}  {res.best[k]:10.4g}  [{lo:g}, {hi:g}]")
+    for k, ub in res.constraints.items():
+        print(f"  constraint {k} = {res.terms.get(k, float('nan')):.6g} (bound {ub:g})")
+    print(f"  optimiser: {res.message}")
+    print("files written:")
+    for what, p in written:
+        print(f"  {what:7s} {p}")
+    if not np.isfinite(res.objective):
+        print("error: no run of the tuning succeeded", file=sys.stderr)
+        return 3
+    return 0
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="coopdyn", description="Cooperative manipulation dynamics.")
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -209,6 +251,15 @@ def main(argv=None) -> int:
     p.add_argument("--scheduler", default=None, metavar="tcp://HOST:PORT",
                    help="run chunks of members on an existing Dask cluster (needs dask[distributed])")
     p.set_defaults(fn=_cmd_sweep)
+
+    p = sub.add_parser("tune", help="tune a scenario's parameters by gradient-based optimisation on the "
+                                    "sensitivities; write history.csv, best.toml and tune.png")
+    p.add_argument("tune", help="a tune .toml (scenario, [params] bounds, [objective], [constraints], method; "
+                                "docs/tuning.md)")
+    p.add_argument("--out", type=Path, default=None, help="output folder (default out/tune/NAME)")
+    p.add_argument("--no-plot", action="store_true", help="skip the figure (and its two runs)")
+    p.add_argument("--quiet", action="store_true", help="no progress line per simulation")
+    p.set_defaults(fn=_cmd_tune)
 
     p = sub.add_parser("info", help="show a system's coordinates, kernels and their operation counts")
     common(p)
