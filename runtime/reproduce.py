@@ -225,12 +225,14 @@ def main(argv=None) -> int:
     L.append("`coopdyn sweep gain_study_{rigid,one_flexible,flexible}`: Kp 30..3000 (8 values, log), m_des 10..100 "
              "(3, log), Kd 6..600 (8, log), 192 members each, otherwise as the scenario.\n")
     tables = {}
-    t_sw = time.perf_counter()
+    t_sw, sweep_seconds = time.perf_counter(), {}
     with tempfile.TemporaryDirectory() as tmp:  # always recomputed: the report is never stale
         for nm in [f"gain_study_{g}" for g in ("rigid", "one_flexible", "flexible")] + \
                   [f"gain_study_{law}_{g}" for law in ("aoc", "oic") for g in ("rigid", "one_flexible", "flexible")] + \
                   ["internal_gain_rigid", "internal_gain_flexible"]:
+            t1 = time.perf_counter()
             tables[nm] = read_sweep(run_sweep(bundled_sweeps()[nm], Path(tmp) / nm, progress=False))
+            sweep_seconds[nm] = time.perf_counter() - t1
     t_sw = time.perf_counter() - t_sw
     for g in ("rigid", "one_flexible", "flexible"):
         df = tables[f"gain_study_{g}"]
@@ -334,6 +336,7 @@ def main(argv=None) -> int:
              f"flexible grasps {int((stability_class(tables['internal_gain_flexible']) == 'settled').sum())} of "
              f"{len(tables['internal_gain_flexible'])} settle.\n")
 
+    L += tuning_studies(tables, sweep_seconds, figdir)
     L += beyond_the_paper(runs, m, out, figdir)
     L += your_own_law(figdir)
 
@@ -357,6 +360,49 @@ BEYOND = {  # scenario: what it shows
     "mic_four_arm_contact": "four 2-link arms, rigid and flexible grasps, a square plate into a wall",
 }
 
+
+
+def tuning_studies(tables, sweep_seconds, figdir) -> list[str]:
+    """The bundled tuning studies (coopdyn/tunes/tune_<grasps>.toml, issue 10): the paper's gain
+    study as an optimisation on exact gradients, against the paper's gains and the best member of
+    the bundled 192-member grid on the same objective (its terms are the grid's metric columns)."""
+    from .tune import bundled_tunes, load_tune, tune_file
+    L = ["\n## Tuning studies: the gain study as an optimisation (exact gradients)\n",
+         "`coopdyn tune coopdyn/tunes/tune_<grasps>.toml`: Kp, Kd and m_des within the grid's bounds, by L-BFGS-B in "
+         "log-parameters on the gradients of `coopdyn.sensitivity` (forward sensitivities through the compiled loop), "
+         "from the paper's gains. Objective: the end-effector tracking error, the contact force and the internal-force "
+         "error, each weighted by 1 / its value at the paper's gains (so the paper's gains score about 3). The grid's "
+         "members are scored with the same weights on their metrics of the same names. A simulation is one 40 s run "
+         "(a tuning run carries the sensitivities along).\n",
+         "| grasps | paper's gains | tuned | tuned Kp, Kd, m_des | simulations, s | grid best | grid best Kp, Kd, m_des "
+         "| grid simulations, s | optimiser |", "|---|---|---|---|---|---|---|---|---|"]
+    for g in ("rigid", "one_flexible", "flexible"):
+        path = bundled_tunes()[f"tune_{g}"]
+        weights = load_tune(path)["objective"]
+        res = tune_file(path, progress=False)
+        df = tables[f"gain_study_{g}"]
+        score = sum(w * df[k] for k, w in weights.items()).where(df["success"])
+        i = int(np.nanargmin(score.to_numpy()))
+        b = res.best
+        L.append(f"| {g} | {res.start_objective:.4f} | {res.objective:.4f} | {b['Kp']:.4g}, {b['Kd']:.4g}, "
+                 f"{b['m_des']:.4g} | {res.n_simulations}, {res.seconds:.1f} | {score.iloc[i]:.4f} | "
+                 f"{df['Kp'].iloc[i]:.4g}, {df['Kd'].iloc[i]:.4g}, {df['m_des'].iloc[i]:.4g} | "
+                 f"{int(df['success'].sum())} of {len(df)}, {sweep_seconds[f'gain_study_{g}']:.1f} | "
+                 f"{_cell(res.message)} |")
+        res.plot(figdir / f"tune_{g}.png")
+    L.append("\nFigures (history, and the tuned run against the paper's gains): "
+             + ", ".join(f"[{g}](figures/tune_{g}.png)" for g in ("rigid", "one_flexible", "flexible")) + ".\n")
+    L.append("Time to solution: the grid runs its 192 members in the SIMD batch engine, several members per "
+             "instruction on all cores. The tuning runs its simulations one after the other, each with the "
+             "sensitivities (several plain runs' worth, docs/sensitivity.md), so it uses an order of magnitude "
+             "fewer simulations but not always less wall time. Where an optimiser stops ABNORMAL its line search "
+             "met a kink: with rigid grasps the arms saturate in steady contact, and the objective is only "
+             "piecewise smooth in the gains there (the gradient is that of the run's own saturation pattern).\n")
+    return L
+
+
+def _cell(text) -> str:
+    return str(text).replace("|", "/").replace("\n", " ")
 
 def beyond_the_paper(runs, m, out, figdir) -> list[str]:
     """Section on the general systems (issue 8): figures, an animation each, and their numbers."""

@@ -301,6 +301,14 @@ def sensitivity(scenario, params=(), objective=None, *, values: dict | None = No
     KernelError
         The tangent kernels are not generated yet and coopdyn_derive is not installed.
 
+    Examples
+    --------
+    >>> import coopdyn
+    >>> s = coopdyn.sensitivity("mic_flexible", ["Kp", "Kd", "arm1.k"], {"pose_err_sq": 1.0, "torque_sq": 1e-6},
+    ...                         overrides={"duration": 1.0})
+    >>> s.success, s.gradient.shape, s.n_simulations, s.terms["pose_err_sq"] == s.metrics["pose_err_sq"]
+    (True, (3,), 1, True)
+
     Notes
     -----
     The gradient is the derivative of the sampled loop along the run's own switching pattern:

@@ -716,10 +716,10 @@ def tune(scenario, params: dict, objective: dict, constraints: dict | None = Non
     --------
     >>> import coopdyn
     >>> res = coopdyn.tune("mic_flexible", params={"Kp": (30, 3000), "Kd": (6, 600)},
-    ...                    objective={"pose_err_sq": 1.0, "torque_sq": 1e-6},
-    ...                    constraints={"torque_peak": 100.0}, method="SLSQP",
-    ...                    overrides={"duration": 10.0}, max_iter=20)   # doctest: +SKIP
-    >>> res.best, res.objective < res.start_objective, res.n_simulations   # doctest: +SKIP
+    ...                    objective={"ee_err_sq": 1.0, "torque_sq": 1e-6}, max_iter=10,
+    ...                    overrides={"duration": 2.0, "path": {"L": 0.2, "A": 0.1, "T": 1.5}})
+    >>> bool(res.objective < res.start_objective), res.n_simulations > 1, sorted(res.best)
+    (True, True, ['Kd', 'Kp'])
     """
     from scipy.optimize import BFGS, Bounds, NonlinearConstraint, minimize
     import pandas as pd
@@ -856,6 +856,13 @@ def tune(scenario, params: dict, objective: dict, constraints: dict | None = Non
 # ---------------------------------------------------------------------------------------------
 # Tune files
 
+def bundled_tunes() -> dict:
+    """The bundled tuning studies: ``{name: path}`` of coopdyn/tunes/*.toml (the paper's gain
+    study as an optimisation, per grasp set: tune_rigid, tune_one_flexible, tune_flexible)."""
+    d = Path(__file__).resolve().parent / "tunes"
+    return {p.stem: p for p in sorted(d.glob("*.toml"))}
+
+
 def load_tune(path) -> dict:
     """Read and validate a tune file (``coopdyn tune TUNE.toml``).
 
@@ -881,7 +888,7 @@ def load_tune(path) -> dict:
     Parameters
     ----------
     path : str or path
-        The ``.toml`` file.
+        The ``.toml`` file, or the name of a bundled study (`bundled_tunes`).
 
     Returns
     -------
@@ -894,9 +901,12 @@ def load_tune(path) -> dict:
     SpecError
         The file is invalid: every problem is listed with its field.
     """
+    if not str(path).endswith(".toml") and str(path) in bundled_tunes():
+        path = bundled_tunes()[str(path)]
     path = Path(path)
     if not path.is_file():
-        raise SpecError(path, [f"tune file not found (looked for {path})"], "tune file")
+        raise SpecError(path, [f"tune file not found (looked for {path}; bundled studies: "
+                               f"{', '.join(sorted(bundled_tunes()))})"], "tune file")
     try:
         d = tomllib.loads(path.read_text())
     except tomllib.TOMLDecodeError as e:

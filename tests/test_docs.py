@@ -17,6 +17,7 @@ ROOT = Path(__file__).resolve().parent.parent
 ENTRY_POINTS = {  # the main entry points: each documents every parameter and has an example that runs
     "load_system": "coopdyn.system", "simulate": "coopdyn.simulate", "run": "coopdyn.control",
     "run_scenario": "coopdyn.scenario", "rollout": "coopdyn.batch", "run_sweep": "coopdyn.sweep",
+    "sensitivity": "coopdyn.sensitivity", "tune": "coopdyn.tune",
 }
 DOCTEST_MODULES = sorted(set(ENTRY_POINTS.values()) | {"coopdyn.result", "coopdyn.metrics"})
 

@@ -423,3 +423,34 @@ def test_cli_tune_quiet_without_plot(fake, tmp_path, capsys):
     assert main(["tune", str(_write(tmp_path, TUNE)), "--out", str(tmp_path / "q"), "--quiet", "--no-plot"]) == 0
     assert "tune: sim" not in capsys.readouterr().err
     assert sorted(p.name for p in (tmp_path / "q").iterdir()) == ["best.toml", "history.csv"]
+
+
+# ---- with the real sensitivities (coopdyn.sensitivity) ----
+
+FAST = {"duration": 2.0, "path": {"L": 0.2, "A": 0.1, "T": 1.5}}
+
+
+def test_tuning_on_exact_gradients_beats_a_fine_grid():
+    """Kp, Kd of MIC on a fast path: end-effector error against torque. The tuned objective is at
+    most 0.5 % above the best of a 14 x 14 log grid over the same bounds (196 runs), and
+    the optimum it reports satisfies the bound-constrained first-order conditions."""
+    pytest.importorskip("casadi")
+    obj = {"ee_err_sq": 1.0, "torque_sq": 2e-6}
+    bounds = {"Kp": (30.0, 3000.0), "Kd": (6.0, 600.0)}
+    res = coopdyn.tune("mic_flexible", params=bounds, objective=obj, overrides=FAST, max_iter=40, tol=1e-10)
+    assert res.success and res.objective < res.start_objective
+    kp, kd = np.meshgrid(np.geomspace(30, 3000, 14), np.geomspace(6, 600, 14), indexing="ij")
+    b = coopdyn.rollout("mic_flexible", params={"Kp": kp.ravel(), "Kd": kd.ravel()}, overrides=FAST)
+    grid = (b.metrics["ee_err_sq"] + 2e-6 * b.metrics["torque_sq"]).to_numpy()
+    # the objective has a long flat valley (a damping ratio, Kd ~ Kp/10, over a decade of Kp, varying by
+    # 0.2 % along it): the optimiser stops in it, within 0.5 % of the grid's best, far below the rest
+    assert res.objective <= grid.min() * (1 + 5e-3), (res.objective, grid.min())
+    assert res.objective < np.median(grid)
+    assert res.n_simulations < len(grid) / 4
+    s = coopdyn.sensitivity("mic_flexible", list(bounds), obj, values=res.best, overrides=FAST)
+    assert s.value == pytest.approx(res.objective, rel=1e-12)
+    for j, k in enumerate(bounds):  # projected gradient ~ 0 in log-parameters (relative to the objective)
+        g = s.gradient[j] * s.values[j] / s.value
+        lo, hi = bounds[k]
+        at_lo, at_hi = s.values[j] <= lo * (1 + 1e-6), s.values[j] >= hi * (1 - 1e-6)
+        assert (at_lo and g > 0) or (at_hi and g < 0) or abs(g) < 2e-3, (k, s.values[j], g)
