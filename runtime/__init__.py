@@ -20,6 +20,7 @@ from .result import SIGNALS, SimulationResult
 from .scenario import bundled_scenarios, load_scenario, run_scenario
 from .simulate import simulate
 from .spec import SystemSpec, load_spec, param_names
+from .stability_compare import compare_stability
 from .stepper import Stepper
 from .system import Dynamics, System, bundled_systems, load_system
 
