@@ -334,6 +334,7 @@ def main(argv=None) -> int:
              f"flexible grasps {int((stability_class(tables['internal_gain_flexible']) == 'settled').sum())} of "
              f"{len(tables['internal_gain_flexible'])} settle.\n")
 
+    L += linear_vs_simulated(tables, figdir)
     L += beyond_the_paper(runs, m, out, figdir)
     L += your_own_law(figdir)
 
@@ -349,6 +350,202 @@ def main(argv=None) -> int:
     (out / "reproduction.md").write_text(text)
     print(f"wrote {out / 'reproduction.md'} and {len(list(figdir.glob('*.png')))} figures in {time.perf_counter() - t0:.0f} s")
     return 0
+
+
+def linear_vs_simulated(tables, figdir, m_des=(10.0, 100.0), extra=60.0) -> list[str]:
+    """Section on the linearised stability map against the simulated one (issue 10): per law on
+    flexible grasps the share of cells classed alike, a side-by-side figure per m_des
+    (figures/stability_linear_mdes<m>.png), the disagreeing cells with their reason, and those
+    cells run again with the end pose held `extra` seconds longer (coopdyn.stability_compare)."""
+    import pandas as pd
+
+    from .linear import stability_map
+    from .plots import stability_class
+    from .scenario import load_scenario
+    from .stability_compare import SLOW_FACTOR, comparison_figure, compare_stability, reasons, recheck
+    laws = ("mic", "aoc", "oic")
+    system = load_system()
+    t0 = time.perf_counter()
+    dfs = {(law, mv): compare_stability(law, "flexible", m_des=(mv,), system=system) for law in laws for mv in m_des}
+    t_cmp = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    checks = {k: recheck(df, extra=extra, system=system) for k, df in dfs.items()}
+    t_re = time.perf_counter() - t0
+    parts = []
+    for (law, mv), df in dfs.items():
+        sweep = tables[df.attrs["sweep"]]
+        part = df.assign(why=reasons(df), law=law, m=mv, row=df.index,
+                         same_as_map=list(df["sim_class"]) == list(stability_class(sweep[np.isclose(sweep["m_des"], mv)])))
+        parts.append(part)
+    allc = pd.concat(parts, ignore_index=True)
+    df0 = dfs[(laws[0], m_des[0])]
+    hold, K, depth = df0.attrs["hold_window"], df0.attrs["wall_stiffness"], df0.attrs["commanded_depth"]
+
+    def check(r):  # the rerun of a disagreeing cell (a row of allc), or None
+        rc = checks[(r["law"], r["m"])]
+        return rc.loc[r["row"]] if r["row"] in rc.index else None
+
+    def measurable(c):
+        return c is not None and np.isfinite(c["measured_time_constant"]) and abs(c["measured_time_constant"]) < 1e3
+
+    L = ["\n### Linearised against simulated stability (issue 10)\n",
+         "`coopdyn.compare_stability` (runtime/stability_compare.py, docs/stability.md) runs the members of the "
+         "flexible-grasp maps above again and linearises each cell's sampled closed loop (the one-period map of "
+         "`coopdyn.linearize`, holding the tension integral while a joint saturates as the compiled loop does) at "
+         "its equilibrium with the end pose held. The equilibrium comes from the run itself: Newton's method from "
+         "its final plant state and torques (the tension integral, not recorded, solved from the map), or, where "
+         "that does not converge (runs that did not settle), from the equilibrium of a cell with the same Kp (at "
+         "rest Kd does not act). A cell is linearly *stable* if the spectral radius rho of the Jacobian is below 1; "
+         "the classes *agree* when settled goes with stable, and not settled or failed with unstable. "
+         f"{len(allc)} cells took {t_cmp:.0f} s (runs, equilibria, eigenvalues); their simulated classes are those "
+         f"of the maps above: {_v(bool(allc['same_as_map'].all()))}.\n",
+         "| law | m_des | cells | classed alike | settled, stable | not settled, unstable | settled, unstable | "
+         "not settled, stable | no equilibrium | equilibrium from the cell's own run | no torque saturated: "
+         "classed alike |\n|---|---|---|---|---|---|---|---|---|---|---|\n"]
+    for (law, mv), df in dfs.items():
+        sim_ok, lin_ok = df["sim_class"] == "settled", df["lin_class"] == "stable"
+        sim_bad, lin_bad = df["sim_class"].isin(["not settled", "failed"]), df["lin_class"] == "unstable"
+        L.append(f"| {law.upper()} | {mv:g} | {len(df)} | {int(df['agree'].sum())} ({100 * df['agree'].mean():.0f} %) | "
+                 f"{int((sim_ok & lin_ok).sum())} | {int((sim_bad & lin_bad).sum())} | {int((sim_ok & lin_bad).sum())} | "
+                 f"{int((sim_bad & lin_ok).sum())} | {int((df['lin_class'] == 'no equilibrium').sum())} | "
+                 f"{int((df['start'] == 'own').sum())} | {int(df.loc[~df['saturated'], 'agree'].sum())}/"
+                 f"{int((~df['saturated']).sum())} |\n")
+    free = allc[~allc["saturated"]]
+    L.append(f"\nAll {len(allc)} cells: {int(allc['agree'].sum())} classed alike ({100 * allc['agree'].mean():.1f} %); "
+             f"the {len(free)} where no torque is saturated at the equilibrium: {int(free['agree'].sum())} "
+             f"({100 * free['agree'].mean():.1f} %).\n")
+    for mv in m_des:
+        comparison_figure({f"{law.upper()}, m_des = {mv:g}": dfs[(law, mv)] for law in laws},
+                          path=figdir / f"stability_linear_mdes{mv:g}.png")
+        L.append(f"![Simulated and linearised stability, flexible grasps, m_des = {mv:g}]"
+                 f"(figures/stability_linear_mdes{mv:g}.png)\n")
+    L.append("Squares coloured by class, simulated left and linear right, black borders where they differ; the "
+             "linear panels give (rho - 1) x 1e4.\n")
+    settled = allc[(allc["sim_class"] == "settled") & ~allc["saturated"]]
+    fast = settled[settled["time_constant"] < 1.0]
+    smap = {}  # law: (cells found, lowest Kp found, max |rho - compare's| where found and unsaturated)
+    for law in laws:
+        if (law, 10.0) not in dfs:
+            continue
+        df = dfs[(law, 10.0)]
+        kps, kds = np.sort(df["Kp"].unique()), np.sort(df["Kd"].unique())
+        pose = np.asarray(df.attrs["held_pose"])
+        sm = stability_map(df.attrs["scenario"], {"Kp": kps, "Kd": kds}, at=pose, overrides={"controller": law},
+                           system=system)["spectral_radius"]
+        mine = df.pivot(index="Kp", columns="Kd", values="rho").loc[kps, kds].to_numpy()
+        sat = df.pivot(index="Kp", columns="Kd", values="saturated").loc[kps, kds].to_numpy(dtype=bool)
+        ok = np.isfinite(sm)
+        both = ok & ~sat
+        smap[law] = (int(ok.sum()), float(kps[ok.any(axis=1)].min()) if ok.any() else np.nan,
+                     float(np.abs(sm[both] - mine[both]).max()) if both.any() else np.nan)
+    low = allc[np.isclose(allc["Kp"], allc["Kp"].min())]
+    found = allc["lin_class"] != "no equilibrium"
+    L.append(f"\nThe equilibria: {int(found.sum())} of {len(allc)} cells have one, {int((allc['start'] == 'own').sum())} "
+             f"found from the cell's own final state. Where the run settled (and no torque is saturated: see below), "
+             f"that state's fixed-point residual max abs(Phi(x) - x) is at most {settled['residual_sim'].max():.1e} "
+             f"(median {settled['residual_sim'].median():.1e}), and Newton's method moved it by at most "
+             f"{1000 * settled['moved'].max():.1f} mm or mrad (median {settled['moved'].median():.1e} m or rad); the "
+             f"most where the slowest mode takes tens of seconds and the run has not finished settling: where it "
+             f"decays within 1 s ({len(fast)} cells) by at most {fast['moved'].max():.1e}. The spectral radius at the "
+             f"unpolished final state differs from the equilibrium's by at most "
+             f"{np.abs(settled['rho'] - settled['rho_sim']).max():.1e}. At Kp = {allc['Kp'].min():g} the object rests "
+             f"{1e6 * low['penetration'].min():.1f} to {1e6 * low['penetration'].max():.1f} um behind the wall (about "
+             f"Kp d / K = {1e6 * allc['Kp'].min() * depth / K:.1f} um for the commanded depth d = {100 * depth:.1f} cm "
+             f"and K = {K:.0e} N/m), within that of the contact's kink. For comparison, `coopdyn.stability_map` over "
+             "the same Kp x Kd grids at m_des = 10 (Newton's method from the held pose's equilibrium at the scenario's "
+             f"own gains, Kp = {load_scenario(df0.attrs['scenario'])['gains']['Kp']:g}, then along the grid from each "
+             "cell's neighbour) finds an equilibrium at "
+             + "; ".join(f"{law.upper()} {n} of {len(dfs[(law, 10.0)])} cells (Kp >= {kmin:.4g})" if n else
+                         f"{law.upper()} none" for law, (n, kmin, _) in smap.items())
+             + "; where it does and no torque saturates, its spectral radius equals this comparison's to "
+             f"{np.nanmax([v[2] for v in smap.values()]):.0e}. Its steps from an equilibrium millimetres deep do not converge at "
+             "low Kp, which is why the equilibrium is taken from the run. The linearisation "
+             "holds on the contact branch, for motions smaller than the penetration.\n")
+    dis = allc[~allc["agree"]]
+    L.append(f"| law | m_des | Kp | Kd | simulated | rho - 1 | slowest mode [s] | reason | {extra:g} s longer: "
+             "simulated | measured time constant [s] (> 0 growth) |\n|---|---|---|---|---|---|---|---|---|---|\n")
+    for _, r in dis.iterrows():
+        c = check(r)
+        rho = (f"{r['rho'] - 1:+.2e} | {r['time_constant']:.3g} ({'growth' if r['rho'] > 1 else 'decay'})"
+               if np.isfinite(r["rho"]) else "| ")
+        L.append(f"| {r['law'].upper()} | {r['m']:g} | {r['Kp']:.4g} | {r['Kd']:.4g} | {r['sim_class']} | {rho} | "
+                 f"{r['why']} | {c['sim_class_long'] if c is not None else ''} | "
+                 f"{f'{c.measured_time_constant:.1f}' if measurable(c) else 'none measurable'} |\n")
+    ok_bad = (dis["sim_class"] == "settled") & (dis["lin_class"] == "unstable")
+    bad_ok = dis["sim_class"].isin(["not settled", "failed"]) & (dis["lin_class"] == "stable")
+    L.append(f"\nWhere they disagree, and why. Of the {len(dis)} disagreeing cells, {int(ok_bad.sum())} are runs that "
+             f"settled where the linear map says the equilibrium repels (rho > 1) and {int(bad_ok.sum())} runs that "
+             f"did not settle where it says stable; {int((dis['lin_class'] == 'no equilibrium').sum())} lack an "
+             "equilibrium. By reason (`coopdyn.stability_compare.reasons`, in this order: no equilibrium, saturated, "
+             "slow, left the wall, not decayed): "
+             + ", ".join(f"{k} {v}" for k, v in dis["why"].value_counts().items()) + ".\n")
+    slow = dis[dis["why"] == "slow"]
+    if len(slow):
+        cs = [check(r) for _, r in slow.iterrows()]
+        fit = [c for c in cs if measurable(c)]
+        err = [abs(c["measured_time_constant"] / c["time_constant"] - 1) for c in fit]
+        stopped = sum(c is not None and c["sim_class_long"] != "settled" for c in cs)
+        L.append(f"- *Slow modes near rho = 1* ({len(slow)} cells): the slowest mode's e-folding time "
+                 f"({slow['time_constant'].min():.1f} to {slow['time_constant'].max():.3g} s) is so long that it "
+                 f"changes by less than a factor {SLOW_FACTOR:g} in the {hold:g} s the run holds the end pose (time "
+                 f"constant > {hold:g} s / ln {SLOW_FACTOR:g} = {hold / np.log(SLOW_FACTOR):.1f} s), and the settled "
+                 f"test (velocity errors over the last 2 s) cannot see it. Held {extra:g} s longer, {stopped} of these "
+                 f"{len(slow)} runs no longer settle; where the growth stays small enough to measure ({len(fit)} "
+                 "cells: the distance from the equilibrium, fitted while it is under 0.01 m or rad), the measured "
+                 f"growth time is within {100 * max(err) if err else float('nan'):.0f} % of the linear map's"
+                 + (f"; in the other {len(cs) - len(fit)} the growth is too slow to show "
+                    f"(|rho - 1| = {', '.join(f'{abs(r.rho - 1):.1e}' for (_, r), c in zip(slow.iterrows(), cs) if not measurable(c))})"
+                    if len(cs) > len(fit) else "")
+                 + (". The linear map is right about these cells; the runs are too short to tell.\n"
+                    if err and max(err) < 0.25 else ".\n"))
+    sat = dis[dis["why"] == "saturated"]
+    sat_all = allc[allc["saturated"]]
+    if len(sat_all):
+        cs = [check(r) for _, r in sat.iterrows()]
+        n_lin = sum(c is not None and (c["sim_class_long"] == "settled") == (r["lin_class"] == "stable")
+                    for (_, r), c in zip(sat.iterrows(), cs))
+        L.append(f"- *Saturation* ({len(sat_all)} cells are saturated at their equilibrium: "
+                 f"{', '.join(sorted(set(sat_all['law'].str.upper())))} at Kp = "
+                 f"{', '.join(f'{v:g}' for v in sorted(set(sat_all['Kp'])))}; {len(sat)} of them disagree): joints are "
+                 "at their torque limits. There the map is not differentiable (A holds the saturated torques "
+                 "constant), and the compiled loop freezes the tension integral while a joint saturates "
+                 "(anti-windup), which the comparison copies (the map of `coopdyn.linearize` always advances it). The "
+                 "frozen integral keeps the value it had when the joints saturated: these equilibria rest with a "
+                 f"tension error of {sat_all['aw_drift'].min():.2g} to {sat_all['aw_drift'].max():.2g} N and are not "
+                 "isolated (the run's history picks one), so the linear class describes the equilibrium found (the "
+                 "run's own final state, else one of a cell with the same Kp), not necessarily the one the run "
+                 "approaches. The disagreeing runs end in small oscillations in and out of the limits (the object's "
+                 f"centre moves {1000 * sat['amplitude_tail'].min():.1f} to {1000 * sat['amplitude_tail'].max():.1f} mm "
+                 "in the last 2 s; a run that ends so can pass the settled test, which judges the object's velocity "
+                 f"only), and some are slow as well (slowest modes {sat['time_constant'].min():.2g} to "
+                 f"{sat['time_constant'].max():.2g} s). Held {extra:g} s longer, {n_lin} of {len(cs)} end in the "
+                 "class the linear map gave (simulated class at 40 s -> with the longer hold, linear class; largest "
+                 "distance of a coordinate from the equilibrium at the two ends [m, rad]): "
+                 + "; ".join(f"{r['law'].upper()} m_des {r['m']:g} Kd {r['Kd']:.3g}: {r['sim_class']} -> "
+                             f"{c['sim_class_long']}, linear {r['lin_class']}; {c['d1']:.2g} -> {c['d2']:.2g}"
+                             for (_, r), c in zip(sat.iterrows(), cs) if c is not None)
+                 + ". Agreement or not at a saturated equilibrium is weak evidence either way: the runs that stay "
+                 "put oscillate in a bounded cycle, and the linear class is that of one member of a family of "
+                 "equilibria.\n")
+    rest = dis[~dis["why"].isin(["slow", "saturated"])]
+    if len(rest):
+        L.append(f"- Other reasons: {', '.join(f'{k} ({v})' for k, v in rest['why'].value_counts().items())} "
+                 "(categories in `coopdyn.stability_compare.reasons`).\n")
+    both_bad = allc[allc["agree"] & (allc["lin_class"] == "unstable")]
+    left = both_bad[both_bad["min_penetration_tail"] <= 0]
+    drift = allc[(allc["lin_class"] == "stable") & (allc["sim_class"] != "settled")]
+    drift_free = drift[~drift["saturated"]]
+    L.append(f"- Of the {len(both_bad)} cells both call unstable, {len(left)} left the wall in their last 2 s: the "
+             "runs bounce in a limit cycle through the contact's kink, which the linear map does not describe (it says "
+             "only that the equilibrium repels). "
+             + (f"Apart from the saturated cells ({len(drift) - len(drift_free)}), no cell is linearly stable and "
+                "unsettled: no drifting or not-decayed run appears on these grids.\n" if not len(drift_free)
+                else f"{len(drift_free)} unsaturated cells are linearly stable and unsettled.\n"))
+    mic = allc[allc["law"] == "mic"]
+    L.append(f"- MIC: every cell agrees: {_v(bool(mic['agree'].all()))} (rho {mic['rho'].min():.5f} to "
+             f"{mic['rho'].max():.5f}; slowest modes up to {mic['time_constant'].max():.0f} s).\n")
+    L.append(f"\nThe reruns took {t_re:.0f} s.\n")
+    return L
 
 
 BEYOND = {  # scenario: what it shows
