@@ -31,4 +31,5 @@ __all__ = ["load_system", "simulate", "Stepper", "run", "run_scenario", "rollout
            "RunResult", "RUN_SIGNALS", "System", "SystemSpec", "SimulationResult", "Dynamics", "SIGNALS",
            "load_spec", "param_names", "bundled_systems", "CoopdynError", "SpecError", "KernelError",
            "StateError", "SimulationError", "LawError", "Law", "load_law", "linearize", "stability_map", "Linearization",
-           "sensitivity", "sensitivity_batch", "Sensitivity", "tune", "TuneResult"]
+           "sensitivity", "sensitivity_batch", "Sensitivity", "tune", "TuneResult",
+           "compare_stability"]
