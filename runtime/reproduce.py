@@ -591,8 +591,8 @@ def tuning_studies(tables, sweep_seconds, figdir) -> list[str]:
              + ", ".join(f"[{g}](figures/tune_{g}.png)" for g in ("rigid", "one_flexible", "flexible")) + ".\n")
     L.append("Time to solution: the grid runs its 192 members in the SIMD batch engine, several members per "
              "instruction on all cores. The tuning runs its simulations one after the other, each with the "
-             "sensitivities (several plain runs' worth, docs/sensitivity.md), so it uses an order of magnitude "
-             "fewer simulations but not always less wall time. Where an optimiser stops ABNORMAL its line search "
+             "sensitivities (several plain runs' worth, docs/sensitivity.md): fewer simulations than the grid "
+             "(the table) but more wall time. Where an optimiser stops ABNORMAL its line search "
              "met a kink: with rigid grasps the arms saturate in steady contact, and the objective is only "
              "piecewise smooth in the gains there (the gradient is that of the run's own saturation pattern).\n")
     return L
