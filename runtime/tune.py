@@ -25,6 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .batch import WALL_PARAMS
 from .errors import CoopdynError, SimulationError, SpecError, StateError
 
 METHODS = ("L-BFGS-B", "SLSQP", "trust-constr")
@@ -32,7 +33,7 @@ METHODS = ("L-BFGS-B", "SLSQP", "trust-constr")
 OBJECTIVE_TERMS = ("pose_err_sq", "ee_err_sq", "internal_err_sq", "torque_sq", "contact_force_sq")
 # Metrics with a gradient from coopdyn.sensitivity: only these may be constrained.
 CONSTRAINT_TERMS = OBJECTIVE_TERMS + ("torque_peak",)
-WALL_NAMES = {"wall_K": "stiffness", "wall_D": "damping"}
+WALL_NAMES = WALL_PARAMS  # rollout's and sensitivity's names of the wall's stiffness and damping
 # Fields of a tune file (load_tune).
 TOP = ("name", "description", "scenario", "method", "log", "max_iter", "starts", "seed", "tol", "window",
        "penalty", "ctol", "start", "params", "objective", "constraints", "overrides")
@@ -362,11 +363,10 @@ def run_with_values(scenario, values: dict, overrides=None, system=None, **kw):
     scenario : str or path
         A bundled scenario name or a scenario ``.toml``.
     values : dict of str to float
-        Gains (``m_des``, ``Kp``, ``Kd``, ``rho``, ``Kp_null``, ``Kd_null``) go to ``gains``;
-        ``Kt``/``Kti`` to ``internal`` (with ``mode = "closed"``); plant parameters
-        (``System.param_names``) to a copy of the system (`System.with_params`); ``wall_K``/``wall_D``
-        to the wall's ``stiffness``/``damping`` (every wall of ``obstacles`` if the scenario has no
-        ``obstacle``); any other name to ``params`` (a law file's parameters).
+        By the names `coopdyn.rollout` and `coopdyn.sensitivity` take, set the way they set them
+        (`coopdyn.batch.member_args`): the built-ins' gains and ``Kt``/``Kti``, a law file's
+        parameters, plant parameters (a copy of the system, `System.with_params`), ``wall_K`` and
+        ``wall_D`` (every wall alike), so the run is the one the sensitivities were computed on.
     overrides : dict, optional
         Scenario fields as `coopdyn.run_scenario` takes them; tables are merged with the above.
     system : System, optional
@@ -379,30 +379,18 @@ def run_with_values(scenario, values: dict, overrides=None, system=None, **kw):
     -------
     RunResult
     """
-    from .control import GAIN_NAMES
-    from .scenario import load_scenario, run_scenario, scenario_args
-    ov = {k: (dict(v) if isinstance(v, dict) else v) for k, v in dict(overrides or {}).items()}
-    sys_, args = scenario_args(scenario, system=system, **dict(ov))
-    plant = {k: float(v) for k, v in values.items() if k in sys_.param_names}
-    for k, v in values.items():
-        v = float(v)
-        if k in plant:
-            continue
-        if k in GAIN_NAMES:
-            ov.setdefault("gains", {})[k] = v
-        elif k in ("Kt", "Kti"):
-            ov.setdefault("internal", {}).update({k: v, "mode": "closed"})
-        elif k in WALL_NAMES:
-            if args.get("obstacle") or not args.get("obstacles"):
-                ov.setdefault("obstacle", {})[WALL_NAMES[k]] = v
-            else:
-                walls = ov.get("obstacles") or load_scenario(scenario).get("obstacles")
-                ov["obstacles"] = [dict(w, **{WALL_NAMES[k]: v}) for w in walls]
-        else:
-            ov.setdefault("params", {})[k] = v
-    ov.pop("system", None)
+    from .batch import member_args, parameter_names
+    from .control import run
+    from .law import load_law
+    from .scenario import scenario_args
+    sys_, args = scenario_args(scenario, system=system, record_every=kw.pop("record_every", None),
+                               **dict(overrides or {}))
+    law = load_law(args["controller"], sys_)
+    args["controller"] = law
+    vals = {k: float(v) for k, v in values.items()}
+    plant, mkw = member_args(sys_, law, args, vals, parameter_names(sys_, law, args, list(vals)))
     kw.setdefault("raise_on_failure", False)
-    return run_scenario(scenario, system=sys_.with_params(plant) if plant else sys_, **kw, **ov)
+    return run(sys_.with_params(plant) if plant else sys_, **mkw, **kw)
 
 
 # ---------------------------------------------------------------------------------------------
