@@ -57,6 +57,33 @@ def cache_dir() -> Path:
     return Path(base) / "coopdyn"
 
 
+
+def write_folder(folder: Path, marker: str, write) -> None:
+    """Create the cache folder `folder` atomically: `write(tmp)` fills a temporary sibling, which
+    then replaces `folder` in one rename (a concurrent process sees no folder or the whole one).
+    If another process made it first (its `marker` file exists), theirs is kept: it is the same.
+
+    Parameters
+    ----------
+    folder : Path
+        The folder to create.
+    marker : str
+        The file that is written last in it and tells a complete folder.
+    write : callable
+        ``write(tmp: Path)`` writes every file, `marker` included.
+    """
+    folder.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=folder.name + ".", suffix=".tmp", dir=folder.parent))
+    try:
+        write(tmp)
+        try:
+            os.replace(tmp, folder)
+        except OSError:
+            if not (folder / marker).is_file():
+                raise
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+
 def generated_roots(extra=None) -> list[Path]:
     """Folders searched for generated/<system>/manifest.json, in order."""
     roots = []

@@ -12,9 +12,6 @@ import hashlib
 import json
 import math
 import numbers
-import os
-import shutil
-import tempfile
 import threading
 from pathlib import Path
 
@@ -209,16 +206,9 @@ def _generate(path: Path, system, folder: Path):
                           f"({e})") from None
     lf = L.load_law_file(path)
     structure = system.spec.structure()["arms"]
-    folder.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=folder.name + ".", suffix=".tmp", dir=folder.parent))
-    try:
+
+    def write(tmp):
         entry = emit_law.generate_law(lf, system.spec.name, structure, system.spec.links, tmp, system.inputs_hash,
                                       builtin=False, batch_preamble=emit.BATCH_PREAMBLE)
         (tmp / "law.json").write_text(json.dumps(entry, indent=1, sort_keys=True) + "\n")
-        try:
-            os.replace(tmp, folder)
-        except OSError:  # another process generated it first: theirs is the same
-            if not (folder / "law.json").is_file():
-                raise
-    finally:
-        shutil.rmtree(tmp, ignore_errors=True)
+    build.write_folder(folder, "law.json", write)

@@ -14,9 +14,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-import os
-import shutil
-import tempfile
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -111,9 +108,8 @@ def _generate(system, plan, folder: Path):
     name = "period"
     fn, meta = D.period_function(name, lf, system.spec.structure()["arms"], system.spec.links, plan.mode, plan.n_sub,
                                  system.n_pairs)
-    folder.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=folder.name + ".", suffix=".tmp", dir=folder.parent))
-    try:
+
+    def write(tmp):
         (tmp / f"{name}.c").write_text(_codegen(fn, f"{name}.c"))
         entry = {"name": name, "file": f"{name}.c", "doc": "one control period of the sampled closed loop",
                  "inputs": [{"name": fn.name_in(i), "size": int(fn.nnz_in(i))} for i in range(fn.n_in())],
@@ -122,13 +118,7 @@ def _generate(system, plan, folder: Path):
                                                "iw": int(fn.sz_iw()), "w": int(fn.sz_w())},
                  "n": meta["n"], "ny": meta["ny"], "nx": meta["nx"], "nj": meta["nj"]}
         (tmp / "period.json").write_text(json.dumps(entry, indent=1, sort_keys=True))
-        try:
-            os.replace(tmp, folder)
-        except OSError:
-            if not (folder / "period.json").is_file():
-                raise
-    finally:
-        shutil.rmtree(tmp, ignore_errors=True)
+    build.write_folder(folder, "period.json", write)
 
 
 def _held(scenario, at, system, overrides, settle):

@@ -20,8 +20,6 @@ import ctypes
 import hashlib
 import json
 import os
-import shutil
-import tempfile
 import time
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
@@ -132,19 +130,12 @@ def _generate(system, plan, folder: Path):
     lf = L.load_law_file(law.path if law.path else L.builtin_path(law.name))
     sample, step, meta = D.tangent_functions(system.name, lf, system.spec.structure()["arms"], system.spec.links,
                                              plan.mode, system.n_pairs)
-    folder.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=folder.name + ".", suffix=".tmp", dir=folder.parent))
-    try:
+
+    def write(tmp):
         (tmp / "sens.c").write_text(D.driver_c(sample, step, meta))
-        meta = dict(meta, n_instructions={"sample": int(sample.n_instructions()), "step": int(step.n_instructions())})
-        (tmp / "sens.json").write_text(json.dumps(meta, indent=1, sort_keys=True))
-        try:
-            os.replace(tmp, folder)
-        except OSError:
-            if not (folder / "sens.json").is_file():
-                raise
-    finally:
-        shutil.rmtree(tmp, ignore_errors=True)
+        info = dict(meta, n_instructions={"sample": int(sample.n_instructions()), "step": int(step.n_instructions())})
+        (tmp / "sens.json").write_text(json.dumps(info, indent=1, sort_keys=True))
+    build.write_folder(folder, "sens.json", write)
 
 
 def _tangents(plan) -> _Tangents:
