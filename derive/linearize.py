@@ -6,8 +6,9 @@ states s (nx) and the torques u (nj) applied over the last period (the grasp-for
 plant under them at the next sample). One period: recover q, qd from y; the wall's wrench; the
 grasp forces under u (if the law measures them); the law; saturation at +-tau_max; n_sub RK4
 steps with the wall in every stage. Phi(x) = (y after the steps, the law's next states, the
-saturated torques). Anti-windup states are taken as advancing (the map is linearised where no
-joint saturates; coopdyn.linearize says when one does).
+saturated torques). With the input anti_windup = 1 the law's anti-windup states keep their values while
+any command is beyond its limit, as the loop holds them (their rows of A are then the
+identity's); anti_windup = 0 always advances them.
 """
 from __future__ import annotations
 
@@ -16,7 +17,8 @@ import casadi as ca
 from . import kernels as K
 from . import law as L
 
-PERIOD_INPUTS = ("x", "p", "params", "sched", "task", "wall", "w", "q0", "qref", "tau_max", "t", "dt", "measuring")
+PERIOD_INPUTS = ("x", "p", "params", "sched", "task", "wall", "w", "q0", "qref", "tau_max", "t", "dt", "measuring",
+                 "anti_windup")
 PERIOD_OUTPUTS = ("x_next", "A")
 
 
@@ -31,7 +33,8 @@ def period_function(name: str, law: L.LawFile, structure, links, mode: str, n_su
     ny, nx, nj = 2 * nz, layout["sizes"]["states"], P.nj
     nwp = K.contact_model(n_pairs)[0]
     sz = {"x": ny + nx + nj, "p": P.p.numel(), "params": layout["sizes"]["params"], "sched": layout["sizes"]["sched"],
-          "task": 9, "wall": nwp, "w": 3, "q0": nj, "qref": nj, "tau_max": nj, "t": 1, "dt": 1, "measuring": 1}
+          "task": 9, "wall": nwp, "w": 3, "q0": nj, "qref": nj, "tau_max": nj, "t": 1, "dt": 1, "measuring": 1,
+          "anti_windup": 1}
     s = {k: ca.MX.sym(k, v) for k, v in sz.items()}
     x = s["x"]
     y, xs, u = x[:ny], x[ny:ny + nx], x[ny + nx:]
@@ -42,6 +45,13 @@ def period_function(name: str, law: L.LawFile, structure, links, mode: str, n_su
     tau_cmd, xs_next, _, _, _ = law_fn(s["t"], dt_c, q, qd, Fc, fm, s["measuring"], xs, s["p"], s["params"],
                                        s["task"], s["sched"], s["q0"])
     tau = ca.fmin(ca.fmax(tau_cmd, -s["tau_max"]), s["tau_max"])
+    # the loop's anti-windup: while any command is beyond its limit, those states keep their values
+    aw = [bool(a) for _, size, a in layout["states"] for _ in range(int(size))]
+    if any(aw):
+        tm = s["tau_max"]
+        sat = ca.logic_and(s["anti_windup"] > 0,
+                           sum(ca.logic_or(tau_cmd[i] > tm[i], tau_cmd[i] < -tm[i]) for i in range(nj)) > 0)
+        xs_next = ca.vertcat(*[ca.if_else(sat, xs[i], xs_next[i]) if aw[i] else xs_next[i] for i in range(nx)])
     yk = y
     for _ in range(n_sub):
         yk = ks["cstep"](yk, tau, s["w"], s["p"], s["wall"], s["dt"])

@@ -53,7 +53,8 @@ class Linearization:
         max abs(Phi(x_star) - x_star) after the Newton iterations.
     saturated : bool
         A torque is at its limit at x_star (the map is not differentiable there; A takes the
-        saturated torques as constant).
+        saturated torques as constant, and the law's anti-windup states as held, as the loop holds
+        them: their eigenvalues 1 are left out of `eigenvalues`).
     state_names : list of str
     control_dt : float
         The period of the map [s].
@@ -87,9 +88,10 @@ class _Period:
         self.n, self.ny, self.nx, self.nj = entry["n"], entry["ny"], entry["nx"], entry["nj"]
         self.fixed = self.kernel.fixed()
 
-    def __call__(self, x, p, lp, sched, task, wall, w, q0, qref, tau_max, t, dt, measuring):
+    def __call__(self, x, p, lp, sched, task, wall, w, q0, qref, tau_max, t, dt, measuring, anti_windup=1.0):
         f = self.fixed
-        for buf, v in zip(f.ins, (x, p, lp, sched, task, wall, w, q0, qref, tau_max, [t], [dt], [measuring])):
+        for buf, v in zip(f.ins, (x, p, lp, sched, task, wall, w, q0, qref, tau_max, [t], [dt], [measuring],
+                                  [anti_windup])):
             buf[:] = v
         f.call()
         return f.outs[0].copy(), f.outs[1].reshape(self.n, self.n).copy()
@@ -206,26 +208,45 @@ def _linearize_plan(plan, newton, period=None):
     if not np.isfinite(res) or res > 1e-6 * max(1.0, np.abs(x).max()):
         raise StateError(f"linearize: no fixed point of the one-period map near the held pose (residual {res:.3g} "
                          f"after {newton} Newton iterations): the loop does not hold this pose")
-    keep = _live(A)
+    held = held_states(plan.law, period.ny, x, plan.system.torque_limits)
+    keep = _live(A, held)
     ev = np.linalg.eigvals(A[np.ix_(keep, keep)])
     ev = ev[np.argsort(-np.abs(ev))]
-    u = x[period.ny + nx:]
-    sat = bool(np.any(np.abs(u) >= plan.system.torque_limits * (1 - 1e-12)))
+    sat = bool(len(held)) or saturated(x, period.nj, plan.system.torque_limits)
     names = ([f"y[{i}]" for i in range(period.ny)] + [f"{nm}[{j}]" for nm, sz, _ in plan.law.states for j in range(sz)]
              + [f"u[{c}]" for c in plan.system.coordinate_names[:plan.system.nj]])
     rho = float(np.abs(ev[0]))
     return Linearization(A, ev, rho, rho < 1.0, x, res, sat, names, plan.dt * plan.n_sub,
                          {"law": plan.law.name, "mode": plan.mode, "law_params": plan.attrs["law_params"],
-                          "inert_states": [names[i] for i in range(len(names)) if i not in set(keep)]})
+                          "inert_states": [names[i] for i in range(len(names)) if i not in set(keep) and i not in held],
+                          "held_states": [names[i] for i in held]})
 
 
-def _live(A):
-    """Indices of the states that are not inert: an inert state keeps its value (its row of A is
-    that of the identity) and nothing depends on it (its column too), e.g. the tension integral
-    of a built-in law with the open loop. Its eigenvalue 1 says nothing about stability."""
+def saturated(x, nj, tau_max) -> bool:
+    """Whether a torque of x (its last nj entries) is at its limit tau_max (nj,) [N m]."""
+    return bool(np.any(np.abs(x[-nj:]) >= np.asarray(tau_max) * (1 - 1e-12)))
+
+
+def held_states(law, ny, x, tau_max) -> list:
+    """Indices in x = (y (ny), the law's states, torques) of the law's anti-windup states, if a
+    torque of x is at its limit (the map holds them there: their rows of A are the identity's);
+    else none."""
+    flags = [aw for _, sz, aw in law.states for _ in range(sz)]
+    if not any(flags) or not saturated(x, len(tau_max), tau_max):
+        return []
+    return [ny + i for i, a in enumerate(flags) if a]
+
+
+def _live(A, held=()):
+    """Indices of the states that are neither inert nor `held`: an inert state keeps its value
+    (its row of A is that of the identity) and nothing depends on it (its column too), e.g. the
+    tension integral of a built-in law with the open loop; a held anti-windup state (held_states)
+    keeps its value while the torques saturate. Their eigenvalues 1 say nothing about stability."""
     n = A.shape[0]
     eye = np.eye(n)
-    return [i for i in range(n) if not (np.array_equal(A[i], eye[i]) and np.array_equal(A[:, i], eye[:, i]))]
+    held = set(int(h) for h in held)
+    return [i for i in range(n) if i not in held
+            and not (np.array_equal(A[i], eye[i]) and np.array_equal(A[:, i], eye[:, i]))]
 
 
 def stability_map(scenario, grid: dict, *, at=None, system=None, overrides=None, settle: float = 2.0) -> dict:
@@ -291,7 +312,7 @@ def stability_map(scenario, grid: dict, *, at=None, system=None, overrides=None,
                 x = x - np.linalg.lstsq(A - np.eye(len(x)), fx - x, rcond=None)[0]
             fx, A = period(x, **a)
             if np.all(np.isfinite(A)) and np.abs(fx - x).max() < 1e-6 * max(1.0, np.abs(x).max()):
-                keep = _live(A)
+                keep = _live(A, held_states(plan.law, period.ny, fx, a["tau_max"]))
                 rho[m] = np.abs(np.linalg.eigvals(A[np.ix_(keep, keep)])).max()
                 x_prev, found = x, True
                 break

@@ -91,34 +91,9 @@ def _depth(y, wp):
     return float(-(wp[0] * (px - wp[2]) + wp[1] * (py - wp[3])))
 
 
-class _LoopPeriod:
-    """The one-period map as the compiled loop runs it: while a commanded torque is beyond its limit
-    the loop holds the law's anti-windup states (the tension integral), where the generated map
-    (`coopdyn.linearize`) always advances them. Here, when a torque of Phi(x) is at its limit, those
-    states' rows of Phi are x's own and their rows of A the identity's."""
-
-    def __init__(self, period, law, hold=True):
-        self.period, self.hold = period, hold
-        self.ny, self.nx, self.nj, self.n = period.ny, period.nx, period.nj, period.n
-        flags = [aw for _, sz, aw in law.states for _ in range(sz)]
-        self.aw = period.ny + np.flatnonzero(np.asarray(flags, dtype=bool)) if flags else np.zeros(0, dtype=int)
-
-    def saturated(self, fx, tau_max) -> bool:
-        return bool(np.any(np.abs(fx[self.ny + self.nx:]) >= np.asarray(tau_max) * (1 - 1e-12)))
-
-    def __call__(self, x, **a):
-        fx, A = self.period(x, **a)
-        if self.hold and self.aw.size and self.saturated(fx, a["tau_max"]):
-            fx[self.aw] = x[self.aw]
-            A[self.aw] = 0.0
-            A[self.aw, self.aw] = 1.0
-        return fx, A
-
-
 def _rho(A, held=()):
-    """Spectral radius over the states that are neither inert nor held (a held anti-windup state's
-    row is the identity's: its eigenvalue 1 says only that the frozen integral stays frozen)."""
-    keep = [i for i in LZ._live(A) if i not in set(int(h) for h in held)]
+    """Spectral radius over the states that are neither inert nor held (`coopdyn.linear._live`)."""
+    keep = LZ._live(A, held)
     return float(np.abs(np.linalg.eigvals(A[np.ix_(keep, keep)])).max())
 
 
@@ -208,9 +183,9 @@ def compare_stability(law: str = "mic", grasps: str = "flexible", *, m_des=(10.0
         measured (the `stable` metric's window is 2 s).
     anti_windup : bool
         Hold the law's anti-windup states (the tension integral) while a torque is at its limit,
-        as the compiled loop does; their eigenvalues 1 are then left out of the spectrum. False:
-        the map of `coopdyn.linearize`, which always advances them (its fixed points then need
-        zero tension error, which a saturated run need not reach).
+        as the compiled loop and `coopdyn.linearize` do (the map's input anti_windup = 1); their
+        eigenvalues 1 are then left out of the spectrum. False: the map always advances them (its
+        fixed points then need zero tension error, which a saturated run need not reach).
 
     Returns
     -------
@@ -273,7 +248,9 @@ def compare_stability(law: str = "mic", grasps: str = "flexible", *, m_des=(10.0
     s, kw, ini = LZ._held(scenario, pose_end, system, fixed, 1.0)
     cache = {}
     plan0 = plan_run(s, initial=ini, _cache=cache, **{k: v for k, v in kw.items() if k != "params"})
-    period = _LoopPeriod(LZ._Period(plan0.system, plan0), plan0.law, hold=anti_windup)
+    period = LZ._Period(plan0.system, plan0)
+    aw = LZ.held_states(plan0.law, period.ny, np.r_[np.zeros(period.ny + period.nx), s.torque_limits],
+                        s.torque_limits)  # the law's anti-windup states (those held when saturated)
     T = plan0.dt * plan0.n_sub
     ny, nx = period.ny, period.nx
 
@@ -284,7 +261,7 @@ def compare_stability(law: str = "mic", grasps: str = "flexible", *, m_des=(10.0
     n = len(b)
 
     def held(fx):  # the anti-windup states the loop holds at a point whose next torques are fx's
-        return period.aw if period.hold and period.saturated(fx, s.torque_limits) else ()
+        return LZ.held_states(plan0.law, ny, fx, s.torque_limits) if anti_windup else ()
 
     final = [None] * n  # (x with law states solved, residual, rho) of each completed run
     rows = []
@@ -292,7 +269,7 @@ def compare_stability(law: str = "mic", grasps: str = "flexible", *, m_des=(10.0
     for i in range(n):
         p = {k: float(members[k][i]) for k in ("Kp", "Kd", "m_des")}
         plan = plan_run(s, initial=ini, params=p, _cache=cache, **{k: v for k, v in kw.items() if k != "params"})
-        inputs.append(LZ._inputs(plan))
+        inputs.append(dict(LZ._inputs(plan), anti_windup=float(anti_windup)))
     for i in range(n):
         r = b.signals[i]
         row = {k: float(members[k][i]) for k in ("Kp", "Kd", "m_des")}
@@ -348,8 +325,8 @@ def compare_stability(law: str = "mic", grasps: str = "flexible", *, m_des=(10.0
             fx, _ = period(x, **inputs[i])
             rho = _rho(A, held(fx))
             u = x[ny + nx:]
-            plain, _ = period.period(x, **inputs[i])
-            row["aw_drift"] = float(np.abs(plain[period.aw] - x[period.aw]).max() / T) if period.aw.size else 0.0
+            plain, _ = period(x, **dict(inputs[i], anti_windup=0.0))  # the anti-windup states advancing
+            row["aw_drift"] = float(np.abs(plain[aw] - x[aw]).max() / T) if aw else 0.0
             moved = float(np.abs(x[:ny // 2] - final[i][:ny // 2]).max()) if label == "own" else np.nan
             row.update(rho=rho, lin_class="stable" if rho < 1.0 else "unstable", residual=res, newton_steps=steps,
                        start=label, moved=moved,

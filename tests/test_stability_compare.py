@@ -103,8 +103,8 @@ def test_a_slow_unstable_mode_grows_at_the_predicted_rate_when_held_longer(syste
 
 def test_the_map_with_the_loops_anti_windup_is_the_compiled_loop_while_saturating(system):
     """A high gain saturates the joints from the start (closed tension loop, flexible grasps): 100
-    periods of the map that holds the tension integral while a torque is at its limit land on the
-    compiled loop's final state; the map of coopdyn.linearize, which always advances it, does not."""
+    periods of the map holding the tension integral while a torque is at its limit (anti_windup = 1,
+    as coopdyn.linearize uses it) land on the compiled loop's final state; advancing it (0) does not."""
     pose = system.initial_state()[0][-3:]
     s, kw, _ = LZ._held("mic_flexible", pose, system, {"obstacle": {"enabled": False}}, 0.1)
     ini = system.consistent_state(pose + np.array([0.02, 0.0, 0.0]))
@@ -115,13 +115,13 @@ def test_the_map_with_the_loops_anti_windup_is_the_compiled_loop_while_saturatin
     y = r.signals["y_final"]
     err = {}
     for hold in (True, False):
-        f = SC._LoopPeriod(period, plan.law, hold=hold)
+        ah = dict(a, anti_windup=float(hold))
         x = np.r_[plan.y0, np.zeros(period.nx + period.nj)]
         for _ in range(plan.n_steps):
-            x, _ = f(x, **a)
+            x, _ = period(x, **ah)
         err[hold] = np.abs(x[:y.size] - y).max()
         if hold:  # the torques the loop commands at its last sample
-            assert np.abs(f(x, **a)[0][-period.nj:] - r.tau[-1]).max() < 1e-9
+            assert np.abs(period(x, **ah)[0][-period.nj:] - r.tau[-1]).max() < 1e-9
     assert err[True] < 1e-10 and err[False] > 1e-3
 
 
