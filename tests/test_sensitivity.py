@@ -109,10 +109,11 @@ def test_wall_parameters_in_persistent_contact():
     s = coopdyn.sensitivity("mic_flexible_contact", names, ALL, overrides=CONTACT, store=True)
     assert s.success and s.result.signals["penetration"].min() > 1e-4  # never leaves the wall
     assert s.terms["contact_force_sq"] > 10.0
+    assert s.terms["torque_peak"] == -s.result.tau.min()  # a negative peak: its subgradient's sign
     for j, k in enumerate(names):
         fd, _, _ = _fd("mic_flexible_contact", k, s.values[j], CONTACT)
-        for t in COST_TERMS:
-            assert _agree(s.term_gradients[t][j], fd[t]), (k, t, s.term_gradients[t][j], fd[t])
+        for t in COST_TERMS + ("torque_peak",):  # the peak is at t = 0: only the wall moves it
+            assert _agree(s.term_gradients[t][j], fd[t], floor=1e-12), (k, t, s.term_gradients[t][j], fd[t])
 
 
 def test_saturation_the_gradient_of_the_runs_own_switching_pattern():
