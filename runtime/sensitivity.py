@@ -30,7 +30,7 @@ import numpy as np
 from . import build
 from .batch import WALL_PARAMS, member_args, parameter_names
 from .control import execute, plan_run
-from .errors import KernelError, StateError
+from .errors import CoopdynError, KernelError, StateError
 from .law import load_law
 from .scenario import scenario_args
 
@@ -195,7 +195,7 @@ def _setup(scenario, params, values, system, overrides):
     plant, mkw = member_args(system, law, kw, {k: float(v) for k, v in values.items()}, kinds)
     msys = system.with_params(plant) if plant else system
     plan = plan_run(msys, **mkw)
-    geo = [k for k in params if k in kinds["plant"] and _moves_start(msys, plan, k, mkw)]
+    geo = [k for k in params if k in kinds["plant"] and _moves_start(msys, plan, k)]
     if geo:
         raise StateError(f"params: {geo} change the run's initial state (geometric parameters: the closed chain "
                          f"closes elsewhere); coopdyn.sensitivity keeps the initial state fixed, so it differentiates "
@@ -239,15 +239,22 @@ def _wall_indices(plan, name):
     return [k * N_PAIR + PAIR_PARAMS.index(sub) for k in range(plan.system.n_pairs)]
 
 
-def _moves_start(system, plan, name, mkw) -> bool:
-    """Whether changing plant parameter `name` moves the run's initial minimal state."""
-    v = system.param_dict()[name]
-    h = 1e-6 * max(abs(v), 1e-3)
-    try:
-        other = plan_run(system.with_params({name: v + h}), **mkw)
-    except Exception:  # noqa: BLE001 - a start that does not even close is a moved start
-        return True
-    return not (np.array_equal(other.y0, plan.y0) and np.array_equal(other.qref, plan.qref))
+def _moves_start(system, plan, name) -> bool:
+    """Whether changing plant parameter `name` moves the run's initial minimal state (checked once
+    per parameter values and grasp mode: a tuning asks at every point)."""
+    cache = system._shared.setdefault("moves_start", {})
+    key = (name, system.params.tobytes(), plan.mode)
+    if key not in cache:
+        v = system.param_dict()[name]
+        try:
+            other = system.with_params({name: v + 1e-6 * max(abs(v), 1e-3)})
+            q0, qd0 = other.check_state(*other.initial_state(), plan.mode, 1e-6)
+            moved = not (np.array_equal(other.to_minimal(q0, qd0, plan.mode), plan.y0)
+                         and np.array_equal(q0[:other.nj], plan.qref))
+        except CoopdynError:  # a start that does not even close is a moved start
+            moved = True
+        cache[key] = moved
+    return cache[key]
 
 
 def sensitivity(scenario, params=(), objective=None, *, values: dict | None = None, window=None, system=None,
