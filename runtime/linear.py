@@ -270,7 +270,9 @@ def stability_map(scenario, grid: dict, *, at=None, system=None, overrides=None,
     -------
     dict
         ``axes`` (the grid), ``spectral_radius`` (shape of the grid; NaN where no fixed point was
-        found), ``stable`` (bool array), ``seconds`` (time taken).
+        found), ``stable`` (bool array), ``saturated`` (bool array: a torque is at its limit at the
+        fixed point found; the law's anti-windup states are then held, and such fixed points are
+        not isolated), ``seconds`` (time taken).
 
     Raises
     ------
@@ -295,6 +297,7 @@ def stability_map(scenario, grid: dict, *, at=None, system=None, overrides=None,
     args = _inputs(plan)
     idx = [plan.law.params.index(k) for k in axes]
     rho = np.full(mesh[0].size, np.nan)
+    sat = np.zeros(mesh[0].size, dtype=bool)
     x_prev = lin0.x_star.copy()
     for m in range(mesh[0].size):
         lp = plan.lp.copy()
@@ -314,9 +317,11 @@ def stability_map(scenario, grid: dict, *, at=None, system=None, overrides=None,
             if np.all(np.isfinite(A)) and np.abs(fx - x).max() < 1e-6 * max(1.0, np.abs(x).max()):
                 keep = _live(A, held_states(plan.law, period.ny, fx, a["tau_max"]))
                 rho[m] = np.abs(np.linalg.eigvals(A[np.ix_(keep, keep)])).max()
+                sat[m] = saturated(x, period.nj, a["tau_max"])
                 x_prev, found = x, True
                 break
         if not found:
             x_prev = lin0.x_star.copy()
     rho = rho.reshape(mesh[0].shape)
-    return {"axes": axes, "spectral_radius": rho, "stable": rho < 1.0, "seconds": time.perf_counter() - t0}
+    return {"axes": axes, "spectral_radius": rho, "stable": rho < 1.0, "saturated": sat.reshape(rho.shape),
+            "seconds": time.perf_counter() - t0}

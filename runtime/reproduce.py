@@ -433,14 +433,16 @@ def linear_vs_simulated(tables, figdir, m_des=(10.0, 100.0), extra=60.0) -> list
         df = dfs[(law, 10.0)]
         kps, kds = np.sort(df["Kp"].unique()), np.sort(df["Kd"].unique())
         pose = np.asarray(df.attrs["held_pose"])
-        sm = stability_map(df.attrs["scenario"], {"Kp": kps, "Kd": kds}, at=pose, overrides={"controller": law},
-                           system=system)["spectral_radius"]
+        smr = stability_map(df.attrs["scenario"], {"Kp": kps, "Kd": kds}, at=pose, overrides={"controller": law},
+                            system=system)
+        sm = smr["spectral_radius"]
         mine = df.pivot(index="Kp", columns="Kd", values="rho").loc[kps, kds].to_numpy()
         sat = df.pivot(index="Kp", columns="Kd", values="saturated").loc[kps, kds].to_numpy(dtype=bool)
         ok = np.isfinite(sm)
-        both = ok & ~sat
+        both = ok & ~sat & ~smr["saturated"]
         smap[law] = (int(ok.sum()), float(kps[ok.any(axis=1)].min()) if ok.any() else np.nan,
-                     float(np.abs(sm[both] - mine[both]).max()) if both.any() else np.nan)
+                     float(np.abs(sm[both] - mine[both]).max()) if both.any() else np.nan,
+                     int((ok & smr["saturated"]).sum()))
     low = allc[np.isclose(allc["Kp"], allc["Kp"].min())]
     found = allc["lin_class"] != "no equilibrium"
     L.append(f"\nThe equilibria: {int(found.sum())} of {len(allc)} cells have one, {int((allc['start'] == 'own').sum())} "
@@ -458,9 +460,10 @@ def linear_vs_simulated(tables, figdir, m_des=(10.0, 100.0), extra=60.0) -> list
              "the same Kp x Kd grids at m_des = 10 (Newton's method from the held pose's equilibrium at the scenario's "
              f"own gains, Kp = {load_scenario(df0.attrs['scenario'])['gains']['Kp']:g}, then along the grid from each "
              "cell's neighbour) finds an equilibrium at "
-             + "; ".join(f"{law.upper()} {n} of {len(dfs[(law, 10.0)])} cells (Kp >= {kmin:.4g})" if n else
-                         f"{law.upper()} none" for law, (n, kmin, _) in smap.items())
-             + "; where it does and no torque saturates, its spectral radius equals this comparison's to "
+             + "; ".join(f"{law.upper()} {n} of {len(dfs[(law, 10.0)])} cells (Kp >= {kmin:.4g}; {ns} of them "
+                         f"saturated)" if n else f"{law.upper()} none" for law, (n, kmin, _, ns) in smap.items())
+             + "; where it does and no torque saturates at either equilibrium, its spectral radius equals this "
+             "comparison's to "
              f"{np.nanmax([v[2] for v in smap.values()]):.0e}. Its steps from an equilibrium millimetres deep do not converge at "
              "low Kp, which is why the equilibrium is taken from the run. The linearisation "
              "holds on the contact branch, for motions smaller than the penetration.\n")
