@@ -11,7 +11,7 @@ setup: $(STAMP)
 
 # PYTHONWARNINGS: setuptools' note on every editable install ("Editable installation. Please be
 # careful with folders ...") says nothing about this project; only that message is silenced.
-$(STAMP): pyproject.toml setup.py
+$(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
 	$(BIN)/pip install --quiet --upgrade pip
 	PYTHONWARNINGS="ignore:Editable installation" $(BIN)/pip install --quiet -e ".[dev]"

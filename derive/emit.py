@@ -66,7 +66,7 @@ def inputs_hash(spec: SystemSpec, n_pairs=None) -> str:
 
 
 def _stamp(h: str, what: str) -> str:
-    return (f"/* coopdyn generated file: DO NOT EDIT. {what}\n"
+    return (f"/* coopdyn {stamp.__version__} generated file: DO NOT EDIT. {what}\n"
             f" * inputs hash {h}; `make generate` rebuilds it from derive/ and the system file. */\n")
 
 
@@ -211,6 +211,7 @@ def generate(spec: SystemSpec, out_root: Path, n_pairs=None, replace: bool = Tru
 
     manifest = {
         "manifest_version": stamp.MANIFEST_VERSION,
+        "coopdyn_version": stamp.__version__,
         "system": name,
         "n_pairs": n_pairs,
         "base_inputs_hash": inputs_hash(spec) if n_pairs is not None else h,

@@ -14,6 +14,8 @@ from pathlib import Path
 
 import casadi as ca
 
+from coopdyn._version import __version__
+
 from . import law as L
 from . import simd
 
@@ -59,7 +61,7 @@ def generate_law(law: L.LawFile, sys_name: str, structure, links, out: Path, sta
 
 
 def stamp_text(h: str, what: str) -> str:
-    return (f"/* coopdyn generated file: DO NOT EDIT. {what}\n"
+    return (f"/* coopdyn {__version__} generated file: DO NOT EDIT. {what}\n"
             f" * inputs hash {h}; regenerated from derive/ and the law file. */\n")
 
 

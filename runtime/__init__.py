@@ -25,8 +25,8 @@ from .stability_compare import compare_stability
 from .stepper import Stepper
 from .system import Dynamics, System, bundled_systems, load_system
 from .tune import TuneResult, tune
+from ._version import __version__
 
-__version__ = "0.1.0"
 __all__ = ["load_system", "simulate", "Stepper", "run", "run_scenario", "rollout", "Batch", "load_scenario", "bundled_scenarios",
            "RunResult", "RUN_SIGNALS", "System", "SystemSpec", "SimulationResult", "Dynamics", "SIGNALS",
            "load_spec", "param_names", "bundled_systems", "CoopdynError", "SpecError", "KernelError",

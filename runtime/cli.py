@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ._version import __version__
 from .errors import CoopdynError, SimulationError
 
 
@@ -215,6 +216,7 @@ def _cmd_tune(a):
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="coopdyn", description="Cooperative manipulation dynamics.")
+    ap.add_argument("--version", action="version", version=f"coopdyn {__version__}")
     sub = ap.add_subparsers(dest="cmd", required=True)
 
     def common(p):

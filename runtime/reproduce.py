@@ -10,6 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
+from . import example_laws
 from .metrics import run_metrics
 from .plots import animate, save_figures
 from .scenario import bundled_scenarios, run_scenario
@@ -630,7 +631,7 @@ def beyond_the_paper(runs, m, out, figdir) -> list[str]:
     return L
 
 
-EXAMPLE_LAWS = Path(__file__).resolve().parent.parent / "examples" / "laws"  # in a source checkout
+EXAMPLE_LAWS = example_laws.FOLDER
 
 
 def your_own_law(figdir, laws_dir=EXAMPLE_LAWS) -> list[str]:
@@ -639,7 +640,7 @@ def your_own_law(figdir, laws_dir=EXAMPLE_LAWS) -> list[str]:
     L = ["\n## Your own law: hybrid position/force control\n"]
     scen, sweep = laws_dir / "hybrid_wall.toml", laws_dir / "hybrid_sweep.toml"
     if not (scen.is_file() and sweep.is_file()):
-        return L + [f"Skipped: the example law's files (examples/laws/) are not in this installation.\n"]
+        return L + [f"Skipped: the example law's files are not in {laws_dir}.\n"]
     import matplotlib.pyplot as plt
 
     from .sweep import read_sweep, run_sweep

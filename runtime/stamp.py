@@ -15,6 +15,7 @@ The hash covers:
 - the built-in law files (``coopdyn/laws/*.py``, as tokens): the built-in laws' kernels come from them;
 - the run-time parameter layout from ``coopdyn.spec`` (:data:`SPEC_LAYOUT`: ``ARM_PARAMS``,
   ``GLOBAL_PARAMS``, ``GRASP_TYPES`` and the parameter names of this system), not the whole file;
+- coopdyn's own version (``coopdyn.__version__``): generated code belongs to one release;
 - the versions of SymPy and CasADi, and :data:`MANIFEST_VERSION` / :data:`HASH_SCHEME`.
 """
 from __future__ import annotations
@@ -26,8 +27,10 @@ import tokenize
 from importlib import metadata
 from pathlib import Path
 
+from ._version import __version__
+
 MANIFEST_VERSION = 1
-HASH_SCHEME = 3  # bump when what the hash covers changes
+HASH_SCHEME = 4  # bump when what the hash covers changes
 TOOLS = ("casadi", "sympy")
 # Names in coopdyn.spec that fix the layout of the kernels' parameter vectors.
 SPEC_LAYOUT = ("ARM_PARAMS", "GLOBAL_PARAMS", "GRASP_TYPES", "GRASP_KINDS", "WELD_PARAMS", "N_CONSTRAINTS")
@@ -134,7 +137,7 @@ def spec_layout(structure) -> dict:
 def inputs_hash(name: str, structure: dict, modes: list[str], derive_dir: Path, versions: dict) -> str:
     """16 hex digits over everything that shapes the generated code of one system (module docstring)."""
     h = hashlib.sha256(json.dumps({
-        "manifest_version": MANIFEST_VERSION, "hash_scheme": HASH_SCHEME, "name": name, "structure": structure,
+        "manifest_version": MANIFEST_VERSION, "hash_scheme": HASH_SCHEME, "coopdyn": __version__, "name": name, "structure": structure,
         "modes": sorted(modes), "derive": derive_sources_digest(derive_dir),
         "laws": derive_sources_digest(LAWS_DIR),
         "spec_layout": spec_layout(structure), "tools": versions,
