@@ -172,6 +172,10 @@ def test_inputs_hash_covers_what_shapes_the_code_only(tmp_path, monkeypatch):
     assert h() == h0
     monkeypatch.setattr(spec_mod, "GLOBAL_PARAMS", spec_mod.GLOBAL_PARAMS + ("extra",))
     assert h() != h0
+    monkeypatch.undo()
+    assert h() == h0
+    monkeypatch.setattr(stamp, "__version__", "99.0.0")  # generated code belongs to one release
+    assert h() != h0
 
 
 def test_every_generated_file_carries_the_stamp(three_arm):
@@ -180,6 +184,8 @@ def test_every_generated_file_carries_the_stamp(three_arm):
     for c in folder.glob("*.c"):
         head = c.read_text()[:400]
         assert "DO NOT EDIT" in head and f"inputs hash {man['inputs_hash']}" in head
+        assert head.startswith(f"/* coopdyn {coopdyn.__version__} generated file")
+    assert man["coopdyn_version"] == coopdyn.__version__
     for e in man["kernels"]:
         assert e["n_instructions"] > 0 and e["inputs"] and e["outputs"]
     assert "/work" not in json.dumps(man) and str(ROOT) not in json.dumps(man)  # no absolute paths
@@ -198,6 +204,22 @@ def test_stale_or_foreign_kernels_are_refused(three_arm, tmp_path):
     spec = coopdyn.load_spec(ROOT / "runtime/systems/three_arm.toml")
     with pytest.raises(KernelError, match="coopdyn generate"):
         build.find_manifest("no-such-structure", spec.name, tmp_path / "empty")
+
+
+def test_kernels_of_another_release_are_refused_with_the_fix(three_arm, tmp_path):
+    """A generated folder from another coopdyn release is passed over; if it is the only one for
+    the structure, the error names both versions and the command that regenerates it."""
+    dst = tmp_path / "gen" / "three_arm"
+    shutil.copytree(three_arm._shared["folder"], dst)
+    man = json.loads((dst / "manifest.json").read_text())
+    man["structure_hash"] = "only-here"
+    man["coopdyn_version"] = "0.0.1"
+    (dst / "manifest.json").write_text(json.dumps(man))
+    with pytest.raises(KernelError, match=r"coopdyn 0\.0\.1, and this is coopdyn .*coopdyn generate three_arm.toml"):
+        build.find_manifest("only-here", "three_arm", tmp_path / "gen")
+    man["coopdyn_version"] = coopdyn.__version__
+    (dst / "manifest.json").write_text(json.dumps(man))
+    assert build.find_manifest("only-here", "three_arm", tmp_path / "gen")[0] == dst
 
 
 def test_compile_cache_is_keyed_by_source_content(tmp_path, monkeypatch, three_arm):
