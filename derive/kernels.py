@@ -274,7 +274,7 @@ def mode_kernels(sys_name, structure, links, mode):
 
 
 # ---------------------------------------------------------------------------------------------
-# Controlled runs (issue 3): task environment, controllers, contact-aware step and record.
+# Controlled runs: task environment, controllers, contact-aware step and record.
 
 N_REACH = 512
 

@@ -1,4 +1,4 @@
-"""Forward sensitivities of the compiled closed loop (issue 10, docs/sensitivity.md): the tangent
+"""Forward sensitivities of the compiled closed loop (docs/sensitivity.md): the tangent
 kernels the scalar loop calls beside its own kernels when `coopdyn.sensitivity` asks for
 gradients, and the C driver that propagates them over SIMD lanes, one direction per lane.
 

@@ -249,7 +249,7 @@ def main(argv=None) -> int:
                  f"error. Figures: [metrics vs Kp](figures/sweep_{g}_kp.png), "
                  f"[Kp x Kd contact peak](figures/sweep_{g}_kp_kd_contact.png), [Pareto](figures/sweep_{g}_pareto.png).\n")
 
-    # stability maps: where each controller stops settling (issue 4)
+    # stability maps: where each controller stops settling
     from .plots import stability_class, stability_maps
     L.append("\n## Stability maps\n")
     n_members = sum(len(v) for v in tables.values())
@@ -357,7 +357,7 @@ def main(argv=None) -> int:
 
 
 def linear_vs_simulated(tables, figdir, m_des=(10.0, 100.0), extra=60.0) -> list[str]:
-    """Section on the linearised stability map against the simulated one (issue 10): per law on
+    """Section on the linearised stability map against the simulated one (docs/stability.md): per law on
     flexible grasps the share of cells classed alike, a side-by-side figure per m_des
     (figures/stability_linear_mdes<m>.png), the disagreeing cells with their reason, and those
     cells run again with the end pose held `extra` seconds longer (coopdyn.stability_compare)."""
@@ -392,7 +392,7 @@ def linear_vs_simulated(tables, figdir, m_des=(10.0, 100.0), extra=60.0) -> list
     def measurable(c):
         return c is not None and np.isfinite(c["measured_time_constant"]) and abs(c["measured_time_constant"]) < 1e3
 
-    L = ["\n### Linearised against simulated stability (issue 10)\n",
+    L = ["\n### Linearised against simulated stability\n",
          "`coopdyn.compare_stability` (runtime/stability_compare.py, docs/stability.md) runs the members of the "
          "flexible-grasp maps above again and linearises each cell's sampled closed loop (the one-period map of "
          "`coopdyn.linearize`, holding the tension integral while a joint saturates as the compiled loop does) at "
@@ -564,7 +564,7 @@ BEYOND = {  # scenario: what it shows
 
 
 def tuning_studies(tables, sweep_seconds, figdir) -> list[str]:
-    """The bundled tuning studies (coopdyn/tunes/tune_<grasps>.toml, issue 10): the paper's gain
+    """The bundled tuning studies (coopdyn/tunes/tune_<grasps>.toml, docs/tuning.md): the paper's gain
     study as an optimisation on exact gradients, against the paper's gains and the best member of
     the bundled 192-member grid on the same objective (its terms are the grid's metric columns)."""
     from .tune import bundled_tunes, load_tune, tune_file
@@ -606,7 +606,7 @@ def _cell(text) -> str:
     return str(text).replace("|", "/").replace("\n", " ")
 
 def beyond_the_paper(runs, m, out, figdir) -> list[str]:
-    """Section on the general systems (issue 8): figures, an animation each, and their numbers."""
+    """Section on the general systems (general arms, welds, four arms): figures, an animation each, and their numbers."""
     from .scenario import load_scenario
     L = ["\n## Beyond the paper: redundant arms, welds, four arms\n",
          "The same laws on systems the paper does not treat (docs/model.md, docs/controllers.md section 9). "

@@ -1,5 +1,5 @@
 """Exact gradients of closed-loop costs by forward sensitivity propagation through the compiled
-loop (issue 10, docs/sensitivity.md).
+loop (docs/sensitivity.md).
 
     s = coopdyn.sensitivity("mic_flexible", params=["Kp", "Kd", "m_des", "arm1.k"],
                             objective={"pose_err_sq": 1.0, "torque_sq": 1e-6})

@@ -104,7 +104,7 @@ METRICS = (
            "outside it)"),
     Metric("energy_final", "J", "total mechanical energy at the last sample"),
     Metric("phi_err_rms", "deg", "RMS object orientation error"),
-    # integral costs (the objectives' terms of coopdyn's gradients, issue 10): the left rectangle
+    # integral costs (the objectives' terms of coopdyn.sensitivity and coopdyn.tune): the left rectangle
     # sum over the control samples before the end, each weighted by the control period
     Metric("pose_err_sq", "m^2 s", "integral of ex^2 + ey^2 + rho^2 ephi^2 over the run (rho the law's rho, "
            "else the object's radius of gyration)"),

@@ -1,4 +1,4 @@
-"""The linearised stability map against the simulated one (issue 10, docs/stability.md).
+"""The linearised stability map against the simulated one (docs/stability.md).
 
 The reproduction's stability maps (`make reproduce`, section "Stability maps") class every member
 of a gain-study sweep by how its 40 s run ends: *settled*, *not settled*, *failed* or *refused*

@@ -1,4 +1,4 @@
-"""Gradient-based tuning of a scenario's parameters on the sensitivities (issue 10).
+"""Gradient-based tuning of a scenario's parameters on the sensitivities (docs/tuning.md).
 
     res = coopdyn.tune("mic_flexible", params={"Kp": (30, 3000), "Kd": (6, 600), "m_des": (10, 100)},
                        objective={"pose_err_sq": 1.0, "torque_sq": 1e-6}, constraints={"torque_peak": 100.0})

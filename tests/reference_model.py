@@ -1,6 +1,6 @@
 """Independent pure-NumPy reference model of N planar serial arms holding one rigid object.
 
-Written from the conventions in docs/errata.md and docs/model.md (issue 8) only, without SymPy/CasADi
+Written from the conventions in docs/errata.md and docs/model.md only, without SymPy/CasADi
 or any import from the project, so that tests can cross-check the symbolically derived,
 code-generated dynamics against it.  The module has two layers:
 
@@ -440,7 +440,7 @@ def params_from_system(data):
     Parameters
     ----------
     data : dict
-        The system file as parsed by ``tomllib``.  Fields used (contract of issue 8): ``name``,
+        The system file as parsed by ``tomllib``.  Fields used (the system-file contract, docs/model.md): ``name``,
         ``gravity = [gx, gy]`` (optional, default 0), ``[object] mass, inertia``,
         ``[initial] phi_deg, position`` (position optional), optional
         ``[internal_forces] links = [[i, j], ...]`` (1-based), and ``[[arms]]`` with ``base``,

@@ -93,6 +93,18 @@ def test_nothing_points_outside_the_repository():
     assert not found, f"references outside the repository (use docs/errata.md): {found}"
 
 
+def test_no_work_item_numbers_a_user_cannot_look_up():
+    """Code, docs and tests say what they mean (the feature, the doc page), not which work item
+    brought it: history belongs in git and CHANGELOG.md."""
+    import re
+    if not (ROOT / ".git").exists():
+        pytest.skip("not a git checkout")
+    pattern = re.compile(r"\b(issue|work item|ticket)s?\s*#?\d+", re.IGNORECASE)
+    found = [(f, m.group(0)) for f, text in _tracked_text_files() if not f.startswith("generated/")
+             for m in pattern.finditer(text)]
+    assert not found, f"work-item numbers in the tree: {found}"
+
+
 def test_the_readme_example_runs_and_prints_what_it_says(tmp_path):
     text = (ROOT / "README.md").read_text()
     code = text.split("```python\n", 1)[1].split("```", 1)[0]

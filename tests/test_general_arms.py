@@ -1,4 +1,4 @@
-"""General planar arms (issue 8): n-link and redundant arms, weld grasps, joint damping and rotor
+"""General planar arms: n-link and redundant arms, weld grasps, joint damping and rotor
 inertia, checked by physics and by a second formulation:
 
 * the reduced equations (velocity transformation, closed-form recovery) against a full-coordinate

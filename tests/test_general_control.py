@@ -1,4 +1,4 @@
-"""MIC, AOC and OIC on general arms (issue 8): redundant arms in the dynamically consistent task
+"""MIC, AOC and OIC on general arms: redundant arms in the dynamically consistent task
 space with a null-space posture impedance, three-dimensional end-effector impedance on welds.
 Checked by closed-loop physics: the designated object impedance, no null-space motion when the
 posture is held, gravity carried, tracking and constraint residual on the bundled scenarios."""

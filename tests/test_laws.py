@@ -299,7 +299,7 @@ def test_a_sweep_does_not_resume_results_of_an_edited_law(three_arm, tmp_path):
 @pytest.mark.parametrize("law", ["mic", "aoc"])
 def test_integral_costs_are_the_sums_over_the_control_samples(three_arm, law):
     """pose_err_sq, ee_err_sq, internal_err_sq, torque_sq and contact_force_sq (the cost terms of
-    issue 10) accumulated in the compiled loop equal NumPy's left rectangle sums over the recorded
+    coopdyn.sensitivity and coopdyn.tune) accumulated in the compiled loop equal NumPy's left rectangle sums over the recorded
     control samples (control_dt = 2 dt: every other recorded step), rho^2 = I_obj / m_obj."""
     r = run(three_arm, law, duration=3.0, grasps="FFF", dt=5e-4, control_dt=1e-3, record_every=1,
             path={"L": 0.1, "A": 0.02, "T": 2.5}, internal={"t_des": [1.0, -1.0, 0.5]},

@@ -1,4 +1,4 @@
-"""Linearised stability of the sampled closed loop (coopdyn.linearize, issue 10): the generated
+"""Linearised stability of the sampled closed loop (coopdyn.linearize): the generated
 Jacobian of the one-period map against central finite differences of that map; the map against
 one period of the compiled loop; the eigenvalues against the designated impedance and the
 internal-force loop's own analysis; inert states; the spectral-radius map."""

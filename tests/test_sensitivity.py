@@ -1,4 +1,4 @@
-"""Exact gradients through the compiled closed loop (coopdyn.sensitivity, issue 10).
+"""Exact gradients through the compiled closed loop (coopdyn.sensitivity).
 
 Every gradient is checked against central finite differences of the compiled simulation (step
 h = 1e-4 of the parameter's value; the simulation's own rounding limits smaller steps to about

@@ -1,4 +1,4 @@
-"""The linearised stability map against the simulated one (coopdyn.compare_stability, issue 10):
+"""The linearised stability map against the simulated one (coopdyn.compare_stability):
 on small grids of the gain study (flexible grasps, the 40 s contact task), a cell at the paper's
 gains is stable both ways and its linearisation is that of coopdyn.linearize; cells whose
 equilibrium the map calls unstable do not settle, and those it calls stable do; the simulated

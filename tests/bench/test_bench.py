@@ -250,7 +250,7 @@ def test_generate(benchmark, system, tmp_path_factory):
 @pytest.mark.parametrize("engine, members", [("simd", 256), ("scalar", 64)])
 @pytest.mark.parametrize("threads", [1, 2])
 def test_batch_rollout(benchmark, system, threads, engine, members):
-    """Issue 4's throughput: a batch of the 40 s MIC flexible scenario at 1 ms (Kp 30..3000),
+    """Batch throughput: a batch of the 40 s MIC flexible scenario at 1 ms (Kp 30..3000),
     metrics only, controller, contact and saturation included; per trajectory-step cost, for the
     SIMD engine (lanes of structure-of-arrays kernels) and the one-member-per-thread engine."""
     _skip_unless_benchmarking(benchmark)

@@ -1,4 +1,4 @@
-"""Benchmarks of general arms (issue 8): for three_arm (the paper), three_arm_3r (redundant
+"""Benchmarks of general arms: for three_arm (the paper), three_arm_3r (redundant
 3-link arms) and two_arm_weld (welded 3-link arms): operation counts of the RHS and of one RK4
 step (manifest), us per RK4 step of the compiled joint-PD loop, and us per trajectory-step of a
 SIMD batch of MIC runs. Assertions check results only, never timings."""

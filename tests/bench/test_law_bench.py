@@ -1,4 +1,4 @@
-"""Benchmarks of control laws on the law API (issue 9): us per step of a 40 s controlled run with
+"""Benchmarks of control laws on the law API (docs/laws.md): us per step of a 40 s controlled run with
 each built-in law and with a user's law file (a PD law with an integral state and a signal),
 single run and SIMD batch (64 members, 2 threads); the user law's generate+compile time into an
 empty cache. Assertions check results only, never timings."""

@@ -1,7 +1,7 @@
-"""Benchmarks of forward sensitivities (issue 10): a sensitivity run of the paper's flexible
+"""Benchmarks of forward sensitivities (docs/sensitivity.md): a sensitivity run of the paper's flexible
 contact scenario (mic_flexible_contact, 40 s at 1 kHz, metrics only) with p = 1, 3 and 8
 parameters, against the plain run timed in the same test (median of 5): the ratio is the cost of
-the gradient in plain runs (the issue's target: at most 1 + p/2). Assertions check results only,
+the gradient in plain runs (the target: at most 1 + p/2). Assertions check results only,
 never timings."""
 import time
 

@@ -1,4 +1,4 @@
-"""Benchmarks of issue 12 (Python in the loop): Stepper.step for one member and for batches, the
+"""Benchmarks of Python in the loop (docs/stepper.md): Stepper.step for one member and for batches, the
 fast forward_dynamics, simulate(torques=callback) per step, the Gymnasium environments, and, if
 the optional `mujoco` package is installed, MuJoCo's mj_forward / mj_step from Python on a chain
 of the same shape (three planar 2-link arms closed through one free object) for comparison.
