@@ -16,7 +16,7 @@ Observation (float64, shape (6 + 2 n_arms + n_internal + 2,)), all "desired minu
     pose error (x, y, phi) [m, m, rad], twist error (vx, vy, omega) [m/s, rad/s], end-effector
     position errors (2 per arm) [m], measured internal forces (n_internal = 2n-3 virtual-link
     tensions, tension > 0 [N], then one moment per weld grasp [N m]), wall force on the object
-    (fx, fy) [N].
+    (fx, fy) [N] (with [[obstacles]]: the resultant of every (wall, contact point) pair).
 Reward per step, minus a weighted sum of the run metrics' integrands times the control period:
     r = -control_dt * (w_pos |e_xy|^2 + w_phi e_phi^2 + w_ee mean_i |e_ee,i|^2
                        + w_int mean_j (t_j - t_des,j)^2 + w_tau mean_k (tau_k / tau_max,k)^2)
@@ -55,9 +55,7 @@ class _Plant:
     def __init__(self, scenario, n, residual, reward_weights, fail_penalty, start_noise, system, overrides):
         system, kw = scenario_args(scenario, system=system, **dict(overrides or {}))
         self.plan = plan = plan_run(system, **kw)
-        if plan.system.n_pairs is not None:
-            raise StateError("coopdyn.envs: the stepper takes the single [obstacle] wall; a scenario with "
-                             "[[obstacles]] / contact_points runs in coopdyn.run and coopdyn.rollout")
+        system = plan.system  # with [[obstacles]] / contact_points: the kernels for its contact pairs
         self.system, self.n, self.residual = system, n, bool(residual)
         self.weights = dict(REWARD_WEIGHTS)
         unknown = set(reward_weights or {}) - set(REWARD_WEIGHTS)
@@ -69,7 +67,8 @@ class _Plant:
         self.start_noise = float(start_noise)
         self.q0, self.qd0 = system.initial_state()
         self.sim = Stepper(system, grasps=plan.mode, dt=plan.dt, substeps=plan.n_sub, n=n,
-                           initial=(self.q0, self.qd0), obstacles=kw["obstacle"], wrench=plan.w)
+                           initial=(self.q0, self.qd0), obstacles=kw["obstacles"], obstacle=kw["obstacle"],
+                           contact_points=kw["contact_points"], wrench=plan.w)
         self.t_ctrl = plan.dt * plan.n_sub
         self.n_ctrl = plan.n_steps // plan.n_sub
         ks = system.kernels(plan.mode)
@@ -199,7 +198,13 @@ class _Plant:
         e = 6 + self.n_ee
         np.subtract(self.ee_des, v["ee_pos"], out=out[:, 6:e])
         out[:, e:e + self.nl] = v["internal"].reshape(self.n, -1)
-        out[:, e + self.nl:] = v["f_contact"]
+        f, fc = v["f_contact"], out[:, e + self.nl:]
+        if f.ndim == 2:  # the legacy wall
+            fc[...] = f
+        else:  # the pairs' resultant, summed in pair order as the law's F_c and the run's metrics sum it
+            fc[...] = f[:, 0]
+            for j in range(1, f.shape[1]):
+                fc += f[:, j]
         if self.sim._status.any():
             np.nan_to_num(out, copy=False, nan=0.0, posinf=0.0, neginf=0.0)
         return v
@@ -292,7 +297,7 @@ class CooperativeCarry(gym.Env):
     ----------
     scenario : str or path
         A bundled scenario name or a scenario file (its system, grasps, controller, gains, path,
-        obstacle, dt, control_dt and duration are used).
+        obstacle or obstacles and contact_points, dt, control_dt and duration are used).
     residual : bool
         False: the action is the joint torques (NT,) [N m]. True: the action is added to the
         built-in law's torques.
@@ -308,7 +313,8 @@ class CooperativeCarry(gym.Env):
     render_mode : None
         No rendering.
     **overrides
-        Scenario fields, as ``run_scenario``'s keywords (e.g. duration=2.0, controller="aoc").
+        Scenario fields, as ``run_scenario``'s keywords (e.g. duration=2.0, controller="aoc",
+        or ``obstacle={"enabled": False}, obstacles=[...], contact_points=[...]``).
     """
 
     metadata = {"render_modes": []}

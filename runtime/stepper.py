@@ -16,9 +16,11 @@ from __future__ import annotations
 
 import ctypes
 import numbers
+import warnings
 
 import numpy as np
 
+from . import environment
 from .errors import KernelError, StateError
 from .simulate import STATUS as SIM_STATUS
 from .spec import SINGULAR_SIN
@@ -27,6 +29,17 @@ _c = ctypes
 _LL, _D, _VP = _c.c_longlong, _c.c_double, _c.c_void_p
 ENGINES = ("auto", "scalar", "simd")
 STATUS = {**SIM_STATUS, 5: "a commanded torque was NaN or Inf"}  # the compiled loops' wording
+
+
+class _NotGiven:
+    """Default of Stepper's `obstacle`: only when it is not given does a list of legacy tables in
+    `obstacles` keep its old per-member reading (`_legacy_per_member`)."""
+
+    def __repr__(self):
+        return "<not given>"
+
+
+_UNSET = _NotGiven()
 # Fields of <pre>_stepper_t (derive/templates/stepper.h), in order.
 _ARRAYS = ("t", "y", "qref", "q", "qd", "s2", "tau_in", "tau", "tau_max", "w_ext", "p", "wp")
 _INTS = ("status", "bad", "k")
@@ -59,9 +72,25 @@ class Stepper:
     initial : (q0, qd0), optional
         Full coordinates, each (nq,) or (n, nq) [rad, m; rad/s, m/s], consistent with the rigid
         grasps (to 1e-6); default ``system.initial_state()``.
-    obstacles : dict or sequence of dicts, optional
-        The penalty wall of a scenario's [obstacle] table (normal, point, contact_point,
-        stiffness, damping), one for all members or one per member; None: no wall.
+    obstacles : list of dict, optional
+        The walls of a scenario's ``[[obstacles]]`` tables, met by every member, exactly as
+        `coopdyn.run` takes them (normal, point [m], stiffness [N/m], damping [N s/m], optional
+        Coulomb friction mu and its regularisation v_eps [m/s], enabled, and without
+        `contact_points` each wall's own contact_point(s); docs/contacts.md). Every
+        (wall, contact point) pair is a penalty contact, its force inside every RK4 stage; the
+        stepper then runs on the system's kernels for that many pairs (``System.with_contacts``,
+        generated on first use). A single dict is the legacy ``[obstacle]`` table, as `obstacle`.
+        None: no wall. Before ``[[obstacles]]`` a list of `n` legacy tables here meant one wall
+        per member: given so (n > 1, only legacy keys, neither `obstacle` nor `contact_points`
+        given) it still does, with a FutureWarning; spell it ``obstacle=[...]``.
+    obstacle : dict or sequence of dicts, optional
+        The legacy ``[obstacle]`` table (normal, point, contact_point, stiffness, damping,
+        enabled: one frictionless wall on the system's own kernels), one for all members or a
+        sequence of `n`, one per member (None or a disabled table: no wall for that member).
+        Refused together with `obstacles` or `contact_points` when enabled, as in `coopdyn.run`.
+    contact_points : sequence of (float, float), optional
+        The object's points [m] (object frame) that meet every wall of `obstacles`, as in
+        `coopdyn.run`.
     wrench : array_like, shape (3,) or (n, 3)
         Constant external wrench (fx, fy, mz) on the object [N, N m]; also `sim.wrench`.
     sing_tol : float
@@ -86,11 +115,23 @@ class Stepper:
     status : list of str
         Per member "running", or the message of why it stopped (it is then frozen).
     failed : ndarray of bool, shape (n,)
+    contact_pairs : list of str or None
+        Labels of the (wall, contact point) pairs, ``"wall<i>/point<j>"`` (`coopdyn.environment.
+        pair_names`), in the order of the pair axis of ``f_contact``, ``contact_point`` and
+        ``penetration``; None on the legacy single-wall kernels (as ``RunResult.attrs``).
+
+    Raises
+    ------
+    coopdyn.StateError
+        An invalid argument; a wall's message names its field and index as `coopdyn.run`'s
+        does (``obstacles[1].normal: ...``).
+    coopdyn.KernelError
+        The kernels have no stepper, or the kernels for the contact pairs cannot be generated.
     """
 
     def __init__(self, system, grasps=None, dt: float = 1e-3, substeps: int = 1, n: int = 1, initial=None,
-                 obstacles=None, *, wrench=(0.0, 0.0, 0.0), sing_tol: float = SINGULAR_SIN,
-                 clip_torques: bool = True, engine: str = "auto"):
+                 obstacles=None, *, obstacle=_UNSET, contact_points=None, wrench=(0.0, 0.0, 0.0),
+                 sing_tol: float = SINGULAR_SIN, clip_torques: bool = True, engine: str = "auto"):
         if not (isinstance(n, numbers.Integral) and not isinstance(n, bool) and n >= 1):
             raise StateError(f"argument 'n': expected an integer >= 1 (members), got {n!r}")
         if not (isinstance(substeps, numbers.Integral) and not isinstance(substeps, bool) and substeps >= 1):
@@ -101,6 +142,7 @@ class Stepper:
             raise StateError(f"argument 'sing_tol': expected a number in [0, 1), got {sing_tol!r}")
         if engine not in ENGINES:
             raise StateError(f"argument 'engine': expected one of {', '.join(ENGINES)}, got {engine!r}")
+        system, walls, self.contact_pairs = _contacts(system, int(n), obstacles, obstacle, contact_points)
         self.system = system
         self.mode = mode = system.mode(grasps)
         self.n, self.dt, self.substeps = int(n), float(dt), int(substeps)
@@ -148,7 +190,7 @@ class Stepper:
             "k": np.zeros(N, dtype=np.int64)}
         self.wrench = self._buf["w_ext"]
         self.wrench[...] = _rows(wrench, N, 3, "wrench")
-        self._set_obstacles(obstacles)
+        self._buf["wp"][...] = walls
         self._ctx = _Ctx(n_mem=N, n_sub=self.substeps, clip=1 if clip_torques else 0, dt=self.dt,
                          sing_tol=float(sing_tol), **{k: _addr(self._buf[k]) for k in _ARRAYS + _INTS})
         self._ctx_p = _c.addressof(self._ctx)
@@ -158,29 +200,19 @@ class Stepper:
         # observations: the plant part of the controlled runs' record row
         self._row = np.zeros((N, sz["NROW"]))
         self._views, off = {}, 0
+        pair_shape = {} if system.n_pairs is None else {  # one force, point and depth per pair, as run's
+            "f_contact": (system.n_pairs, 2), "contact_point": (system.n_pairs, 2), "penetration": (system.n_pairs,)}
         for name, size in system.manifest["record_layout"]:
             if off >= sz["NROW"]:
                 break
-            self._views[name] = self._row[:, off] if size == 1 else self._row[:, off:off + size]
+            view = self._row[:, off] if size == 1 else self._row[:, off:off + size]
+            self._views[name] = view.reshape((N,) + pair_shape[name]) if name in pair_shape else view
             off += size
         self._views["tau"] = self.tau
         self._initial = self._check_initial(initial)
         self.reset()
 
     # -- set-up -------------------------------------------------------------------------------
-    def _set_obstacles(self, obstacles):
-        from .control import wall_params
-        wp = self._buf["wp"]
-        if obstacles is None or isinstance(obstacles, dict):
-            wp[...] = wall_params(obstacles)
-        else:
-            obs = list(obstacles)
-            if len(obs) != self.n:
-                raise StateError(f"argument 'obstacles': expected None, one dict or {self.n} (one per member), "
-                                 f"got {len(obs)}")
-            for m, o in enumerate(obs):
-                wp[m] = wall_params(o)
-
     def _check_initial(self, initial):
         N, nq = self.n, self.nq
         if initial is None:
@@ -256,7 +288,8 @@ class Stepper:
         values : dict
             {name: scalar or (n,) array}: any of ``system.param_names`` (checked as by
             ``System.with_params``), ``tau_max`` ((NT,) or (n, NT) torque limits, N m) or
-            ``wall_K`` / ``wall_D`` (wall stiffness N/m, damping N s/m).
+            ``wall_K`` / ``wall_D`` (stiffness N/m, damping N s/m of every wall, as in
+            `coopdyn.rollout`).
         """
         p = self._buf["p"]
         plant = {}
@@ -270,7 +303,9 @@ class Stepper:
                 a = _rows(v, self.n, 1, k)[:, 0]
                 if np.any(a < 0):
                     raise StateError(f"set_params: '{k}' must be >= 0, got {v!r}")
-                self._buf["wp"][:, 6 if k == "wall_K" else 7] = a
+                # K and D are columns 6 and 7 of the legacy wall's 8 values and of every pair's 10
+                col = environment.PAIR_PARAMS.index("K" if k == "wall_K" else "D")
+                self._buf["wp"][:, col::environment.N_PAIR] = a[:, None]
             elif k in self.system.param_names:
                 plant[k] = _rows(v, self.n, 1, k)[:, 0]
             else:
@@ -325,7 +360,9 @@ class Stepper:
             stacked grasp wrench, 2 components (N) per point grasp and 3 (N, N, N m) per weld,
             ``internal`` (n, ni) N (tensions, then weld moments in N m), ``energy`` J,
             ``constraint_residual`` m, ``ee_pos`` m, ``f_contact`` N, ``contact_point`` m,
-            ``penetration`` m) or ``tau``; default all.
+            ``penetration`` m) or ``tau``; default all. With contact pairs (`obstacles`)
+            ``f_contact`` and ``contact_point`` are (n, pairs, 2) and ``penetration`` (n, pairs),
+            in the order of ``contact_pairs``; on the legacy wall (n, 2), (n, 2) and (n,).
 
         Returns
         -------
@@ -392,3 +429,59 @@ def _rows(x, n, k, name):
     if not np.all(np.isfinite(a)):
         raise StateError(f"argument '{name}': contains NaN or Inf")
     return np.broadcast_to(a, (n, k)).copy()
+
+
+def _contacts(system, n, obstacles, obstacle, contact_points):
+    """(system, walls, pair labels): the system whose kernels the stepper runs (the one for the
+    contact pairs when there are walls of `obstacles` or `contact_points`, chosen as
+    coopdyn.run chooses it), every member's wall parameters (n, NWP) and the pairs' labels (None
+    on the legacy single-wall kernels)."""
+    from .control import wall_params
+    given = obstacle is not _UNSET
+    obstacle = obstacle if given else None
+    if isinstance(obstacles, dict):  # what this argument took before [[obstacles]]: the legacy table
+        if obstacle is not None:
+            raise StateError("argument 'obstacles': a single table is the legacy [obstacle] wall, and obstacle= is "
+                             "given too; give one of them")
+        obstacles, obstacle = None, obstacles
+    elif not given and contact_points is None and _legacy_per_member(obstacles, n):
+        warnings.warn(f"argument 'obstacles': a list of {n} [obstacle] tables is read as before, one wall per "
+                      f"member; that reading will go. Pass it as obstacle=[...]; for {n} walls that every member "
+                      f"meets (coopdyn.run's [[obstacles]]) give obstacle=None or contact_points too",
+                      FutureWarning, stacklevel=3)
+        obstacles, obstacle = None, obstacles
+    per_member = obstacle is not None and not isinstance(obstacle, dict)
+    if obstacles or contact_points is not None:  # coopdyn.control.plan_run's rule
+        if per_member:
+            raise StateError("argument 'obstacle': one legacy wall per member cannot be combined with obstacles or "
+                             "contact_points; put every wall in obstacles=[...]")
+        pairs = environment.plan_contacts(obstacles, obstacle, contact_points)
+        names = environment.pair_names(obstacles, obstacle, contact_points)
+        return system.with_contacts(len(pairs)), np.broadcast_to(pairs.reshape(-1), (n, pairs.size)), names
+    if system.n_pairs is not None:
+        raise StateError(f"argument 'obstacles': system '{system.name}' has kernels for {system.n_pairs} contact "
+                         f"pairs (System.with_contacts); give obstacles=[...] (and contact_points), or step the base "
+                         f"system")
+    if not per_member:
+        row = wall_params(obstacle)
+        return system, np.broadcast_to(row, (n, row.size)), None
+    walls = list(obstacle)
+    if len(walls) != n:
+        raise StateError(f"argument 'obstacle': expected None, one table or {n} (one per member), got {len(walls)}")
+    rows = []
+    for m, wall in enumerate(walls):
+        try:
+            rows.append(wall_params(wall))
+        except StateError as e:
+            raise StateError(f"argument 'obstacle' (member {m}): {e}") from None
+    return system, np.array(rows), None
+
+
+def _legacy_per_member(obstacles, n) -> bool:
+    """Whether `obstacles` has the form it took before [[obstacles]]: n > 1 legacy [obstacle]
+    tables (or None), one per member. (A list of n walls with their own contact points, no
+    friction keys, has that form too: the caller then gives obstacle= or contact_points.)"""
+    from .control import WALL_NAMES
+    legacy = set(WALL_NAMES) | {"enabled"}
+    return (n > 1 and isinstance(obstacles, (list, tuple)) and len(obstacles) == n
+            and all(o is None or (isinstance(o, dict) and set(o) <= legacy) for o in obstacles))

@@ -152,3 +152,63 @@ def test_saturating_run_with_the_closed_tension_loop_reproduces_the_compiled_run
         qs.append(env.sim.q[0].copy())
         done = term or trunc
     assert _eq(np.asarray(res.signals["q"]), np.array(qs))
+
+
+# Two walls with Coulomb friction and three object points met within the first control periods
+# (a right wall ahead of the two leading points, a floor under the bottom one); the short path
+# pushes the object into the right wall and along the floor.
+CONTACTS = dict(obstacle={"enabled": False}, path={"L": 0.08, "A": -0.02, "T": 0.3},
+                obstacles=[{"normal": [-1.0, 0.0], "point": [0.61, 0.0], "stiffness": 1e5, "damping": 5e3,
+                            "mu": 0.3, "v_eps": 0.02},
+                           {"normal": [0.0, 1.0], "point": [0.0, 0.85], "stiffness": 1e5, "damping": 5e3,
+                            "mu": 0.5, "v_eps": 0.02}],
+                contact_points=[[0.35, 0.05], [0.35, -0.05], [0.0, -0.1]])
+
+
+def test_contact_pairs_zero_residual_reproduces_the_compiled_run(three_arm):
+    """[[obstacles]] and contact_points reach the environment as they reach run_scenario: a zero
+    residual gives the run's states, and the observation's errors and contact force (the pairs'
+    resultant) are the run's recorded ones."""
+    res = coopdyn.run_scenario(SCEN, duration=0.3, system=three_arm, record_every=1, **CONTACTS)
+    assert res.f_contact.shape == (len(res), 6, 2) and (res.penetration > 0).any(axis=0).sum() >= 3
+    env = envs.CooperativeCarry(SCEN, residual=True, duration=0.3, system=three_arm, **CONTACTS)
+    assert env.sim.contact_pairs == res.attrs["contact_pairs"]
+    obs, _ = env.reset(seed=0)
+    n_ee, nl = 2 * three_arm.n_arms, res.internal.shape[1]
+    fc = res.f_contact[:, 0].copy()
+    for j in range(1, 6):  # the resultant, summed in pair order
+        fc += res.f_contact[:, j]
+    assert np.abs(fc).max() > 100.0
+    for k in range(len(res)):
+        if k:
+            obs, _, term, trunc, _ = env.step(np.zeros(env.action_space.shape))
+            assert not term and trunc == (k == len(res) - 1)
+        assert _eq(env.sim.q[0], res.q[k]), k
+        assert _eq(obs[0:3], res.pose_des[k] - res.pose[k]) and _eq(obs[3:6], res.vel_des[k] - res.qd[k, -3:]), k
+        assert _eq(obs[6:6 + n_ee], (res.ee_pos_des[k] - res.ee_pos[k]).reshape(-1)), k
+        assert _eq(obs[6 + n_ee + nl:], fc[k]), k
+
+
+def test_contact_pairs_vector_members_equal_single_envs(three_arm):
+    n = 3
+    venv = envs.CooperativeCarryVector(n, SCEN, residual=True, duration=0.05, system=three_arm, **CONTACTS)
+    singles = [envs.CooperativeCarry(SCEN, residual=True, duration=0.05, system=three_arm, **CONTACTS)
+               for _ in range(n)]
+    assert venv.sim.system.n_pairs == 6 and venv.single_observation_space.shape == singles[0].observation_space.shape
+    obs, _ = venv.reset(seed=1)
+    for m, e in enumerate(singles):
+        assert _eq(obs[m], e.reset(seed=1)[0])
+    rng = np.random.default_rng(3)
+    for k in range(50):
+        act = rng.normal(0, 5, venv.action_space.shape)  # the members differ by their actions
+        obs, rew, term, trunc, _ = venv.step(act)
+        for m, e in enumerate(singles):
+            o, r, te, tr, _ = e.step(act[m])
+            assert _eq(obs[m], o) and rew[m] == r and term[m] == te and trunc[m] == tr, (k, m)
+    assert trunc.all() and np.abs(obs[:, -2:]).min() > 1.0 and not _eq(obs[0], obs[1])
+
+
+def test_contact_errors_name_the_wall(three_arm):
+    bad = dict(CONTACTS, obstacles=[CONTACTS["obstacles"][0], dict(CONTACTS["obstacles"][1], v_eps=0.0)])
+    with pytest.raises(StateError, match=r"obstacles\[1\]\.v_eps: expected a number > 0"):
+        envs.CooperativeCarry(SCEN, duration=0.05, system=three_arm, **bad)

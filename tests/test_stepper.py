@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import coopdyn
-from coopdyn import StateError
+from coopdyn import StateError, environment
 
 TWIST = (0.05, -0.03, 0.2)
 
@@ -228,3 +228,136 @@ def test_stepper_on_general_arms_equals_simulate_scalar_and_simd(bundled, name, 
     d = system.dynamics(a.q[0], a.qd[0], r.tau[-2], grasps=mode)
     want = np.concatenate([d.wrench[i, :arm.grasp.n_constraints] for i, arm in enumerate(system.spec.arms)])
     assert f.size == system.nw and np.allclose(f, want, rtol=1e-9, atol=1e-9)
+
+
+# Two walls with Coulomb friction and three object points (mic_rigid_contact's plant, a short push):
+# the right wall (normal -x) is a few mm from the two leading points at the start and the path
+# drives the object into it, the floor (normal +y) meets the bottom point, so the object slides
+# along both walls with friction while pressing them.
+WALLS = [{"normal": [-1.0, 0.0], "point": [0.61, 0.0], "stiffness": 1e5, "damping": 5e3, "mu": 0.3, "v_eps": 0.02},
+         {"normal": [0.0, 1.0], "point": [0.0, 0.85], "stiffness": 1e5, "damping": 5e3, "mu": 0.5, "v_eps": 0.02}]
+POINTS = [[0.35, 0.05], [0.35, -0.05], [0.0, -0.1]]
+CONTACTS = dict(obstacle={"enabled": False}, obstacles=WALLS, contact_points=POINTS)
+
+
+def _contact_run(three_arm, system=None, walls=WALLS, **kw):
+    from coopdyn.scenario import scenario_args
+    _, args = scenario_args("mic_rigid_contact", system=three_arm, duration=0.3, record_every=1,
+                            path={"L": 0.08, "A": -0.02, "T": 0.3}, **dict(CONTACTS, obstacles=walls))
+    return coopdyn.run(system or three_arm, **{**args, **kw})
+
+
+def test_contact_pairs_replayed_through_the_stepper_equal_run(three_arm):
+    """coopdyn.run with 2 walls, friction and 3 contact points; its applied torques replayed through
+    a one-member stepper (scalar and SIMD engines) give its states and every pair's contact force,
+    point and depth bit for bit, and those forces are the numpy contact model's."""
+    r = _contact_run(three_arm)
+    pen = r.penetration > 0
+    assert r.success and r.f_contact.shape == (len(r), 6, 2)
+    assert pen[:, 0].any() and pen[:, 1].any() and pen[:, 5].any()  # both walls, three pairs in contact
+    assert np.abs(r.f_contact[:, 5, 0]).max() > 10.0 and np.abs(r.f_contact[:, 1, 1]).max() > 10.0  # friction
+    sims = [coopdyn.Stepper(three_arm, grasps="RRR", initial=(r.q[0], r.qd[0]), **CONTACTS, engine=e)
+            for e in ("scalar", "simd")]
+    assert sims[0].system.n_pairs == 6 and sims[0].contact_pairs == r.attrs["contact_pairs"]
+    pairs = environment.plan_contacts(WALLS, None, POINTS)
+    for k in range(len(r) - 1):
+        for sim in sims:
+            assert sim.step(r.tau[k]) == 0
+            o = sim.observe(["f_contact", "contact_point", "penetration", "ee_pos"])
+            assert np.array_equal(sim.q[0], r.q[k + 1]) and np.array_equal(sim.qd[0], r.qd[k + 1]), k
+            for name, v in o.items():  # ee_pos: flat (2 per arm) in the stepper, (arms, 2) in a run
+                assert np.array_equal(v[0], r.signals[name][k + 1].reshape(v[0].shape)), (k, name)
+        if k % 20 == 0:
+            F, pc, d, _ = environment.contacts_numpy(sim.q[0, -3:], sim.qd[0, -3:], pairs)
+            assert np.abs(o["f_contact"][0] - F).max() <= 1e-9 * max(1.0, np.abs(F).max())
+            assert np.abs(o["contact_point"][0] - pc).max() <= 1e-12 and np.abs(o["penetration"][0] - d).max() <= 1e-12
+
+
+def test_contact_pairs_batch_members_that_differ_equal_their_runs(three_arm):
+    """Five members, each replaying its own run: the scenario's, softer walls (set_params wall_K
+    and wall_D on every wall), a heavier object, another start and an external wrench. Two lane
+    blocks with four lanes, spare lanes with eight."""
+    soft = [dict(w, stiffness=4e4, damping=2e3) for w in WALLS]
+    q0, _ = three_arm.initial_state()
+    start = three_arm.consistent_state(q0[-3:] + (0.002, 0.001, 0.01), (0.01, 0.0, 0.0))
+    heavy = three_arm.with_params(m_obj=3.6)
+    runs = [_contact_run(three_arm), _contact_run(three_arm, walls=soft), _contact_run(three_arm, system=heavy),
+            _contact_run(three_arm, initial=start), _contact_run(three_arm, wrench=(20.0, -10.0, 1.0))]
+    assert all(r.success for r in runs)
+    assert len({r.q[-1].tobytes() for r in runs}) == 5  # the members differ
+    q = np.stack([r.q[0] for r in runs])
+    qd = np.stack([r.qd[0] for r in runs])
+    wrench = np.zeros((5, 3))
+    wrench[4] = (20.0, -10.0, 1.0)
+    batch = coopdyn.Stepper(three_arm, grasps="RRR", n=5, initial=(q, qd), wrench=wrench, **CONTACTS)
+    batch.set_params({"wall_K": [1e5, 4e4, 1e5, 1e5, 1e5], "wall_D": [5e3, 2e3, 5e3, 5e3, 5e3],
+                      "m_obj": [three_arm.param_dict()["m_obj"], three_arm.param_dict()["m_obj"], 3.6] + [
+                          three_arm.param_dict()["m_obj"]] * 2})
+    assert batch.engine == "simd"
+    for k in range(len(runs[0]) - 1):
+        assert batch.step(np.stack([r.tau[k] for r in runs])) == 0
+        o = batch.observe(["f_contact", "contact_point", "penetration"])
+        for m, r in enumerate(runs):
+            assert np.array_equal(batch.q[m], r.q[k + 1]) and np.array_equal(batch.qd[m], r.qd[k + 1]), (k, m)
+            for name, v in o.items():
+                assert np.array_equal(v[m], r.signals[name][k + 1]), (k, m, name)
+
+
+def test_obstacle_errors_name_the_argument_and_the_wall_as_runs_do(three_arm):
+    bad = [WALLS[0], dict(WALLS[1], normal=[0.0, 0.0])]
+    with pytest.raises(StateError) as run_err:
+        coopdyn.run(three_arm, duration=0.01, obstacles=bad, contact_points=POINTS)
+    with pytest.raises(StateError, match=r"^obstacles\[1\]\.normal: expected a non-zero 2-vector") as e:
+        coopdyn.Stepper(three_arm, obstacles=bad, contact_points=POINTS)
+    assert str(e.value) == str(run_err.value)
+    with pytest.raises(StateError, match=r"obstacles\[0\]\.mu: expected a number >= 0"):
+        coopdyn.Stepper(three_arm, obstacles=[dict(WALLS[0], mu=-0.1)], contact_points=POINTS)
+    with pytest.raises(StateError, match=r"obstacles\[1\]: no contact point"):
+        coopdyn.Stepper(three_arm, obstacles=[dict(WALLS[0], contact_point=[0.35, 0.0]), WALLS[1]])
+    with pytest.raises(StateError, match=r"contact_points\[1\]"):
+        coopdyn.Stepper(three_arm, obstacles=WALLS, contact_points=[[0.3, 0.0], [0.1]])
+    legacy = {"normal": [-1.0, 0.0], "point": [0.61, 0.0], "contact_point": [0.35, 0.0], "stiffness": 1e5,
+              "damping": 5e3}
+    with pytest.raises(StateError, match=r"^obstacle: the legacy \[obstacle\] table and \[\[obstacles\]\]"):
+        coopdyn.Stepper(three_arm, obstacle=legacy, obstacles=WALLS, contact_points=POINTS)
+    with pytest.raises(StateError, match=r"argument 'obstacle' \(member 1\): obstacle.stiffness"):
+        coopdyn.Stepper(three_arm, n=2, obstacle=[legacy, dict(legacy, stiffness=-1.0)])
+    with pytest.raises(StateError, match=r"argument 'obstacle': expected None, one table or 2"):
+        coopdyn.Stepper(three_arm, n=2, obstacle=[legacy])
+    with pytest.raises(StateError, match=r"argument 'obstacle': one legacy wall per member cannot"):
+        coopdyn.Stepper(three_arm, n=2, obstacle=[legacy, None], obstacles=WALLS, contact_points=POINTS)
+    with pytest.raises(StateError, match=r"argument 'obstacles': system 'three_arm' has kernels for 6 contact pairs"):
+        coopdyn.Stepper(three_arm.with_contacts(6))
+
+
+def test_legacy_wall_arguments_keep_their_meaning(three_arm):
+    """The single [obstacle] table (as obstacles= or obstacle=) and one table per member run on the
+    system's own single-wall kernels; a list of n legacy tables in obstacles= keeps its old
+    per-member reading (with a FutureWarning) unless obstacle= or contact_points says otherwise."""
+    q, qd = _start(three_arm)
+    y = float(q[-2])
+    walls = [{"normal": [0.0, 1.0], "point": [0.0, y + d], "contact_point": [0.0, 0.0], "stiffness": 5e4,
+              "damping": 50.0} for d in (0.01, 0.02)]
+    tau = np.full(6, 3.0)
+    singles = [coopdyn.Stepper(three_arm, grasps="RRR", initial=(q, qd), obstacles=w) for w in walls]
+    by_kw = coopdyn.Stepper(three_arm, grasps="RRR", initial=(q, qd), obstacle=walls[0])
+    per_member = coopdyn.Stepper(three_arm, grasps="RRR", n=2, initial=(q, qd), obstacle=walls)
+    with pytest.warns(FutureWarning, match="one wall per member"):
+        old = coopdyn.Stepper(three_arm, grasps="RRR", n=2, initial=(q, qd), obstacles=walls)
+    shared = coopdyn.Stepper(three_arm, grasps="RRR", n=2, initial=(q, qd), obstacles=walls, obstacle=None)
+    assert singles[0].system is three_arm and old.system is three_arm and singles[0].contact_pairs is None
+    assert shared.system.n_pairs == 2 and shared.contact_pairs == ["wall1/point1", "wall2/point1"]
+    assert singles[0].observe(["f_contact"])["f_contact"].shape == (1, 2)
+    assert shared.observe(["f_contact"])["f_contact"].shape == (2, 2, 2)
+    for k in range(10):
+        for s in singles + [by_kw, per_member, old, shared]:
+            s.step(tau)
+        f = [s.observe(["f_contact"])["f_contact"][0].copy() for s in singles]
+        assert f[0][1] > 0 and f[1][1] > f[0][1], k  # the second wall is deeper
+        assert _eq(by_kw.q, singles[0].q)
+        for m in range(2):
+            assert _eq(per_member.q[m], singles[m].q[0]) and _eq(old.q[m], singles[m].q[0])
+            assert _eq(per_member.observe(["f_contact"])["f_contact"][m], f[m])
+        fs = shared.observe(["f_contact"])["f_contact"]  # both walls push every member
+        assert np.all(fs[:, :, 1] > 0) and _eq(fs[0], fs[1])
+    assert not _eq(shared.q[0], singles[1].q[0])
