@@ -116,9 +116,10 @@ class Stepper:
         Per member "running", or the message of why it stopped (it is then frozen).
     failed : ndarray of bool, shape (n,)
     contact_pairs : list of str or None
-        Labels of the (wall, contact point) pairs, ``"wall<i>/point<j>"`` (`coopdyn.environment.
-        pair_names`), in the order of the pair axis of ``f_contact``, ``contact_point`` and
-        ``penetration``; None on the legacy single-wall kernels (as ``RunResult.attrs``).
+        Labels of the (wall, contact point) pairs, ``"wall<i>/point<j>"``
+        (``coopdyn.environment.pair_names``), in the order of the pair axis of ``f_contact``,
+        ``contact_point`` and ``penetration``; None on the legacy single-wall kernels (as
+        ``RunResult.attrs["contact_pairs"]``).
 
     Raises
     ------
