@@ -6,11 +6,14 @@ call, for one member or a batch (Python in the loop at C speed; docs/stepper.md)
     sim.q, sim.qd, sim.t         # views of the state buffers: (n, nq), (n, nq), (n,)
     sim.observe(["ee_pos", "f_grasp"])   # {name: (n, ...) view}, filled at the current state
     sim.status                   # per member: "running" or why it stopped (it is then frozen)
+    coopdyn.Stepper(system, obstacles=walls, contact_points=points)   # walls as coopdyn.run takes them
 
 Every member does exactly what the compiled loop of `coopdyn.simulate` does per time step (same
 kernels in the same order, -ffp-contract=off, coopdyn's own sin/cos), so with the same held
 torques its trajectory equals that loop's bit for bit, and a batch member equals a single
-stepper bit for bit (the SIMD lanes are the scalar kernels printed over lanes).
+stepper bit for bit (the SIMD lanes are the scalar kernels printed over lanes). With walls and
+contact points it runs the kernels of the contact pairs that `coopdyn.run` runs, so replaying a
+controlled run's applied torques reproduces its states and contact forces bit for bit.
 """
 from __future__ import annotations
 
@@ -451,7 +454,10 @@ def _contacts(system, n, obstacles, obstacle, contact_points):
                       f"meets (coopdyn.run's [[obstacles]]) give obstacle=None or contact_points too",
                       FutureWarning, stacklevel=3)
         obstacles, obstacle = None, obstacles
-    per_member = obstacle is not None and not isinstance(obstacle, dict)
+    if not (obstacle is None or isinstance(obstacle, (dict, list, tuple))):
+        raise StateError(f"argument 'obstacle': expected None, a table (dict) or a list of {n} tables (one per "
+                         f"member), got {obstacle!r}")
+    per_member = isinstance(obstacle, (list, tuple))
     if obstacles or contact_points is not None:  # coopdyn.control.plan_run's rule
         if per_member:
             raise StateError("argument 'obstacle': one legacy wall per member cannot be combined with obstacles or "
@@ -471,6 +477,8 @@ def _contacts(system, n, obstacles, obstacle, contact_points):
         raise StateError(f"argument 'obstacle': expected None, one table or {n} (one per member), got {len(walls)}")
     rows = []
     for m, wall in enumerate(walls):
+        if not (wall is None or isinstance(wall, dict)):
+            raise StateError(f"argument 'obstacle' (member {m}): expected a table (dict) or None, got {wall!r}")
         try:
             rows.append(wall_params(wall))
         except StateError as e:

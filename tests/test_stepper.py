@@ -324,6 +324,12 @@ def test_obstacle_errors_name_the_argument_and_the_wall_as_runs_do(three_arm):
         coopdyn.Stepper(three_arm, n=2, obstacle=[legacy, dict(legacy, stiffness=-1.0)])
     with pytest.raises(StateError, match=r"argument 'obstacle': expected None, one table or 2"):
         coopdyn.Stepper(three_arm, n=2, obstacle=[legacy])
+    with pytest.raises(StateError, match=r"argument 'obstacle' \(member 0\): expected a table \(dict\) or None"):
+        coopdyn.Stepper(three_arm, n=2, obstacle=["wall", legacy])
+    with pytest.raises(StateError, match=r"argument 'obstacle': expected None, a table \(dict\) or a list of 2"):
+        coopdyn.Stepper(three_arm, n=2, obstacle="wall")
+    with pytest.raises(StateError, match=r"argument 'obstacles': a single table is the legacy \[obstacle\] wall"):
+        coopdyn.Stepper(three_arm, obstacles=legacy, obstacle=legacy)
     with pytest.raises(StateError, match=r"argument 'obstacle': one legacy wall per member cannot"):
         coopdyn.Stepper(three_arm, n=2, obstacle=[legacy, None], obstacles=WALLS, contact_points=POINTS)
     with pytest.raises(StateError, match=r"argument 'obstacles': system 'three_arm' has kernels for 6 contact pairs"):
