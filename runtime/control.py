@@ -403,14 +403,12 @@ def plan_run(system, controller="mic", *, duration: float = 40.0, dt: float = 1e
     if not (isinstance(record_every, numbers.Integral) and record_every >= 1):
         raise StateError(f"record_every: expected an integer >= 1, got {record_every!r}")
     lp, sched, measure, values, wp = controls(system, mode, law, gains, internal, params, obstacle, control_dt)
-    if pairs is not None:
-        wp = np.ascontiguousarray(pairs.reshape(-1))
     key = None
     if _cache is not None:
         ini = None if initial is None else tuple(np.asarray(v, dtype=float).tobytes() for v in initial)
         key = (system.params.tobytes(), mode, ini, repr(sorted(_table(path, "path", {}).items())), duration)
     if key is not None and key in _cache:
-        y0, qref, pp = _cache[key]
+        y0, qref, pp, q0 = _cache[key]
     else:
         q0, qd0 = system.initial_state() if initial is None else initial
         q0, qd0 = system.check_state(q0, qd0, mode, 1e-6)
@@ -419,10 +417,14 @@ def plan_run(system, controller="mic", *, duration: float = 40.0, dt: float = 1e
         y0 = np.ascontiguousarray(system.to_minimal(q0, qd0, mode))
         qref = np.ascontiguousarray(q0[:system.nj])
         if key is not None:
-            _cache[key] = (y0, qref, pp)
+            _cache[key] = (y0, qref, pp, q0)
     w = _floats(wrench, "wrench")
     if w.size != 3:
         raise StateError(f"wrench: expected (fx, fy, mz), got {wrench!r}")
+    if pairs is not None:  # again, now that the start is known: walls with friction and no v_eps get a stable one
+        pairs = environment.plan_contacts(obstacles, _wall_enabled(_table(obstacle, "obstacle", {})), contact_points,
+                                          default_v_eps=environment.run_v_eps(system, mode, q0, dt, w))
+        wp = np.ascontiguousarray(pairs.reshape(-1))
     # metric windows: settle, tail, end, and the middle of the motion (the S path's inflection)
     # and the integral costs' rho^2 (the law's rho, else the object's radius of gyration) and weight
     rho = values.get("rho", 0.0)
@@ -507,7 +509,9 @@ def run(system, controller="mic", *, duration: float = 40.0, dt: float = 1e-3, c
     obstacles : list of dict, optional
         Any number of walls (docs/contacts.md): ``normal``, ``point`` [m], ``stiffness`` [N/m],
         ``damping`` [N s/m], optional Coulomb friction ``mu`` and its regularisation ``v_eps``
-        [m/s], ``enabled``, and (without `contact_points`) each wall's own ``contact_point(s)``.
+        [m/s] (default: the smallest that the step `dt` resolves without chatter for the force the
+        arms can press with, `coopdyn.environment.run_v_eps`), ``enabled``, and (without
+        `contact_points`) each wall's own ``contact_point(s)``.
         Every (wall, contact point) pair is a penalty contact; ``f_contact`` (T, pairs, 2),
         ``contact_point`` (T, pairs, 2) and ``penetration`` (T, pairs) record each, the law sees
         their resultant wrench as ``c.F_c``. Needs kernels for that many pairs: generated on first

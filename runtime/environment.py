@@ -7,6 +7,8 @@ contact with regularised Coulomb friction; `plan_contacts` turns the tables into
 parameter rows (PAIR_PARAMS order, the layout of the generated ``<system>_contacts<n>`` kernel and
 of ``coopdyn_derive.contact``), `pair_names` labels them, and `contacts_numpy` is an independent
 numpy implementation of the model (a cross-check of the CasADi one; not used by the compiled loop).
+A wall with friction and no ``v_eps`` gets, in a run, the smallest regularisation its RK4 step
+resolves (`run_v_eps`: `stable_v_eps` of the arms' `push_bound` and the contact's `point_mass`).
 
 Rules:
 
@@ -31,6 +33,10 @@ from .errors import StateError
 PAIR_PARAMS = ("nx", "ny", "wx", "wy", "cx", "cy", "K", "D", "mu", "v_eps")
 N_PAIR = len(PAIR_PARAMS)
 V_EPS_DEFAULT = 1e-3   # m/s: below about this sliding speed friction acts like a viscous damper
+# dt * (friction slope mu N / v_eps) / (mass) that a run's default v_eps keeps: explicit RK4 is
+# stable on the negative real axis up to 2.785; the rest is room for the inertia and the push
+# changing along the run (docs/contacts.md)
+KAPPA = 2.0
 NO_CONTACT = np.array([1.0, 0.0, -1e9, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, V_EPS_DEFAULT])  # far behind: never touched
 LEGACY_NAMES = ("normal", "point", "contact_point", "stiffness", "damping", "enabled")
 OBSTACLE_NAMES = ("normal", "point", "stiffness", "damping", "mu", "v_eps", "enabled", "contact_point",
@@ -100,7 +106,7 @@ def _legacy_row(d):
                      _num(d, "damping", "obstacle", nonneg=True), 0.0, V_EPS_DEFAULT])
 
 
-def _plan(obstacles, obstacle, contact_points):
+def _plan(obstacles, obstacle, contact_points, default_v_eps=None):
     legacy = _legacy_active(obstacle)
     top = None if contact_points is None else _points(contact_points, "contact_points")
     if legacy is not None:
@@ -147,6 +153,8 @@ def _plan(obstacles, obstacle, contact_points):
                              "(object frame, m) or this wall's contact_point = [cx, cy]")
         if not on:
             continue
+        if "v_eps" not in d and mu > 0 and default_v_eps is not None:
+            v_eps = float(default_v_eps(mu, n, pts))
         for j, c in enumerate(pts):
             rows.append([n[0], n[1], w[0], w[1], c[0], c[1], K, D, mu, v_eps])
             names.append(f"wall{i + 1}/point{j + 1}")
@@ -157,7 +165,7 @@ def _plan(obstacles, obstacle, contact_points):
 
 # --- public API --------------------------------------------------------------------------------
 
-def plan_contacts(obstacles=None, obstacle=None, contact_points=None) -> np.ndarray:
+def plan_contacts(obstacles=None, obstacle=None, contact_points=None, *, default_v_eps=None) -> np.ndarray:
     """The contact pairs of a scenario, validated: one row of PAIR_PARAMS per (wall, point) pair.
 
     Parameters
@@ -166,7 +174,7 @@ def plan_contacts(obstacles=None, obstacle=None, contact_points=None) -> np.ndar
         The ``[[obstacles]]`` tables, one per wall. Keys: ``normal`` (2, required; normalised; points
         into free space), ``point`` (2, m, required; on the wall), ``stiffness`` (N/m, > 0, required),
         ``damping`` (N s/m, >= 0, required), ``mu`` (Coulomb coefficient, >= 0, default 0), ``v_eps``
-        (m/s, > 0, default 1e-3: the friction regularisation), ``enabled`` (default true) and, only
+        (m/s, > 0: the friction regularisation; default below), ``enabled`` (default true) and, only
         when `contact_points` is None, the wall's own ``contact_point`` (2, m) or ``contact_points``.
     obstacle : dict or None
         The legacy ``[obstacle]`` table (normal, point, contact_point, stiffness, damping, enabled):
@@ -175,10 +183,11 @@ def plan_contacts(obstacles=None, obstacle=None, contact_points=None) -> np.ndar
     contact_points : list of [cx, cy] or None
         The object's contact points in the object frame [m] (e.g. the corners of its outline),
         shared by every wall.
-
-    Returns
-    -------
-    numpy.ndarray, (n_pairs, 10)
+    default_v_eps : callable, optional
+        ``default_v_eps(mu, normal, points) -> v_eps`` [m/s]: the regularisation of a wall with
+        friction (mu > 0) that gives no ``v_eps``; `normal` (2,) is its unit normal, `points`
+        (k, 2) its contact points [m, object frame]. A run passes `run_v_eps` (the step, object and
+        arms of the run fix it). Without it, and for walls without friction, `V_EPS_DEFAULT`.
         Rows (nx, ny, wx, wy, cx, cy, K, D, mu, v_eps), wall-major in the order of `obstacles` and of
         the points; disabled walls left out. No wall: the one inactive row `NO_CONTACT`.
 
@@ -196,7 +205,132 @@ def plan_contacts(obstacles=None, obstacle=None, contact_points=None) -> np.ndar
     >>> pair_names(walls, None, [[0.35, 0.1], [0.35, -0.1]])
     ['wall1/point1', 'wall1/point2', 'wall2/point1', 'wall2/point2']
     """
-    return _plan(obstacles, obstacle, contact_points)[0]
+    return _plan(obstacles, obstacle, contact_points, default_v_eps)[0]
+
+
+def stable_v_eps(mu: float, normal_force: float, mass: float, dt: float) -> float:
+    """The smallest regularisation velocity an explicit step resolves: mu N dt / (KAPPA m).
+
+    Below v_eps the friction is a viscous damper of slope mu lam / v_eps [N s/m]; an RK4 step dt
+    on a mass m resolves it while dt (mu lam / v_eps) / m stays below about 2.8, and chatters (the
+    sliding velocity jumps from step to step) beyond. This keeps dt (mu N / v_eps) / m = KAPPA.
+
+    Parameters
+    ----------
+    mu : float
+        Coulomb coefficient [-].
+    normal_force : float
+        The largest normal force N the contact is expected to carry [N].
+    mass : float
+        The inertia the contact point has along the wall [kg].
+    dt : float
+        The integration step [s].
+
+    Returns
+    -------
+    float
+        v_eps [m/s], never below `V_EPS_DEFAULT`.
+    """
+    return max(V_EPS_DEFAULT, mu * normal_force * dt / (KAPPA * mass))
+
+
+def push_bound(system, q, normal, wrench=(0.0, 0.0, 0.0)) -> float:
+    """The largest force that can press the object along -`normal` (into a wall) at `q`.
+
+    Each arm pushes at most min_k tau_max,k / |J_k . n| along n within its torque limits (J_k the
+    column of joint k of its end-effector Jacobian: joint k carries tau_k = J_k . f); the arms'
+    bounds are summed, plus the object's weight and the external wrench along the normal.
+
+    Parameters
+    ----------
+    system : coopdyn.System
+        Its parameters (lengths, gravity, object mass) and torque limits are used.
+    q : array_like, (nq,)
+        Coordinates [rad, m].
+    normal : array_like, (2,)
+        Unit wall normal.
+    wrench : array_like, (3,)
+        Constant external wrench on the object [N, N, N m].
+
+    Returns
+    -------
+    float
+        N [N].
+    """
+    n = np.asarray(normal, dtype=float)
+    P = system.param_dict()
+    offs = list(system.joint_offsets) + [system.nj]
+    load = P["m_obj"] * np.array([P["gravity_x"], P["gravity_y"]]) + np.asarray(wrench, dtype=float)[:2]
+    push = abs(load @ n)
+    for i in range(system.n_arms):
+        lever = np.abs(n @ system.arm_terms(i, q)["J"])  # m: the torque per newton along n at each joint
+        push += np.min(system.torque_limits[offs[i]:offs[i + 1]] / np.maximum(lever, 1e-9))
+    return float(push)
+
+
+def point_mass(system, mode: str, q, normal, points) -> float:
+    """The inertia the lightest of `points` has along the wall tangent t = (-n_y, n_x) at `q`.
+
+    1 / (e^T K^-1 e), K the reduced mass matrix of `mode` (the arms' inertia included where the
+    grasps are rigid) and e = (t_x, t_y, r x t) the point's tangential velocity per object twist
+    (r = R(phi) c its lever arm).
+
+    Parameters
+    ----------
+    system : coopdyn.System
+    mode : str
+        Grasp mode, e.g. ``"RRR"``.
+    q : array_like, (nq,)
+        Coordinates [rad, m], consistent with the rigid grasps.
+    normal : array_like, (2,)
+        Unit wall normal.
+    points : array_like, (k, 2)
+        Contact points [m, object frame].
+
+    Returns
+    -------
+    float
+        m_eff [kg].
+    """
+    q = np.asarray(q, dtype=float)
+    K = system.reduced_equations(q, np.zeros_like(q), grasps=mode, constraint_tol=None)[0]
+    mobility = np.linalg.inv(K)[:3, :3]  # z starts with the object's pose x, y, phi
+    n = np.asarray(normal, dtype=float)
+    t = np.array([-n[1], n[0]])
+    c, s = np.cos(q[-1]), np.sin(q[-1])
+    worst = 0.0
+    for cx, cy in np.atleast_2d(points):
+        r = np.array([c * cx - s * cy, s * cx + c * cy])
+        e = np.array([t[0], t[1], r[0] * t[1] - r[1] * t[0]])
+        worst = max(worst, e @ mobility @ e)
+    return 1.0 / worst
+
+
+def run_v_eps(system, mode: str, q, dt: float, wrench=(0.0, 0.0, 0.0)):
+    """The `default_v_eps` of a run (docs/contacts.md): `stable_v_eps` of the wall's `push_bound`
+    and the `point_mass` of its lightest contact point, at the run's start.
+
+    Parameters
+    ----------
+    system : coopdyn.System
+        The run's system.
+    mode : str
+        The run's grasp mode, e.g. ``"RRR"``.
+    q : array_like, (nq,)
+        The run's initial coordinates [rad, m], consistent with the rigid grasps.
+    dt : float
+        The run's RK4 step [s].
+    wrench : array_like, (3,)
+        The constant external wrench on the object [N, N, N m].
+
+    Returns
+    -------
+    callable
+        ``(mu, normal (2,), points (k, 2)) -> v_eps`` [m/s], as `plan_contacts` takes it.
+    """
+    def v_eps(mu, normal, points):
+        return stable_v_eps(mu, push_bound(system, q, normal, wrench), point_mass(system, mode, q, normal, points), dt)
+    return v_eps
 
 
 def pair_names(obstacles=None, obstacle=None, contact_points=None) -> list[str]:

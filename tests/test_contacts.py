@@ -246,6 +246,23 @@ def test_walls_times_points_wall_major_with_defaults_and_stable_names():
     assert env.pair_names(own) == ["wall1/point1", "wall2/point1", "wall2/point2"]
 
 
+def test_default_v_eps_is_asked_only_for_walls_with_friction_that_give_none():
+    calls = []
+
+    def default(mu, normal, points):
+        calls.append((mu, np.array(normal), np.array(points)))
+        return 0.25
+    wall_c = dict(WALL_A, normal=[0.0, -3.0], mu=0.7)
+    del wall_c["v_eps"]
+    walls = [WALL_A, WALL_B, wall_c, dict(wall_c, enabled=False)]
+    pairs = env.plan_contacts(walls, None, CORNERS[:2], default_v_eps=default)
+    np.testing.assert_array_equal(pairs[:, 9], [2e-3] * 2 + [env.V_EPS_DEFAULT] * 2 + [0.25] * 2)
+    assert len(calls) == 1  # once per wall: not for the explicit one, the frictionless one, the disabled one
+    mu, normal, points = calls[0]
+    assert mu == 0.7 and np.array_equal(normal, [0.0, -1.0]) and np.array_equal(points, CORNERS[:2])
+    np.testing.assert_array_equal(env.plan_contacts(walls, None, CORNERS[:2])[4:, 9], [env.V_EPS_DEFAULT] * 2)
+
+
 def test_pad_pairs():
     pairs = env.plan_contacts([WALL_A], None, CORNERS[:2])
     padded = env.pad_pairs(pairs, 4)
@@ -319,6 +336,44 @@ def test_environment_docstring_examples_run():
         runner.run(t)
     res = runner.summarize(verbose=False)
     assert res.attempted > 0 and res.failed == 0
+
+
+# --- the default regularisation: resolved by the explicit step ----------------------------------
+
+def _slide(v_eps, load, m=2.0, N=100.0, mu=0.5, dt=1e-3, v0=0.5, duration=1.0):
+    """RK4 of a point of mass m pressed with N onto a wall, under a tangential load, starting to
+    slide at v0: m v' = load - mu N v / sqrt(v^2 + v_eps^2). Returns v after every step."""
+    f = lambda v: (load - mu * N * v / np.hypot(v, v_eps)) / m  # noqa: E731
+    v, out = v0, []
+    for _ in range(int(round(duration / dt))):
+        k1 = f(v)
+        k2 = f(v + dt / 2 * k1)
+        k3 = f(v + dt / 2 * k2)
+        k4 = f(v + dt * k3)
+        v = v + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+        out.append(v)
+    return np.array(out)
+
+
+def test_the_stable_v_eps_lets_a_sliding_point_stop_or_creep_as_the_law_says_and_a_smaller_one_chatters():
+    """With stable_v_eps the step resolves the friction's damper: a point sliding at 0.5 m/s stops
+    (after m v0 / (mu N) = 0.02 s), and under a load F < mu N it creeps at the regularised law's
+    v_eps F / sqrt((mu N)^2 - F^2), without a single reversal of its acceleration. Three times
+    smaller (dt mu N / (v_eps m) = 6, beyond RK4's 2.785) the velocity jumps at every step, and
+    1e-3 m/s, the old default, never stops."""
+    m, N, mu, dt = 2.0, 100.0, 0.5, 1e-3
+    v_eps = env.stable_v_eps(mu, N, m, dt)
+    assert v_eps > env.V_EPS_DEFAULT
+    reversals = lambda v: int(np.sum(np.diff(np.sign(np.diff(v))) != 0))  # noqa: E731
+    stop = _slide(v_eps, 0.0)[100:]  # from 0.1 s on
+    assert abs(stop[-1]) < 1e-12 and reversals(stop) <= 1
+    F = 0.5 * mu * N
+    creep = _slide(v_eps, F)[100:]
+    assert creep[-1] == pytest.approx(v_eps * F / np.sqrt((mu * N) ** 2 - F ** 2), rel=1e-9)
+    assert reversals(creep) == 0
+    for load in (0.0, F):
+        assert reversals(_slide(v_eps / 3, load)[100:]) > 500
+    assert _slide(env.V_EPS_DEFAULT, 0.0)[-1] > 1e-3  # slides on at mm/s instead of stopping
 
 
 # --- physics: a box on a floor under gravity -----------------------------------------------------

@@ -153,6 +153,67 @@ def test_many_walls_and_points_with_friction_match_the_numpy_contact_model(three
     assert b.signals[1].attrs["wall_params"]["K5"] == 5e4  # wall_K sets every wall's stiffness
 
 
+def _sliding_velocity(r, wall, point):
+    """The recorded velocity of an object point along a wall's tangent t = (-n_y, n_x), (T,) [m/s]."""
+    n = np.asarray(wall["normal"], dtype=float) / np.linalg.norm(wall["normal"])
+    t = np.array([-n[1], n[0]])
+    ph, (vx, vy, om) = r.pose[:, 2], r.qd[:, -3:].T
+    rx = np.cos(ph) * point[0] - np.sin(ph) * point[1]
+    ry = np.sin(ph) * point[0] + np.cos(ph) * point[1]
+    return (vx - om * ry) * t[0] + (vy + om * rx) * t[1]
+
+
+def test_friction_without_v_eps_does_not_chatter_at_the_bundled_contact_and_step(three_arm):
+    """mic_flexible_contact with mu = 2 on its wall (K = 1e5 N/m, D = 5e3 N s/m, dt = 1 ms): with
+    v_eps = 1e-3 m/s, the old default, the contact point's sliding velocity changes sign hundreds
+    of times a second while the object presses the wall; with the default chosen for the run it
+    never does. An explicit v_eps is kept."""
+    ob, cp = _walls(coopdyn.load_scenario("mic_flexible_contact"))
+    wall = dict(ob, contact_point=cp, mu=2.0)
+    runs = {v: coopdyn.run_scenario("mic_flexible_contact", duration=30.0, system=three_arm, obstacle={"enabled": False},
+                                    obstacles=[wall if v is None else dict(wall, v_eps=v)])
+            for v in (None, 1e-3)}
+    assert runs[1e-3].attrs["wall_params"]["v_eps1"] == 1e-3
+    assert runs[None].attrs["wall_params"]["v_eps1"] > 1e-3
+    for v, r in runs.items():
+        pressed = (r.t > 26.0) & (r.penetration[:, 0] > 0)
+        assert pressed.sum() > 3000  # the last 4 s in contact
+        flips = np.sum(np.diff(np.sign(_sliding_velocity(r, wall, cp)[pressed])) != 0) / (pressed.sum() * r.attrs["dt"])
+        assert (flips > 100) if v == 1e-3 else (flips == 0), (v, flips)
+
+
+def test_push_bound_is_the_force_the_torque_limited_arms_press_with(three_arm):
+    """At the end of mic_rigid_contact the arms press the wall with their joints saturated: the
+    wall force is then the bound (within the share the tangential force and moment take)."""
+    r = coopdyn.run_scenario("mic_rigid_contact", system=three_arm, record_every=100)
+    assert min(r.signals["saturation_time"][::2]) > 5.0  # every arm's shoulder saturated for the last seconds
+    bound = environment.push_bound(three_arm, r.signals["q"][-1], coopdyn.load_scenario("mic_rigid_contact")
+                                   ["obstacle"]["normal"])
+    assert 0.95 * bound < np.linalg.norm(r.f_contact[-1]) <= bound
+
+
+@pytest.mark.parametrize("mode", ["FFF", "RRR", "RFF"])
+def test_point_mass_is_what_a_tangential_force_at_the_point_accelerates(three_arm, mode):
+    """From the plant at rest: a force f along the wall at the contact point accelerates that point
+    along the wall by f / point_mass (flexible grasps: the object alone, 1 / (1/m + (r . n)^2 / I);
+    a rigid grasp adds its arm's inertia)."""
+    q, qd = three_arm.initial_state()
+    n, c = np.array([-1.0, 0.0]), np.array([0.35, 0.0])
+    t = np.array([-n[1], n[0]])
+    ph = q[-1]
+    r = np.array([np.cos(ph) * c[0] - np.sin(ph) * c[1], np.sin(ph) * c[0] + np.cos(ph) * c[1]])
+    f = 1.0
+    w = np.r_[f * t, r[0] * f * t[1] - r[1] * f * t[0]]
+    dq = (three_arm.forward_dynamics(q, qd, wrench=w, grasps=mode)
+          - three_arm.forward_dynamics(q, qd, grasps=mode))[-3:]  # linear in the wrench at rest
+    acc = t @ (dq[:2] + dq[2] * np.array([-r[1], r[0]]))
+    m_eff = environment.point_mass(three_arm, mode, q, n, [c])
+    assert acc == pytest.approx(f / m_eff, rel=1e-9)
+    P = three_arm.param_dict()
+    free = 1.0 / (1.0 / P["m_obj"] + (r @ n) ** 2 / P["I_obj"])
+    assert m_eff == pytest.approx(free, rel=1e-9) if mode == "FFF" else m_eff > 1.04 * free
+
+
 def test_contact_settings_are_checked(three_arm):
     ob, cp = _walls(coopdyn.load_scenario("mic_rigid_contact"))
     with pytest.raises(coopdyn.StateError, match="obstacles"):
