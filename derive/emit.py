@@ -17,7 +17,7 @@ from pathlib import Path
 import casadi as ca
 
 from coopdyn import signals, stamp
-from coopdyn.spec import SystemSpec, param_names
+from coopdyn.spec import SystemSpec, coordinate_names, param_names
 
 from . import emit_law
 from . import kernels as K
@@ -288,10 +288,3 @@ def simulate_args(P, nz: int, ni: int) -> list:
             ["rec_f", "f64*", f"rows*{P.nw}"], ["rec_int", "f64*", f"rows*{ni}"], ["rec_res", "f64*", "rows"],
             ["rec_energy", "f64*", "rows"], ["rec_power", "f64*", "rows"], ["rec_gap", "f64*", f"rows*{P.n}"],
             ["y_final", "f64*", 2 * nz], ["info", "i64*", 4]]
-
-
-def coordinate_names(links) -> list[str]:
-    """theta_11, theta_12, ..., then x, y, phi; links: the number of 2-link arms or links per arm."""
-    if isinstance(links, int):
-        links = [2] * links
-    return [f"theta_{i + 1}{j + 1}" for i, n in enumerate(links) for j in range(n)] + ["x", "y", "phi"]

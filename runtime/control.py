@@ -299,10 +299,10 @@ def check_path(system, mode, task, duration, q0, margin=0.02):
     if bad.any():
         k, i = np.argwhere(bad)[0]
         t, pose = ts[k], poses[k]
-        dep = system.spec.arms[i].dependent_joints
+        dep = [system.coordinate_names[system.joint_offsets[i] + j] for j in system.spec.arms[i].dependent_joints]
         what = ("out of reach" if not np.isfinite(s2[k, i])
                 else f"within |sine| = {abs(s2[k, i]):.3f} of the singularity of its recovered joints "
-                     f"theta_{i + 1}{dep[0] + 1}, theta_{i + 1}{dep[1] + 1}")
+                     f"{dep[0]}, {dep[1]}")
         raise StateError(f"path: at t = {t:.2f} s the desired pose ({pose[0]:.3f}, {pose[1]:.3f}, "
                          f"{math.degrees(pose[2]):.1f} deg) puts arm {i + 1}'s grasp point {what}; "
                          f"shorten path.L / path.A or move the start")
@@ -647,7 +647,8 @@ def finish(plan: RunPlan, rec_t, rec, info, sat_time, metrics, y_final, *,
     if status:
         where = f" (arm {arm + 1})" if arm >= 0 else ""
         if arm >= 0 and status in (2, 3):
-            dep = ", ".join(f"theta_{arm + 1}{j + 1}" for j in system.spec.arms[arm].dependent_joints)
+            dep = ", ".join(system.coordinate_names[system.joint_offsets[arm] + j]
+                            for j in system.spec.arms[arm].dependent_joints)
             where = f" (arm {arm + 1}, recovered joints {dep})"
         res.success = False
         res.message = (f"stopped at t = {k * plan.dt:.6g} s (step {k}){where}: {STATUS[status]}; {r} samples kept")

@@ -5,7 +5,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .result import arm_joint_columns
+from .result import arm_joint_columns, current_coordinate_names
 
 
 def _plt():
@@ -107,10 +107,11 @@ def figure_internal(r):
     a.set_title("(a) internal forces (dotted) and their errors [N; weld moments N m]"); a.legend(fontsize=7, ncol=2)
     lim = np.asarray(r.attrs.get("torque_limits", []))
     cols = arm_joint_columns(r.attrs.get("coordinate_names"), n)
+    names = current_coordinate_names(r.attrs.get("coordinate_names"))
     for i in range(min(n, 3)):
         a = ax.flat[i + 1]
         for c, j in enumerate(cols[i]):
-            a.plot(r.t, r.tau[:, j], label=f"tau_{i + 1}{c + 1}")
+            a.plot(r.t, r.tau[:, j], label="tau" + names[j][len("theta"):] if names else f"tau_{i + 1}{c + 1}")
         if lim.size:
             a.axhline(lim[cols[i][0]], color="r", lw=0.6); a.axhline(-lim[cols[i][0]], color="r", lw=0.6)
         a.set_title(f"({'bcd'[i]}) torques of arm {i + 1} [N m] (red: limits)"); a.legend(fontsize=8)

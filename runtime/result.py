@@ -13,7 +13,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import CoopdynError
+from .errors import CoopdynError, StateError
+from .spec import coordinate_names as _coordinate_names, joint_indices
 
 SIGNALS = {
     # name: (unit, description); shapes for T samples, n arms, nq = n_joints + 3 coordinates,
@@ -74,15 +75,35 @@ def _component_names(name: str, shape: tuple, coords=(), links=(), n_arms=None, 
 
 
 def arm_joint_columns(coordinate_names, n_arms: int) -> list[list[int]]:
-    """Column indices of each arm's joints in q / tau, from coordinate names ``theta_<arm><joint>``
-    (arms of fewer than 10 links); 2 per arm for results recorded without names."""
+    """Column indices of each arm's joints in q / tau, from the coordinate names (either spelling
+    of `coopdyn.spec.joint_indices`: ``theta_<arm><joint>`` or ``theta_<arm>_<joint>``); 2 per arm
+    for results recorded without names."""
     names = list(coordinate_names or ())
     if not names:
         return [[2 * i, 2 * i + 1] for i in range(n_arms)]
     cols = [[] for _ in range(n_arms)]
-    for j, nm in enumerate(names[:-3]):
-        cols[int(nm[len("theta_"):-1]) - 1].append(j)
+    for j, (arm, _) in enumerate(joint_indices(names)):
+        if arm >= n_arms:
+            raise StateError(f"coordinate names: {names[j]!r} names a joint of arm {arm + 1}, but the result has "
+                             f"{n_arms} arms")
+        cols[arm].append(j)
     return cols
+
+
+def current_coordinate_names(names) -> tuple:
+    """`names` (a coordinate list: joints, then x, y, phi) in today's spelling
+    (`coopdyn.spec.coordinate_names`), so a result written before systems of more than 9 arms or
+    links had names of their own (``theta_110``) reads as a new one (``theta_1_10``); anything else
+    is returned as given."""
+    names = tuple(names or ())
+    if names[-3:] != ("x", "y", "phi"):
+        return names
+    try:
+        idx = joint_indices(names)
+    except StateError:
+        return names
+    links = [sum(1 for a, _ in idx if a == i) for i in range(idx[-1][0] + 1)] if idx else []
+    return tuple(_coordinate_names(links))
 
 
 def signals_dataframe(signals: dict, coordinate_names=(), links=(), n_arms=None, welds=None):
@@ -93,7 +114,8 @@ def signals_dataframe(signals: dict, coordinate_names=(), links=(), n_arms=None,
     signals : dict of str to ndarray
         ``t`` of shape (T,) and signals of shape (T, ...); arrays without that time axis are left out.
     coordinate_names : sequence of str, optional
-        Names of the coordinates (``q`` columns become ``q[theta_11]``, ..., ``q[phi]``).
+        Names of the coordinates (``q`` columns become ``q[theta_11]``, ..., ``q[phi]``; names of
+        either spelling, written in today's: `current_coordinate_names`).
     links : sequence of (int, int), optional
         Virtual links, 1-based (``internal`` columns become ``internal[1-2]``, ...).
     n_arms : int, optional
@@ -109,6 +131,7 @@ def signals_dataframe(signals: dict, coordinate_names=(), links=(), n_arms=None,
     """
     import pandas as pd
     t = np.asarray(signals["t"])
+    coords = current_coordinate_names(coordinate_names)
     cols = {}
     for name, v in signals.items():
         v = np.asarray(v)
@@ -118,7 +141,7 @@ def signals_dataframe(signals: dict, coordinate_names=(), links=(), n_arms=None,
         if shape == () and name.startswith("internal") and len(links) == 1:
             shape = (1,)  # one virtual link: the same column name as a (T, 1) record has
         flat = v.reshape(len(t), -1)
-        for j, c in enumerate(_component_names(name, shape, tuple(coordinate_names),
+        for j, c in enumerate(_component_names(name, shape, coords,
                                                [tuple(l) for l in links], n_arms, welds)):
             cols[c] = flat[:, j]
     return pd.DataFrame(cols, index=pd.Index(t, name="t"))
@@ -282,7 +305,7 @@ class SimulationResult:
         n = self.f_grasp.shape[1]
         fig, ax = plt.subplots(2, 3, figsize=(15, 8), constrained_layout=True)
         t = self.t
-        names = self.coordinate_names or [f"q{i}" for i in range(self.q.shape[1])]
+        names = current_coordinate_names(self.coordinate_names) or [f"q{i}" for i in range(self.q.shape[1])]
         a = ax[0, 0]
         a.plot(t, self.q[:, -3], label="x [m]")
         a.plot(t, self.q[:, -2], label="y [m]")

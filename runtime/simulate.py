@@ -148,7 +148,7 @@ def simulate(system, duration: float = 10.0, dt: float = 1e-3, *, torques=None, 
         where = ""
         if arm >= 0:
             a = system.spec.arms[arm]
-            dep = ", ".join(f"theta_{arm + 1}{j + 1}" for j in a.dependent_joints)
+            dep = ", ".join(system.coordinate_names[system.joint_offsets[arm] + j] for j in a.dependent_joints)
             where = f" (arm {arm + 1}, recovered joints {dep})" if status in (2, 3) else f" (arm {arm + 1})"
         res.success = False
         why = STATUS[status] if status != 4 else f"the torques callback raised {cause!r}"

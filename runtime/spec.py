@@ -10,13 +10,14 @@ from __future__ import annotations
 import hashlib
 import json
 import math
+import re
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
-from .errors import SpecError
+from .errors import SpecError, StateError
 
 GRASP_TYPES = ("rigid", "flexible")
 GRASP_KINDS = ("point", "weld")
@@ -78,6 +79,98 @@ def param_names(arms) -> tuple[str, ...]:
     names = [f"arm{i + 1}.{p}" for i, (n, kind) in enumerate(_arm_shapes(arms))
              for p in arm_param_names(n, kind)]
     return tuple(names) + GLOBAL_PARAMS
+
+
+def _arm_links(links) -> list[int]:
+    return [2] * links if isinstance(links, int) else [int(n) for n in links]
+
+
+def joint_name(arm: int, joint: int, links) -> str:
+    """The coordinate name of one joint (`coordinate_names`' rule).
+
+    Parameters
+    ----------
+    arm, joint : int
+        0-based arm and joint.
+    links : int or sequence of int
+        The system's number of 2-link arms, or the number of links of each arm.
+
+    Returns
+    -------
+    str
+        ``theta_<arm><joint>`` (1-based, e.g. ``theta_12``), or ``theta_<arm>_<joint>`` (``theta_1_10``)
+        in a system with more than 9 arms or an arm of more than 9 links.
+    """
+    links = _arm_links(links)
+    if len(links) > 9 or max(links, default=0) > 9:
+        return f"theta_{arm + 1}_{joint + 1}"
+    return f"theta_{arm + 1}{joint + 1}"
+
+
+def coordinate_names(links) -> list[str]:
+    """The names of the coordinates q: each arm's joints, then x, y, phi.
+
+    A joint is ``theta_<i><j>`` (arm i, joint j, 1-based) while every arm and joint number has
+    one digit, as in every bundled system. In a system with more than 9 arms or an arm of more
+    than 9 links every joint is ``theta_<i>_<j>``: ``theta_110`` could be arm 1's joint 10 or arm
+    11's joint 0, ``theta_111`` arm 1's joint 11 or arm 11's joint 1.
+
+    Parameters
+    ----------
+    links : int or sequence of int
+        The number of 2-link arms, or the number of links of each arm.
+
+    Returns
+    -------
+    list of str, (n_joints + 3,)
+        E.g. ``["theta_11", "theta_12", "theta_21", "theta_22", "x", "y", "phi"]``.
+    """
+    links = _arm_links(links)
+    return [joint_name(i, j, links) for i, n in enumerate(links) for j in range(n)] + ["x", "y", "phi"]
+
+
+def joint_indices(names) -> list[tuple[int, int]]:
+    """(arm, joint), 0-based, of each joint of a coordinate list, in either spelling.
+
+    The list is `coordinate_names`' order: arm by arm, each arm's joints from the first, then
+    (optionally) x, y, phi. ``theta_<i>_<j>`` reads one way. ``theta_<i><j>`` (how every joint was
+    named before systems of more than 9 arms or links had a spelling of their own, so results
+    written then name joint 10 of arm 1 ``theta_110``) is read as the one joint the order allows
+    there: the previous arm's next joint or the next arm's first (their spellings never coincide).
+
+    Parameters
+    ----------
+    names : sequence of str
+        Coordinate names, e.g. a result's ``attrs["coordinate_names"]``.
+
+    Returns
+    -------
+    list of (int, int)
+        One pair per joint name (x, y, phi left out).
+
+    Raises
+    ------
+    coopdyn.StateError
+        A name is neither spelling, or not the joint the order allows there (the message names it
+        and the joints expected).
+    """
+    out = []
+    for nm in names:
+        if nm in ("x", "y", "phi"):
+            continue
+        nxt = [(0, 0)] if not out else [(out[-1][0], out[-1][1] + 1), (out[-1][0] + 1, 0)]
+        m = re.fullmatch(r"theta_([1-9]\d*)_([1-9]\d*)", str(nm))
+        if m:
+            got = [(int(m[1]) - 1, int(m[2]) - 1)]
+        else:
+            got = [(a, j) for a, j in nxt if str(nm) == f"theta_{a + 1}{j + 1}"]
+        if not got or got[0] not in nxt:
+            want = " or ".join(f"theta_{a + 1}_{j + 1} (theta_{a + 1}{j + 1})" for a, j in nxt)
+            raise StateError(f"coordinate names: expected {want} after {out and names[len(out) - 1]!r}, got {nm!r} "
+                             f"(joints are theta_<arm><joint> or theta_<arm>_<joint>, arm by arm, joints in order)"
+                             if out else f"coordinate names: expected the first joint {want}, got {nm!r}")
+        out.append(got[0])
+    return out
 
 
 def default_links(n_arms: int) -> tuple[tuple[int, int], ...] | None:
@@ -538,5 +631,5 @@ def _check_geometry(spec: SystemSpec, ck: _Checker):
             ck.problems.append(
                 f"field 'arms[{i}].initial_joints_deg': arm {i + 1} starts at the singularity of its "
                 f"recovered joints {j + 1} and {k + 1} (elbow sine {s2:.1e}, |sin| < {SINGULAR_SIN}; "
-                f"theta_{i + 1}{k + 1} = {math.degrees(th[k]):.3f} deg): the sub-chain is stretched or "
-                f"folded and cannot hold a rigid grasp. Move the object or the base.")
+                f"{joint_name(i, k, [b.n_links for b in spec.arms])} = {math.degrees(th[k]):.3f} deg): the "
+                f"sub-chain is stretched or folded and cannot hold a rigid grasp. Move the object or the base.")

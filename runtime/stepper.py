@@ -358,7 +358,8 @@ class Stepper:
             arm = int(b["bad"][m])
             where = f" (arm {arm + 1})" if arm >= 0 else ""
             if arm >= 0 and st in (2, 3):
-                dep = ", ".join(f"theta_{arm + 1}{j + 1}" for j in self.system.spec.arms[arm].dependent_joints)
+                dep = ", ".join(self.system.coordinate_names[self.system.joint_offsets[arm] + j]
+                                for j in self.system.spec.arms[arm].dependent_joints)
                 where = f" (arm {arm + 1}, recovered joints {dep})"
             k = int(b["k"][m])
             out.append(f"stopped at t = {k * self.dt:.6g} s (step {k}){where}: {STATUS.get(st, f'status {st}')}")
