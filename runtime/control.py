@@ -90,8 +90,10 @@ class RunResult:
         -------
         pandas.DataFrame
             Columns such as ``pose.x``, ``f_grasp[arm2].y``, ``internal[1-2]``, ``tau[theta_11]``,
-            ``penetration`` (units as in :data:`RUN_SIGNALS`). Per-run values (``saturation_time``,
-            ``y_final``) are not columns: they stay in ``signals``.
+            ``penetration`` (units as in :data:`RUN_SIGNALS`); with ``[[obstacles]]`` one set per
+            (wall, point) pair, named by both: ``f_contact[wall2,p3].x``, ``contact_point[wall2,p3].y``,
+            ``penetration[wall2,p3]`` (the pairs of ``attrs["contact_pairs"]``). Per-run values
+            (``saturation_time``, ``y_final``) are not columns: they stay in ``signals``.
 
         Examples
         --------
@@ -104,7 +106,8 @@ class RunResult:
         n = self.signals["f_grasp"].shape[1] if "f_grasp" in self.signals else None
         coords = self.attrs.get("coordinate_names", ())
         sig = {k: v for k, v in self.signals.items() if k not in RUN_FINALS}
-        return signals_dataframe(sig, coords, self.attrs.get("links", ()), n, self.attrs.get("welds"))
+        return signals_dataframe(sig, coords, self.attrs.get("links", ()), n, self.attrs.get("welds"),
+                                 self.attrs.get("contact_pairs"))
 
     def save(self, path) -> Path:
         """Write .npz (default) or .mat with the signals' names; returns the path."""

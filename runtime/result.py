@@ -45,10 +45,30 @@ _AXES = {"x": 0, "y": 1}
 _POSE = ("x", "y", "phi")
 
 
-def _component_names(name: str, shape: tuple, coords=(), links=(), n_arms=None, welds=None) -> list[str]:
+PAIR_SIGNALS = ("f_contact", "contact_point", "penetration")  # one entry per (wall, point) pair
+
+
+def pair_labels(contact_pairs, n: int) -> list[str]:
+    """Column labels of n contact pairs: ``wall<i>,p<j>`` from `coopdyn.environment.pair_names`'
+    ``wall<i>/point<j>`` (``none`` for the inactive pair of a run without walls); ``pair<k>``
+    (1-based) for results without the names."""
+    pairs = list(contact_pairs or ())
+    if len(pairs) != n:
+        return [f"pair{k + 1}" for k in range(n)]
+    return [p.replace("/point", ",p") for p in pairs]
+
+
+def _component_names(name: str, shape: tuple, coords=(), links=(), n_arms=None, welds=None,
+                     contact_pairs=None) -> list[str]:
     """Column names of one signal's components (its shape without the time axis)."""
     if shape == ():
         return [name]
+    # per (wall, point) pair: (c, 2) and (c,); the single legacy wall records (2,) and ()
+    if name in PAIR_SIGNALS and len(shape) == (1 if name == "penetration" else 2):
+        labels = pair_labels(contact_pairs, shape[0])
+        if name == "penetration":
+            return [f"{name}[{p}]" for p in labels]
+        return [f"{name}[{p}].{c}" for p in labels for c in "xy"]
     if len(shape) == 1:
         k = shape[0]
         if name in ("q", "qd", "qdd") and len(coords) == k:
@@ -106,7 +126,7 @@ def current_coordinate_names(names) -> tuple:
     return tuple(_coordinate_names(links))
 
 
-def signals_dataframe(signals: dict, coordinate_names=(), links=(), n_arms=None, welds=None):
+def signals_dataframe(signals: dict, coordinate_names=(), links=(), n_arms=None, welds=None, contact_pairs=None):
     """A pandas DataFrame of time-first signals: index ``t`` [s], one column per component.
 
     Parameters
@@ -123,11 +143,15 @@ def signals_dataframe(signals: dict, coordinate_names=(), links=(), n_arms=None,
     welds : sequence of int, optional
         1-based arms with weld grasps: their internal moments follow the tensions as columns
         ``internal[m<arm>]`` [N m].
+    contact_pairs : sequence of str, optional
+        The run's (wall, point) pairs as `coopdyn.environment.pair_names` labels them
+        (``wall<i>/point<j>``): per-pair signals become ``f_contact[wall<i>,p<j>].x``,
+        ``contact_point[wall<i>,p<j>].y``, ``penetration[wall<i>,p<j>]`` (`pair_labels`).
 
     Returns
     -------
     pandas.DataFrame
-        Columns such as ``f_grasp[arm2].y``, ``pose.phi``, ``tau[theta_11]``.
+        Columns such as ``f_grasp[arm2].y``, ``pose.phi``, ``tau[theta_11]``, ``f_contact[wall2,p3].x``.
     """
     import pandas as pd
     t = np.asarray(signals["t"])
@@ -141,8 +165,8 @@ def signals_dataframe(signals: dict, coordinate_names=(), links=(), n_arms=None,
         if shape == () and name.startswith("internal") and len(links) == 1:
             shape = (1,)  # one virtual link: the same column name as a (T, 1) record has
         flat = v.reshape(len(t), -1)
-        for j, c in enumerate(_component_names(name, shape, coords,
-                                               [tuple(l) for l in links], n_arms, welds)):
+        for j, c in enumerate(_component_names(name, shape, coords, [tuple(l) for l in links], n_arms, welds,
+                                               contact_pairs)):
             cols[c] = flat[:, j]
     return pd.DataFrame(cols, index=pd.Index(t, name="t"))
 

@@ -70,3 +70,37 @@ def test_run_dataframe_has_a_time_index_and_named_components(run):
     assert np.array_equal(df["f_contact.x"].to_numpy(), run.f_contact[:, 0])
     assert "saturation_time" not in " ".join(df.columns)  # per run, not per sample
     assert df.columns.is_unique
+
+
+def test_contact_pair_columns_are_named_by_wall_and_point(three_arm, tmp_path):
+    """Two walls (a disabled one between them keeps its number) and three contact points: six
+    pairs, each column named by its wall and point, the same after a .npz/.mat round trip and in
+    a Parquet file."""
+    ob = dict(coopdyn.load_scenario("mic_rigid_contact")["obstacle"])
+    ob.pop("contact_point")
+    floor = {"normal": [0.0, -1.0], "point": [0.0, 1.21], "stiffness": 1e5, "damping": 5e3}
+    walls = [ob, dict(floor, enabled=False), floor]
+    points = [[0.35, 0.04], [0.35, -0.04], [0.0, 0.3]]
+    r = coopdyn.run_scenario("mic_rigid_contact", duration=0.02, system=three_arm, obstacle={"enabled": False},
+                             obstacles=walls, contact_points=points)
+    df = r.to_dataframe()
+    pairs = [(w, p) for w in (1, 3) for p in (1, 2, 3)]  # wall-major, the disabled wall 2 left out
+    for k, (w, p) in enumerate(pairs):
+        for j, c in enumerate("xy"):
+            assert np.array_equal(df[f"f_contact[wall{w},p{p}].{c}"].to_numpy(), r.f_contact[:, k, j])
+            assert np.array_equal(df[f"contact_point[wall{w},p{p}].{c}"].to_numpy(), r.contact_point[:, k, j])
+        assert np.array_equal(df[f"penetration[wall{w},p{p}]"].to_numpy(), r.penetration[:, k])
+    # the checks above tell every pair apart: each wall its own depths, each point its own place
+    assert len(np.unique(r.penetration[-1])) == 6 and len(np.unique(r.contact_point[-1], axis=0)) == 3
+    contact_cols = [c for c in df.columns if c.split("[")[0] in ("f_contact", "contact_point", "penetration")]
+    assert len(contact_cols) == 6 * 5 and not any("arm" in c for c in contact_cols)
+    for suffix in (".npz", ".mat"):
+        back = coopdyn.RunResult.load(r.save(tmp_path / f"r{suffix}")).to_dataframe()
+        assert list(back.columns) == list(df.columns), suffix
+        assert np.array_equal(back["f_contact[wall3,p2].y"].to_numpy(), df["f_contact[wall3,p2].y"].to_numpy())
+    pytest.importorskip("pyarrow")
+    import pandas as pd
+    df.to_parquet(tmp_path / "r.parquet")
+    pq = pd.read_parquet(tmp_path / "r.parquet")
+    assert list(pq.columns) == list(df.columns)
+    assert np.array_equal(pq["contact_point[wall1,p3].x"].to_numpy(), r.contact_point[:, 2, 0])
