@@ -354,14 +354,43 @@ def controls(system, mode, law, gains, internal, params, obstacle, control_dt):
     return lp, sched, measure, values, wall_params(_table(obstacle, "obstacle", {}))
 
 
-def plan_run(system, controller="mic", *, duration: float = 40.0, dt: float = 1e-3,
-             control_dt: float | None = None, grasps=None, gains: dict | None = None, internal: dict | None = None,
-             params: dict | None = None, path: dict | None = None, obstacle: dict | None = None,
-             obstacles: list | None = None, contact_points=None, initial=None,
-             wrench=(0.0, 0.0, 0.0), record_every: int | None = None, sing_tol: float = 1e-3,
-             attrs: dict | None = None, base_dir=None, _cache: dict | None = None) -> RunPlan:
-    """Validate a run's arguments (as `run`'s) into a RunPlan. _cache: a dict shared by the members
-    of a batch, so members with the same system, start and path check them once."""
+def plan_run(system, controller="mic", *, source=None, **kw) -> RunPlan:
+    """Validate a run's arguments (`run`'s keywords) into a RunPlan.
+
+    Parameters
+    ----------
+    system, controller
+        As for `run`.
+    source : str or path, optional
+        The scenario file the arguments come from (`coopdyn.scenario.scenario_args` gives it): an
+        invalid one is then refused naming the file, as the file's parsing errors do.
+    **kw
+        `run`'s keywords, and ``_cache``: a dict shared by the members of a batch, so members with
+        the same system, start and path check them once.
+
+    Returns
+    -------
+    RunPlan
+
+    Raises
+    ------
+    StateError
+        An argument is invalid: the message names it (after the scenario file, with `source`).
+    """
+    try:
+        return _plan_run(system, controller, **kw)
+    except StateError as e:
+        if source is None or str(e).startswith(f"{source}: "):
+            raise
+        raise StateError(f"{source}: {e}") from None
+
+
+def _plan_run(system, controller="mic", *, duration: float = 40.0, dt: float = 1e-3,
+              control_dt: float | None = None, grasps=None, gains: dict | None = None, internal: dict | None = None,
+              params: dict | None = None, path: dict | None = None, obstacle: dict | None = None,
+              obstacles: list | None = None, contact_points=None, initial=None,
+              wrench=(0.0, 0.0, 0.0), record_every: int | None = None, sing_tol: float = 1e-3,
+              attrs: dict | None = None, base_dir=None, _cache: dict | None = None) -> RunPlan:
     if not isinstance(controller, (str, Path)) and type(controller).__name__ != "Law":
         raise StateError(f"controller: expected a law name ({', '.join(CONTROLLERS)}), a law file or a Law, "
                          f"got {controller!r}")
@@ -474,7 +503,7 @@ def run(system, controller="mic", *, duration: float = 40.0, dt: float = 1e-3, c
         path: dict | None = None, obstacle: dict | None = None, obstacles: list | None = None,
         contact_points=None, initial=None, wrench=(0.0, 0.0, 0.0), record_every: int | None = None,
         sing_tol: float = 1e-3, raise_on_failure: bool = True, attrs: dict | None = None,
-        store: bool = True, metrics: bool = True) -> RunResult:
+        store: bool = True, metrics: bool = True, source=None) -> RunResult:
     """Run one closed loop (controller, saturation, contact, plant) in compiled code.
 
     Parameters
@@ -541,6 +570,9 @@ def run(system, controller="mic", *, duration: float = 40.0, dt: float = 1e-3, c
         Accumulate the metrics (:func:`coopdyn.metrics.metric_names`) in the compiled loop at
         every control period, whatever is recorded; False skips them (faster when recording
         sparsely).
+    source : str or path, optional
+        The scenario file the arguments come from (`run_scenario` gives it): an invalid argument
+        is then refused naming the file too.
 
     Returns
     -------
@@ -571,7 +603,7 @@ def run(system, controller="mic", *, duration: float = 40.0, dt: float = 1e-3, c
     plan = plan_run(system, controller, duration=duration, dt=dt, control_dt=control_dt, grasps=grasps,
                     gains=gains, internal=internal, params=params, path=path, obstacle=obstacle, obstacles=obstacles,
                     contact_points=contact_points, initial=initial, wrench=wrench,
-                    record_every=record_every, sing_tol=sing_tol, attrs=attrs)
+                    record_every=record_every, sing_tol=sing_tol, attrs=attrs, source=source)
     return execute(plan, store=store, raise_on_failure=raise_on_failure, metrics=metrics)
 
 

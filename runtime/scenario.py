@@ -164,7 +164,8 @@ def _validate(sc: dict, path):
 
 def scenario_args(name_or_path, *, system=None, record_every=None, **overrides):
     """(system, keyword arguments of coopdyn.run) for a scenario with overrides, as run_scenario
-    uses them; coopdyn.rollout plans its members from these."""
+    uses them; coopdyn.rollout plans its members from these. ``source`` is the scenario file, so
+    that an error in planning the run names it."""
     sc = load_scenario(name_or_path)
     for k in overrides:
         if k not in TOP:
@@ -185,7 +186,7 @@ def scenario_args(name_or_path, *, system=None, record_every=None, **overrides):
         control_dt=sc.get("control_dt"), grasps=sc.get("grasps"), gains=sc.get("gains"),
         internal=sc.get("internal"), params=sc.get("params"), path=sc.get("path"), obstacle=obstacle or None,
         obstacles=sc.get("obstacles"), contact_points=sc.get("contact_points"),
-        record_every=record_every or sc.get("record_every"),
+        record_every=record_every or sc.get("record_every"), source=sc["_source"],
         attrs={"scenario": sc["name"], "scenario_file": Path(sc["_source"]).name,
                "description": sc.get("description", ""), "notes": sc.get("notes", "")})
 
@@ -222,7 +223,9 @@ def run_scenario(name_or_path, *, system=None, record_every=None, raise_on_failu
     SpecError
         The scenario file is invalid; every problem is listed with its field.
     StateError
-        An override is unknown or invalid.
+        An override is unknown or invalid, or the run the file (with the overrides) describes
+        cannot be planned; the message names the scenario file, then the field
+        (``.../my.toml: obstacles[0]: no contact point; ...``).
     SimulationError
         The run stopped early (with ``raise_on_failure``).
 

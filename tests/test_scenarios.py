@@ -1,5 +1,7 @@
 """Bundled scenarios: they load, their task design does what their comments claim, the paper's
 qualitative physics holds, and bad scenario input is refused before anything runs."""
+import re
+
 import numpy as np
 import pytest
 
@@ -95,6 +97,26 @@ def test_bad_scenarios_are_refused_before_running(tmp_path, three_arm):
         coopdyn.run_scenario("mic_flexible", system=three_arm, grasps="FFF", path={"L": 3.0})
     with pytest.raises(coopdyn.StateError, match="unknown override"):
         coopdyn.run_scenario("mic_flexible", system=three_arm, gain={"Kp": 1.0})
+
+
+def test_errors_planning_a_scenario_files_run_name_the_file(tmp_path, three_arm):
+    """A scenario file that parses but describes a run that cannot be planned (a wall without a
+    contact point, a path out of reach): the error names the file first, as its parsing errors
+    do, wherever the run is planned (a single run, the members of a rollout)."""
+    p = tmp_path / "walls.toml"
+    p.write_text('name = "walls"\nbase = "mic_rigid_contact"\n[obstacle]\nenabled = false\n[[obstacles]]\n'
+                 'normal = [-1.0, 0.0]\npoint = [1.2, 0.0]\nstiffness = 1.0e5\ndamping = 5.0e3\n')
+    named = "^" + re.escape(f"{p}: obstacles[0]: no contact point")
+    with pytest.raises(coopdyn.StateError, match=named):
+        coopdyn.run_scenario(p, system=three_arm, duration=0.1)
+    b = coopdyn.rollout(p, system=three_arm, params={"Kp": [100.0, 200.0]}, overrides={"duration": 0.1})
+    assert all(re.match(named, m) for m in b.metrics["message"])
+    p.write_text('name = "far"\nbase = "mic_flexible"\n[path]\nL = 3.0\n')
+    with pytest.raises(coopdyn.StateError, match="^" + re.escape(f"{p}: path: at t = ")):
+        coopdyn.run_scenario(p, system=three_arm)
+    # a run that is not a scenario file's names no file
+    with pytest.raises(coopdyn.StateError, match=r"^path: at t = "):
+        coopdyn.run(three_arm, "mic", path={"L": 3.0})
 
 
 def test_diverging_run_stops_and_keeps_its_partial_result(three_arm):
