@@ -19,15 +19,18 @@ arrays; arrays of one length N make N members, scalars and length-1 arrays broad
 """
 from __future__ import annotations
 
+import contextlib
+import contextvars
 import ctypes
 import os
+import warnings
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
 
 from .control import RUN_FINALS, execute, finish, metrics_of, plan_run, record_rows
-from .errors import CoopdynError, StateError
+from .errors import CoopdynError, InertParameterWarning, StateError
 from .law import load_law
 from .metrics import metric_names
 from .scenario import scenario_args
@@ -37,6 +40,10 @@ INTERNAL_PARAMS = ("Kt", "Kti")
 WALL_PARAMS = {"wall_K": "stiffness", "wall_D": "damping"}
 ENGINES = ("simd", "scalar")
 MAX_RECORD_BYTES = 4 << 30
+# Parameters of an arm's flexible grasp: its spring and damper, a weld's rotational ones too.
+GRASP_SPRING_PARAMS = {"k": "grasp stiffness", "d": "grasp damping", "k_rot": "rotational grasp stiffness",
+                       "d_rot": "rotational grasp damping"}
+_INERT_WARNED = contextvars.ContextVar("inert_warned", default=None)  # see inert_warning_once
 _dp = ctypes.POINTER(ctypes.c_double)
 _lp = ctypes.POINTER(ctypes.c_longlong)
 
@@ -296,7 +303,68 @@ def parameter_names(system, law, kw: dict, given) -> dict:
     if any(k in given for k in WALL_PARAMS) and not (kw["obstacle"] or kw.get("obstacles")):
         raise StateError(f"params: {[k for k in WALL_PARAMS if k in given]} vary the obstacle, but scenario "
                          f"'{kw['attrs']['scenario']}' has none")
+    warn_inert(system, law, kw, given)
     return {"law": law_names, "tdes": tdes_names, "wall": set(WALL_PARAMS), "plant": plant_names}
+
+
+def inert_parameters(system, mode: str, names) -> list[str]:
+    """The plant parameters among `names` that cannot act in grasp mode `mode`: the grasp spring
+    and damper (``arm<i>.k``, ``arm<i>.d``, a weld's ``k_rot`` and ``d_rot``) of every arm whose
+    grasp is rigid there (``mode[i - 1] == "R"``), which the model of that mode does not contain.
+
+    Parameters
+    ----------
+    system : System
+    mode : str
+        Grasp mode, one letter per arm (``"R"`` rigid, ``"F"`` flexible).
+    names : iterable of str
+        Parameter names (rollout's, sensitivity's, tune's).
+
+    Returns
+    -------
+    list of str
+        Those names, each once, in the order given.
+    """
+    rigid = {f"arm{i + 1}.{p}" for i, m in enumerate(mode) if m == "R" for p in GRASP_SPRING_PARAMS}
+    return [k for k in dict.fromkeys(names) if k in rigid and k in system.param_names]
+
+
+def warn_inert(system, law, kw: dict, names):
+    """Warn (`InertParameterWarning`, once per call, or once in `inert_warning_once`) when
+    `names` (parameters a rollout, sweep, sensitivity or tuning varies) include some that cannot
+    act in the grasp mode of the run arguments `kw` (`inert_parameters`)."""
+    try:
+        mode = system.mode(kw.get("grasps"))
+    except CoopdynError:  # the planning refuses these grasps, naming them
+        return
+    inert = inert_parameters(system, mode, names)
+    seen = _INERT_WARNED.get()
+    if not inert or (seen is not None and (tuple(inert), mode) in seen):
+        return
+    if seen is not None:
+        seen.add((tuple(inert), mode))
+    what = ", ".join(f"{k} (arm {k.split('.')[0][3:]}'s {GRASP_SPRING_PARAMS[k.split('.')[1]]})" for k in inert)
+    user = "" if law.builtin else f"; law '{law.name}' sees them only if it reads them from c.plant"
+    warnings.warn(f"params: {what} cannot act in grasp mode {mode}: there the grasp is rigid, the model has no grasp "
+                  f"spring or damper, and every value gives the same run{user}", InertParameterWarning, stacklevel=4)
+
+
+@contextlib.contextmanager
+def inert_warning_once(seen: set | None = None):
+    """Within, `warn_inert` warns about the same parameters and mode once: for the several
+    rollouts of a sweep's chunks, or the simulations of a tuning.
+
+    Parameters
+    ----------
+    seen : set, optional
+        The (parameters, mode) already warned about, kept by the caller across several contexts
+        (default: a new set).
+    """
+    token = _INERT_WARNED.set(set() if seen is None else seen)
+    try:
+        yield
+    finally:
+        _INERT_WARNED.reset(token)
 
 
 def member_args(system, law, kw: dict, values: dict, names: dict) -> tuple[dict, dict]:

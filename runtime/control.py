@@ -207,12 +207,12 @@ def law_inputs(system, law, gains: dict, internal: dict, params: dict | None = N
     unused = [k for k in ("Kt", "Kti") if k in internal and k not in law.params and internal[k]]
     if unused:  # e.g. inherited from a bundled scenario: say it, do not refuse the run
         warnings.warn(f"internal: {unused} (internal.mode = {mode!r}) are gains of the built-in laws' internal-force "
-                      f"loop; law '{law.name}' does not declare them and does not use them", UserWarning, stacklevel=4)
+                      f"loop; law '{law.name}' does not declare them and does not use them", UserWarning, stacklevel=5)
     if not law.builtin:  # gains of the built-ins (e.g. inherited from a bundled scenario) it does not declare
         bad = [k for k in vals if k not in law.params]
         if bad:
             warnings.warn(f"gains: {bad} are not parameters of law '{law.name}' and are not used (its parameters: "
-                          f"{', '.join(law.params) or 'none'}; give them as params={{...}})", UserWarning, stacklevel=4)
+                          f"{', '.join(law.params) or 'none'}; give them as params={{...}})", UserWarning, stacklevel=5)
             vals = {k: v for k, v in vals.items() if k in law.params}
     if law.builtin:
         loop = [k for k in ("Kt", "Kti") if k in (params or {})]

@@ -34,3 +34,9 @@ class SimulationError(CoopdynError):
     def __init__(self, message, result=None):
         super().__init__(message)
         self.result = result
+
+
+class InertParameterWarning(UserWarning):
+    """A parameter a rollout, sweep, sensitivity or tuning varies cannot act in the run's grasp
+    mode (e.g. ``arm2.k``, the grasp spring of an arm whose grasp is rigid): every value of it
+    gives the same run. The message names the parameters and the mode."""

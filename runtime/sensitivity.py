@@ -28,7 +28,7 @@ from pathlib import Path
 import numpy as np
 
 from . import build
-from .batch import WALL_PARAMS, member_args, parameter_names
+from .batch import WALL_PARAMS, inert_warning_once, member_args, parameter_names
 from .control import execute, plan_run
 from .errors import CoopdynError, KernelError, StateError
 from .law import load_law
@@ -379,7 +379,8 @@ def sensitivity_batch(scenario, params=(), objective=None, *, members=(), window
         As `sensitivity`, for the first bad member.
     """
     objective = _check_objective(objective)
-    setups = [_setup(scenario, params, mv, system, overrides) for mv in members]
+    with inert_warning_once():  # the members share their parameters and mode: one warning
+        setups = [_setup(scenario, params, mv, system, overrides) for mv in members]
     if not setups:
         return []
     w0, w1 = _check_window(window, setups[0][0].duration)

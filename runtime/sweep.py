@@ -34,11 +34,11 @@ from pathlib import Path
 
 import numpy as np
 
-from .batch import GAIN_PARAMS, INTERNAL_PARAMS, WALL_PARAMS, rollout
+from .batch import GAIN_PARAMS, INTERNAL_PARAMS, WALL_PARAMS, inert_warning_once, parameter_names, rollout
 from .law import load_law
 from .errors import CoopdynError, SpecError
 from .metrics import metric_names
-from .scenario import load_scenario
+from .scenario import load_scenario, scenario_args
 from .system import load_system
 
 MAX_MEMBERS = 10_000  # larger sweeps need confirm=True (--yes)
@@ -352,13 +352,17 @@ def run_sweep(path, out=None, *, confirm=False, threads=None, progress=True, sch
         print(f"{d['name']}: all {n} members done ({csv_p})", file=sys.stderr)
         _parquet(csv_p)
         return out
+    fixed = d.get("set") or None
+    inert = set()  # an inert parameter is said once, here, for every chunk (on Dask workers too)
+    with inert_warning_once(inert):
+        sc_system, kw = scenario_args(d["scenario"], system=system, **dict(fixed or {}))
+        parameter_names(sc_system, load_law(kw["controller"], sc_system), kw, names)
     new_file = not csv_p.exists()
     chunk = int(d.get("chunk", 64))
     t0 = time.perf_counter()
     chunks = [todo[c0:c0 + chunk] for c0 in range(0, len(todo), chunk)]
     params_of = lambda idx: {k: d["members"][k][idx].tolist() for k in names}  # noqa: E731
     th = threads or d.get("threads")
-    fixed = d.get("set") or None
     series = d.get("series")
     if scheduler:
         try:
@@ -378,7 +382,7 @@ def run_sweep(path, out=None, *, confirm=False, threads=None, progress=True, sch
         (out / "series").mkdir(exist_ok=True)
     written = 0
     try:
-        with csv_p.open("a", newline="") as f:
+        with inert_warning_once(inert), csv_p.open("a", newline="") as f:
             w = csv.writer(f)
             if new_file:
                 w.writerow(header)

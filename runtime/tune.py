@@ -25,7 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .batch import WALL_PARAMS
+from .batch import WALL_PARAMS, inert_warning_once
 from .errors import CoopdynError, SimulationError, SpecError, StateError
 
 METHODS = ("L-BFGS-B", "SLSQP", "trust-constr")
@@ -408,6 +408,7 @@ class _Evaluator:
         self.penalty, self.ctol = penalty, ctol
         self.progress, self.callback = progress, callback
         self.memo, self.rows, self.exact = {}, [], {}
+        self.inert_warned = set()  # an inert parameter is said once for the tuning, not per simulation
         self.lo = self.hi = None
         self.n_sim = 0
         self.start, self.n_starts, self.iteration, self.first = 0, 1, 0, True
@@ -437,8 +438,9 @@ class _Evaluator:
         """Run coopdyn.sensitivity at theta (None: the scenario's own values) and record it."""
         vals = None if theta is None else dict(zip(self.names, map(float, theta)))
         try:
-            s = self.sens(self.scenario, params=list(self.names), objective=dict(self.weights), values=vals,
-                          window=self.window, system=self.system, overrides=dict(self.overrides) or None)
+            with inert_warning_once(self.inert_warned):
+                s = self.sens(self.scenario, params=list(self.names), objective=dict(self.weights), values=vals,
+                              window=self.window, system=self.system, overrides=dict(self.overrides) or None)
         except SimulationError as e:  # a diverged run is an outcome, not an error of the tuning
             self.n_sim += 1
             e_ = {"ok": False, "theta": None if theta is None else np.asarray(theta, dtype=float),

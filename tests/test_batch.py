@@ -125,3 +125,50 @@ def test_runs_without_metrics_are_the_same_runs(three_arm):
     assert b.metrics == {} and len(a.metrics) > 20
     for name, v in a.signals.items():
         assert np.array_equal(v, b.signals[name]), name
+
+
+def _inert_warnings(call):
+    """(the InertParameterWarnings `call` gives, every one recorded, and its result)."""
+    import warnings
+    from coopdyn.errors import InertParameterWarning
+    with warnings.catch_warnings(record=True) as got:
+        warnings.simplefilter("always")
+        out = call()
+    return [str(w.message) for w in got if issubclass(w.category, InertParameterWarning)], out
+
+
+def test_varying_what_the_grasp_mode_cannot_use_warns_once(three_arm, tmp_path):
+    """arm2.k, arm2.d are the spring and damper of arm 2's flexible grasp: with rigid grasps (RRR)
+    the model has none, so every value gives the same run; one warning names them and the mode.
+    Parameters that act (the law's gains, the plant's masses, a flexible arm's spring) say nothing."""
+    short = {"duration": 0.2}
+    msgs, b = _inert_warnings(lambda: coopdyn.rollout("mic_rigid_contact", system=three_arm, overrides=short,
+                                                      params={"arm2.k": [60.0, 600.0, 6000.0], "arm2.d": 5.0}))
+    assert len(msgs) == 1 and all(s in msgs[0] for s in ("arm2.k", "arm2.d", "grasp mode RRR")), msgs
+    metrics = b.metrics.drop(columns=["arm2.k", "arm2.d"])
+    assert all(metrics.iloc[i].equals(metrics.iloc[0]) for i in (1, 2))  # what it says: the same run three times
+    msgs, _ = _inert_warnings(lambda: coopdyn.rollout("mic_rigid_contact", system=three_arm, overrides=short,
+                                                      params={"Kp": [300.0, 3000.0], "m_obj": 4.0, "arm2.l1": 1.01}))
+    assert msgs == []
+    # one flexible grasp (FRR): arm 1's spring acts, arm 3's does not
+    msgs, b = _inert_warnings(lambda: coopdyn.rollout("mic_one_flexible_contact", system=three_arm, overrides=short,
+                                                      params={"arm1.k": [60.0, 600.0]}))
+    assert msgs == [] and b.metrics["ee_err_max"][0] != b.metrics["ee_err_max"][1]
+    msgs, _ = _inert_warnings(lambda: coopdyn.rollout("mic_one_flexible_contact", system=three_arm, overrides=short,
+                                                      params={"arm1.k": [60.0, 600.0], "arm3.d": 1.0}))
+    assert len(msgs) == 1 and "arm3.d" in msgs[0] and "arm1.k" not in msgs[0] and "FRR" in msgs[0]
+    # a sweep of three one-member chunks, and the members of a sensitivity batch: still once
+    (tmp_path / "s.toml").write_text('name = "inert"\nscenario = "mic_rigid_contact"\nchunk = 1\n'
+                                     'set = { duration = 0.2 }\n[list]\n"arm1.k" = [100.0, 200.0, 300.0]\n')
+    msgs, out = _inert_warnings(lambda: coopdyn.sweep.run_sweep(tmp_path / "s.toml", tmp_path / "out", progress=False))
+    assert len(coopdyn.sweep.read_sweep(out)) == 3 and len(msgs) == 1 and "arm1.k" in msgs[0]
+    msgs, _ = _inert_warnings(lambda: coopdyn.sensitivity_batch(
+        "mic_rigid_contact", ["Kp"], {"pose_err_sq": 1.0}, members=[{"arm3.k": 100.0}, {"arm3.k": 200.0}],
+        overrides={**short, "obstacle": {"enabled": False}}))
+    assert len(msgs) == 1 and "arm3.k" in msgs[0]
+    # and a tuning's simulations (three starts)
+    msgs, res = _inert_warnings(lambda: coopdyn.tune(
+        "mic_rigid_contact", params={"Kp": (300.0, 3000.0), "arm2.k": (50.0, 500.0)},
+        objective={"pose_err_sq": 1.0, "torque_sq": 1e-6}, max_iter=3, starts=3, seed=1, progress=False,
+        overrides={"duration": 0.5, "path": {"L": 0.05, "A": 0.0, "T": 0.4}, "obstacle": {"enabled": False}}))
+    assert res.n_simulations > 3 and len(msgs) == 1 and "arm2.k" in msgs[0]
