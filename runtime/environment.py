@@ -188,6 +188,10 @@ def plan_contacts(obstacles=None, obstacle=None, contact_points=None, *, default
         friction (mu > 0) that gives no ``v_eps``; `normal` (2,) is its unit normal, `points`
         (k, 2) its contact points [m, object frame]. A run passes `run_v_eps` (the step, object and
         arms of the run fix it). Without it, and for walls without friction, `V_EPS_DEFAULT`.
+
+    Returns
+    -------
+    numpy.ndarray, (n_pairs, 10)
         Rows (nx, ny, wx, wy, cx, cy, K, D, mu, v_eps), wall-major in the order of `obstacles` and of
         the points; disabled walls left out. No wall: the one inactive row `NO_CONTACT`.
 
