@@ -90,8 +90,10 @@ class RunResult:
         -------
         pandas.DataFrame
             Columns such as ``pose.x``, ``f_grasp[arm2].y``, ``internal[1-2]``, ``tau[theta_11]``,
-            ``penetration`` (units as in :data:`RUN_SIGNALS`). Per-run values (``saturation_time``,
-            ``y_final``) are not columns: they stay in ``signals``.
+            ``penetration`` (units as in :data:`RUN_SIGNALS`); with ``[[obstacles]]`` one set per
+            (wall, point) pair, named by both: ``f_contact[wall2,p3].x``, ``contact_point[wall2,p3].y``,
+            ``penetration[wall2,p3]`` (the pairs of ``attrs["contact_pairs"]``). Per-run values
+            (``saturation_time``, ``y_final``) are not columns: they stay in ``signals``.
 
         Examples
         --------
@@ -104,7 +106,8 @@ class RunResult:
         n = self.signals["f_grasp"].shape[1] if "f_grasp" in self.signals else None
         coords = self.attrs.get("coordinate_names", ())
         sig = {k: v for k, v in self.signals.items() if k not in RUN_FINALS}
-        return signals_dataframe(sig, coords, self.attrs.get("links", ()), n, self.attrs.get("welds"))
+        return signals_dataframe(sig, coords, self.attrs.get("links", ()), n, self.attrs.get("welds"),
+                                 self.attrs.get("contact_pairs"))
 
     def save(self, path) -> Path:
         """Write .npz (default) or .mat with the signals' names; returns the path."""
@@ -204,12 +207,12 @@ def law_inputs(system, law, gains: dict, internal: dict, params: dict | None = N
     unused = [k for k in ("Kt", "Kti") if k in internal and k not in law.params and internal[k]]
     if unused:  # e.g. inherited from a bundled scenario: say it, do not refuse the run
         warnings.warn(f"internal: {unused} (internal.mode = {mode!r}) are gains of the built-in laws' internal-force "
-                      f"loop; law '{law.name}' does not declare them and does not use them", UserWarning, stacklevel=4)
+                      f"loop; law '{law.name}' does not declare them and does not use them", UserWarning, stacklevel=5)
     if not law.builtin:  # gains of the built-ins (e.g. inherited from a bundled scenario) it does not declare
         bad = [k for k in vals if k not in law.params]
         if bad:
             warnings.warn(f"gains: {bad} are not parameters of law '{law.name}' and are not used (its parameters: "
-                          f"{', '.join(law.params) or 'none'}; give them as params={{...}})", UserWarning, stacklevel=4)
+                          f"{', '.join(law.params) or 'none'}; give them as params={{...}})", UserWarning, stacklevel=5)
             vals = {k: v for k, v in vals.items() if k in law.params}
     if law.builtin:
         loop = [k for k in ("Kt", "Kti") if k in (params or {})]
@@ -299,10 +302,10 @@ def check_path(system, mode, task, duration, q0, margin=0.02):
     if bad.any():
         k, i = np.argwhere(bad)[0]
         t, pose = ts[k], poses[k]
-        dep = system.spec.arms[i].dependent_joints
+        dep = [system.coordinate_names[system.joint_offsets[i] + j] for j in system.spec.arms[i].dependent_joints]
         what = ("out of reach" if not np.isfinite(s2[k, i])
                 else f"within |sine| = {abs(s2[k, i]):.3f} of the singularity of its recovered joints "
-                     f"theta_{i + 1}{dep[0] + 1}, theta_{i + 1}{dep[1] + 1}")
+                     f"{dep[0]}, {dep[1]}")
         raise StateError(f"path: at t = {t:.2f} s the desired pose ({pose[0]:.3f}, {pose[1]:.3f}, "
                          f"{math.degrees(pose[2]):.1f} deg) puts arm {i + 1}'s grasp point {what}; "
                          f"shorten path.L / path.A or move the start")
@@ -351,14 +354,43 @@ def controls(system, mode, law, gains, internal, params, obstacle, control_dt):
     return lp, sched, measure, values, wall_params(_table(obstacle, "obstacle", {}))
 
 
-def plan_run(system, controller="mic", *, duration: float = 40.0, dt: float = 1e-3,
-             control_dt: float | None = None, grasps=None, gains: dict | None = None, internal: dict | None = None,
-             params: dict | None = None, path: dict | None = None, obstacle: dict | None = None,
-             obstacles: list | None = None, contact_points=None, initial=None,
-             wrench=(0.0, 0.0, 0.0), record_every: int | None = None, sing_tol: float = 1e-3,
-             attrs: dict | None = None, base_dir=None, _cache: dict | None = None) -> RunPlan:
-    """Validate a run's arguments (as `run`'s) into a RunPlan. _cache: a dict shared by the members
-    of a batch, so members with the same system, start and path check them once."""
+def plan_run(system, controller="mic", *, source=None, **kw) -> RunPlan:
+    """Validate a run's arguments (`run`'s keywords) into a RunPlan.
+
+    Parameters
+    ----------
+    system, controller
+        As for `run`.
+    source : str or path, optional
+        The scenario file the arguments come from (`coopdyn.scenario.scenario_args` gives it): an
+        invalid one is then refused naming the file, as the file's parsing errors do.
+    **kw
+        `run`'s keywords, and ``_cache``: a dict shared by the members of a batch, so members with
+        the same system, start and path check them once.
+
+    Returns
+    -------
+    RunPlan
+
+    Raises
+    ------
+    StateError
+        An argument is invalid: the message names it (after the scenario file, with `source`).
+    """
+    try:
+        return _plan_run(system, controller, **kw)
+    except StateError as e:
+        if source is None or str(e).startswith(f"{source}: "):
+            raise
+        raise StateError(f"{source}: {e}") from None
+
+
+def _plan_run(system, controller="mic", *, duration: float = 40.0, dt: float = 1e-3,
+              control_dt: float | None = None, grasps=None, gains: dict | None = None, internal: dict | None = None,
+              params: dict | None = None, path: dict | None = None, obstacle: dict | None = None,
+              obstacles: list | None = None, contact_points=None, initial=None,
+              wrench=(0.0, 0.0, 0.0), record_every: int | None = None, sing_tol: float = 1e-3,
+              attrs: dict | None = None, base_dir=None, _cache: dict | None = None) -> RunPlan:
     if not isinstance(controller, (str, Path)) and type(controller).__name__ != "Law":
         raise StateError(f"controller: expected a law name ({', '.join(CONTROLLERS)}), a law file or a Law, "
                          f"got {controller!r}")
@@ -403,14 +435,12 @@ def plan_run(system, controller="mic", *, duration: float = 40.0, dt: float = 1e
     if not (isinstance(record_every, numbers.Integral) and record_every >= 1):
         raise StateError(f"record_every: expected an integer >= 1, got {record_every!r}")
     lp, sched, measure, values, wp = controls(system, mode, law, gains, internal, params, obstacle, control_dt)
-    if pairs is not None:
-        wp = np.ascontiguousarray(pairs.reshape(-1))
     key = None
     if _cache is not None:
         ini = None if initial is None else tuple(np.asarray(v, dtype=float).tobytes() for v in initial)
         key = (system.params.tobytes(), mode, ini, repr(sorted(_table(path, "path", {}).items())), duration)
     if key is not None and key in _cache:
-        y0, qref, pp = _cache[key]
+        y0, qref, pp, q0 = _cache[key]
     else:
         q0, qd0 = system.initial_state() if initial is None else initial
         q0, qd0 = system.check_state(q0, qd0, mode, 1e-6)
@@ -419,10 +449,14 @@ def plan_run(system, controller="mic", *, duration: float = 40.0, dt: float = 1e
         y0 = np.ascontiguousarray(system.to_minimal(q0, qd0, mode))
         qref = np.ascontiguousarray(q0[:system.nj])
         if key is not None:
-            _cache[key] = (y0, qref, pp)
+            _cache[key] = (y0, qref, pp, q0)
     w = _floats(wrench, "wrench")
     if w.size != 3:
         raise StateError(f"wrench: expected (fx, fy, mz), got {wrench!r}")
+    if pairs is not None:  # again, now that the start is known: walls with friction and no v_eps get a stable one
+        pairs = environment.plan_contacts(obstacles, _wall_enabled(_table(obstacle, "obstacle", {})), contact_points,
+                                          default_v_eps=environment.run_v_eps(system, mode, q0, dt, w))
+        wp = np.ascontiguousarray(pairs.reshape(-1))
     # metric windows: settle, tail, end, and the middle of the motion (the S path's inflection)
     # and the integral costs' rho^2 (the law's rho, else the object's radius of gyration) and weight
     rho = values.get("rho", 0.0)
@@ -469,7 +503,7 @@ def run(system, controller="mic", *, duration: float = 40.0, dt: float = 1e-3, c
         path: dict | None = None, obstacle: dict | None = None, obstacles: list | None = None,
         contact_points=None, initial=None, wrench=(0.0, 0.0, 0.0), record_every: int | None = None,
         sing_tol: float = 1e-3, raise_on_failure: bool = True, attrs: dict | None = None,
-        store: bool = True, metrics: bool = True) -> RunResult:
+        store: bool = True, metrics: bool = True, source=None) -> RunResult:
     """Run one closed loop (controller, saturation, contact, plant) in compiled code.
 
     Parameters
@@ -507,7 +541,9 @@ def run(system, controller="mic", *, duration: float = 40.0, dt: float = 1e-3, c
     obstacles : list of dict, optional
         Any number of walls (docs/contacts.md): ``normal``, ``point`` [m], ``stiffness`` [N/m],
         ``damping`` [N s/m], optional Coulomb friction ``mu`` and its regularisation ``v_eps``
-        [m/s], ``enabled``, and (without `contact_points`) each wall's own ``contact_point(s)``.
+        [m/s] (default: the smallest that the step `dt` resolves without chatter for the force the
+        arms can press with, `coopdyn.environment.run_v_eps`), ``enabled``, and (without
+        `contact_points`) each wall's own ``contact_point(s)``.
         Every (wall, contact point) pair is a penalty contact; ``f_contact`` (T, pairs, 2),
         ``contact_point`` (T, pairs, 2) and ``penetration`` (T, pairs) record each, the law sees
         their resultant wrench as ``c.F_c``. Needs kernels for that many pairs: generated on first
@@ -534,6 +570,9 @@ def run(system, controller="mic", *, duration: float = 40.0, dt: float = 1e-3, c
         Accumulate the metrics (:func:`coopdyn.metrics.metric_names`) in the compiled loop at
         every control period, whatever is recorded; False skips them (faster when recording
         sparsely).
+    source : str or path, optional
+        The scenario file the arguments come from (`run_scenario` gives it): an invalid argument
+        is then refused naming the file too.
 
     Returns
     -------
@@ -564,7 +603,7 @@ def run(system, controller="mic", *, duration: float = 40.0, dt: float = 1e-3, c
     plan = plan_run(system, controller, duration=duration, dt=dt, control_dt=control_dt, grasps=grasps,
                     gains=gains, internal=internal, params=params, path=path, obstacle=obstacle, obstacles=obstacles,
                     contact_points=contact_points, initial=initial, wrench=wrench,
-                    record_every=record_every, sing_tol=sing_tol, attrs=attrs)
+                    record_every=record_every, sing_tol=sing_tol, attrs=attrs, source=source)
     return execute(plan, store=store, raise_on_failure=raise_on_failure, metrics=metrics)
 
 
@@ -643,7 +682,8 @@ def finish(plan: RunPlan, rec_t, rec, info, sat_time, metrics, y_final, *,
     if status:
         where = f" (arm {arm + 1})" if arm >= 0 else ""
         if arm >= 0 and status in (2, 3):
-            dep = ", ".join(f"theta_{arm + 1}{j + 1}" for j in system.spec.arms[arm].dependent_joints)
+            dep = ", ".join(system.coordinate_names[system.joint_offsets[arm] + j]
+                            for j in system.spec.arms[arm].dependent_joints)
             where = f" (arm {arm + 1}, recovered joints {dep})"
         res.success = False
         res.message = (f"stopped at t = {k * plan.dt:.6g} s (step {k}){where}: {STATUS[status]}; {r} samples kept")

@@ -13,7 +13,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import CoopdynError
+from .errors import CoopdynError, StateError
+from .spec import coordinate_names as _coordinate_names, joint_indices
 
 SIGNALS = {
     # name: (unit, description); shapes for T samples, n arms, nq = n_joints + 3 coordinates,
@@ -44,10 +45,30 @@ _AXES = {"x": 0, "y": 1}
 _POSE = ("x", "y", "phi")
 
 
-def _component_names(name: str, shape: tuple, coords=(), links=(), n_arms=None, welds=None) -> list[str]:
+PAIR_SIGNALS = ("f_contact", "contact_point", "penetration")  # one entry per (wall, point) pair
+
+
+def pair_labels(contact_pairs, n: int) -> list[str]:
+    """Column labels of n contact pairs: ``wall<i>,p<j>`` from `coopdyn.environment.pair_names`'
+    ``wall<i>/point<j>`` (``none`` for the inactive pair of a run without walls); ``pair<k>``
+    (1-based) for results without the names."""
+    pairs = list(contact_pairs or ())
+    if len(pairs) != n:
+        return [f"pair{k + 1}" for k in range(n)]
+    return [p.replace("/point", ",p") for p in pairs]
+
+
+def _component_names(name: str, shape: tuple, coords=(), links=(), n_arms=None, welds=None,
+                     contact_pairs=None) -> list[str]:
     """Column names of one signal's components (its shape without the time axis)."""
     if shape == ():
         return [name]
+    # per (wall, point) pair: (c, 2) and (c,); the single legacy wall records (2,) and ()
+    if name in PAIR_SIGNALS and len(shape) == (1 if name == "penetration" else 2):
+        labels = pair_labels(contact_pairs, shape[0])
+        if name == "penetration":
+            return [f"{name}[{p}]" for p in labels]
+        return [f"{name}[{p}].{c}" for p in labels for c in "xy"]
     if len(shape) == 1:
         k = shape[0]
         if name in ("q", "qd", "qdd") and len(coords) == k:
@@ -74,18 +95,38 @@ def _component_names(name: str, shape: tuple, coords=(), links=(), n_arms=None, 
 
 
 def arm_joint_columns(coordinate_names, n_arms: int) -> list[list[int]]:
-    """Column indices of each arm's joints in q / tau, from coordinate names ``theta_<arm><joint>``
-    (arms of fewer than 10 links); 2 per arm for results recorded without names."""
+    """Column indices of each arm's joints in q / tau, from the coordinate names (either spelling
+    of `coopdyn.spec.joint_indices`: ``theta_<arm><joint>`` or ``theta_<arm>_<joint>``); 2 per arm
+    for results recorded without names."""
     names = list(coordinate_names or ())
     if not names:
         return [[2 * i, 2 * i + 1] for i in range(n_arms)]
     cols = [[] for _ in range(n_arms)]
-    for j, nm in enumerate(names[:-3]):
-        cols[int(nm[len("theta_"):-1]) - 1].append(j)
+    for j, (arm, _) in enumerate(joint_indices(names)):
+        if arm >= n_arms:
+            raise StateError(f"coordinate names: {names[j]!r} names a joint of arm {arm + 1}, but the result has "
+                             f"{n_arms} arms")
+        cols[arm].append(j)
     return cols
 
 
-def signals_dataframe(signals: dict, coordinate_names=(), links=(), n_arms=None, welds=None):
+def current_coordinate_names(names) -> tuple:
+    """`names` (a coordinate list: joints, then x, y, phi) in today's spelling
+    (`coopdyn.spec.coordinate_names`), so a result written before systems of more than 9 arms or
+    links had names of their own (``theta_110``) reads as a new one (``theta_1_10``); anything else
+    is returned as given."""
+    names = tuple(names or ())
+    if names[-3:] != ("x", "y", "phi"):
+        return names
+    try:
+        idx = joint_indices(names)
+    except StateError:
+        return names
+    links = [sum(1 for a, _ in idx if a == i) for i in range(idx[-1][0] + 1)] if idx else []
+    return tuple(_coordinate_names(links))
+
+
+def signals_dataframe(signals: dict, coordinate_names=(), links=(), n_arms=None, welds=None, contact_pairs=None):
     """A pandas DataFrame of time-first signals: index ``t`` [s], one column per component.
 
     Parameters
@@ -93,7 +134,8 @@ def signals_dataframe(signals: dict, coordinate_names=(), links=(), n_arms=None,
     signals : dict of str to ndarray
         ``t`` of shape (T,) and signals of shape (T, ...); arrays without that time axis are left out.
     coordinate_names : sequence of str, optional
-        Names of the coordinates (``q`` columns become ``q[theta_11]``, ..., ``q[phi]``).
+        Names of the coordinates (``q`` columns become ``q[theta_11]``, ..., ``q[phi]``; names of
+        either spelling, written in today's: `current_coordinate_names`).
     links : sequence of (int, int), optional
         Virtual links, 1-based (``internal`` columns become ``internal[1-2]``, ...).
     n_arms : int, optional
@@ -101,14 +143,19 @@ def signals_dataframe(signals: dict, coordinate_names=(), links=(), n_arms=None,
     welds : sequence of int, optional
         1-based arms with weld grasps: their internal moments follow the tensions as columns
         ``internal[m<arm>]`` [N m].
+    contact_pairs : sequence of str, optional
+        The run's (wall, point) pairs as `coopdyn.environment.pair_names` labels them
+        (``wall<i>/point<j>``): per-pair signals become ``f_contact[wall<i>,p<j>].x``,
+        ``contact_point[wall<i>,p<j>].y``, ``penetration[wall<i>,p<j>]`` (`pair_labels`).
 
     Returns
     -------
     pandas.DataFrame
-        Columns such as ``f_grasp[arm2].y``, ``pose.phi``, ``tau[theta_11]``.
+        Columns such as ``f_grasp[arm2].y``, ``pose.phi``, ``tau[theta_11]``, ``f_contact[wall2,p3].x``.
     """
     import pandas as pd
     t = np.asarray(signals["t"])
+    coords = current_coordinate_names(coordinate_names)
     cols = {}
     for name, v in signals.items():
         v = np.asarray(v)
@@ -118,8 +165,8 @@ def signals_dataframe(signals: dict, coordinate_names=(), links=(), n_arms=None,
         if shape == () and name.startswith("internal") and len(links) == 1:
             shape = (1,)  # one virtual link: the same column name as a (T, 1) record has
         flat = v.reshape(len(t), -1)
-        for j, c in enumerate(_component_names(name, shape, tuple(coordinate_names),
-                                               [tuple(l) for l in links], n_arms, welds)):
+        for j, c in enumerate(_component_names(name, shape, coords, [tuple(l) for l in links], n_arms, welds,
+                                               contact_pairs)):
             cols[c] = flat[:, j]
     return pd.DataFrame(cols, index=pd.Index(t, name="t"))
 
@@ -282,7 +329,7 @@ class SimulationResult:
         n = self.f_grasp.shape[1]
         fig, ax = plt.subplots(2, 3, figsize=(15, 8), constrained_layout=True)
         t = self.t
-        names = self.coordinate_names or [f"q{i}" for i in range(self.q.shape[1])]
+        names = current_coordinate_names(self.coordinate_names) or [f"q{i}" for i in range(self.q.shape[1])]
         a = ax[0, 0]
         a.plot(t, self.q[:, -3], label="x [m]")
         a.plot(t, self.q[:, -2], label="y [m]")
