@@ -46,6 +46,7 @@ _UNSET = _NotGiven()
 # Fields of <pre>_stepper_t (derive/templates/stepper.h), in order.
 _ARRAYS = ("t", "y", "qref", "q", "qd", "s2", "tau_in", "tau", "tau_max", "w_ext", "p", "wp")
 _INTS = ("status", "bad", "k")
+V_EPS_COL = environment.PAIR_PARAMS.index("v_eps")  # of each pair's N_PAIR wall values
 
 
 class _Ctx(_c.Structure):
@@ -146,7 +147,8 @@ class Stepper:
             raise StateError(f"argument 'sing_tol': expected a number in [0, 1), got {sing_tol!r}")
         if engine not in ENGINES:
             raise StateError(f"argument 'engine': expected one of {', '.join(ENGINES)}, got {engine!r}")
-        system, walls, self.contact_pairs = _contacts(system, int(n), obstacles, obstacle, contact_points)
+        system, walls, self.contact_pairs, self._replan = _contacts(system, int(n), obstacles, obstacle,
+                                                                     contact_points)
         self.system = system
         self.mode = mode = system.mode(grasps)
         self.n, self.dt, self.substeps = int(n), float(dt), int(substeps)
@@ -267,6 +269,9 @@ class Stepper:
                 raise StateError(f"argument 'initial' (member {m}): {e}") from None
             b["y"][m] = sysm.to_minimal(q, qd, self.mode)
             b["qref"][m] = q[:nr]
+            if self._replan is not None:  # walls with friction and no v_eps: a run's default, from this start
+                v = self._replan(environment.run_v_eps(sysm, self.mode, q, self.dt / self.substeps, b["w_ext"][m]))
+                b["wp"][m, V_EPS_COL::environment.N_PAIR] = v[:, V_EPS_COL]
         # the C init works on a contiguous run of members: one call per run
         runs = np.split(idx, np.flatnonzero(np.diff(idx) != 1) + 1) if idx.size else []
         for run in runs:
@@ -437,9 +442,10 @@ def _rows(x, n, k, name):
 
 
 def _contacts(system, n, obstacles, obstacle, contact_points):
-    """(system, walls, pair labels): the system whose kernels the stepper runs (the one for the
-    contact pairs when there are walls of `obstacles` or `contact_points`, chosen as
-    coopdyn.run chooses it), every member's wall parameters (n, NWP) and the pairs' labels (None
+    """(system, walls, pair labels, replan): the system whose kernels the stepper runs (the one for
+    the contact pairs when there are walls of `obstacles` or `contact_points`, chosen as
+    coopdyn.run chooses it), every member's wall parameters (n, NWP), the pairs' labels and
+    ``replan(default_v_eps)``, the pairs planned again with a run's friction default (both None
     on the legacy single-wall kernels)."""
     from .control import wall_params
     given = obstacle is not _UNSET
@@ -465,14 +471,16 @@ def _contacts(system, n, obstacles, obstacle, contact_points):
                              "contact_points; put every wall in obstacles=[...]")
         pairs = environment.plan_contacts(obstacles, obstacle, contact_points)
         names = environment.pair_names(obstacles, obstacle, contact_points)
-        return system.with_contacts(len(pairs)), np.broadcast_to(pairs.reshape(-1), (n, pairs.size)), names
+        replan = lambda v_eps: environment.plan_contacts(obstacles, obstacle, contact_points,  # noqa: E731
+                                                          default_v_eps=v_eps)
+        return system.with_contacts(len(pairs)), np.broadcast_to(pairs.reshape(-1), (n, pairs.size)), names, replan
     if system.n_pairs is not None:
         raise StateError(f"argument 'obstacles': system '{system.name}' has kernels for {system.n_pairs} contact "
                          f"pairs (System.with_contacts); give obstacles=[...] (and contact_points), or step the base "
                          f"system")
     if not per_member:
         row = wall_params(obstacle)
-        return system, np.broadcast_to(row, (n, row.size)), None
+        return system, np.broadcast_to(row, (n, row.size)), None, None
     walls = list(obstacle)
     if len(walls) != n:
         raise StateError(f"argument 'obstacle': expected None, one table or {n} (one per member), got {len(walls)}")
@@ -484,7 +492,7 @@ def _contacts(system, n, obstacles, obstacle, contact_points):
             rows.append(wall_params(wall))
         except StateError as e:
             raise StateError(f"argument 'obstacle' (member {m}): {e}") from None
-    return system, np.array(rows), None
+    return system, np.array(rows), None, None
 
 
 def _legacy_per_member(obstacles, n) -> bool:

@@ -303,6 +303,36 @@ def test_contact_pairs_batch_members_that_differ_equal_their_runs(three_arm):
                 assert np.array_equal(v[m], r.signals[name][k + 1]), (k, m, name)
 
 
+def test_friction_default_is_the_runs_for_every_member(three_arm):
+    """Walls with friction and no v_eps: each member gets the regularisation a run from its start
+    (state, external wrench) would choose (coopdyn.environment.run_v_eps), planned at reset, so
+    replayed torques give the runs' states bit for bit, single and batched."""
+    walls = [{k: v for k, v in w.items() if k != "v_eps"} for w in WALLS]
+    q0, _ = three_arm.initial_state()
+    start = three_arm.consistent_state(q0[-3:] + (0.002, 0.001, 0.01), (0.01, 0.0, 0.0))
+    w = (20.0, -10.0, 1.0)
+    runs = [_contact_run(three_arm, walls=walls), _contact_run(three_arm, walls=walls, initial=start),
+            _contact_run(three_arm, walls=walls, wrench=w)]
+    assert all(r.success for r in runs) and len({r.q[-1].tobytes() for r in runs}) == 3
+    v = [environment.run_v_eps(three_arm, "RRR", r.q[0], 1e-3, ww)(0.5, np.array([0.0, 1.0]), np.array(POINTS))
+         for r, ww in zip(runs, [(0.0, 0.0, 0.0), (0.0, 0.0, 0.0), w])]
+    assert min(v) > 1e-3 and v[2] != v[0]  # the default acts, and depends on the member's start
+    contacts = dict(CONTACTS, obstacles=walls)
+    wrench = np.zeros((3, 3))
+    wrench[2] = w
+    # the runs' own starts (the default v_eps is planned from the start a run is given, not from the
+    # recorded first sample, which the state recovery rounds differently)
+    q00, qd00 = three_arm.initial_state()
+    q, qd = np.stack([q00, start[0], q00]), np.stack([qd00, start[1], qd00])
+    batch = coopdyn.Stepper(three_arm, grasps="RRR", n=3, initial=(q, qd), wrench=wrench, **contacts)
+    single = coopdyn.Stepper(three_arm, grasps="RRR", wrench=w, **contacts)
+    for k in range(len(runs[0]) - 1):
+        assert batch.step(np.stack([r.tau[k] for r in runs])) == 0 and single.step(runs[2].tau[k]) == 0
+        for m, r in enumerate(runs):
+            assert np.array_equal(batch.q[m], r.q[k + 1]) and np.array_equal(batch.qd[m], r.qd[k + 1]), (k, m)
+        assert np.array_equal(single.q[0], runs[2].q[k + 1]), k
+
+
 def test_obstacle_errors_name_the_argument_and_the_wall_as_runs_do(three_arm):
     bad = [WALLS[0], dict(WALLS[1], normal=[0.0, 0.0])]
     with pytest.raises(StateError) as run_err:
