@@ -10,10 +10,11 @@ generated for).
 """
 from __future__ import annotations
 
-import hashlib
+import contextlib
 import linecache
 import math
 import numbers
+import sys
 import traceback
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -21,6 +22,7 @@ from pathlib import Path
 import casadi as ca
 
 from coopdyn.errors import LawError
+from coopdyn.law import local_modules, sources_hash
 from coopdyn.signals import FINALS, run_signal_docs
 
 from . import model as M
@@ -53,7 +55,8 @@ class Decl:
 
 @dataclass
 class LawFile:
-    """A loaded law file: its declarations and its `control` function."""
+    """A loaded law file: its declarations, its `control` function and the local modules it
+    imports (name: file; source_hash covers them, coopdyn.law.sources_hash)."""
     name: str
     path: Path
     source_hash: str
@@ -61,6 +64,7 @@ class LawFile:
     states: list
     signals: list
     control: object = field(repr=False)
+    modules: dict = field(default_factory=dict)
 
 
 def law_name(path: Path) -> str:
@@ -85,9 +89,11 @@ def load_law_file(path) -> LawFile:
         raise LawError(f"{path}: law file not found")
     text = path.read_text()
     ns = {"__name__": f"coopdyn_law_{law_name(path)}", "__file__": str(path)}
+    modules = local_modules(path)
     try:
         code = compile(text, str(path), "exec")
-        exec(code, ns)
+        with local_imports(path, modules):
+            exec(code, ns)
     except SyntaxError as e:
         raise LawError(f"{path}:{e.lineno}: the law file is not valid Python: {e.msg}") from None
     except Exception as e:  # noqa: BLE001 - the user's code: report where it failed
@@ -118,8 +124,32 @@ def load_law_file(path) -> LawFile:
         problems.append("control: the law file must define a function control(c) returning {'tau': ...}")
     if problems:
         raise LawError(f"{path}: " + "; ".join(problems))
-    return LawFile(law_name(path), path, hashlib.sha256(text.encode()).hexdigest(),
-                   {k: float(v) for k, v in params.items()}, states, signals, ctrl)
+    return LawFile(law_name(path), path, sources_hash(path), {k: float(v) for k, v in params.items()}, states,
+                   signals, ctrl, modules)
+
+
+@contextlib.contextmanager
+def local_imports(path: Path, modules: dict):
+    """Run the law's code with its folder first on sys.path, as ``python my_law.py`` would, and
+    its local modules (`modules`, coopdyn.law.local_modules) imported afresh: a module edited since
+    it was last imported in this process is not taken from sys.modules. sys.path and sys.modules
+    are restored afterwards."""
+    tops = {m.split(".")[0] for m in modules}
+
+    def local(name):
+        return name.split(".")[0] in tops
+
+    saved = {k: sys.modules.pop(k) for k in [k for k in sys.modules if local(k)]}
+    folder = str(Path(path).resolve().parent)
+    sys.path.insert(0, folder)
+    try:
+        yield
+    finally:
+        if folder in sys.path:
+            sys.path.remove(folder)
+        for k in [k for k in sys.modules if local(k)]:
+            del sys.modules[k]
+        sys.modules.update(saved)
 
 
 def _decls(table, what, keys, problems) -> list[Decl]:
@@ -411,7 +441,8 @@ def law_function(fn_name: str, law: LawFile, structure, links) -> tuple[ca.Funct
     sym = {k: (P.p if k == "p" else ca.SX.sym(k, v)) for k, v in dims.items()}
     c = Context(P, links, sym, law, sizes)
     try:
-        out = law.control(c)
+        with local_imports(law.path, law.modules):
+            out = law.control(c)
     except LawError:
         raise
     except Exception as e:  # noqa: BLE001 - the user's code

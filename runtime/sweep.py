@@ -35,7 +35,7 @@ from pathlib import Path
 import numpy as np
 
 from .batch import GAIN_PARAMS, INTERNAL_PARAMS, WALL_PARAMS, rollout
-from .law import load_law
+from .law import load_law, sources_hash
 from .errors import CoopdynError, SpecError
 from .metrics import metric_names
 from .scenario import load_scenario
@@ -223,11 +223,11 @@ def _hash(d: dict) -> str:
 
 
 def _law_source(sc: dict, d: dict) -> str:
-    """The sweep's law: a built-in's name, or the hash of a law file's text (an edited law never
-    resumes results of the old one)."""
+    """The sweep's law: a built-in's name, or the hash of a law file and the local modules it
+    imports (coopdyn.law.sources_hash: an edited law or helper never resumes results of the old one)."""
     ctrl = (d.get("set") or {}).get("controller", sc["controller"])
     p = Path(str(ctrl))
-    return hashlib.sha256(p.read_bytes()).hexdigest() if p.suffix == ".py" and p.is_file() else str(ctrl)
+    return sources_hash(p) if p.suffix == ".py" and p.is_file() else str(ctrl)
 
 
 def _chunk_rows(scenario, params, threads, fixed=None, series=None, system=None):

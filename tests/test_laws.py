@@ -294,6 +294,12 @@ def test_a_sweep_does_not_resume_results_of_an_edited_law(three_arm, tmp_path):
     h1 = _hash(load_sweep(sw))
     p.write_text(PD_LAW.replace('"Kd": 80.0', '"Kd": 81.0'))
     assert _hash(load_sweep(sw)) != h1
+    # nor of an edited module the law imports from its folder
+    (tmp_path / "pd_gains.py").write_text("KD = 81.0\n")
+    p.write_text("import pd_gains\n" + PD_LAW)
+    h2 = _hash(load_sweep(sw))
+    (tmp_path / "pd_gains.py").write_text("KD = 82.0\n")
+    assert _hash(load_sweep(sw)) != h2
 
 
 @pytest.mark.parametrize("law", ["mic", "aoc"])
@@ -317,3 +323,102 @@ def test_integral_costs_are_the_sums_over_the_control_samples(three_arm, law):
     assert want["contact_force_sq"] > 0 and want["internal_err_sq"] > 0  # the run touches the wall
     for nm, v in want.items():
         assert r.metrics[nm] == pytest.approx(v, rel=1e-12), nm
+
+
+# A law whose torque offset comes from a helper beside it, which takes it from a package there:
+# law -> my_helpers -> tuning.values (stdlib and site-packages imports are not the law's own).
+HELPER_LAW = '''
+import math
+import casadi as ca
+import numpy as np
+from my_helpers import offset
+PARAMS = {"Kp": 400.0, "Kd": 80.0}
+
+
+def control(c):
+    F = c.p["Kp"] * (c.pose_des - c.pose) + c.p["Kd"] * (c.twist_des - c.twist) + c.b_o
+    f = c.grasp_map_pinv @ F + c.E @ c.t_des
+    return {"tau": c.jacobian_transpose_times(f) + ca.vertcat(*c.C) + offset(c.n_joints) * math.cos(0.0)}
+'''
+HELPER = '''
+import casadi as ca
+from tuning import values
+
+
+def offset(n):
+    return values.OFFSET * ca.DM.ones(n)
+'''
+
+
+def test_editing_a_local_module_the_law_imports_regenerates_the_law(three_arm, tmp_path, monkeypatch):
+    """The law's cache key covers the modules it imports from its folder, transitively: editing
+    the package module two imports away regenerates the law and changes its torques by the edit,
+    even though this process had imported the helper itself before (the law's generation imports
+    it afresh and leaves the process's own module in place); rewriting a helper unchanged reuses
+    the cached law without generating."""
+    import sys
+    from coopdyn import law as law_mod
+    monkeypatch.setenv("COOPDYN_CACHE_DIR", str(tmp_path / "cache"))
+    d = tmp_path / "laws"
+    (d / "tuning").mkdir(parents=True)
+    p = _law(d, HELPER_LAW, "offset_law.py")
+    (d / "my_helpers.py").write_text(HELPER)
+    (d / "tuning" / "__init__.py").write_text("")
+    values = d / "tuning" / "values.py"
+    values.write_text("OFFSET = 0.0\n")
+    assert list(law_mod.local_modules(p)) == ["my_helpers", "tuning", "tuning.values"]
+
+    generated = []
+    real = law_mod._generate
+    monkeypatch.setattr(law_mod, "_generate", lambda *a: (generated.append(a[0]), real(*a)))
+    kw = dict(duration=0.002, grasps="RRR", path={"L": 0.0, "A": 0.0}, obstacle=None, record_every=1)
+
+    def fresh_law():
+        three_arm._shared.pop("laws", None)  # as a new process would: only the cache on disk
+        return coopdyn.load_law(p, three_arm)
+
+    monkeypatch.syspath_prepend(str(d))
+    try:
+        import my_helpers  # the user's own import of the helper, in this process
+        a = fresh_law()
+        r_a = run(three_arm, a, **kw)
+        assert len(generated) == 1
+        (d / "my_helpers.py").write_text(HELPER)  # the same bytes, a new modification time
+        assert fresh_law().folder == a.folder and len(generated) == 1
+
+        values.write_text("OFFSET = 2.5\n")
+        b = fresh_law()
+        assert len(generated) == 2 and b.folder != a.folder
+        assert b.entry["source_hash"] != a.entry["source_hash"]
+        r_b = run(three_arm, b, **kw)
+        # the same start and the same law but for the helper's offset: every commanded torque at
+        # the first sample is 2.5 N m higher
+        assert np.allclose(r_b.tau_cmd[0] - r_a.tau_cmd[0], 2.5, rtol=0, atol=1e-9)
+        assert sys.modules["my_helpers"] is my_helpers and my_helpers.values.OFFSET == 0.0
+    finally:
+        for m in [m for m in sys.modules if m.split(".")[0] in ("my_helpers", "tuning")]:
+            del sys.modules[m]
+
+
+def test_local_modules_resolve_as_python_imports_them_from_the_laws_folder(tmp_path):
+    """Packages with relative imports, namespace packages and `from pkg import submodule` are
+    followed; the standard library (even a file of that name beside the law), site-packages and
+    files the law does not import are not its sources."""
+    from coopdyn.law import local_modules, sources_hash
+    files = {"law.py": "import json\nimport numpy\nimport pkg\nimport ns.mod\nfrom helpers_a import thing\n",
+             "helpers_a.py": "thing = 1\n", "json.py": "", "unused.py": "",
+             "pkg/__init__.py": "from .sub import f\n", "pkg/sub.py": "from . import deep\nf = 1\n",
+             "pkg/deep.py": "X = 1\n", "ns/mod.py": ""}
+    for name, text in files.items():
+        (tmp_path / name).parent.mkdir(exist_ok=True)
+        (tmp_path / name).write_text(text)
+    law = tmp_path / "law.py"
+    mods = local_modules(law)
+    assert mods == {"helpers_a": tmp_path / "helpers_a.py", "ns.mod": tmp_path / "ns" / "mod.py",
+                    "pkg": tmp_path / "pkg" / "__init__.py", "pkg.deep": tmp_path / "pkg" / "deep.py",
+                    "pkg.sub": tmp_path / "pkg" / "sub.py"}
+    h = sources_hash(law)
+    (tmp_path / "unused.py").write_text("X = 2\n")
+    assert sources_hash(law) == h
+    (tmp_path / "pkg" / "deep.py").write_text("X = 2\n")
+    assert sources_hash(law) != h

@@ -1,5 +1,5 @@
 /* coopdyn generated file: DO NOT EDIT. Control law 'mic' (mic.py, sha256 0a56219d07435a07) for system 'three_arm_3r'. SIMD lanes.
- * inputs hash 6d3ea16f6e26ddf9; regenerated from derive/ and the law file. */
+ * inputs hash 01f3b23eae9a0721; regenerated from derive/ and the law file. */
 /* Lane (SIMD) versions of the kernels, printed by derive/simd.py from the same CasADi functions as
  * the scalar file; compiled with the host's vector instructions (coopdyn.build.SIMD_FLAGS). */
 #define CD_VECTOR

@@ -1,5 +1,5 @@
 /* coopdyn generated file: DO NOT EDIT. SIMD batch loops of system 'two_arm_bar', grasps FR.
- * inputs hash 25f47d518a454003; `make generate` rebuilds it from derive/ and the system file. */
+ * inputs hash 1dc3840026bfcc6e; `make generate` rebuilds it from derive/ and the system file. */
 /* Lane (SIMD) versions of the kernels, printed by derive/simd.py from the same CasADi functions as
  * the scalar file; compiled with the host's vector instructions (coopdyn.build.SIMD_FLAGS). */
 #define CD_VECTOR
