@@ -5,8 +5,9 @@ signature the compiled loops call.
 A law file defines ``PARAMS`` (name: default), optionally ``STATES`` and ``SIGNALS`` (name: size,
 or a table with ``size`` and, for states, ``anti_windup`` / for signals ``unit`` and
 ``description``) and ``control(c)``, which returns ``{"tau": ..., "states": {...},
-"signals": {...}}``. Sizes are whole numbers or one of SIZE_NAMES (sizes of the system the law is
-generated for).
+"signals": {...}}`` and optionally the law's own targets (TARGETS: ``pose_des``, ``twist_des``,
+``accel_des``, ``t_des``), which the loop records instead of the task's and the schedule's. Sizes
+are whole numbers or one of SIZE_NAMES (sizes of the system the law is generated for).
 """
 from __future__ import annotations
 
@@ -33,7 +34,16 @@ from . import model as M
 # desired pose, velocity and acceleration (9); the desired internal-force schedule (t_switch,
 # t_ramp, t_des_a (ni), t_des_b (ni)); the joints at the run's start q0 (n_joints).
 LAW_INPUTS = ("t", "dt", "q", "qd", "F_c", "f_meas", "measuring", "states", "p", "params", "task", "sched", "q0")
-LAW_OUTPUTS = ("tau", "states_next", "ee_des", "t_des", "signals")
+# Its results: torques (n_joints) before saturation; the states' next values; what the loop records
+# as the desired grasp points (2 per arm), internal forces (ni) and object pose, velocity and
+# acceleration (task_des, 9): the law's targets, by default the task's and the schedule's.
+LAW_OUTPUTS = ("tau", "states_next", "ee_des", "t_des", "signals", "task_des")
+# What control(c) may return besides tau, states and signals: the targets it tracks, each (name,
+# size, what), the default being the attribute of c of that name.
+TARGETS = (("pose_des", 3, "3 values (x, y [m], phi [rad])"),
+           ("twist_des", 3, "3 values (vx, vy [m/s], omega [rad/s])"),
+           ("accel_des", 3, "3 values (ax, ay [m/s^2], alpha [rad/s^2])"),
+           ("t_des", "n_internal", "internal forces (one tension [N] per virtual link, then one moment [N m] per weld)"))
 SIZE_NAMES = ("n_arms", "n_joints", "n_internal", "n_wrench", "n_coords")
 # Names a law's SIGNALS may not take: the signals every controlled run records (coopdyn.signals: the
 # per-sample and per-run ones, the aliases) and what a saved RunResult keeps beside them.
@@ -317,8 +327,7 @@ class Context:
             self.Jdot_qd.append(a.Jdqc)
             self.H.append(a.H)
             self.C.append(a.C)
-            gx, gy = P.arm(i, "grasp_x"), P.arm(i, "grasp_y")
-            r = ca.vertcat(cd * gx - sd * gy, sd * gx + cd * gy)
+            r = self._grasp_offset(i, cd, sd)
             self.ee_des.append(x_des[0:2] + r)
             self.ee_vel_des.append(v_des[0:2] + v_des[2] * M.perp(r))
             self.ee_acc_des.append(a_des[0:2] + a_des[2] * M.perp(r) - v_des[2] ** 2 * r)
@@ -330,6 +339,18 @@ class Context:
         self._lam = {}
         for nm in ("x_task", "v_task", "task_des", "Lambda", "J_bar_T", "null_T", "mu"):
             setattr(self, nm, _PerArm(getattr(self, "_" + nm), n, nm))
+
+    def _grasp_offset(self, i, cd, sd):
+        """Arm i's grasp point relative to the object's centre of mass (2,) [m], the object turned
+        by the angle whose cosine and sine are cd, sd."""
+        gx, gy = self._P.arm(i, "grasp_x"), self._P.arm(i, "grasp_y")
+        return ca.vertcat(cd * gx - sd * gy, sd * gx + cd * gy)
+
+    def grasp_points(self, pose):
+        """The grasp points (one (2,) vector [m] per arm) of the object at `pose` (3,) (x, y [m],
+        phi [rad]), world frame: ``c.ee_des`` is ``c.grasp_points(c.pose_des)``."""
+        cd, sd = ca.cos(pose[2]), ca.sin(pose[2])
+        return [pose[0:2] + self._grasp_offset(i, cd, sd) for i in range(self.n_arms)]
 
     # -- task-space terms of each arm ---------------------------------------------------------
     def _x_task(self, i):
@@ -447,13 +468,14 @@ def law_function(fn_name: str, law: LawFile, structure, links) -> tuple[ca.Funct
         raise
     except Exception as e:  # noqa: BLE001 - the user's code
         raise LawError(f"{law.path}: control(c) raised {type(e).__name__}: {e}{_where(e, law.path)}") from None
+    known = ("tau", "states", "signals") + tuple(nm for nm, *_ in TARGETS)
     if not isinstance(out, dict) or "tau" not in out:
-        raise LawError(f"{law.path}: control(c) must return a dict with 'tau' (and optionally 'states', "
-                       f"'signals'), got {type(out).__name__}"
+        raise LawError(f"{law.path}: control(c) must return a dict with 'tau' (and optionally "
+                       f"{', '.join(repr(k) for k in known[1:])}), got {type(out).__name__}"
                        + (f" with keys {sorted(out)}" if isinstance(out, dict) else ""))
-    bad = [k for k in out if k not in ("tau", "states", "signals")]
+    bad = [k for k in out if k not in known]
     if bad:
-        raise LawError(f"{law.path}: control(c) returned unknown keys {bad} (known: tau, states, signals)")
+        raise LawError(f"{law.path}: control(c) returned unknown keys {bad} (known: {', '.join(known)})")
     tau = _vector(out["tau"], P.nj, law, "'tau'", f"{P.nj} joint torques (one per joint, arm by arm)")
     st_out = out.get("states", {}) or {}
     if not isinstance(st_out, dict):
@@ -479,8 +501,15 @@ def law_function(fn_name: str, law: LawFile, structure, links) -> tuple[ca.Funct
         raise LawError(f"{law.path}: SIGNALS declares {missing} but control(c)['signals'] does not return them")
     sigs = [_vector(sg_out[d.name], resolve(d, sizes), law, f"signal {d.name!r}", f"{resolve(d, sizes)} values (SIGNALS)")
             for d in law.signals]
-    ee_des = ca.vertcat(*c.ee_des)
-    outs = [tau, M.stack(nxt) if nxt else ca.SX(0, 1), ee_des, c.t_des, M.stack(sigs) if sigs else ca.SX(0, 1)]
+    target = {}
+    for nm, size, want in TARGETS:  # the law's own targets, else the task's and the schedule's
+        sz = sizes.get(size, size)
+        target[nm] = (_vector(out[nm], sz, law, repr(nm), f"{sz} {want}" if isinstance(size, str) else want)
+                      if nm in out else getattr(c, nm))
+    ee_des = ca.vertcat(*(c.grasp_points(target["pose_des"]) if "pose_des" in out else c.ee_des))
+    task_des = ca.vertcat(target["pose_des"], target["twist_des"], target["accel_des"])
+    outs = [tau, M.stack(nxt) if nxt else ca.SX(0, 1), ee_des, target["t_des"], M.stack(sigs) if sigs else ca.SX(0, 1),
+            task_des]
     outs = [ca.densify(o) for o in outs]
     ins = [sym[k] for k in LAW_INPUTS]
     free = [str(s) for s in ca.symvar(ca.vertcat(*outs)) if not any(ca.depends_on(s, v) for v in ins if v.numel())]
@@ -493,7 +522,7 @@ def law_function(fn_name: str, law: LawFile, structure, links) -> tuple[ca.Funct
         pass
     fn = ca.Function(fn_name, ins, outs, list(LAW_INPUTS), list(LAW_OUTPUTS))
     layout = {"sizes": dims | {"tau": P.nj, "states_next": nx, "ee_des": 2 * P.n, "t_des": ni,
-                               "signals": sum(resolve(d, sizes) for d in law.signals)},
+                               "signals": sum(resolve(d, sizes) for d in law.signals), "task_des": 9},
               "states": [[d.name, resolve(d, sizes), d.anti_windup] for d in law.states],
               "signals": [[d.name, resolve(d, sizes), d.unit, d.description] for d in law.signals],
               "uses_f_meas": bool(P.nw and ca.depends_on(ca.vertcat(*outs), sym["f_meas"]))}

@@ -42,7 +42,7 @@ def period_function(name: str, law: L.LawFile, structure, links, mode: str, n_su
     _, Fc, _, _ = ck["wall"](q[nj:], qd[nj:], s["wall"])
     fm = ks["fmeas"](y, u, s["w"], s["p"], s["wall"]) * s["measuring"]
     dt_c = s["dt"] * n_sub
-    tau_cmd, xs_next, _, _, _ = law_fn(s["t"], dt_c, q, qd, Fc, fm, s["measuring"], xs, s["p"], s["params"],
+    tau_cmd, xs_next, *_ = law_fn(s["t"], dt_c, q, qd, Fc, fm, s["measuring"], xs, s["p"], s["params"],
                                        s["task"], s["sched"], s["q0"])
     tau = ca.fmin(ca.fmax(tau_cmd, -s["tau_max"]), s["tau_max"])
     # the loop's anti-windup: while any command is beyond its limit, those states keep their values

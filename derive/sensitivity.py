@@ -82,8 +82,8 @@ def tangent_functions(name: str, law: L.LawFile, structure, links, mode: str, n_
     q, qd, _ = ks["state"](y, s["qref"], p)
     _, Fc, _, _ = ck["wall"](q[nj:], qd[nj:], wp)
     fm = ks["fmeas"](y, u, s["w"], p, wp) * s["measuring"]
-    tau_cmd, xs_next, ee_des, t_des, _ = law_fn(s["t"], s["dt_c"], q, qd, Fc, fm, s["measuring"], xs, p, lp,
-                                                s["task"], s["sched"], s["q0"])
+    tau_cmd, xs_next, ee_des, t_des, _, task_des = law_fn(s["t"], s["dt_c"], q, qd, Fc, fm, s["measuring"], xs, p,
+                                                          lp, s["task"], s["sched"], s["q0"])
     # the loop's saturation, with its flags: a clipped torque is the constant limit
     tmax = s["tau_max"]
     tau = ca.vertcat(*[ca.if_else(s["sat"][i], ca.fmin(ca.fmax(tau_cmd[i], -tmax[i]), tmax[i]), tau_cmd[i])
@@ -94,7 +94,7 @@ def tangent_functions(name: str, law: L.LawFile, structure, links, mode: str, n_
         a, b = off[nm]
         return row[a:a + b]
 
-    e = s["task"][0:3] - y[0:3]
+    e = task_des[0:3] - y[0:3]  # the law's target pose (the task's unless it publishes one), as the loop records
     ee = part("ee_pos")
     t_meas = part("internal")
     fcv = part("f_contact")

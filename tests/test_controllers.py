@@ -31,8 +31,8 @@ def test_generated_law_equals_numpy_prototype(three_arm, law, mode):
             if not measure:
                 f_meas = np.zeros(6)  # what the loop hands a law that does not measure
             des = tuple(ks["path"]([t], pp))
-            tau, t_next, ee_des, t_des, sig = lw.kernel([t], [1e-3], q, qd, F_c, f_meas, [measure], t_int, s.params,
-                                                        lp, np.concatenate(des), sched, q0[:s.nj])
+            tau, t_next, ee_des, t_des, sig, task_des = lw.kernel([t], [1e-3], q, qd, F_c, f_meas, [measure], t_int,
+                                                                  s.params, lp, np.concatenate(des), sched, q0[:s.nj])
             gains = rc.make_gains(10.0, 600.0, 3000.0, P=P)
             tuning = None
             if internal["mode"] == "closed":  # both add this sample's e*Tc to the integral, then use it
@@ -45,6 +45,7 @@ def test_generated_law_equals_numpy_prototype(three_arm, law, mode):
             # tensions are a signal (NaN with the open loop)
             G, _, Eb, _ = s.grasp_map(q[-1])
             assert np.allclose(t_des, internal["t_des"]) and np.allclose(ee_des, rc_grasp_points(s, des[0]))
+            assert np.array_equal(task_des, np.concatenate(des))  # the built-ins publish no targets of their own
             if measure:
                 assert np.allclose(t_next, t_int + (t_des - Eb @ f_meas) * 1e-3, atol=1e-12)
                 assert np.allclose(sig, Eb @ f_meas, atol=1e-12)

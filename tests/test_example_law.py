@@ -2,15 +2,17 @@
 the paper's rigid contact task. It regulates the wall's contact force to F_des in steady state
 while the object tracks the path along the wall's tangent and in rotation; its integral removes
 the steady force error an unknown push leaves with the proportional gain alone, by the amount
-the derivation predicts; batch members equal single runs bit for bit; the sweep over its gains
-shows the sampled loop's stability bound."""
+the derivation predicts; it publishes its own pose target, so the recorded pose error measures
+the tangential tracking, not its intended offset from the path along the normal; batch members
+equal single runs bit for bit; the sweep over its gains shows the sampled loop's stability bound."""
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 import coopdyn
-from coopdyn.control import run
+from coopdyn import tasks
+from coopdyn.control import plan_run, run
 from coopdyn.scenario import scenario_args
 
 pytest.importorskip("casadi")  # generating a user's law needs the generator
@@ -30,6 +32,13 @@ def result():
     return coopdyn.run_scenario(SCENARIO)
 
 
+@pytest.fixture(scope="module")
+def path(result, three_arm):
+    """The scenario's S path (desired object pose, (T, 3)) at the recorded times, evaluated in Python."""
+    system, kw = scenario_args(SCENARIO, system=three_arm)
+    return tasks.evaluate(plan_run(system, **kw).pp, result.t)[0]
+
+
 def test_the_example_law_declares_what_the_docs_say(three_arm):
     law = coopdyn.load_law(LAW, three_arm)
     assert law.params == ("m_des", "Kp", "Kd", "F_des", "Kf", "Kfi", "Dn", "t_force", "nx", "ny",
@@ -40,7 +49,7 @@ def test_the_example_law_declares_what_the_docs_say(three_arm):
     assert not law.uses_f_meas  # no grasp-force measurement: the loop does not measure
 
 
-def test_the_contact_force_is_regulated_to_f_des_while_the_tangent_tracks(result):
+def test_the_contact_force_is_regulated_to_f_des_while_the_tangent_tracks(result, path):
     r = result
     assert r.success and r.attrs["controller"] == "hybrid_force"
     p = r.attrs["law_params"]
@@ -53,11 +62,31 @@ def test_the_contact_force_is_regulated_to_f_des_while_the_tangent_tracks(result
     assert np.abs(fn[ss] - F_DES).max() < TOL_F
     assert np.abs(r.penetration[ss] - F_DES / K_WALL).max() < 1e-3 * F_DES / K_WALL
     # the normal axis stopped following the path (it ends 8.4 cm behind the wall)...
-    assert 0.08 < r.pose_des[-1, 0] - r.pose[-1, 0] < 0.09
+    assert 0.08 < path[-1, 0] - r.pose[-1, 0] < 0.09
     # ...while the tangent and the rotation track it (position control)
-    assert np.abs(r.pose_des[:, 1] - r.pose[:, 1]).max() < TOL_TANGENT
-    assert np.degrees(np.abs(r.pose_des[:, 2] - r.pose[:, 2]).max()) < TOL_PHI
+    assert np.abs(path[:, 1] - r.pose[:, 1]).max() < TOL_TANGENT
+    assert np.degrees(np.abs(path[:, 2] - r.pose[:, 2]).max()) < TOL_PHI
     assert r.metrics["saturation_time_max"] == 0.0
+
+
+def test_the_law_publishes_its_target_so_the_pose_error_measures_the_tangent_not_the_offset(result, path):
+    """Its published target is the path until force control engages, then the path along the
+    tangent and in rotation with the object's own position along the normal: the recorded
+    pose_des leaves the path by the intended normal offset, and the compiled pos_err/ee_err
+    metrics measure the tangential tracking error instead of that 8.4 cm."""
+    r = result
+    eng = r.force_mode > 0
+    assert eng.any() and not eng.all()
+    assert np.abs(r.pose_des[~eng] - path[~eng]).max() < 1e-12                 # before: the path
+    assert np.abs(r.pose_des[eng, 0] - r.pose[eng, 0]).max() < 1e-15           # then: x is the object's
+    assert np.abs(r.pose_des[eng, 1:] - path[eng, 1:]).max() < 1e-12           # y and phi the path's
+    assert 0.08 < path[-1, 0] - r.pose_des[-1, 0] < 0.09                       # the intended offset
+    tangent = np.abs(path[:, 1] - r.pose[:, 1]).max()
+    assert np.linalg.norm(path[:, :2] - r.pose[:, :2], axis=1).max() > 0.08     # the error to the path
+    assert r.metrics["pos_err_max"] == pytest.approx(tangent, rel=1e-6) and tangent < TOL_TANGENT
+    assert r.metrics["ee_err_max"] < 10 * TOL_TANGENT
+    # the desired velocity along the normal is the object's own: no steady velocity error
+    assert r.metrics["vel_err_steady_max"] < 1e-9
 
 
 def test_force_control_engages_at_t_force_and_the_approach_is_bounded(result):

@@ -199,6 +199,12 @@ BAD_LAWS = [
     ("import nosuchmodule\n", "ModuleNotFoundError"),
     ("PARAMS = {}\nSIGNALS = {'energy': 1}\ndef control(c):\n    return {'tau': c.q[:6]}\n",
      "\\['energy'\\] are names of signals every run records"),
+    ("PARAMS = {}\ndef control(c):\n    return {'tau': c.q[:6], 'pose_des': c.pose[:2]}\n",
+     "'pose_des' has shape 2x1, expected 3 values \\(x, y \\[m\\], phi \\[rad\\]\\)"),
+    ("PARAMS = {}\ndef control(c):\n    return {'tau': c.q[:6], 't_des': [1.0, 2.0]}\n",
+     "'t_des' has shape 2x1, expected 3 internal forces"),
+    ("PARAMS = {}\ndef control(c):\n    return {'tau': c.q[:6], 'ee_des': c.q[:6]}\n",
+     "unknown keys \\['ee_des'\\] \\(known: tau, states, signals, pose_des, twist_des, accel_des, t_des\\)"),
 ]
 
 
@@ -422,3 +428,75 @@ def test_local_modules_resolve_as_python_imports_them_from_the_laws_folder(tmp_p
     assert sources_hash(law) == h
     (tmp_path / "pkg" / "deep.py").write_text("X = 2\n")
     assert sources_hash(law) != h
+
+
+# A PD on a target offset from the task by dx along x, with commanded internal forces t1..t3; it
+# publishes both, so the record and the metrics measure against them.
+TARGET_LAW = '''
+import casadi as ca
+PARAMS = {"Kp": 400.0, "Kd": 80.0, "dx": 0.0, "t1": 0.0, "t2": 0.0, "t3": 0.0}
+
+
+def control(c):
+    target = c.pose_des + ca.vertcat(c.p["dx"], 0, 0)
+    t_cmd = ca.vertcat(c.p["t1"], c.p["t2"], c.p["t3"])
+    F = c.p["Kp"] * (target - c.pose) + c.p["Kd"] * (c.twist_des - c.twist) + c.b_o
+    f = c.grasp_map_pinv @ F + c.E @ t_cmd
+    return {"tau": c.jacobian_transpose_times(f) + ca.vertcat(*c.C), "pose_des": target, "t_des": t_cmd}
+'''
+
+
+def test_a_law_publishes_its_own_targets_for_the_record_and_the_metrics(three_arm, tmp_path):
+    """The recorded pose_des and internal_des are what the law returned, the desired grasp points
+    those of a rigid body at its pose target, and the compiled metrics measure against them: the
+    object settles on the offset target (the pose error decays from dx) and the rigid grasps
+    transmit the commanded internal forces (their error is small against them, not against the
+    scenario's zero schedule). Batch members equal single runs bit for bit."""
+    p = _law(tmp_path, TARGET_LAW, "target_law.py")
+    dx, T = 0.01, np.array([5.0, -3.0, 2.0])
+    q0, _ = three_arm.initial_state()
+    kw = dict(duration=4.0, grasps="RRR", path={"L": 0.0, "A": 0.0}, obstacle=None)
+    r = run(three_arm, str(p), params={"dx": dx, "t1": T[0], "t2": T[1], "t3": T[2]}, **kw)
+    assert r.success
+    # the task holds the start pose: the target is dx beside it
+    assert np.allclose(r.pose_des, q0[-3:] + [dx, 0.0, 0.0], rtol=0, atol=1e-15)
+    assert np.array_equal(r.internal_des, np.tile(T, (len(r), 1)))
+    P = three_arm.param_dict()
+    ph = r.pose_des[:, 2]
+    for i in range(three_arm.n_arms):
+        gx, gy = P[f"arm{i + 1}.grasp_x"], P[f"arm{i + 1}.grasp_y"]
+        want = r.pose_des[:, :2] + np.stack([np.cos(ph) * gx - np.sin(ph) * gy, np.sin(ph) * gx + np.cos(ph) * gy], 1)
+        assert np.allclose(r.ee_pos_des[:, i], want, rtol=0, atol=1e-12)
+    e = np.linalg.norm((r.pose_des - r.pose)[:, :2], axis=1)
+    assert e[0] == pytest.approx(dx, rel=1e-12) and e[-1] < 0.1 * dx
+    assert r.metrics["pos_err_max"] == pytest.approx(e.max(), rel=1e-12)
+    after = r.t >= 2.0  # the internal-force metrics' settling window
+    assert r.metrics["internal_err_max"] < 0.05 * np.abs(T).max()
+    assert r.metrics["internal_err_max"] == pytest.approx(np.abs(r.internal - T)[after].max(), rel=1e-12)
+    assert np.abs(r.internal[after]).max() > 0.9 * np.abs(T).max()  # far from the schedule's zero
+    # SIMD batch and scalar engine: each member is its single run
+    sc = tmp_path / "target.toml"
+    sc.write_text(textwrap.dedent(f'''
+        name = "target"
+        system = "three_arm"
+        grasps = "RRR"
+        controller = "{p.name}"
+        duration = 0.5
+        record_every = 1
+        [path]
+        L = 0.0
+        A = 0.0
+        [params]
+        t2 = {T[1]}
+        t3 = {T[2]}
+    '''))
+    members = {"dx": [dx, -dx], "t1": [T[0], 0.0]}
+    b = coopdyn.rollout(sc, params=members, record=1)
+    s = coopdyn.rollout(sc, params=members, record=1, engine="scalar")
+    for m, (x, t1) in enumerate(zip(*members.values())):
+        single = coopdyn.run_scenario(sc, params={"dx": x, "t1": t1})
+        assert single.pose_des[0, 0] == pytest.approx(q0[-3] + x, abs=1e-15) and single.internal_des[0, 0] == t1
+        for k, v in single.signals.items():
+            assert np.array_equal(v, b.signals[m].signals[k], equal_nan=True), (m, k)
+            assert np.array_equal(v, s.signals[m].signals[k], equal_nan=True), (m, k)
+        assert b.metrics["pos_err_max"][m] == single.metrics["pos_err_max"]

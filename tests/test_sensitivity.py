@@ -213,3 +213,40 @@ def test_bad_input_is_refused_with_the_fix():
         coopdyn.sensitivity("mic_flexible", ["t_des1"], ALL, overrides=FAST)
     with pytest.raises(StateError, match="twice"):
         coopdyn.sensitivity("mic_flexible", ["Kp", "Kp"], ALL, overrides=FAST)
+
+
+# A PD on a target offset from the task by dx along x, published as the law's pose_des.
+OFFSET_LAW = '''
+import casadi as ca
+PARAMS = {"Kp": 400.0, "Kd": 80.0, "dx": 0.0}
+
+
+def control(c):
+    target = c.pose_des + ca.vertcat(c.p["dx"], 0, 0)
+    F = c.p["Kp"] * (target - c.pose) + c.p["Kd"] * (c.twist_des - c.twist) + c.b_o
+    f = c.grasp_map_pinv @ F + c.E @ c.t_des
+    return {"tau": c.jacobian_transpose_times(f) + ca.vertcat(*c.C), "pose_des": target}
+'''
+
+
+@pytest.mark.filterwarnings("ignore:gains")  # the base scenario's m_des: not this law's
+def test_a_law_publishing_its_own_target_pose(tmp_path):
+    """pose_err_sq is measured against the pose target the law publishes, in the tangent kernels
+    as in the compiled loop's metric; its gradient in the target's offset (which moves the target
+    and, through the law, the object) equals central differences."""
+    law = tmp_path / "offset_pd.py"
+    law.write_text(OFFSET_LAW)
+    ov = {**FAST, "controller": str(law), "internal": {"mode": "open", "Kt": 0.0, "Kti": 0.0},
+          "gains": {}, "params": {"dx": 0.01}}
+    names = ["dx", "Kp"]
+    s = coopdyn.sensitivity("mic_flexible", names, ALL, overrides=ov, store=True)
+    assert s.success and s.attrs["law"] == "offset_pd"
+    r = s.result
+    assert np.allclose(r.pose_des[:, 0] - 0.01, coopdyn.run_scenario("mic_flexible", **FAST).pose_des[:, 0],
+                       rtol=0, atol=1e-15)
+    for t in COST_TERMS:
+        assert s.terms[t] == pytest.approx(s.metrics[t], rel=1e-12, abs=1e-300), t
+    for j, k in enumerate(names):
+        fd, _, _ = _fd("mic_flexible", k, s.values[j], ov)
+        for t in ("pose_err_sq", "ee_err_sq"):
+            assert _agree(s.term_gradients[t][j], fd[t]), (k, t, s.term_gradients[t][j], fd[t])

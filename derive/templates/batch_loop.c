@@ -30,7 +30,7 @@ CASADI_SYMBOL_EXPORT int @PRE@_law_batch(
     cdv y[NY], y_new[NY], qref[NJ], q[NQ], qd[NQ], s2[NA], tau[NJ], tau_cmd[NJ];
     cdv wall_f[2 * @NPAIR@], wall_w[3], wall_p[2 * @NPAIR@], wall_d[@NPAIR@], f_meas[NF];
     cdv xs[NX > 0 ? NX : 1], xs_next[NX > 0 ? NX : 1], sig[NSIG > 0 ? NSIG : 1], t_des[NL > 0 ? NL : 1], task[9], Q0[NJ], meas;
-    cdv ee_des[2 * NA], row[NPLANT];
+    cdv ee_des[2 * NA], task_des[9], row[NPLANT];
     cdv P[NP], LP[NLP > 0 ? NLP : 1], SCH[NSCH], PP[NPP], WP[NWP], WX[3], tv, dtv = cd_splat(dt), tcv = cd_splat(dt * (casadi_real)n_sub);
     casadi_real sat[NJ][W], rowbuf[NREC];
     long long mem[W], r[W], k = 0, any_meas = 0;
@@ -95,7 +95,7 @@ CASADI_SYMBOL_EXPORT int @PRE@_law_batch(
           for (i = 0; i < 9; ++i) task[i][l] = d[i];
         }
         { const cdv* a[13] = {&tv, &tcv, q, qd, wall_w, f_meas, &meas, xs, P, LP, task, SCH, Q0};
-          cdv* o[5] = {tau_cmd, xs_next, ee_des, t_des, sig};
+          cdv* o[6] = {tau_cmd, xs_next, ee_des, t_des, sig, task_des};
           law_v(a, o); }
         for (l = 0; l < W; ++l) {
           long long m = mem[l];
@@ -123,7 +123,7 @@ CASADI_SYMBOL_EXPORT int @PRE@_law_batch(
           if (!active[l]) continue;
           rw = rw0 = rec && rec_now ? rec + (m * rec_rows + r[l]) * NREC : rowbuf;
           for (i = 0; i < NPLANT; ++i) *rw++ = row[i][l];
-          for (i = 0; i < 9; ++i) *rw++ = task[i][l];
+          for (i = 0; i < 9; ++i) *rw++ = task_des[i][l];
           for (i = 0; i < 2 * NA; ++i) *rw++ = ee_des[i][l];
           for (i = 0; i < NL; ++i) *rw++ = t_des[i][l];
           for (i = 0; i < NJ; ++i) *rw++ = tau_cmd[i][l];

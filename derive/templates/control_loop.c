@@ -41,7 +41,10 @@ CASADI_SYMBOL_EXPORT int @PRE@_task_eval(const casadi_real** arg, casadi_real** 
  * the torques still applied (a force sensor's reading just before the update); the task gives the
  * desired pose, velocity and acceleration; the law's states take their next values, except the
  * anti-windup ones while a joint saturated. Desired signals in the record are those of the last
- * control sample (what the controller is holding). task_data: runtime/tasks.py's vector (@PRE@_task). lp (law->nlp): the law's parameters; sched
+ * control sample (what the controller is holding) and the law's targets: its outputs ee_des, t_des
+ * and task_des (desired pose, velocity, acceleration), which are the task's and the schedule's
+ * unless the law publishes its own.
+ * task_data: runtime/tasks.py's vector (@PRE@_task). lp (law->nlp): the law's parameters; sched
  * (@NSCH@): the desired internal-force schedule; qref0 is also the law's q0.
  * Every `every` steps (and at the last) one record row of @NREC@ values goes to rec + r * @NREC@
  * (NBASE = @NREC@ values, layout: manifest "record_layout", then law->nsig law signals) and the time to rec_t[r].
@@ -65,11 +68,11 @@ CASADI_SYMBOL_EXPORT int @PRE@_law_run(
   casadi_real lw[law->sz_w > 0 ? law->sz_w : 1];
   casadi_int liw[law->sz_iw > 0 ? law->sz_iw : 1];
   const casadi_real* larg[law->sz_arg > 13 ? law->sz_arg : 13];
-  casadi_real* lres[law->sz_res > 5 ? law->sz_res : 5];
+  casadi_real* lres[law->sz_res > 6 ? law->sz_res : 6];
   casadi_real y[NY], y_new[NY], qref[NJ], q[NQ], qd[NQ], s2[NA], tau[NJ], tau_cmd[NJ];
   casadi_real sat[NJ], wall_f[2 * @NPAIR@], wall_w[3], wall_p[2 * @NPAIR@], wall_d[@NPAIR@], f_meas[NF];
   casadi_real xs[NX > 0 ? NX : 1], xs_next[NX > 0 ? NX : 1], sig[NSIG > 0 ? NSIG : 1], t_des[NL > 0 ? NL : 1], task[9];
-  casadi_real ee_des[2 * NA], dt_v = dt, t_ctrl = dt * (casadi_real)n_sub, meas = measure_forces ? 1.0 : 0.0;
+  casadi_real ee_des[2 * NA], task_des[9], dt_v = dt, t_ctrl = dt * (casadi_real)n_sub, meas = measure_forces ? 1.0 : 0.0;
   int any_sat = 0, rec_now, met_now;
   casadi_real w[@WORK_W@];
   casadi_int iw[@WORK_IW@ + 1];
@@ -109,7 +112,7 @@ CASADI_SYMBOL_EXPORT int @PRE@_law_run(
       }
       larg[0] = &t; larg[1] = &t_ctrl; larg[2] = q; larg[3] = qd; larg[4] = wall_w; larg[5] = f_meas; larg[6] = &meas;
       larg[7] = xs; larg[8] = p; larg[9] = lp; larg[10] = task; larg[11] = sched; larg[12] = qref0;
-      lres[0] = tau_cmd; lres[1] = xs_next; lres[2] = ee_des; lres[3] = t_des; lres[4] = sig;
+      lres[0] = tau_cmd; lres[1] = xs_next; lres[2] = ee_des; lres[3] = t_des; lres[4] = sig; lres[5] = task_des;
       if (law->f(larg, lres, liw, lw, 0)) status = 1;
       for (i = 0; i < NJ; ++i) if (!isfinite(tau_cmd[i])) status = 1;  /* before clipping hides it */
       if (status) break;
@@ -139,7 +142,7 @@ CASADI_SYMBOL_EXPORT int @PRE@_law_run(
       out[0] = row;
       @PRE@_crecord(arg, out, iw, w, 0);
       row += NPLANT;
-      for (i = 0; i < 9; ++i) *row++ = task[i];
+      for (i = 0; i < 9; ++i) *row++ = task_des[i];
       for (i = 0; i < 2 * NA; ++i) *row++ = ee_des[i];
       for (i = 0; i < NL; ++i) *row++ = t_des[i];
       for (i = 0; i < NJ; ++i) *row++ = tau_cmd[i];

@@ -22,7 +22,7 @@ CASADI_SYMBOL_EXPORT void @PRE@_law_sample_v(@PRE@_stepper_t* c, const cd_law_t*
     cdv tv, tcv, y[NY], q[NQ], qd[NQ], tau[NT], P[NP], WP[NWP], WX[3], XS[NX > 0 ? NX : 1], LP[NLP > 0 ? NLP : 1], SCH[NSCH], PP[NPP];
     cdv Q0[NT], meas = cd_splat(measure ? 1.0 : 0.0);
     cdv wall_f[2 * @NPAIR@], wall_w[3], wall_p[2 * @NPAIR@], wall_d[@NPAIR@], f_meas[NF];
-    cdv tau_cmd[NT], xn[NX > 0 ? NX : 1], td[NL > 0 ? NL : 1], ee[NEE], sig[NSIG > 0 ? NSIG : 1], task[9];
+    cdv tau_cmd[NT], xn[NX > 0 ? NX : 1], td[NL > 0 ? NL : 1], ee[NEE], sig[NSIG > 0 ? NSIG : 1], task[9], tgt[9];
     int l, any = 0;
     long long i;
     for (i = 0; i < NLP; ++i) LP[i] = cd_splat(lp[i]);
@@ -58,7 +58,7 @@ CASADI_SYMBOL_EXPORT void @PRE@_law_sample_v(@PRE@_stepper_t* c, const cd_law_t*
       for (i = 0; i < 9; ++i) task[i][l] = d[i];
     }
     { const cdv* a[13] = {&tv, &tcv, q, qd, wall_w, f_meas, &meas, XS, P, LP, task, SCH, Q0};
-      cdv* o[5] = {tau_cmd, xn, ee, td, sig};
+      cdv* o[6] = {tau_cmd, xn, ee, td, sig, tgt};  /* tgt: the law's pose targets (observations keep the task's) */
       law_v(a, o); }
     for (l = 0; l < W && m0 + l < c->n_mem; ++l) {
       long long m = m0 + l;

@@ -15,6 +15,12 @@ object's position along d, lambda the measured normal force, z its error's integ
     m_des s'' = Kf (F_des - lambda) + Kfi z - Dn s',     z' = F_des - lambda
 
 which settles at lambda = F_des (docs/laws.md derives it and the gain conditions).
+
+The law publishes its own targets (pose_des, twist_des, accel_des): the path along the tangent
+and in rotation; once force control is engaged the normal axis has no position target, so there
+the target is the object's own normal position and velocity, and the commanded acceleration. The
+recorded pose_des and the position-error metrics then measure the tangential and rotational
+tracking, not the intended offset from the path along the normal.
 """
 import casadi as ca
 
@@ -79,6 +85,15 @@ def control(c):
         acc = c.GT[i] @ xdd_cmd + c.grasp_acc_bias[i]        # the grasp point's acceleration
         null = c.posture_torque(i, p["Kp_null"], p["Kd_null"]) if c.redundant[i] else None
         tau.append(c.task_torque(i, acc, c.arm_wrench(F_cmd, i), null))
+
+    # the targets it tracks, published for the record and the metrics: the path, except along the
+    # normal once force control is engaged, where there is no position target: the object's own
+    # normal position and velocity, and the commanded normal acceleration
+    def along_normal(des, actual):
+        return ca.vertcat(des[0:2] + ca.if_else(engaged > 0, ca.dot(n, actual - des[0:2]), 0) * n, des[2])
+
     return {"tau": tau, "states": {"f_int": z_next, "engaged": engaged},
             "signals": {"f_normal": lam, "f_error": e_f, "force_mode": engaged,
-                        "f_integral": z_next}}
+                        "f_integral": z_next},
+            "pose_des": along_normal(c.pose_des, c.pose[0:2]), "twist_des": along_normal(c.twist_des, c.twist[0:2]),
+            "accel_des": along_normal(c.accel_des, a_nrm * n)}

@@ -1,5 +1,5 @@
 /* coopdyn generated file: DO NOT EDIT. SIMD lane versions of the task and law kernels of system 'four_arm'.
- * inputs hash ba1466da618246d1; `make generate` rebuilds it from derive/ and the system file. */
+ * inputs hash d2c8f2eda2a57a10; `make generate` rebuilds it from derive/ and the system file. */
 /* Lane (SIMD) versions of the kernels, printed by derive/simd.py from the same CasADi functions as
  * the scalar file; compiled with the host's vector instructions (coopdyn.build.SIMD_FLAGS). */
 #define CD_VECTOR

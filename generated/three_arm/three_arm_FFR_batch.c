@@ -1,5 +1,5 @@
 /* coopdyn generated file: DO NOT EDIT. SIMD batch loops of system 'three_arm', grasps FFR.
- * inputs hash f17d5f6d9f433274; `make generate` rebuilds it from derive/ and the system file. */
+ * inputs hash d8c584dc8383bf66; `make generate` rebuilds it from derive/ and the system file. */
 /* Lane (SIMD) versions of the kernels, printed by derive/simd.py from the same CasADi functions as
  * the scalar file; compiled with the host's vector instructions (coopdyn.build.SIMD_FLAGS). */
 #define CD_VECTOR
@@ -5835,7 +5835,7 @@ CASADI_SYMBOL_EXPORT int three_arm_FFR_law_batch(
     cdv y[NY], y_new[NY], qref[NJ], q[NQ], qd[NQ], s2[NA], tau[NJ], tau_cmd[NJ];
     cdv wall_f[2 * 1], wall_w[3], wall_p[2 * 1], wall_d[1], f_meas[NF];
     cdv xs[NX > 0 ? NX : 1], xs_next[NX > 0 ? NX : 1], sig[NSIG > 0 ? NSIG : 1], t_des[NL > 0 ? NL : 1], task[9], Q0[NJ], meas;
-    cdv ee_des[2 * NA], row[NPLANT];
+    cdv ee_des[2 * NA], task_des[9], row[NPLANT];
     cdv P[NP], LP[NLP > 0 ? NLP : 1], SCH[NSCH], PP[NPP], WP[NWP], WX[3], tv, dtv = cd_splat(dt), tcv = cd_splat(dt * (casadi_real)n_sub);
     casadi_real sat[NJ][W], rowbuf[NREC];
     long long mem[W], r[W], k = 0, any_meas = 0;
@@ -5900,7 +5900,7 @@ CASADI_SYMBOL_EXPORT int three_arm_FFR_law_batch(
           for (i = 0; i < 9; ++i) task[i][l] = d[i];
         }
         { const cdv* a[13] = {&tv, &tcv, q, qd, wall_w, f_meas, &meas, xs, P, LP, task, SCH, Q0};
-          cdv* o[5] = {tau_cmd, xs_next, ee_des, t_des, sig};
+          cdv* o[6] = {tau_cmd, xs_next, ee_des, t_des, sig, task_des};
           law_v(a, o); }
         for (l = 0; l < W; ++l) {
           long long m = mem[l];
@@ -5928,7 +5928,7 @@ CASADI_SYMBOL_EXPORT int three_arm_FFR_law_batch(
           if (!active[l]) continue;
           rw = rw0 = rec && rec_now ? rec + (m * rec_rows + r[l]) * NREC : rowbuf;
           for (i = 0; i < NPLANT; ++i) *rw++ = row[i][l];
-          for (i = 0; i < 9; ++i) *rw++ = task[i][l];
+          for (i = 0; i < 9; ++i) *rw++ = task_des[i][l];
           for (i = 0; i < 2 * NA; ++i) *rw++ = ee_des[i][l];
           for (i = 0; i < NL; ++i) *rw++ = t_des[i][l];
           for (i = 0; i < NJ; ++i) *rw++ = tau_cmd[i][l];
@@ -6151,7 +6151,7 @@ CASADI_SYMBOL_EXPORT void three_arm_FFR_law_sample_v(three_arm_FFR_stepper_t* c,
     cdv tv, tcv, y[NY], q[NQ], qd[NQ], tau[NT], P[NP], WP[NWP], WX[3], XS[NX > 0 ? NX : 1], LP[NLP > 0 ? NLP : 1], SCH[NSCH], PP[NPP];
     cdv Q0[NT], meas = cd_splat(measure ? 1.0 : 0.0);
     cdv wall_f[2 * 1], wall_w[3], wall_p[2 * 1], wall_d[1], f_meas[NF];
-    cdv tau_cmd[NT], xn[NX > 0 ? NX : 1], td[NL > 0 ? NL : 1], ee[NEE], sig[NSIG > 0 ? NSIG : 1], task[9];
+    cdv tau_cmd[NT], xn[NX > 0 ? NX : 1], td[NL > 0 ? NL : 1], ee[NEE], sig[NSIG > 0 ? NSIG : 1], task[9], tgt[9];
     int l, any = 0;
     long long i;
     for (i = 0; i < NLP; ++i) LP[i] = cd_splat(lp[i]);
@@ -6187,7 +6187,7 @@ CASADI_SYMBOL_EXPORT void three_arm_FFR_law_sample_v(three_arm_FFR_stepper_t* c,
       for (i = 0; i < 9; ++i) task[i][l] = d[i];
     }
     { const cdv* a[13] = {&tv, &tcv, q, qd, wall_w, f_meas, &meas, XS, P, LP, task, SCH, Q0};
-      cdv* o[5] = {tau_cmd, xn, ee, td, sig};
+      cdv* o[6] = {tau_cmd, xn, ee, td, sig, tgt};  /* tgt: the law's pose targets (observations keep the task's) */
       law_v(a, o); }
     for (l = 0; l < W && m0 + l < c->n_mem; ++l) {
       long long m = m0 + l;

@@ -1,5 +1,5 @@
 /* coopdyn generated file: DO NOT EDIT. SIMD lane versions of the task and law kernels of system 'three_arm'.
- * inputs hash f17d5f6d9f433274; `make generate` rebuilds it from derive/ and the system file. */
+ * inputs hash d8c584dc8383bf66; `make generate` rebuilds it from derive/ and the system file. */
 /* Lane (SIMD) versions of the kernels, printed by derive/simd.py from the same CasADi functions as
  * the scalar file; compiled with the host's vector instructions (coopdyn.build.SIMD_FLAGS). */
 #define CD_VECTOR

@@ -1,5 +1,5 @@
 /* coopdyn generated file: DO NOT EDIT. SIMD lane versions of the task and law kernels of system 'two_arm_weld'.
- * inputs hash 9ad1aa77707a762d; `make generate` rebuilds it from derive/ and the system file. */
+ * inputs hash df5388c13f2d762a; `make generate` rebuilds it from derive/ and the system file. */
 /* Lane (SIMD) versions of the kernels, printed by derive/simd.py from the same CasADi functions as
  * the scalar file; compiled with the host's vector instructions (coopdyn.build.SIMD_FLAGS). */
 #define CD_VECTOR
