@@ -5,15 +5,17 @@ signature the compiled loops call.
 A law file defines ``PARAMS`` (name: default), optionally ``STATES`` and ``SIGNALS`` (name: size,
 or a table with ``size`` and, for states, ``anti_windup`` / for signals ``unit`` and
 ``description``) and ``control(c)``, which returns ``{"tau": ..., "states": {...},
-"signals": {...}}``. Sizes are whole numbers or one of SIZE_NAMES (sizes of the system the law is
-generated for).
+"signals": {...}}`` and optionally the law's own targets (TARGETS: ``pose_des``, ``twist_des``,
+``accel_des``, ``t_des``), which the loop records instead of the task's and the schedule's. Sizes
+are whole numbers or one of SIZE_NAMES (sizes of the system the law is generated for).
 """
 from __future__ import annotations
 
-import hashlib
+import contextlib
 import linecache
 import math
 import numbers
+import sys
 import traceback
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -21,6 +23,7 @@ from pathlib import Path
 import casadi as ca
 
 from coopdyn.errors import LawError
+from coopdyn.law import local_modules, sources_hash
 from coopdyn.signals import FINALS, run_signal_docs
 
 from . import model as M
@@ -31,7 +34,16 @@ from . import model as M
 # desired pose, velocity and acceleration (9); the desired internal-force schedule (t_switch,
 # t_ramp, t_des_a (ni), t_des_b (ni)); the joints at the run's start q0 (n_joints).
 LAW_INPUTS = ("t", "dt", "q", "qd", "F_c", "f_meas", "measuring", "states", "p", "params", "task", "sched", "q0")
-LAW_OUTPUTS = ("tau", "states_next", "ee_des", "t_des", "signals")
+# Its results: torques (n_joints) before saturation; the states' next values; what the loop records
+# as the desired grasp points (2 per arm), internal forces (ni) and object pose, velocity and
+# acceleration (task_des, 9): the law's targets, by default the task's and the schedule's.
+LAW_OUTPUTS = ("tau", "states_next", "ee_des", "t_des", "signals", "task_des")
+# What control(c) may return besides tau, states and signals: the targets it tracks, each (name,
+# size, what), the default being the attribute of c of that name.
+TARGETS = (("pose_des", 3, "3 values (x, y [m], phi [rad])"),
+           ("twist_des", 3, "3 values (vx, vy [m/s], omega [rad/s])"),
+           ("accel_des", 3, "3 values (ax, ay [m/s^2], alpha [rad/s^2])"),
+           ("t_des", "n_internal", "internal forces (one tension [N] per virtual link, then one moment [N m] per weld)"))
 SIZE_NAMES = ("n_arms", "n_joints", "n_internal", "n_wrench", "n_coords")
 # Names a law's SIGNALS may not take: the signals every controlled run records (coopdyn.signals: the
 # per-sample and per-run ones, the aliases) and what a saved RunResult keeps beside them.
@@ -53,7 +65,8 @@ class Decl:
 
 @dataclass
 class LawFile:
-    """A loaded law file: its declarations and its `control` function."""
+    """A loaded law file: its declarations, its `control` function and the local modules it
+    imports (name: file; source_hash covers them, coopdyn.law.sources_hash)."""
     name: str
     path: Path
     source_hash: str
@@ -61,6 +74,7 @@ class LawFile:
     states: list
     signals: list
     control: object = field(repr=False)
+    modules: dict = field(default_factory=dict)
 
 
 def law_name(path: Path) -> str:
@@ -85,9 +99,11 @@ def load_law_file(path) -> LawFile:
         raise LawError(f"{path}: law file not found")
     text = path.read_text()
     ns = {"__name__": f"coopdyn_law_{law_name(path)}", "__file__": str(path)}
+    modules = local_modules(path)
     try:
         code = compile(text, str(path), "exec")
-        exec(code, ns)
+        with local_imports(path, modules):
+            exec(code, ns)
     except SyntaxError as e:
         raise LawError(f"{path}:{e.lineno}: the law file is not valid Python: {e.msg}") from None
     except Exception as e:  # noqa: BLE001 - the user's code: report where it failed
@@ -118,8 +134,32 @@ def load_law_file(path) -> LawFile:
         problems.append("control: the law file must define a function control(c) returning {'tau': ...}")
     if problems:
         raise LawError(f"{path}: " + "; ".join(problems))
-    return LawFile(law_name(path), path, hashlib.sha256(text.encode()).hexdigest(),
-                   {k: float(v) for k, v in params.items()}, states, signals, ctrl)
+    return LawFile(law_name(path), path, sources_hash(path), {k: float(v) for k, v in params.items()}, states,
+                   signals, ctrl, modules)
+
+
+@contextlib.contextmanager
+def local_imports(path: Path, modules: dict):
+    """Run the law's code with its folder first on sys.path, as ``python my_law.py`` would, and
+    its local modules (`modules`, coopdyn.law.local_modules) imported afresh: a module edited since
+    it was last imported in this process is not taken from sys.modules. sys.path and sys.modules
+    are restored afterwards."""
+    tops = {m.split(".")[0] for m in modules}
+
+    def local(name):
+        return name.split(".")[0] in tops
+
+    saved = {k: sys.modules.pop(k) for k in [k for k in sys.modules if local(k)]}
+    folder = str(Path(path).resolve().parent)
+    sys.path.insert(0, folder)
+    try:
+        yield
+    finally:
+        if folder in sys.path:
+            sys.path.remove(folder)
+        for k in [k for k in sys.modules if local(k)]:
+            del sys.modules[k]
+        sys.modules.update(saved)
 
 
 def _decls(table, what, keys, problems) -> list[Decl]:
@@ -287,8 +327,7 @@ class Context:
             self.Jdot_qd.append(a.Jdqc)
             self.H.append(a.H)
             self.C.append(a.C)
-            gx, gy = P.arm(i, "grasp_x"), P.arm(i, "grasp_y")
-            r = ca.vertcat(cd * gx - sd * gy, sd * gx + cd * gy)
+            r = self._grasp_offset(i, cd, sd)
             self.ee_des.append(x_des[0:2] + r)
             self.ee_vel_des.append(v_des[0:2] + v_des[2] * M.perp(r))
             self.ee_acc_des.append(a_des[0:2] + a_des[2] * M.perp(r) - v_des[2] ** 2 * r)
@@ -300,6 +339,18 @@ class Context:
         self._lam = {}
         for nm in ("x_task", "v_task", "task_des", "Lambda", "J_bar_T", "null_T", "mu"):
             setattr(self, nm, _PerArm(getattr(self, "_" + nm), n, nm))
+
+    def _grasp_offset(self, i, cd, sd):
+        """Arm i's grasp point relative to the object's centre of mass (2,) [m], the object turned
+        by the angle whose cosine and sine are cd, sd."""
+        gx, gy = self._P.arm(i, "grasp_x"), self._P.arm(i, "grasp_y")
+        return ca.vertcat(cd * gx - sd * gy, sd * gx + cd * gy)
+
+    def grasp_points(self, pose):
+        """The grasp points (one (2,) vector [m] per arm) of the object at `pose` (3,) (x, y [m],
+        phi [rad]), world frame: ``c.ee_des`` is ``c.grasp_points(c.pose_des)``."""
+        cd, sd = ca.cos(pose[2]), ca.sin(pose[2])
+        return [pose[0:2] + self._grasp_offset(i, cd, sd) for i in range(self.n_arms)]
 
     # -- task-space terms of each arm ---------------------------------------------------------
     def _x_task(self, i):
@@ -411,18 +462,20 @@ def law_function(fn_name: str, law: LawFile, structure, links) -> tuple[ca.Funct
     sym = {k: (P.p if k == "p" else ca.SX.sym(k, v)) for k, v in dims.items()}
     c = Context(P, links, sym, law, sizes)
     try:
-        out = law.control(c)
+        with local_imports(law.path, law.modules):
+            out = law.control(c)
     except LawError:
         raise
     except Exception as e:  # noqa: BLE001 - the user's code
         raise LawError(f"{law.path}: control(c) raised {type(e).__name__}: {e}{_where(e, law.path)}") from None
+    known = ("tau", "states", "signals") + tuple(nm for nm, *_ in TARGETS)
     if not isinstance(out, dict) or "tau" not in out:
-        raise LawError(f"{law.path}: control(c) must return a dict with 'tau' (and optionally 'states', "
-                       f"'signals'), got {type(out).__name__}"
+        raise LawError(f"{law.path}: control(c) must return a dict with 'tau' (and optionally "
+                       f"{', '.join(repr(k) for k in known[1:])}), got {type(out).__name__}"
                        + (f" with keys {sorted(out)}" if isinstance(out, dict) else ""))
-    bad = [k for k in out if k not in ("tau", "states", "signals")]
+    bad = [k for k in out if k not in known]
     if bad:
-        raise LawError(f"{law.path}: control(c) returned unknown keys {bad} (known: tau, states, signals)")
+        raise LawError(f"{law.path}: control(c) returned unknown keys {bad} (known: {', '.join(known)})")
     tau = _vector(out["tau"], P.nj, law, "'tau'", f"{P.nj} joint torques (one per joint, arm by arm)")
     st_out = out.get("states", {}) or {}
     if not isinstance(st_out, dict):
@@ -448,8 +501,15 @@ def law_function(fn_name: str, law: LawFile, structure, links) -> tuple[ca.Funct
         raise LawError(f"{law.path}: SIGNALS declares {missing} but control(c)['signals'] does not return them")
     sigs = [_vector(sg_out[d.name], resolve(d, sizes), law, f"signal {d.name!r}", f"{resolve(d, sizes)} values (SIGNALS)")
             for d in law.signals]
-    ee_des = ca.vertcat(*c.ee_des)
-    outs = [tau, M.stack(nxt) if nxt else ca.SX(0, 1), ee_des, c.t_des, M.stack(sigs) if sigs else ca.SX(0, 1)]
+    target = {}
+    for nm, size, want in TARGETS:  # the law's own targets, else the task's and the schedule's
+        sz = sizes.get(size, size)
+        target[nm] = (_vector(out[nm], sz, law, repr(nm), f"{sz} {want}" if isinstance(size, str) else want)
+                      if nm in out else getattr(c, nm))
+    ee_des = ca.vertcat(*(c.grasp_points(target["pose_des"]) if "pose_des" in out else c.ee_des))
+    task_des = ca.vertcat(target["pose_des"], target["twist_des"], target["accel_des"])
+    outs = [tau, M.stack(nxt) if nxt else ca.SX(0, 1), ee_des, target["t_des"], M.stack(sigs) if sigs else ca.SX(0, 1),
+            task_des]
     outs = [ca.densify(o) for o in outs]
     ins = [sym[k] for k in LAW_INPUTS]
     free = [str(s) for s in ca.symvar(ca.vertcat(*outs)) if not any(ca.depends_on(s, v) for v in ins if v.numel())]
@@ -462,7 +522,7 @@ def law_function(fn_name: str, law: LawFile, structure, links) -> tuple[ca.Funct
         pass
     fn = ca.Function(fn_name, ins, outs, list(LAW_INPUTS), list(LAW_OUTPUTS))
     layout = {"sizes": dims | {"tau": P.nj, "states_next": nx, "ee_des": 2 * P.n, "t_des": ni,
-                               "signals": sum(resolve(d, sizes) for d in law.signals)},
+                               "signals": sum(resolve(d, sizes) for d in law.signals), "task_des": 9},
               "states": [[d.name, resolve(d, sizes), d.anti_windup] for d in law.states],
               "signals": [[d.name, resolve(d, sizes), d.unit, d.description] for d in law.signals],
               "uses_f_meas": bool(P.nw and ca.depends_on(ca.vertcat(*outs), sym["f_meas"]))}

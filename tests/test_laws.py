@@ -199,6 +199,12 @@ BAD_LAWS = [
     ("import nosuchmodule\n", "ModuleNotFoundError"),
     ("PARAMS = {}\nSIGNALS = {'energy': 1}\ndef control(c):\n    return {'tau': c.q[:6]}\n",
      "\\['energy'\\] are names of signals every run records"),
+    ("PARAMS = {}\ndef control(c):\n    return {'tau': c.q[:6], 'pose_des': c.pose[:2]}\n",
+     "'pose_des' has shape 2x1, expected 3 values \\(x, y \\[m\\], phi \\[rad\\]\\)"),
+    ("PARAMS = {}\ndef control(c):\n    return {'tau': c.q[:6], 't_des': [1.0, 2.0]}\n",
+     "'t_des' has shape 2x1, expected 3 internal forces"),
+    ("PARAMS = {}\ndef control(c):\n    return {'tau': c.q[:6], 'ee_des': c.q[:6]}\n",
+     "unknown keys \\['ee_des'\\] \\(known: tau, states, signals, pose_des, twist_des, accel_des, t_des\\)"),
 ]
 
 
@@ -294,6 +300,12 @@ def test_a_sweep_does_not_resume_results_of_an_edited_law(three_arm, tmp_path):
     h1 = _hash(load_sweep(sw))
     p.write_text(PD_LAW.replace('"Kd": 80.0', '"Kd": 81.0'))
     assert _hash(load_sweep(sw)) != h1
+    # nor of an edited module the law imports from its folder
+    (tmp_path / "pd_gains.py").write_text("KD = 81.0\n")
+    p.write_text("import pd_gains\n" + PD_LAW)
+    h2 = _hash(load_sweep(sw))
+    (tmp_path / "pd_gains.py").write_text("KD = 82.0\n")
+    assert _hash(load_sweep(sw)) != h2
 
 
 @pytest.mark.parametrize("law", ["mic", "aoc"])
@@ -317,3 +329,174 @@ def test_integral_costs_are_the_sums_over_the_control_samples(three_arm, law):
     assert want["contact_force_sq"] > 0 and want["internal_err_sq"] > 0  # the run touches the wall
     for nm, v in want.items():
         assert r.metrics[nm] == pytest.approx(v, rel=1e-12), nm
+
+
+# A law whose torque offset comes from a helper beside it, which takes it from a package there:
+# law -> my_helpers -> tuning.values (stdlib and site-packages imports are not the law's own).
+HELPER_LAW = '''
+import math
+import casadi as ca
+import numpy as np
+from my_helpers import offset
+PARAMS = {"Kp": 400.0, "Kd": 80.0}
+
+
+def control(c):
+    F = c.p["Kp"] * (c.pose_des - c.pose) + c.p["Kd"] * (c.twist_des - c.twist) + c.b_o
+    f = c.grasp_map_pinv @ F + c.E @ c.t_des
+    return {"tau": c.jacobian_transpose_times(f) + ca.vertcat(*c.C) + offset(c.n_joints) * math.cos(0.0)}
+'''
+HELPER = '''
+import casadi as ca
+from tuning import values
+
+
+def offset(n):
+    return values.OFFSET * ca.DM.ones(n)
+'''
+
+
+def test_editing_a_local_module_the_law_imports_regenerates_the_law(three_arm, tmp_path, monkeypatch):
+    """The law's cache key covers the modules it imports from its folder, transitively: editing
+    the package module two imports away regenerates the law and changes its torques by the edit,
+    even though this process had imported the helper itself before (the law's generation imports
+    it afresh and leaves the process's own module in place); rewriting a helper unchanged reuses
+    the cached law without generating."""
+    import sys
+    from coopdyn import law as law_mod
+    monkeypatch.setenv("COOPDYN_CACHE_DIR", str(tmp_path / "cache"))
+    d = tmp_path / "laws"
+    (d / "tuning").mkdir(parents=True)
+    p = _law(d, HELPER_LAW, "offset_law.py")
+    (d / "my_helpers.py").write_text(HELPER)
+    (d / "tuning" / "__init__.py").write_text("")
+    values = d / "tuning" / "values.py"
+    values.write_text("OFFSET = 0.0\n")
+    assert list(law_mod.local_modules(p)) == ["my_helpers", "tuning", "tuning.values"]
+
+    generated = []
+    real = law_mod._generate
+    monkeypatch.setattr(law_mod, "_generate", lambda *a: (generated.append(a[0]), real(*a)))
+    kw = dict(duration=0.002, grasps="RRR", path={"L": 0.0, "A": 0.0}, obstacle=None, record_every=1)
+
+    def fresh_law():
+        three_arm._shared.pop("laws", None)  # as a new process would: only the cache on disk
+        return coopdyn.load_law(p, three_arm)
+
+    monkeypatch.syspath_prepend(str(d))
+    try:
+        import my_helpers  # the user's own import of the helper, in this process
+        a = fresh_law()
+        r_a = run(three_arm, a, **kw)
+        assert len(generated) == 1
+        (d / "my_helpers.py").write_text(HELPER)  # the same bytes, a new modification time
+        assert fresh_law().folder == a.folder and len(generated) == 1
+
+        values.write_text("OFFSET = 2.5\n")
+        b = fresh_law()
+        assert len(generated) == 2 and b.folder != a.folder
+        assert b.entry["source_hash"] != a.entry["source_hash"]
+        r_b = run(three_arm, b, **kw)
+        # the same start and the same law but for the helper's offset: every commanded torque at
+        # the first sample is 2.5 N m higher
+        assert np.allclose(r_b.tau_cmd[0] - r_a.tau_cmd[0], 2.5, rtol=0, atol=1e-9)
+        assert sys.modules["my_helpers"] is my_helpers and my_helpers.values.OFFSET == 0.0
+    finally:
+        for m in [m for m in sys.modules if m.split(".")[0] in ("my_helpers", "tuning")]:
+            del sys.modules[m]
+
+
+def test_local_modules_resolve_as_python_imports_them_from_the_laws_folder(tmp_path):
+    """Packages with relative imports, namespace packages and `from pkg import submodule` are
+    followed; the standard library (even a file of that name beside the law), site-packages and
+    files the law does not import are not its sources."""
+    from coopdyn.law import local_modules, sources_hash
+    files = {"law.py": "import json\nimport numpy\nimport pkg\nimport ns.mod\nfrom helpers_a import thing\n",
+             "helpers_a.py": "thing = 1\n", "json.py": "", "unused.py": "",
+             "pkg/__init__.py": "from .sub import f\n", "pkg/sub.py": "from . import deep\nf = 1\n",
+             "pkg/deep.py": "X = 1\n", "ns/mod.py": ""}
+    for name, text in files.items():
+        (tmp_path / name).parent.mkdir(exist_ok=True)
+        (tmp_path / name).write_text(text)
+    law = tmp_path / "law.py"
+    mods = local_modules(law)
+    assert mods == {"helpers_a": tmp_path / "helpers_a.py", "ns.mod": tmp_path / "ns" / "mod.py",
+                    "pkg": tmp_path / "pkg" / "__init__.py", "pkg.deep": tmp_path / "pkg" / "deep.py",
+                    "pkg.sub": tmp_path / "pkg" / "sub.py"}
+    h = sources_hash(law)
+    (tmp_path / "unused.py").write_text("X = 2\n")
+    assert sources_hash(law) == h
+    (tmp_path / "pkg" / "deep.py").write_text("X = 2\n")
+    assert sources_hash(law) != h
+
+
+# A PD on a target offset from the task by dx along x, with commanded internal forces t1..t3; it
+# publishes both, so the record and the metrics measure against them.
+TARGET_LAW = '''
+import casadi as ca
+PARAMS = {"Kp": 400.0, "Kd": 80.0, "dx": 0.0, "t1": 0.0, "t2": 0.0, "t3": 0.0}
+
+
+def control(c):
+    target = c.pose_des + ca.vertcat(c.p["dx"], 0, 0)
+    t_cmd = ca.vertcat(c.p["t1"], c.p["t2"], c.p["t3"])
+    F = c.p["Kp"] * (target - c.pose) + c.p["Kd"] * (c.twist_des - c.twist) + c.b_o
+    f = c.grasp_map_pinv @ F + c.E @ t_cmd
+    return {"tau": c.jacobian_transpose_times(f) + ca.vertcat(*c.C), "pose_des": target, "t_des": t_cmd}
+'''
+
+
+def test_a_law_publishes_its_own_targets_for_the_record_and_the_metrics(three_arm, tmp_path):
+    """The recorded pose_des and internal_des are what the law returned, the desired grasp points
+    those of a rigid body at its pose target, and the compiled metrics measure against them: the
+    object settles on the offset target (the pose error decays from dx) and the rigid grasps
+    transmit the commanded internal forces (their error is small against them, not against the
+    scenario's zero schedule). Batch members equal single runs bit for bit."""
+    p = _law(tmp_path, TARGET_LAW, "target_law.py")
+    dx, T = 0.01, np.array([5.0, -3.0, 2.0])
+    q0, _ = three_arm.initial_state()
+    kw = dict(duration=4.0, grasps="RRR", path={"L": 0.0, "A": 0.0}, obstacle=None)
+    r = run(three_arm, str(p), params={"dx": dx, "t1": T[0], "t2": T[1], "t3": T[2]}, **kw)
+    assert r.success
+    # the task holds the start pose: the target is dx beside it
+    assert np.allclose(r.pose_des, q0[-3:] + [dx, 0.0, 0.0], rtol=0, atol=1e-15)
+    assert np.array_equal(r.internal_des, np.tile(T, (len(r), 1)))
+    P = three_arm.param_dict()
+    ph = r.pose_des[:, 2]
+    for i in range(three_arm.n_arms):
+        gx, gy = P[f"arm{i + 1}.grasp_x"], P[f"arm{i + 1}.grasp_y"]
+        want = r.pose_des[:, :2] + np.stack([np.cos(ph) * gx - np.sin(ph) * gy, np.sin(ph) * gx + np.cos(ph) * gy], 1)
+        assert np.allclose(r.ee_pos_des[:, i], want, rtol=0, atol=1e-12)
+    e = np.linalg.norm((r.pose_des - r.pose)[:, :2], axis=1)
+    assert e[0] == pytest.approx(dx, rel=1e-12) and e[-1] < 0.1 * dx
+    assert r.metrics["pos_err_max"] == pytest.approx(e.max(), rel=1e-12)
+    after = r.t >= 2.0  # the internal-force metrics' settling window
+    assert r.metrics["internal_err_max"] < 0.05 * np.abs(T).max()
+    assert r.metrics["internal_err_max"] == pytest.approx(np.abs(r.internal - T)[after].max(), rel=1e-12)
+    assert np.abs(r.internal[after]).max() > 0.9 * np.abs(T).max()  # far from the schedule's zero
+    # SIMD batch and scalar engine: each member is its single run
+    sc = tmp_path / "target.toml"
+    sc.write_text(textwrap.dedent(f'''
+        name = "target"
+        system = "three_arm"
+        grasps = "RRR"
+        controller = "{p.name}"
+        duration = 0.5
+        record_every = 1
+        [path]
+        L = 0.0
+        A = 0.0
+        [params]
+        t2 = {T[1]}
+        t3 = {T[2]}
+    '''))
+    members = {"dx": [dx, -dx], "t1": [T[0], 0.0]}
+    b = coopdyn.rollout(sc, params=members, record=1)
+    s = coopdyn.rollout(sc, params=members, record=1, engine="scalar")
+    for m, (x, t1) in enumerate(zip(*members.values())):
+        single = coopdyn.run_scenario(sc, params={"dx": x, "t1": t1})
+        assert single.pose_des[0, 0] == pytest.approx(q0[-3] + x, abs=1e-15) and single.internal_des[0, 0] == t1
+        for k, v in single.signals.items():
+            assert np.array_equal(v, b.signals[m].signals[k], equal_nan=True), (m, k)
+            assert np.array_equal(v, s.signals[m].signals[k], equal_nan=True), (m, k)
+        assert b.metrics["pos_err_max"][m] == single.metrics["pos_err_max"]
