@@ -88,8 +88,9 @@ class _Plant:
         self.xs_next = np.zeros((N, self.nx))
         self.law_tau = np.zeros((N, self.nt))
         self.t_des = np.zeros((N, max(self.nl, 1)))
-        self.task = np.zeros((N, 9))            # desired pose, velocity, acceleration
-        self.pose_des, self.vel_des = self.task[:, 0:3], self.task[:, 3:6]
+        self.task = np.zeros((N, 9))            # the path's pose, velocity, acceleration (the law's input)
+        self.target = np.zeros((N, 9))          # the law's: its published targets, else the path's
+        self.pose_des, self.vel_des = self.target[:, 0:3], self.target[:, 3:6]
         self.ee_des = np.zeros((N, self.n_ee))
         self._t_ctrl = np.array([self.t_ctrl])
         self._measuring = np.array([float(plan.measure)])
@@ -109,7 +110,7 @@ class _Plant:
             self._sample_v = functools.partial(
                 f, self.sim._ctx_p, ctypes.addressof(self._claw), int(plan.measure), addr(plan.lp), addr(plan.sched),
                 int(plan.pp.size), addr(plan.pp), addr(plan.qref), addr(self.xs), addr(self.law_tau), addr(self.xs_next),
-                addr(self.t_des), addr(self.ee_des), addr(self.task))
+                addr(self.t_des), addr(self.ee_des), addr(self.target))
 
     def _bind_law(self):
         """Per member, the four kernel calls of a control sample bound to fixed addresses: the
@@ -145,7 +146,8 @@ class _Plant:
                    "twist": row(b["qd"], m, nq - 3), "wall": row(b["wp"], m), "y": row(b["y"], m),
                    "tau": row(b["tau"], m), "w": row(b["w_ext"], m)}
             dst = {"tau": row(self.law_tau, m), "t_des": row(self.t_des, m), "states_next": row(self.xs_next, m),
-                   "ee_des": row(self.ee_des, m), "wrench": row(self._wall_w, m), "f": row(self._f_meas, m)}
+                   "ee_des": row(self.ee_des, m), "wrench": row(self._wall_w, m), "f": row(self._f_meas, m),
+                   "task_des": row(self.target, m)}
             path_dst = {"pose": row(self.task, m), "vel": row(self.task, m, 3), "acc": row(self.task, m, 6)}
             one = [_bound(wall, [src[nm] for nm, _ in wall.inputs],
                           [dst.get(nm) or spare(sz) for nm, sz in wall.outputs])]

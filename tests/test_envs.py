@@ -212,3 +212,38 @@ def test_contact_errors_name_the_wall(three_arm):
     bad = dict(CONTACTS, obstacles=[CONTACTS["obstacles"][0], dict(CONTACTS["obstacles"][1], v_eps=0.0)])
     with pytest.raises(StateError, match=r"obstacles\[1\]\.v_eps: expected a number > 0"):
         envs.CooperativeCarry(SCEN, duration=0.05, system=three_arm, **bad)
+
+
+# A PD on a target dx beside the path, published as the law's pose_des.
+OFFSET_LAW = '''
+import casadi as ca
+PARAMS = {"Kp": 400.0, "Kd": 80.0, "dx": 0.0}
+
+
+def control(c):
+    target = c.pose_des + ca.vertcat(c.p["dx"], 0, 0)
+    F = c.p["Kp"] * (target - c.pose) + c.p["Kd"] * (c.twist_des - c.twist) + c.b_o
+    return {"tau": c.jacobian_transpose_times(c.grasp_map_pinv @ F) + ca.vertcat(*c.C), "pose_des": target}
+'''
+
+
+def test_observation_errors_are_against_the_laws_published_target(three_arm, tmp_path):
+    """With a law that publishes its pose target, the observation's pose error is measured against
+    that target, as the run records it (pose_des), in the single environment and over SIMD lanes
+    in the vector one; the path itself is dx away."""
+    law = tmp_path / "offset_law.py"
+    law.write_text(OFFSET_LAW)
+    kw = dict(controller=str(law), params={"dx": 0.01}, grasps="RRR", duration=0.05, system=three_arm)
+    res = coopdyn.run_scenario("mic_flexible", record_every=1, **kw)
+    path = coopdyn.run_scenario("mic_flexible", record_every=1, **dict(kw, params={"dx": 0.0}))
+    assert np.allclose(res.pose_des - path.pose_des, [0.01, 0.0, 0.0], rtol=0, atol=1e-12)
+    env = envs.CooperativeCarry("mic_flexible", residual=True, **kw)
+    venv = envs.CooperativeCarryVector(2, "mic_flexible", residual=True, **kw)
+    assert venv.sim.engine == "simd"
+    obs, _ = env.reset(seed=0)
+    vobs, _ = venv.reset(seed=0)
+    for k in range(len(res) - 1):
+        assert _eq(obs[0:3], res.pose_des[k] - res.pose[k]) and _eq(obs[3:6], res.vel_des[k] - res.qd[k, -3:]), k
+        assert _eq(vobs[0], obs) and _eq(vobs[1], obs), k
+        obs, *_ = env.step(np.zeros(env.action_space.shape))
+        vobs, *_ = venv.step(np.zeros(venv.action_space.shape))

@@ -1,5 +1,5 @@
 /* coopdyn 0.2.0 generated file: DO NOT EDIT. SIMD batch loops of system 'three_arm', grasps FRF.
- * inputs hash 7c128758a4136389; `make generate` rebuilds it from derive/ and the system file. */
+ * inputs hash 2dac578bd471857a; `make generate` rebuilds it from derive/ and the system file. */
 /* Lane (SIMD) versions of the kernels, printed by derive/simd.py from the same CasADi functions as
  * the scalar file; compiled with the host's vector instructions (coopdyn.build.SIMD_FLAGS). */
 #define CD_VECTOR
@@ -6136,7 +6136,8 @@ CASADI_SYMBOL_EXPORT void three_arm_FRF_stepper_observe_v(three_arm_FRF_stepper_
  * still applied (three_arm_FRF_fmeas), the path (three_arm_path) and the law's lane kernel law->f_v. lp (law->nlp),
  * sched (NSCH), task_data (ntask) and q0 (NT) are shared; xs (n, NX) holds the law's states, member-major.
  * Outputs, member-major, written for running members only (status 0): law_tau (n, NT), xs_next
- * (n, NX), t_des (n, NL), ee_des (n, NEE), task (n, 9): desired pose, velocity, acceleration.
+ * (n, NX), t_des (n, NL), ee_des (n, NEE), task (n, 9): the law's desired pose, velocity and
+ * acceleration (its published targets, else the task's), as the controlled run records them.
  * ------------------------------------------------------------------------------------------- */
 CASADI_SYMBOL_EXPORT void three_arm_FRF_law_sample_v(three_arm_FRF_stepper_t* c, const cd_law_t* law, long long measure, const casadi_real* lp,
     const casadi_real* sched, long long ntask, const casadi_real* task_data, const casadi_real* q0, const casadi_real* xs,
@@ -6188,7 +6189,7 @@ CASADI_SYMBOL_EXPORT void three_arm_FRF_law_sample_v(three_arm_FRF_stepper_t* c,
       for (i = 0; i < 9; ++i) task[i][l] = d[i];
     }
     { const cdv* a[13] = {&tv, &tcv, q, qd, wall_w, f_meas, &meas, XS, P, LP, task, SCH, Q0};
-      cdv* o[6] = {tau_cmd, xn, ee, td, sig, tgt};  /* tgt: the law's pose targets (observations keep the task's) */
+      cdv* o[6] = {tau_cmd, xn, ee, td, sig, tgt};
       law_v(a, o); }
     for (l = 0; l < W && m0 + l < c->n_mem; ++l) {
       long long m = m0 + l;
@@ -6197,7 +6198,7 @@ CASADI_SYMBOL_EXPORT void three_arm_FRF_law_sample_v(three_arm_FRF_stepper_t* c,
       for (i = 0; i < NX; ++i) xs_next[m * NX + i] = xn[i][l];
       for (i = 0; i < NL; ++i) t_des[m * NL + i] = td[i][l];
       for (i = 0; i < NEE; ++i) ee_des[m * NEE + i] = ee[i][l];
-      for (i = 0; i < 9; ++i) task_out[m * 9 + i] = task[i][l];
+      for (i = 0; i < 9; ++i) task_out[m * 9 + i] = tgt[i][l];
     }
   }
 }
