@@ -16,6 +16,7 @@ import linecache
 import math
 import numbers
 import sys
+import threading
 import traceback
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -25,6 +26,7 @@ import casadi as ca
 from coopdyn.errors import LawError
 from coopdyn.law import local_modules, sources_hash
 from coopdyn.signals import FINALS, run_signal_docs
+from coopdyn.stamp import LAWS_DIR  # the built-in laws, in a checkout and in an installed package
 
 from . import model as M
 
@@ -50,7 +52,6 @@ SIZE_NAMES = ("n_arms", "n_joints", "n_internal", "n_wrench", "n_coords")
 RESERVED_SIGNALS = tuple(sorted(set(run_signal_docs()) | set(FINALS) | {"grasp_forces", "internal_forces"}
                                | {"success", "message", "attrs_json", "signals", "attrs", "metrics"}))
 BUILTIN_LAWS = ("mic", "aoc", "oic")
-LAWS_DIR = Path(__file__).resolve().parent.parent / "runtime" / "laws"
 
 
 @dataclass(frozen=True)
@@ -138,28 +139,33 @@ def load_law_file(path) -> LawFile:
                    signals, ctrl, modules)
 
 
+# sys.path and sys.modules belong to the process: one law at a time runs with its folder on them.
+_IMPORTS = threading.RLock()
+
+
 @contextlib.contextmanager
 def local_imports(path: Path, modules: dict):
     """Run the law's code with its folder first on sys.path, as ``python my_law.py`` would, and
     its local modules (`modules`, coopdyn.law.local_modules) imported afresh: a module edited since
     it was last imported in this process is not taken from sys.modules. sys.path and sys.modules
-    are restored afterwards."""
+    are restored afterwards. Threads that load or generate laws take turns here."""
     tops = {m.split(".")[0] for m in modules}
 
     def local(name):
         return name.split(".")[0] in tops
 
-    saved = {k: sys.modules.pop(k) for k in [k for k in sys.modules if local(k)]}
-    folder = str(Path(path).resolve().parent)
-    sys.path.insert(0, folder)
-    try:
-        yield
-    finally:
-        if folder in sys.path:
-            sys.path.remove(folder)
-        for k in [k for k in sys.modules if local(k)]:
-            del sys.modules[k]
-        sys.modules.update(saved)
+    with _IMPORTS:
+        saved = {k: sys.modules.pop(k) for k in [k for k in sys.modules if local(k)]}
+        folder = str(Path(path).resolve().parent)
+        sys.path.insert(0, folder)
+        try:
+            yield
+        finally:
+            if folder in sys.path:
+                sys.path.remove(folder)
+            for k in [k for k in sys.modules if local(k)]:
+                del sys.modules[k]
+            sys.modules.update(saved)
 
 
 def _decls(table, what, keys, problems) -> list[Decl]:

@@ -6,6 +6,7 @@ Laws, gains and the choices the paper leaves open: docs/controllers.md.
 from __future__ import annotations
 
 import ctypes
+import inspect
 import json
 import math
 import numbers
@@ -377,6 +378,10 @@ def plan_run(system, controller="mic", *, source=None, **kw) -> RunPlan:
     StateError
         An argument is invalid: the message names it (after the scenario file, with `source`).
     """
+    unknown = sorted(set(kw) - _PLAN_KEYWORDS)
+    if unknown:
+        raise TypeError(f"plan_run() got unexpected keyword arguments {unknown}; it takes "
+                        f"{', '.join(sorted(k for k in _PLAN_KEYWORDS | {'source'} if not k.startswith('_')))}")
     try:
         return _plan_run(system, controller, **kw)
     except StateError as e:
@@ -492,6 +497,9 @@ def _plan_run(system, controller="mic", *, duration: float = 40.0, dt: float = 1
     return RunPlan(system, law.name, law, mode, dt, control_dt, duration, n_steps, n_sub, record_every, sing_tol,
                    y0, qref, lp, sched, pp, wp, w, mpar, measure, attrs)
 
+
+
+_PLAN_KEYWORDS = frozenset(inspect.signature(_plan_run).parameters) - {"system", "controller"}
 
 def record_rows(plan: RunPlan) -> int:
     """Record rows a run can write (every record_every steps, the last step, and one spare)."""

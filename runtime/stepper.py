@@ -270,7 +270,7 @@ class Stepper:
             b["y"][m] = sysm.to_minimal(q, qd, self.mode)
             b["qref"][m] = q[:nr]
             if self._replan is not None:  # walls with friction and no v_eps: a run's default, from this start
-                v = self._replan(environment.run_v_eps(sysm, self.mode, q, self.dt / self.substeps, b["w_ext"][m]))
+                v = self._replan(environment.run_v_eps(sysm, self.mode, q, self.dt, b["w_ext"][m]))
                 b["wp"][m, V_EPS_COL::environment.N_PAIR] = v[:, V_EPS_COL]
         # the C init works on a contiguous run of members: one call per run
         runs = np.split(idx, np.flatnonzero(np.diff(idx) != 1) + 1) if idx.size else []
@@ -496,10 +496,10 @@ def _contacts(system, n, obstacles, obstacle, contact_points):
 
 
 def _legacy_per_member(obstacles, n) -> bool:
-    """Whether `obstacles` has the form it took before [[obstacles]]: n > 1 legacy [obstacle]
+    """Whether `obstacles` has the form it took before [[obstacles]]: n legacy [obstacle]
     tables (or None), one per member. (A list of n walls with their own contact points, no
     friction keys, has that form too: the caller then gives obstacle= or contact_points.)"""
     from .control import WALL_NAMES
     legacy = set(WALL_NAMES) | {"enabled"}
-    return (n > 1 and isinstance(obstacles, (list, tuple)) and len(obstacles) == n
+    return (isinstance(obstacles, (list, tuple)) and len(obstacles) == n
             and all(o is None or (isinstance(o, dict) and set(o) <= legacy) for o in obstacles))

@@ -331,6 +331,13 @@ def test_friction_default_is_the_runs_for_every_member(three_arm):
         for m, r in enumerate(runs):
             assert np.array_equal(batch.q[m], r.q[k + 1]) and np.array_equal(batch.qd[m], r.qd[k + 1]), (k, m)
         assert np.array_equal(single.q[0], runs[2].q[k + 1]), k
+    # two RK4 steps per control period: the run's dt is the stepper's dt, not dt / substeps
+    slow = _contact_run(three_arm, walls=walls, control_dt=2e-3, record_every=2)
+    held = coopdyn.Stepper(three_arm, grasps="RRR", substeps=2, **contacts)
+    assert slow.success and len(slow) > 100
+    for k in range(len(slow) - 1):
+        assert held.step(slow.tau[k]) == 0
+        assert np.array_equal(held.q[0], slow.q[k + 1]) and np.array_equal(held.qd[0], slow.qd[k + 1]), k
 
 
 def test_obstacle_errors_name_the_argument_and_the_wall_as_runs_do(three_arm):
@@ -381,16 +388,22 @@ def test_legacy_wall_arguments_keep_their_meaning(three_arm):
     with pytest.warns(FutureWarning, match="one wall per member"):
         old = coopdyn.Stepper(three_arm, grasps="RRR", n=2, initial=(q, qd), obstacles=walls)
     shared = coopdyn.Stepper(three_arm, grasps="RRR", n=2, initial=(q, qd), obstacles=walls, obstacle=None)
+    with pytest.warns(FutureWarning, match="one wall per member"):  # one member: the same old reading
+        old1 = coopdyn.Stepper(three_arm, grasps="RRR", initial=(q, qd), obstacles=walls[:1])
+    with pytest.warns(FutureWarning, match="one wall per member"):
+        no_wall = coopdyn.Stepper(three_arm, grasps="RRR", initial=(q, qd), obstacles=[None])
+    assert old1.system is three_arm and no_wall.system is three_arm and old1.contact_pairs is None
     assert singles[0].system is three_arm and old.system is three_arm and singles[0].contact_pairs is None
     assert shared.system.n_pairs == 2 and shared.contact_pairs == ["wall1/point1", "wall2/point1"]
     assert singles[0].observe(["f_contact"])["f_contact"].shape == (1, 2)
     assert shared.observe(["f_contact"])["f_contact"].shape == (2, 2, 2)
     for k in range(10):
-        for s in singles + [by_kw, per_member, old, shared]:
+        for s in singles + [by_kw, per_member, old, shared, old1, no_wall]:
             s.step(tau)
         f = [s.observe(["f_contact"])["f_contact"][0].copy() for s in singles]
         assert f[0][1] > 0 and f[1][1] > f[0][1], k  # the second wall is deeper
-        assert _eq(by_kw.q, singles[0].q)
+        assert _eq(by_kw.q, singles[0].q) and _eq(old1.q, singles[0].q)
+        assert not no_wall.observe(["f_contact"])["f_contact"].any()
         for m in range(2):
             assert _eq(per_member.q[m], singles[m].q[0]) and _eq(old.q[m], singles[m].q[0])
             assert _eq(per_member.observe(["f_contact"])["f_contact"][m], f[m])
