@@ -17,6 +17,7 @@ import sys
 import textwrap
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 import coopdyn
@@ -97,21 +98,42 @@ def dists(tmp_path_factory):
     return sdist, wheel
 
 
-def _bare_env(tmp: Path, artifact: Path) -> tuple[dict, Path]:
-    """A new virtual environment with only `artifact` (and its run-time dependencies) installed;
-    returns the probe's output and the environment's folder."""
+# With the derive extra: what needs the generator works from the installed package too (a user's
+# own system file, contact-pair kernels, the tangent kernels of a sensitivity).
+DERIVE_PROBE = textwrap.dedent('''
+    import json, shutil
+    from pathlib import Path
+    import coopdyn
+    from coopdyn import cli
+    own = Path("my_arms.toml")
+    own.write_text(coopdyn.bundled_systems()["two_arm_bar"].read_text().replace('name = "two_arm_bar"', 'name = "my_arms"'))
+    assert cli.main(["generate", str(own), "--out", "gen"]) == 0
+    s = coopdyn.load_system(own, generated="gen")
+    r = coopdyn.simulate(s, 0.05)
+    pairs = coopdyn.load_system("three_arm").with_contacts(1)
+    sens = coopdyn.sensitivity("mic_flexible", params=["Kp"], objective={"pose_err_sq": 1.0},
+                               overrides={"duration": 0.2})
+    print(json.dumps({"own": s.name, "own_kernels": str(Path(s._shared["folder"]).resolve()),
+                      "own_ok": bool(r.success), "pairs": pairs.n_pairs, "gradient": [float(g) for g in sens.gradient]}))
+''')
+
+
+def _bare_env(tmp: Path, artifact: Path, extra: str = "", probe: str = PROBE) -> tuple[dict, Path]:
+    """A new virtual environment with only `artifact` (and its run-time dependencies, and those of
+    the optional `extra`) installed; returns the probe's output and the environment's folder."""
     venv = tmp / "venv"
     subprocess.run([sys.executable, "-m", "venv", str(venv)], check=True)
     py = venv / "bin" / "python"
     env = {k: v for k, v in os.environ.items()
            if k not in ("PYTHONPATH", "COOPDYN_GENERATED", "COOPDYN_CACHE_DIR", "VIRTUAL_ENV", "PYTHONHOME")}
     env |= {"COOPDYN_CACHE_DIR": str(tmp / "empty_cache"), "PYTHONNOUSERSITE": "1", "MPLBACKEND": "Agg"}
-    proc = subprocess.run([str(py), "-m", "pip", "install", "--quiet", "--disable-pip-version-check", str(artifact)],
+    proc = subprocess.run([str(py), "-m", "pip", "install", "--quiet", "--disable-pip-version-check",
+                           f"{artifact}[{extra}]" if extra else str(artifact)],
                           capture_output=True, text=True, env=env, cwd=tmp)
     assert proc.returncode == 0, f"pip install {artifact.name} failed:\n{proc.stdout[-3000:]}{proc.stderr[-3000:]}"
     run = tmp / "cwd"  # not the source tree: nothing can be imported from it
     run.mkdir()
-    proc = subprocess.run([str(py), "-c", PROBE], capture_output=True, text=True, env=env, cwd=run)
+    proc = subprocess.run([str(py), "-c", probe], capture_output=True, text=True, env=env, cwd=run)
     assert proc.returncode == 0, f"coopdyn from {artifact.name} failed:\n{proc.stderr[-5000:]}"
     ver = subprocess.run([str(venv / "bin" / "coopdyn"), "--version"], capture_output=True, text=True, env=env, cwd=run)
     out = json.loads(proc.stdout.strip().splitlines()[-1])
@@ -156,6 +178,18 @@ def test_installed_package_runs_the_paper_in_a_bare_environment(dists, kind, tmp
                       and p.name != "__init__.py")
     assert out["example_laws"] == examples
     assert out["bundled"]["scenarios"] == sorted(p.stem for p in (ROOT / "runtime" / "scenarios").glob("*.toml"))
+
+
+def test_installed_generator_works_outside_the_checkout(dists, tmp_path):
+    """The wheel with its derive extra: `coopdyn generate` of the user's own system file, the
+    kernels for contact pairs and a sensitivity's tangent kernels are generated from the
+    installed package (its built-in laws and templates), not from a checkout."""
+    _, wheel = dists
+    out, venv = _bare_env(tmp_path, wheel, extra="derive", probe=DERIVE_PROBE)
+    assert out["own"] == "my_arms" and out["own_ok"]
+    assert Path(out["own_kernels"]).resolve().is_relative_to(tmp_path.resolve())
+    assert out["pairs"] == 1
+    assert len(out["gradient"]) == 1 and np.isfinite(out["gradient"][0]) and out["gradient"][0] != 0.0
 
 
 def test_sdist_carries_what_a_rebuild_needs(dists):
