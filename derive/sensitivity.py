@@ -1,6 +1,6 @@
-"""Forward sensitivities of the compiled closed loop (issue 10, docs/sensitivity.md): the tangent
-kernels the scalar loop calls beside its own kernels when `coopdyn.sensitivity` asks for
-gradients, and the C driver that propagates them over SIMD lanes, one direction per lane.
+"""Forward sensitivities of the compiled closed loop (docs/sensitivity.md): the tangent kernels
+the compiled loops call beside their own kernels when `coopdyn.sensitivity` asks for gradients,
+and the C driver that propagates them.
 
 The loop's state between control samples is x = (y, s, u): the plant's minimal state, the law's
 states and the torques held since the last sample. theta = (p, lp, wp): the plant's, the law's and
@@ -12,11 +12,15 @@ the wall's parameters. For a direction (a column of S = dx/dtheta and its seed d
   samples (coopdyn.signals: pose, end-effector, internal-force, torque and contact-force
   errors squared) from the record row under the new torques. Outputs: the costs c (5), and the
   tangents of the law's next states, of the applied torques and of c;
-- at every RK4 step, `step` differentiates the step: dy_next = dcstep/d(y, tau, p, wp) . seed.
+- at every RK4 step, `step` gives the step itself, y_next = cstep(y, tau, w, p, wp, dt), and its
+  tangent dy_next = dcstep/d(y, tau, p, wp) . seed: one function, so the tangent reuses every
+  nominal value of the step, and the loop takes y_next from it instead of calling cstep.
 
-The driver (`driver_c`) holds S (per direction) and the costs' gradients, and applies the anti-
-windup holds the loop applied. The nominal trajectory is the plain loop's own: these kernels only
-read it, so a sensitivity run's trajectory is the plain run's bit for bit.
+Both are printed by `simd.tangent_kernel`: what does not depend on the seeds is computed once,
+as CasADi's scalar C computes it (so y_next is cstep's, bit for bit, and a sensitivity run's
+trajectory is the plain run's), the tangents over SIMD lanes. Seeds of the parameter kinds no
+direction moves (plant, law, wall: `KINDS`) are left out when the kernels are generated, so a
+gradient in the gains does not pay for the plant parameters' derivatives.
 """
 from __future__ import annotations
 
@@ -31,10 +35,14 @@ SAMPLE_INPUTS = ("y", "xs", "u", "p", "lp", "wp", "rho2", "sched", "task", "w", 
                  "dt_c", "measuring", "sat", "dy", "dxs", "du", "dth", "drho2")
 SAMPLE_OUTPUTS = ("c", "dxs_next", "dtau", "dc")
 STEP_INPUTS = ("y", "tau", "w", "p", "wp", "dt", "dy", "dtau", "dth")
-STEP_OUTPUTS = ("dy_next",)
+STEP_OUTPUTS = ("y_next", "dy_next")
+SAMPLE_SEEDS = ("dy", "dxs", "du", "dth", "drho2")
+STEP_SEEDS = ("dy", "dtau", "dth")
+# The parameter kinds, in theta's order: the plant's p, the law's lp, the wall's wp.
+KINDS = ("plant", "law", "wall")
 
 
-def tangent_functions(name: str, law: L.LawFile, structure, links, mode: str, n_pairs=None):
+def tangent_functions(name: str, law: L.LawFile, structure, links, mode: str, n_pairs=None, kinds=KINDS):
     """(sample, step, sizes): the two tangent functions (SX, one direction) of the sampled loop.
 
     Parameters
@@ -49,16 +57,27 @@ def tangent_functions(name: str, law: L.LawFile, structure, links, mode: str, n_
         Grasp mode (e.g. "FFF").
     n_pairs : int or None
         Contact pairs (None: the single legacy wall).
+    kinds : sequence of str
+        The parameter kinds (among KINDS) a direction may move; the seeds of the others are zero
+        in these functions (their dth entries are not read).
 
     Returns
     -------
     sample : casadi.Function
         SAMPLE_INPUTS -> SAMPLE_OUTPUTS.
     step : casadi.Function
-        STEP_INPUTS -> STEP_OUTPUTS.
+        STEP_INPUTS -> STEP_OUTPUTS: the contact-aware RK4 step and its tangent.
     sizes : dict
-        ny, nx, nj, np, nlp, nwp, nth and the sizes of every input.
+        ny, nx, nj, np, nlp, nwp, nth, the kinds and the sizes of every input.
+
+    Raises
+    ------
+    ValueError
+        An unknown kind.
     """
+    bad = [k for k in kinds if k not in KINDS]
+    if bad:
+        raise ValueError(f"kinds: {bad} are not parameter kinds (known: {', '.join(KINDS)})")
     ks = {k.name.rsplit("_", 1)[-1]: k.fn for k in K.mode_kernels(name, structure, links, mode)
           + K.contact_mode_kernels(name, structure, links, mode, n_pairs)}
     ck = {k.name.rsplit("_", 1)[-1]: k.fn for k in K.control_kernels(name, structure, links, n_pairs)}
@@ -78,6 +97,10 @@ def tangent_functions(name: str, law: L.LawFile, structure, links, mode: str, n_
           "w": 3, "q0": nj, "qref": nj, "tau_max": nj, "t": 1, "dt_c": 1, "measuring": 1, "sat": nj,
           "dy": ny, "dxs": nx, "du": nj, "dth": nth, "drho2": 1}
     s = {k: ca.SX.sym(k, v) for k, v in sz.items()}
+    kind_of = ["plant"] * npar + ["law"] * nlp + ["wall"] * nwp
+
+    def seeds(dth):  # dth with the entries of the kinds left out replaced by structural zeros
+        return ca.vertcat(*[dth[i] if kind_of[i] in kinds else ca.SX(0) for i in range(nth)]) if nth else dth
     y, xs, u, p, lp, wp = s["y"], s["xs"], s["u"], s["p"], s["lp"], s["wp"]
     q, qd, _ = ks["state"](y, s["qref"], p)
     _, Fc, _, _ = ck["wall"](q[nj:], qd[nj:], wp)
@@ -103,7 +126,7 @@ def tangent_functions(name: str, law: L.LawFile, structure, links, mode: str, n_
     c = ca.vertcat(e[0] ** 2 + e[1] ** 2 + s["rho2"] * e[2] ** 2,
                    ca.sumsqr(ee_des - ee), ca.sumsqr(t_meas - t_des), ca.sumsqr(tau), fcx ** 2 + fcy ** 2)
     wrt = ca.vertcat(y, xs, u, p, lp, wp, s["rho2"])
-    seed = ca.vertcat(s["dy"], s["dxs"], s["du"], s["dth"], s["drho2"])
+    seed = ca.vertcat(s["dy"], s["dxs"], s["du"], seeds(s["dth"]), s["drho2"])
     outs = [c] + [ca.jtimes(v, wrt, seed) for v in (xs_next, tau, c)]
     outs = ca.cse([ca.densify(o) for o in outs])
     sample = ca.Function(f"{name}_{mode}_sens_sample", [s[k] for k in SAMPLE_INPUTS], outs,
@@ -112,14 +135,15 @@ def tangent_functions(name: str, law: L.LawFile, structure, links, mode: str, n_
     t2 = {k: ca.SX.sym(k, v) for k, v in {"y": ny, "tau": nj, "w": 3, "p": npar, "wp": nwp, "dt": 1,
                                           "dy": ny, "dtau": nj, "dth": nth}.items()}
     y_next = ks["cstep"](t2["y"], t2["tau"], t2["w"], t2["p"], t2["wp"], t2["dt"])
-    dth = t2["dth"]
+    dth = seeds(t2["dth"])
     wrt2 = ca.vertcat(t2["y"], t2["tau"], t2["p"], t2["wp"])
     seed2 = ca.vertcat(t2["dy"], t2["dtau"], dth[:npar], dth[npar + nlp:])
     step = ca.Function(f"{name}_{mode}_sens_step", [t2[k] for k in STEP_INPUTS],
-                       ca.cse([ca.densify(ca.jtimes(y_next, wrt2, seed2))]), list(STEP_INPUTS), list(STEP_OUTPUTS))
+                       ca.cse([ca.densify(y_next), ca.densify(ca.jtimes(y_next, wrt2, seed2))]),
+                       list(STEP_INPUTS), list(STEP_OUTPUTS))
     meta = {"ny": ny, "nx": nx, "nj": nj, "np": npar, "nlp": nlp, "nwp": nwp, "nth": nth, "n_arms": n_arms,
             "anti_windup": [int(a) for nm, size, a in _states(layout) for _ in range(size)],
-            "sizes": sz, "cost_terms": list(COST_TERMS)}
+            "sizes": sz, "cost_terms": list(COST_TERMS), "kinds": [k for k in KINDS if k in kinds]}
     return sample, step, meta
 
 
@@ -128,8 +152,9 @@ def _states(layout):
 
 
 def driver_c(sample: ca.Function, step: ca.Function, meta: dict, prefix: str = "cd_sens") -> str:
-    """C of the sensitivity library: the two tangent kernels over SIMD lanes and the driver that
-    the scalar loop calls through cd_sens_t (templates/run_common.c).
+    """C of the sensitivity library of single runs: the two tangent kernels, directions in SIMD
+    lanes (CD_LANES of them per block, set when compiling: -DCD_LANES=1, 4, 8, ...), and the driver
+    that the scalar loop calls through cd_sens_t (templates/run_common.c).
 
     Parameters
     ----------
@@ -146,49 +171,42 @@ def driver_c(sample: ca.Function, step: ca.Function, meta: dict, prefix: str = "
         C source (needs cd_math.h's lane type, which it includes inline).
     """
     ny, nx, nj, nth = meta["ny"], meta["nx"], meta["nj"], meta["nth"]
-    ns = ny + nx + nj
     nc = len(COST_TERMS)
     from .emit import BATCH_PREAMBLE
-    code = [BATCH_PREAMBLE, simd.vector_kernel(sample, "sens_sample_v"), simd.vector_kernel(step, "sens_step_v")]
-
-    def n(k):
-        return max(1, meta["sizes"][k])
-    decl = "\n".join(f"  cdv a_{k}[{n(k)}];" for k in SAMPLE_INPUTS)
-    outs = {"c": nc, "dxs_next": max(1, nx), "dtau": nj, "dc": nc}
-    decl += "\n" + "\n".join(f"  cdv r_{k}[{v}];" for k, v in outs.items())
+    t_in = {SAMPLE_INPUTS.index(k) for k in SAMPLE_SEEDS}
+    code = [BATCH_PREAMBLE,
+            simd.tangent_kernel(sample, "sens_sample_t", t_in, {1, 2, 3}),
+            simd.tangent_kernel(step, "sens_step_t", {STEP_INPUTS.index(k) for k in STEP_SEEDS}, {1})]
     # the loop's in[] order for a sample (run_common.c, cd_sens_t):
     # y, xs, u, p, lp, wp, sched, task, w, q0, qref, tau_max, t, dt_c, measuring, sat, hold, tau
     loop_in = ("y", "xs", "u", "p", "lp", "wp", "sched", "task", "w", "q0", "qref", "tau_max", "t", "dt_c",
                "measuring", "sat")
-    fill = "\n".join(f"  cd_bcast(a_{k}, in[{i}], {meta['sizes'][k]});" for i, k in enumerate(loop_in))
+    fill = "\n".join(f"  narg[{SAMPLE_INPUTS.index(k)}] = in[{i}];" for i, k in enumerate(loop_in))
     aw = ", ".join(str(a) for a in meta["anti_windup"]) or "0"
+    si = {k: SAMPLE_INPUTS.index(k) for k in SAMPLE_SEEDS}
     code.append(f"""
 /* ---- the driver (derive/sensitivity.py): S per direction, the costs and their gradients ---- */
 #define NY {ny}
 #define NX {nx}
 #define NJ {nj}
-#define NS {ns}
+#define NS ({ny} + {nx} + {nj})
 #define NTH {nth}
 #define NC {nc}
 static const int anti_windup[{max(1, nx)}] = {{{aw}}};
+/* The directions come in blocks of CD_LANES, direction b * CD_LANES + l in lane l of block b;
+ * every array of lanes is 64-byte aligned. */
 typedef struct {{
-  long long nd;               /* directions */
-  casadi_real* S;             /* NS x nd: S[j * NS + i] = d x_i / d direction j */
-  const casadi_real* seed;    /* NTH x nd: d theta / d direction j */
-  const casadi_real* drho2;   /* nd: d rho^2 / d direction j */
+  long long nb;               /* blocks of directions (at least 1) */
+  cdv* S;                     /* nb x NS: S[b * NS + i] = d x_i / d the directions of block b */
+  const cdv* seed;            /* nb x NTH: d theta / d direction */
+  const cdv* drho2;           /* nb: d rho^2 / d direction */
   casadi_real rho2, w0, w1, t_end, wq;  /* rho^2; the window [w0, w1) and the end [s]; the weight [s] */
   casadi_real* J;             /* NC: the integral costs over the window */
-  casadi_real* dJ;            /* NC x nd: dJ[j * NC + m] */
+  cdv* dJ;                    /* nb x NC */
   casadi_real* tpk;           /* 1: the peak |applied torque| over every sample */
-  casadi_real* dtpk;          /* nd: its derivative at the first sample of the peak */
+  cdv* dtpk;                  /* nb: its derivative at the first sample of the peak */
   long long n_samples, n_steps;
 }} cd_sens_ctx;
-
-static void cd_bcast(cdv* dst, const casadi_real* src, long long n)
-{{
-  long long i;
-  for (i = 0; i < n; ++i) dst[i] = cd_splat(src[i]);
-}}
 
 CASADI_SYMBOL_EXPORT int {prefix}_lanes(void) {{ return CD_LANES; }}
 
@@ -198,68 +216,51 @@ CASADI_SYMBOL_EXPORT int {prefix}_lanes(void) {{ return CD_LANES; }}
 CASADI_SYMBOL_EXPORT int {prefix}_sample(void* vctx, const casadi_real* const* in)
 {{
   cd_sens_ctx* c = (cd_sens_ctx*)vctx;
-  const cdv* arg[{len(SAMPLE_INPUTS)}];
-  cdv* res[4];
-{decl}
+  const casadi_real* narg[{len(SAMPLE_INPUTS)}] = {{0}};
+  const cdv* targ[{len(SAMPLE_INPUTS)}] = {{0}};
+  casadi_real r_c[NC], *nres[4] = {{0}};
+  cdv r_dxs[{max(1, nx)}], r_dtau[NJ], r_dc[NC], *tres[4] = {{0}};
   const casadi_real t = in[12][0], hold = in[16][0], *tau = in[17];
   const casadi_real wgt = (t >= c->w0 && t < c->w1 && t < c->t_end) ? c->wq : 0.0;
-  long long j0, j, i, l, m;
+  long long b, i, m;
 {fill}
-  a_rho2[0] = cd_splat(c->rho2);
-""" + "".join(f"  arg[{i}] = a_{k};\n" for i, k in enumerate(SAMPLE_INPUTS))
-        + "".join(f"  res[{i}] = r_{k};\n" for i, k in enumerate(outs)) + f"""
-  for (j0 = 0; j0 < c->nd || j0 == 0; j0 += CD_LANES) {{
-    for (l = 0; l < CD_LANES; ++l) {{
-      j = j0 + l;
-      for (i = 0; i < NY; ++i) a_dy[i][l] = j < c->nd ? c->S[j * NS + i] : 0.0;
-      for (i = 0; i < NX; ++i) a_dxs[i][l] = j < c->nd ? c->S[j * NS + NY + i] : 0.0;
-      for (i = 0; i < NJ; ++i) a_du[i][l] = j < c->nd ? c->S[j * NS + NY + NX + i] : 0.0;
-      for (i = 0; i < NTH; ++i) a_dth[i][l] = j < c->nd ? c->seed[j * NTH + i] : 0.0;
-      a_drho2[0][l] = j < c->nd ? c->drho2[j] : 0.0;
-    }}
-    sens_sample_v(arg, res);
-    if (j0 == 0)
-      for (m = 0; m < NC; ++m) c->J[m] += wgt * r_c[m][0];
-    for (l = 0; l < CD_LANES && j0 + l < c->nd; ++l) {{
-      j = j0 + l;
-      for (i = 0; i < NX; ++i) if (!(hold != 0.0 && anti_windup[i])) c->S[j * NS + NY + i] = r_dxs_next[i][l];
-      for (i = 0; i < NJ; ++i) c->S[j * NS + NY + NX + i] = r_dtau[i][l];
-      for (m = 0; m < NC; ++m) c->dJ[j * NC + m] += wgt * r_dc[m][l];
-    }}
-    if (c->nd == 0) break;
+  narg[{SAMPLE_INPUTS.index("rho2")}] = &c->rho2;
+  nres[0] = r_c; tres[1] = r_dxs; tres[2] = r_dtau; tres[3] = r_dc;
+  for (b = 0; b < c->nb; ++b) {{
+    cdv* S = c->S + b * NS;
+    targ[{si["dy"]}] = S; targ[{si["dxs"]}] = S + NY; targ[{si["du"]}] = S + NY + NX;
+    targ[{si["dth"]}] = c->seed + b * NTH; targ[{si["drho2"]}] = c->drho2 + b;
+    sens_sample_t(narg, targ, nres, tres);
+    if (b == 0)
+      for (m = 0; m < NC; ++m) c->J[m] += wgt * r_c[m];
+    for (i = 0; i < NX; ++i) if (!(hold != 0.0 && anti_windup[i])) S[NY + i] = r_dxs[i];
+    for (i = 0; i < NJ; ++i) S[NY + NX + i] = r_dtau[i];
+    for (m = 0; m < NC; ++m) c->dJ[b * NC + m] += cd_splat(wgt) * r_dc[m];
   }}
   for (i = 0; i < NJ; ++i)  /* the peak torque (strict: its first sample, as the metric) */
     if (fabs(tau[i]) > c->tpk[0]) {{
       c->tpk[0] = fabs(tau[i]);
-      for (j = 0; j < c->nd; ++j) c->dtpk[j] = (tau[i] < 0 ? -1.0 : 1.0) * c->S[j * NS + NY + NX + i];
+      for (b = 0; b < c->nb; ++b) c->dtpk[b] = cd_splat(tau[i] < 0 ? -1.0 : 1.0) * c->S[b * NS + NY + NX + i];
     }}
   ++c->n_samples;
   return 0;
 }}
 
-/* Before an RK4 step of dt: in = (y, tau, w, p, wp, dt). */
-CASADI_SYMBOL_EXPORT int {prefix}_step(void* vctx, const casadi_real* const* in)
+/* An RK4 step of dt: in = (y, tau, w, p, wp, dt). Writes the next state to y_next (the loop's
+ * cstep, bit for bit) and the tangents to S. */
+CASADI_SYMBOL_EXPORT int {prefix}_step(void* vctx, const casadi_real* const* in, casadi_real* y_next)
 {{
   cd_sens_ctx* c = (cd_sens_ctx*)vctx;
-  const cdv* arg[{len(STEP_INPUTS)}];
-  cdv* res[1];
-  cdv b_y[NY], b_tau[NJ], b_w[3], b_p[{meta['np']}], b_wp[{meta['nwp']}], b_dt[1], b_dy[NY], b_dtau[NJ], b_dth[NTH];
-  cdv r_dy[NY];
-  long long j0, j, i, l;
-  cd_bcast(b_y, in[0], NY); cd_bcast(b_tau, in[1], NJ); cd_bcast(b_w, in[2], 3);
-  cd_bcast(b_p, in[3], {meta['np']}); cd_bcast(b_wp, in[4], {meta['nwp']}); cd_bcast(b_dt, in[5], 1);
-  arg[0] = b_y; arg[1] = b_tau; arg[2] = b_w; arg[3] = b_p; arg[4] = b_wp; arg[5] = b_dt;
-  arg[6] = b_dy; arg[7] = b_dtau; arg[8] = b_dth; res[0] = r_dy;
-  for (j0 = 0; j0 < c->nd; j0 += CD_LANES) {{
-    for (l = 0; l < CD_LANES; ++l) {{
-      j = j0 + l;
-      for (i = 0; i < NY; ++i) b_dy[i][l] = j < c->nd ? c->S[j * NS + i] : 0.0;
-      for (i = 0; i < NJ; ++i) b_dtau[i][l] = j < c->nd ? c->S[j * NS + NY + NX + i] : 0.0;
-      for (i = 0; i < NTH; ++i) b_dth[i][l] = j < c->nd ? c->seed[j * NTH + i] : 0.0;
-    }}
-    sens_step_v(arg, res);
-    for (l = 0; l < CD_LANES && j0 + l < c->nd; ++l)
-      for (i = 0; i < NY; ++i) c->S[(j0 + l) * NS + i] = r_dy[i][l];
+  const casadi_real* narg[{len(STEP_INPUTS)}] = {{in[0], in[1], in[2], in[3], in[4], in[5]}};
+  const cdv* targ[{len(STEP_INPUTS)}] = {{0}};
+  casadi_real* nres[2] = {{y_next, 0}};
+  cdv r_dy[NY], *tres[2] = {{0, r_dy}};
+  long long b, i;
+  for (b = 0; b < c->nb; ++b) {{  /* every block computes the same y_next */
+    cdv* S = c->S + b * NS;
+    targ[6] = S; targ[7] = S + NY + NX; targ[8] = c->seed + b * NTH;
+    sens_step_t(narg, targ, nres, tres);
+    for (i = 0; i < NY; ++i) S[i] = r_dy[i];
   }}
   ++c->n_steps;
   return 0;

@@ -21,6 +21,9 @@ _CMP = {ca.OP_LT: "<", ca.OP_LE: "<=", ca.OP_EQ: "==", ca.OP_NE: "!="}
 _UNARY = {ca.OP_SIN: "cd_vsin", ca.OP_COS: "cd_vcos", ca.OP_SQRT: "cd_vsqrt", ca.OP_FABS: "cd_vfabs",
           ca.OP_FLOOR: "cd_vfloor"}
 _BINFN = {ca.OP_FMAX: "cd_vfmax", ca.OP_FMIN: "cd_vfmin", ca.OP_ATAN2: "cd_vatan2"}
+# the scalar helpers CasADi's C calls (patch_scalar: sin, cos, fmax, fmin are coopdyn's)
+_SUNARY = {ca.OP_SIN: "cd_sin", ca.OP_COS: "cd_cos", ca.OP_SQRT: "sqrt", ca.OP_FABS: "fabs", ca.OP_FLOOR: "floor"}
+_SBINFN = {ca.OP_FMAX: "cd_fmax", ca.OP_FMIN: "cd_fmin", ca.OP_ATAN2: "atan2"}
 
 
 def patch_scalar(code: str) -> str:
@@ -48,8 +51,64 @@ def _const(v: float) -> str:
     return f"cd_splat({float(v)!r})"
 
 
+def _sconst(v: float) -> str:
+    if math.isnan(v):
+        return "NAN"
+    if math.isinf(v):
+        return "INFINITY" if v > 0 else "-INFINITY"
+    return repr(float(v))
+
+
 def vector_prototype(cname: str, static: bool = True) -> str:
     return f"{'static ' if static else ''}void {cname}(const cdv* const* arg, cdv* const* res)"
+
+
+def _expr(fn: ca.Function, k: int, op: int, x: list, vec: bool) -> str:
+    """The C expression of instruction k (operation op on the operand expressions x): over lanes
+    (vec, the cd_v* helpers) or scalar, each as CasADi's scalar C computes it."""
+    one = "cd_splat({})" if vec else "{}"
+    if op == ca.OP_CONST:
+        return _const(fn.instruction_constant(k)) if vec else _sconst(fn.instruction_constant(k))
+    if op == ca.OP_ASSIGN:
+        return x[0]
+    if op in _BIN:
+        return f"{x[0]} {_BIN[op]} {x[1]}"
+    if op == ca.OP_SQ:
+        return f"{x[0]} * {x[0]}"
+    if op == ca.OP_TWICE:
+        return f"{one.format('2.0')} * {x[0]}"
+    if op == ca.OP_NEG:
+        return f"-{x[0]}"
+    if op == ca.OP_INV:
+        return f"{one.format('1.0')} / {x[0]}"
+    if op in _UNARY:
+        return f"{_UNARY[op] if vec else _SUNARY[op]}({x[0]})"
+    if op in _BINFN:
+        return f"{_BINFN[op] if vec else _SBINFN[op]}({x[0]}, {x[1]})"
+    if vec:
+        if op in _CMP:
+            return f"cd_b2d({x[0]} {_CMP[op]} {x[1]})"
+        if op == ca.OP_NOT:
+            return f"cd_b2d({x[0]} == cd_splat(0.0))"
+        if op == ca.OP_AND:
+            return f"cd_b2d(({x[0]} != cd_splat(0.0)) & ({x[1]} != cd_splat(0.0)))"
+        if op == ca.OP_OR:
+            return f"cd_b2d(({x[0]} != cd_splat(0.0)) | ({x[1]} != cd_splat(0.0)))"
+        if op == ca.OP_IF_ELSE_ZERO:
+            return f"cd_vif0({x[0]}, {x[1]})"
+    else:  # C's truth values as CasADi prints them: (x < y), (!x), (x && y), (x ? y : 0)
+        if op in _CMP:
+            return f"({x[0]} {_CMP[op]} {x[1]} ? 1.0 : 0.0)"
+        if op == ca.OP_NOT:
+            return f"({x[0]} == 0.0 ? 1.0 : 0.0)"
+        if op == ca.OP_AND:
+            return f"({x[0]} != 0.0 && {x[1]} != 0.0 ? 1.0 : 0.0)"
+        if op == ca.OP_OR:
+            return f"({x[0]} != 0.0 || {x[1]} != 0.0 ? 1.0 : 0.0)"
+        if op == ca.OP_IF_ELSE_ZERO:
+            return f"({x[0]} != 0.0 ? {x[1]} : 0.0)"
+    raise NotImplementedError(f"{fn.name()}: CasADi operation {op} has no {'SIMD' if vec else 'scalar'} printer "
+                              f"(derive/simd.py); add one matching CasADi's scalar C")
 
 
 def vector_kernel(fn: ca.Function, cname: str, static: bool = True) -> str:
@@ -68,37 +127,99 @@ def vector_kernel(fn: ca.Function, cname: str, static: bool = True) -> str:
             s = f"a{o[0]} = arg[{i[0]}][{i[1]}];"
         elif op == ca.OP_OUTPUT:
             s = f"res[{o[0]}][{o[1]}] = a{i[0]};"
-        elif op == ca.OP_CONST:
-            s = f"a{o[0]} = {_const(fn.instruction_constant(k))};"
-        elif op == ca.OP_ASSIGN:
-            s = f"a{o[0]} = a{i[0]};"
-        elif op in _BIN:
-            s = f"a{o[0]} = a{i[0]} {_BIN[op]} a{i[1]};"
-        elif op == ca.OP_SQ:
-            s = f"a{o[0]} = a{i[0]} * a{i[0]};"
-        elif op == ca.OP_TWICE:
-            s = f"a{o[0]} = cd_splat(2.0) * a{i[0]};"
-        elif op == ca.OP_NEG:
-            s = f"a{o[0]} = -a{i[0]};"
-        elif op == ca.OP_INV:
-            s = f"a{o[0]} = cd_splat(1.0) / a{i[0]};"
-        elif op in _UNARY:
-            s = f"a{o[0]} = {_UNARY[op]}(a{i[0]});"
-        elif op in _BINFN:
-            s = f"a{o[0]} = {_BINFN[op]}(a{i[0]}, a{i[1]});"
-        elif op in _CMP:
-            s = f"a{o[0]} = cd_b2d(a{i[0]} {_CMP[op]} a{i[1]});"
-        elif op == ca.OP_NOT:
-            s = f"a{o[0]} = cd_b2d(a{i[0]} == cd_splat(0.0));"
-        elif op == ca.OP_AND:
-            s = f"a{o[0]} = cd_b2d((a{i[0]} != cd_splat(0.0)) & (a{i[1]} != cd_splat(0.0)));"
-        elif op == ca.OP_OR:
-            s = f"a{o[0]} = cd_b2d((a{i[0]} != cd_splat(0.0)) | (a{i[1]} != cd_splat(0.0)));"
-        elif op == ca.OP_IF_ELSE_ZERO:
-            s = f"a{o[0]} = cd_vif0(a{i[0]}, a{i[1]});"
         else:
-            raise NotImplementedError(f"{fn.name()}: CasADi operation {op} has no SIMD printer "
-                                      f"(derive/simd.py); add one matching CasADi's scalar C")
+            s = f"a{o[0]} = {_expr(fn, k, op, [f'a{j}' for j in i], True)};"
         lines.append("  " + s)
     lines.append("}")
     return "\n".join(lines) + "\n"
+
+
+def tangent_prototype(cname: str, members: bool, static: bool = True) -> str:
+    nt = "cdv" if members else "casadi_real"
+    return (f"{'static ' if static else ''}void {cname}(const {nt}* const* narg, const cdv* const* targ, "
+            f"{nt}* const* nres, cdv* const* tres)")
+
+
+def tangent_kernel(fn: ca.Function, cname: str, tangent_inputs, tangent_outputs, members: bool = False,
+                   static: bool = True) -> str:
+    """fn (nominal values and their directional derivatives, e.g. from ``ca.jtimes``) printed so
+    that what does not depend on the seeds is computed once for all directions.
+
+    Every instruction is nominal (it depends on no input in `tangent_inputs`) or a tangent one.
+    Directions in lanes (``members=False``, a single run): nominal values are scalars
+    (``casadi_real``), tangent values are ``cdv``, direction l in lane l. Members in lanes
+    (``members=True``, a batch): nominal values are ``cdv`` (member l in lane l), and every
+    tangent value is ``CD_ND`` of them, one per direction. Either way each value is computed with
+    the operations of CasADi's scalar C (as `vector_kernel`), so a nominal output equals the
+    function's scalar kernel bit for bit, and a direction's tangent is the same in both layouts
+    and at any lane count.
+
+    Parameters
+    ----------
+    fn : casadi.Function
+        An SX function.
+    cname : str
+        The C name.
+    tangent_inputs, tangent_outputs : set of int
+        Indices of fn's inputs that are seeds and of its outputs that are tangents.
+    members : bool
+        The layout (above).
+    static : bool
+        Print the function ``static``.
+
+    Returns
+    -------
+    str
+        ``void cname(const NT* const* narg, const cdv* const* targ, NT* const* nres, cdv* const* tres)``
+        with NT the nominal type: narg[i] / nres[i] for fn's nominal inputs / outputs i (nnz
+        values each), targ[i] / tres[i] for the tangent ones; with members, entry j of direction
+        d is targ[i][j * CD_ND + d]. The other pointers are not read.
+
+    Raises
+    ------
+    ValueError
+        A nominal output depends on a seed.
+    """
+    if not fn.is_a("SXFunction"):
+        raise TypeError(f"{fn.name()}: only SX functions can be printed for SIMD lanes")
+    tin, tout = set(tangent_inputs), set(tangent_outputs)
+    loop = "for (d = 0; d < CD_ND; ++d) " if members else ""
+    at = "[d]" if members else ""
+    kind = {}  # work slot -> whether it holds a tangent value now
+    body, n_slots, t_slots = [], set(), set()
+
+    def val(j):  # operand j inside a tangent instruction
+        return f"t{j}{at}" if kind[j] else (f"a{j}" if members else f"cd_splat(a{j})")
+    for k in range(fn.n_instructions()):
+        op, o, i = fn.instruction_id(k), fn.instruction_output(k), fn.instruction_input(k)
+        if op == ca.OP_INPUT:
+            kind[o[0]] = i[0] in tin
+            if kind[o[0]]:
+                idx = f"{i[1]} * CD_ND + d" if members else f"{i[1]}"
+                s = f"{loop}t{o[0]}{at} = targ[{i[0]}][{idx}];"
+            else:
+                s = f"a{o[0]} = narg[{i[0]}][{i[1]}];"
+        elif op == ca.OP_OUTPUT:
+            if o[0] in tout:
+                idx = f"{o[1]} * CD_ND + d" if members else f"{o[1]}"
+                s = f"{loop}tres[{o[0]}][{idx}] = {val(i[0])};"
+            elif kind[i[0]]:
+                raise ValueError(f"{fn.name()}: output {fn.name_out(o[0])} is nominal but depends on a seed")
+            else:
+                s = f"nres[{o[0]}][{o[1]}] = a{i[0]};"
+        elif any(kind[j] for j in i):  # (the output slot may be an operand's: kind is set after)
+            s = f"{loop}t{o[0]}{at} = {_expr(fn, k, op, [val(j) for j in i], True)};"
+            kind[o[0]] = True
+        else:
+            s = f"a{o[0]} = {_expr(fn, k, op, [f'a{j}' for j in i], members)};"
+            kind[o[0]] = False
+        if op != ca.OP_OUTPUT:
+            (t_slots if kind[o[0]] else n_slots).add(o[0])
+        body.append("  " + s)
+    nt = "cdv" if members else "casadi_real"
+    decl = []
+    for typ, name, slots in ((nt, "a{}", sorted(n_slots)), ("cdv", "t{}[CD_ND]" if members else "t{}", sorted(t_slots))):
+        for a in range(0, len(slots), 16):
+            decl.append(f"  {typ} " + ", ".join(name.format(j) for j in slots[a:a + 16]) + ";")
+    head = [tangent_prototype(cname, members, static), "{"] + (["  int d;"] if members else [])
+    return "\n".join(head + decl + body + ["}"]) + "\n"

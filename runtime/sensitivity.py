@@ -7,8 +7,10 @@ loop (issue 10, docs/sensitivity.md).
 
 The scalar compiled loop runs as in `coopdyn.run` and, beside it, the tangent kernels of
 derive/sensitivity.py (the law, the saturation, the zero-order hold, the law's states, the wall
-and every RK4 step, differentiated by CasADi and printed as C over SIMD lanes, one direction per
-lane) carry S = dx/dtheta along the run and sum the integral costs' derivatives. No finite
+and every RK4 step, differentiated by CasADi and printed as C: the nominal values once, in scalar
+code, the directions over SIMD lanes, 1, 4 or 8 of them by the number of parameters) carry
+S = dx/dtheta along the run and sum the integral costs' derivatives. The loop takes each next
+state from the step's tangent kernel, which computes it with cstep's operations. No finite
 differences, no Python per step; the trajectory is the plain run's bit for bit.
 
 Generating the tangent kernels needs ``pip install coopdyn[derive]`` (once per system, grasp
@@ -73,6 +75,10 @@ class Sensitivity:
         Closed-loop runs this took (1).
     seconds : float
         Wall time of the run with sensitivities [s].
+    attrs : dict
+        ``objective``, ``window``, ``samples`` and ``steps`` (control samples and RK4 steps taken),
+        ``law``, ``mode``, ``lanes`` (directions per SIMD block of the tangent kernels) and
+        ``kinds`` (the parameter kinds, among plant, law and wall, the kernels were generated for).
     """
     value: float
     gradient: np.ndarray
@@ -91,7 +97,7 @@ class Sensitivity:
 
 class _Ctx(ctypes.Structure):
     """derive/sensitivity.py's cd_sens_ctx."""
-    _fields_ = [("nd", ctypes.c_longlong), ("S", ctypes.c_void_p), ("seed", ctypes.c_void_p),
+    _fields_ = [("nb", ctypes.c_longlong), ("S", ctypes.c_void_p), ("seed", ctypes.c_void_p),
                 ("drho2", ctypes.c_void_p), ("rho2", ctypes.c_double), ("w0", ctypes.c_double),
                 ("w1", ctypes.c_double), ("t_end", ctypes.c_double), ("wq", ctypes.c_double),
                 ("J", ctypes.c_void_p), ("dJ", ctypes.c_void_p), ("tpk", ctypes.c_void_p),
@@ -103,23 +109,49 @@ class _Hooks(ctypes.Structure):
     _fields_ = [("ctx", ctypes.c_void_p), ("sample", ctypes.c_void_p), ("step", ctypes.c_void_p)]
 
 
-class _Tangents:
-    """The compiled tangent kernels and driver of (system, grasp mode, law, contact pairs)."""
+# Lanes of the single-run tangent kernels (directions per block), by the number of directions:
+# the smallest that holds them all, else blocks of the largest. (16 lanes measured slower than two
+# blocks of 8 on AVX2: the vectors no longer fit the registers.)
+LANES = (1, 4, 8)
+# Bumped when the generated tangent C changes shape, so no cache folder of another layout is used.
+_FORMAT = 2
 
-    def __init__(self, system, plan):
+
+def lanes_for(nd: int) -> int:
+    """The lanes of the tangent kernels for nd directions (LANES)."""
+    return next((n for n in LANES if n >= nd), LANES[-1])
+
+
+class _Tangents:
+    """The generated tangent kernels of (system, grasp mode, law, contact pairs, parameter kinds),
+    compiled per lane count on first use."""
+
+    def __init__(self, system, plan, kinds):
         law = plan.law
         key = hashlib.sha256(json.dumps({"sys": system.inputs_hash, "law": law.entry["source_hash"],
-                                         "mode": plan.mode, "pairs": system.n_pairs}).encode()).hexdigest()[:16]
-        folder = build.cache_dir() / "sensitivity" / f"{system.name}_{plan.mode}_{law.name}_{key}"
-        if not (folder / "sens.json").is_file():
-            _generate(system, plan, folder)
-        self.meta = json.loads((folder / "sens.json").read_text())
-        self.lib = build.load_library(folder / "sens.c", build.SIMD_FLAGS)
-        self.sample = ctypes.cast(self.lib.cd_sens_sample, ctypes.c_void_p).value
-        self.step = ctypes.cast(self.lib.cd_sens_step, ctypes.c_void_p).value
+                                         "mode": plan.mode, "pairs": system.n_pairs, "kinds": list(kinds),
+                                         "format": _FORMAT}).encode()).hexdigest()[:16]
+        tag = "".join(k[0] for k in kinds)
+        self.folder = build.cache_dir() / "sensitivity" / f"{system.name}_{plan.mode}_{law.name}_{tag}_{key}"
+        if not (self.folder / "sens.json").is_file():
+            _generate(system, plan, kinds, self.folder)
+        self.meta = json.loads((self.folder / "sens.json").read_text())
+        self.libs = {}
+
+    def single(self, lanes: int):
+        """(library, sample, step) of single runs with `lanes` directions per block."""
+        if lanes not in self.libs:
+            # -Wno-psabi: GCC notes that 8-lane vectors on AVX2 pass differently (inline helpers only)
+            lib = build.load_library(self.folder / "sens.c", build.SIMD_FLAGS + (f"-DCD_LANES={lanes}", "-Wno-psabi"))
+            if lib.cd_sens_lanes() != lanes:
+                raise KernelError(f"sensitivity: {self.folder / 'sens.c'} compiled with {lanes} lanes reports "
+                                  f"{lib.cd_sens_lanes()}")
+            self.libs[lanes] = (lib, ctypes.cast(lib.cd_sens_sample, ctypes.c_void_p).value,
+                                ctypes.cast(lib.cd_sens_step, ctypes.c_void_p).value)
+        return self.libs[lanes]
 
 
-def _generate(system, plan, folder: Path):
+def _generate(system, plan, kinds, folder: Path):
     try:
         from coopdyn_derive import law as L
         from coopdyn_derive import sensitivity as D
@@ -129,7 +161,7 @@ def _generate(system, plan, folder: Path):
     law = plan.law
     lf = L.load_law_file(law.path if law.path else L.builtin_path(law.name))
     sample, step, meta = D.tangent_functions(system.name, lf, system.spec.structure()["arms"], system.spec.links,
-                                             plan.mode, system.n_pairs)
+                                             plan.mode, system.n_pairs, kinds)
 
     def write(tmp):
         (tmp / "sens.c").write_text(D.driver_c(sample, step, meta))
@@ -138,12 +170,30 @@ def _generate(system, plan, folder: Path):
     build.write_folder(folder, "sens.json", write)
 
 
-def _tangents(plan) -> _Tangents:
+def _tangents(plan, kinds) -> _Tangents:
     cache = plan.system._shared.setdefault("sensitivity", {})
-    k = (plan.mode, plan.law.name, plan.law.entry["source_hash"])
+    k = (plan.mode, plan.law.name, plan.law.entry["source_hash"], kinds)
     if k not in cache:
-        cache[k] = _Tangents(plan.system, plan)
+        cache[k] = _Tangents(plan.system, plan, kinds)
     return cache[k]
+
+
+def _kinds(plan, seed) -> tuple:
+    """The parameter kinds (derive/sensitivity.py KINDS: plant, law, wall) the seeds move; the law's
+    alone when none does (no directions), so such runs share the gains' kernels."""
+    np_, nlp = plan.system.params.size, plan.lp.size
+    moved = np.any(seed != 0.0, axis=0)
+    kinds = tuple(k for k, part in (("plant", moved[:np_]), ("law", moved[np_:np_ + nlp]),
+                                    ("wall", moved[np_ + nlp:])) if part.any())
+    return kinds or ("law",)
+
+
+def _lanes_array(shape, lanes) -> np.ndarray:
+    """Zeros of shape + (lanes,), 64-byte aligned (the kernels load them as SIMD vectors)."""
+    n = int(np.prod(shape)) * lanes
+    raw = np.zeros(n + 8)
+    off = (-raw.ctypes.data % 64) // 8
+    return raw[off:off + n].reshape(tuple(shape) + (lanes,))
 
 
 def _check_objective(objective) -> dict:
@@ -323,36 +373,42 @@ def sensitivity(scenario, params=(), objective=None, *, values: dict | None = No
 
 
 def _run(plan, names, seed, drho2, own, objective, w0, w1, store) -> Sensitivity:
-    tg = _tangents(plan)
+    tg = _tangents(plan, _kinds(plan, seed))
     m = tg.meta
     nd = len(names)
     ns = m["ny"] + m["nx"] + m["nj"]
     if seed.shape[1] != m["nth"]:
         raise KernelError(f"sensitivity: the tangent kernels take {m['nth']} parameters, the run has "
-                          f"{seed.shape[1]}: delete the cache folder {build.cache_dir() / 'sensitivity'}")
-    S = np.zeros((max(nd, 1), ns))
-    seed_c = np.ascontiguousarray(seed if nd else np.zeros((1, m["nth"])))
-    drho2_c = np.ascontiguousarray(drho2 if nd else np.zeros(1))
-    J, dJ = np.zeros(len(COST_TERMS)), np.zeros((max(nd, 1), len(COST_TERMS)))
-    tpk, dtpk = np.zeros(1), np.zeros(max(nd, 1))
-    ctx = _Ctx(nd, S.ctypes.data, seed_c.ctypes.data, drho2_c.ctypes.data, plan.mpar[4], w0, w1, plan.mpar[2],
+                          f"{seed.shape[1]}: delete the cache folder {tg.folder}")
+    lanes = lanes_for(nd)
+    lib, sample, step = tg.single(lanes)
+    nb = max(1, -(-nd // lanes))
+    # direction j is lane j % lanes of block j // lanes
+    S = _lanes_array((nb, ns), lanes)
+    seed_b, drho2_b = _lanes_array((nb, m["nth"]), lanes), _lanes_array((nb,), lanes)
+    for j in range(nd):
+        seed_b[j // lanes, :, j % lanes] = seed[j]
+        drho2_b[j // lanes, j % lanes] = drho2[j]
+    J, dJ = np.zeros(len(COST_TERMS)), _lanes_array((nb, len(COST_TERMS)), lanes)
+    tpk, dtpk = np.zeros(1), _lanes_array((nb,), lanes)
+    ctx = _Ctx(nb, S.ctypes.data, seed_b.ctypes.data, drho2_b.ctypes.data, plan.mpar[4], w0, w1, plan.mpar[2],
                plan.mpar[5], J.ctypes.data, dJ.ctypes.data, tpk.ctypes.data, dtpk.ctypes.data, 0, 0)
-    hooks = _Hooks(ctypes.addressof(ctx), tg.sample, tg.step)
+    hooks = _Hooks(ctypes.addressof(ctx), sample, step)
     t0 = time.perf_counter()
     r = execute(plan, store=store, raise_on_failure=False, metrics=True, sens=hooks)
     seconds = time.perf_counter() - t0
-    dJ = dJ[:nd]
+    dJ = dJ.transpose(0, 2, 1).reshape(nb * lanes, len(COST_TERMS))[:nd]
     terms = dict(zip(COST_TERMS, J.tolist()))
     terms["torque_peak"] = float(tpk[0])
     grads = {k: dJ[:, i].copy() for i, k in enumerate(COST_TERMS)}
-    grads["torque_peak"] = dtpk[:nd].copy()
+    grads["torque_peak"] = dtpk.reshape(-1)[:nd].copy()
     value = float(sum(w * terms[k] for k, w in objective.items()))
     grad = sum((w * grads[k] for k, w in objective.items()), np.zeros(nd))
     return Sensitivity(value, grad, list(names), own.copy(), terms, grads, dict(r.metrics), r if store else None,
                        bool(r.success), r.message, 1, seconds,
                        {"objective": dict(objective), "window": [w0, w1], "samples": int(ctx.n_samples),
                         "steps": int(ctx.n_steps), "law": plan.law.name, "mode": plan.mode,
-                        "lanes": int(tg.lib.cd_sens_lanes())})
+                        "lanes": lanes, "kinds": list(tg.meta["kinds"])})
 
 
 def sensitivity_batch(scenario, params=(), objective=None, *, members=(), window=None, system=None,
@@ -383,7 +439,8 @@ def sensitivity_batch(scenario, params=(), objective=None, *, members=(), window
     if not setups:
         return []
     w0, w1 = _check_window(window, setups[0][0].duration)
-    _tangents(setups[0][0])  # generate and compile once, before the threads
+    for st in setups:  # generate and compile once, before the threads
+        _tangents(st[0], _kinds(st[0], st[2])).single(lanes_for(len(st[1])))
     threads = threads or os.cpu_count() or 1
     with ThreadPoolExecutor(max_workers=threads) as ex:
         return list(ex.map(lambda s: _run(*s, objective, w0, w1, False), setups))

@@ -8,8 +8,13 @@ engine. Where the derivative does not exist in the classical sense (saturated to
 holds, contact onset) the returned gradient is that of the run's own switching pattern: checked
 against finite differences whose step leaves the pattern unchanged, and the saturated peak
 torque's derivative is exactly zero. The sensitivity run's trajectory is the plain run's bit for
-bit, and the integral costs equal the compiled metrics and an independent NumPy sum.
+bit, and the integral costs equal the compiled metrics and an independent NumPy sum. The tangent
+kernels' nominal step is the loop's own RK4 step bit for bit, their tangents are its derivatives
+(central differences of the compiled step), and a direction's gradient has the same bits whatever
+the lane count it ran at.
 """
+import ctypes
+import subprocess
 from pathlib import Path
 
 import numpy as np
@@ -196,6 +201,116 @@ def test_a_users_law():
         fd, _, _ = _fd("mic_flexible", k, s.values[j], ov)
         for t in ("pose_err_sq", "ee_err_sq", "internal_err_sq", "torque_sq"):
             assert _agree(s.term_gradients[t][j], fd[t]), (k, t, s.term_gradients[t][j], fd[t])
+
+
+def _tangent_step(tmp_path, step, lanes, tag=""):
+    """The step's tangent kernel (derive/simd.py tangent_kernel) compiled at `lanes` lanes:
+    call(y, tau, w, p, wp, dt, dy (ny, lanes), dtau (nj, lanes), dth (nth, lanes)) -> (y_next, dy_next)."""
+    from coopdyn_derive import simd
+    from coopdyn_derive.emit import BATCH_PREAMBLE
+    from coopdyn_derive.sensitivity import STEP_INPUTS, STEP_SEEDS
+    code = BATCH_PREAMBLE + simd.tangent_kernel(step, "kern", {STEP_INPUTS.index(k) for k in STEP_SEEDS}, {1},
+                                                 static=False)
+    code += ("void call(const double* const* narg, const double* const* targ, double* const* nres, "
+             "double* const* tres) { kern(narg, (const cdv* const*)targ, nres, (cdv* const*)tres); }\n")
+    src, so = tmp_path / f"step{tag}{lanes}.c", tmp_path / f"step{tag}{lanes}.so"  # one path per library
+    src.write_text(code)
+    subprocess.run([coopdyn.build._compiler(), *coopdyn.build.SIMD_FLAGS, f"-DCD_LANES={lanes}", "-Wno-psabi", "-shared", "-o",
+                    str(so), str(src), "-lm"], check=True)
+    lib = ctypes.CDLL(str(so))
+    ny = step.nnz_out(0)
+
+    def aligned(a):  # the kernels load their lanes as SIMD vectors: 64-byte aligned
+        raw = np.zeros(a.size + 8)
+        off = (-raw.ctypes.data % 64) // 8
+        out = raw[off:off + a.size].reshape(a.shape)
+        out[...] = a
+        return out
+
+    def call(*nominal_and_seeds):
+        nom = [np.ascontiguousarray(a, dtype=float) for a in nominal_and_seeds[:6]]
+        seeds = [aligned(np.asarray(a, dtype=float)) for a in nominal_and_seeds[6:]]
+        y_next, dy = np.zeros(ny), aligned(np.zeros((ny, lanes)))
+        vp = ctypes.c_void_p
+        lib.call((vp * 9)(*[a.ctypes.data for a in nom], None, None, None),
+                 (vp * 9)(*([None] * 6), *[a.ctypes.data for a in seeds]),
+                 (vp * 2)(y_next.ctypes.data, None), (vp * 2)(None, dy.ctypes.data))
+        return y_next, dy.copy()
+    return call
+
+
+@pytest.mark.slow  # five compiles of the three-arm step's tangent kernel
+def test_the_tangent_step_is_the_loops_step_and_its_derivative_at_every_lane_count(tmp_path):
+    """One kernel gives the RK4 step and its tangents (the loop takes its next state from it): the
+    step is the compiled cstep bit for bit, the tangents are its central differences, and a
+    direction's tangent has the same bits at 1, 4 and 8 lanes, in any lane. Generated for the law's
+    parameters alone, the plant's and wall's seeds are not read."""
+    from coopdyn_derive import law as L
+    from coopdyn_derive import sensitivity as D
+    from coopdyn.scenario import scenario_args
+    system, kw = scenario_args("mic_flexible_contact", **CONTACT)  # 2 mm into the wall at the start
+    plan = coopdyn.control.plan_run(system, **kw)
+    arms, links = system.spec.structure()["arms"], system.spec.links
+    mic = L.load_law_file(L.builtin_path("mic"))
+    _, step, m = D.tangent_functions(system.name, mic, arms, links, plan.mode, None)
+    _, step_law, _ = D.tangent_functions(system.name, mic, arms, links, plan.mode, None, ("law",))
+    cstep = system.kernels(plan.mode)["cstep"]
+    rng = np.random.default_rng(3)
+    y = plan.y0 + rng.normal(0, 1e-4, plan.y0.size)
+    nom = (y, rng.normal(0, 20.0, m["nj"]), np.array([1.0, -2.0, 0.3]), system.params, plan.wp, np.array([1e-3]))
+    stiffer = plan.wp.copy()
+    stiffer[system.manifest["wall_param_names"].index("K")] *= 1.1
+    assert not np.array_equal(cstep(*nom[:4], stiffer, nom[5])[0], cstep(*nom)[0])  # in contact: the wall acts
+    ref = cstep(*nom)[0]
+    nd = 8
+    dy, dtau, dth = rng.normal(size=(m["ny"], nd)), rng.normal(size=(m["nj"], nd)), rng.normal(size=(m["nth"], nd))
+    dth[m["np"]:m["np"] + m["nlp"]] = 0.0  # the step does not depend on the law's parameters
+    by_lanes = {}
+    for lanes in (1, 4, 8):
+        call = _tangent_step(tmp_path, step, lanes)
+        cols = []
+        for b in range(nd // lanes):
+            sl = slice(b * lanes, (b + 1) * lanes)
+            y_next, t = call(*nom, dy[:, sl], dtau[:, sl], dth[:, sl])
+            assert np.array_equal(y_next, ref), lanes  # the loop's step, bit for bit
+            cols.append(t)
+        by_lanes[lanes] = np.concatenate(cols, axis=1)
+    assert np.array_equal(by_lanes[1], by_lanes[4]) and np.array_equal(by_lanes[4], by_lanes[8])
+    # the derivative of the compiled step (central differences, h = 1e-6 along each direction)
+    npar = m["np"]
+    for j in range(nd):
+        def moved(h):
+            p = system.params + h * dth[:npar, j]
+            wp = plan.wp + h * dth[npar + m["nlp"]:, j]
+            return cstep(y + h * dy[:, j], nom[1] + h * dtau[:, j], nom[2], p, wp, nom[5])[0]
+        fd = (moved(1e-6) - moved(-1e-6)) / 2e-6
+        np.testing.assert_allclose(by_lanes[8][:, j], fd, rtol=1e-5, atol=1e-8 * np.abs(fd).max())
+    # kinds: the law's alone ignores the plant's and wall's seeds, and is the full kernel's there
+    call = _tangent_step(tmp_path, step_law, 4, "law")
+    _, t_law = call(*nom, dy[:, :4], dtau[:, :4], dth[:, :4])
+    _, t_full = _tangent_step(tmp_path, step, 4)(*nom, dy[:, :4], dtau[:, :4], np.zeros_like(dth[:, :4]))
+    np.testing.assert_allclose(t_law, t_full, rtol=1e-13, atol=1e-13 * np.abs(t_full).max())
+    assert not np.allclose(t_law, by_lanes[4][:, :4])  # the plant's and wall's seeds did move the full one
+
+
+def test_a_gradient_has_the_same_bits_at_any_lane_count():
+    """A direction's gradient does not depend on how many directions ran beside it: at 1, 4 or 8
+    lanes, or in the second block of 8 (nine directions), the same bits; with the plant's seeds
+    in the kernels too (structurally zero for a gain), the same to rounding."""
+    plant = ["arm1.k", "arm2.k", "arm3.k", "arm1.d", "arm2.d", "arm3.d", "m_obj", "I_obj"]
+    runs = {k: coopdyn.sensitivity("mic_flexible", names, ALL, overrides=FAST)
+            for k, names in {"one": ["Kd"], "four": ["Kp", "Kd"], "eight": ["Kt", "Kp", "m_des", "Kti", "Kd"],
+                             "plant_four": ["arm1.k", "Kd"], "plant_nine": plant + ["Kd"]}.items()}
+    assert [runs[k].attrs["lanes"] for k in runs] == [1, 4, 8, 4, 8]
+    assert runs["one"].attrs["kinds"] == ["law"] and runs["plant_nine"].attrs["kinds"] == ["plant", "law"]
+    for k, ref in (("four", "one"), ("eight", "one"), ("plant_nine", "plant_four")):
+        j, i = runs[k].names.index("Kd"), runs[ref].names.index("Kd")
+        for t in COST_TERMS + ("torque_peak",):
+            assert runs[k].term_gradients[t][j] == runs[ref].term_gradients[t][i], (k, t)
+    assert np.array_equal(runs["plant_nine"].gradient[:1], runs["plant_four"].gradient[:1])  # arm1.k
+    for t in COST_TERMS:
+        assert _agree(runs["plant_four"].term_gradients[t][1], runs["one"].term_gradients[t][0], 1e-12, 1e-300), t
+    assert runs["plant_four"].value == runs["one"].value
 
 
 def test_bad_input_is_refused_with_the_fix():

@@ -154,13 +154,14 @@ CASADI_SYMBOL_EXPORT int @PRE@_law_run(
     }
     if (k == n_steps) break;
     for (i = 0; i < NJ; ++i) if (sat[i] > 0) sat_time[i] += dt;
-    if (sens) {
+    if (sens) {  /* the step and its tangents in one */
       sin_[0] = y; sin_[1] = tau; sin_[2] = w_ext; sin_[3] = p; sin_[4] = wp; sin_[5] = &dt_v;
-      sens->step(sens->ctx, sin_);
+      sens->step(sens->ctx, sin_, y_new);
+    } else {
+      arg[0] = y; arg[1] = tau; arg[2] = w_ext; arg[3] = p; arg[4] = wp; arg[5] = &dt_v;
+      out[0] = y_new;
+      @PRE@_cstep(arg, out, iw, w, 0);
     }
-    arg[0] = y; arg[1] = tau; arg[2] = w_ext; arg[3] = p; arg[4] = wp; arg[5] = &dt_v;
-    out[0] = y_new;
-    @PRE@_cstep(arg, out, iw, w, 0);
     for (i = 0; i < NY; ++i) if (!isfinite(y_new[i])) status = 1;
     if (status) { status = @PRE@_blame_divergence(s2, &bad); break; }
     for (i = 0; i < NY; ++i) y[i] = y_new[i];

@@ -22,12 +22,13 @@ typedef struct {
  * in a plain run. The scalar loop calls sample(ctx, in) at every control sample after the law and
  * the saturation, in = (y, the law's states and the torques before the sample, p, lp, wp, sched,
  * task, w, q0, qref, tau_max, t, dt_c, measuring, the saturation flags, hold (1.0: the anti-windup
- * states were held), the applied torques), and step(ctx, in) before every RK4 step, in = (y, tau,
- * w, p, wp, dt). They only read: the trajectory is the plain run's. */
+ * states were held), the applied torques), and step(ctx, in, y_next) for every RK4 step instead of
+ * its own cstep, in = (y, tau, w, p, wp, dt): the step's tangent comes with the next state (the
+ * same operations as cstep, so a sensitivity run's trajectory is the plain run's). */
 typedef struct {
   void* ctx;
   int (*sample)(void* ctx, const casadi_real* const* in);
-  int (*step)(void* ctx, const casadi_real* const* in);
+  int (*step)(void* ctx, const casadi_real* const* in, casadi_real* y_next);
 } cd_sens_t;
 #ifdef CD_VECTOR
 typedef void (*cd_law_v_fn)(const cdv* const* arg, cdv* const* res);
