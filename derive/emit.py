@@ -275,7 +275,8 @@ def loop_args(kind: str, P, nz: int, layout, nwp: int) -> list:
             + [["measure", "i64*", 1], ["mpar", "f64*", 6], ["dt", "f64", 1], ["n_steps", "i64", 1],
                ["n_sub", "i64", 1], ["every", "i64", 1], ["sing_tol", "f64", 1], ["rec_rows", "i64", 1],
                ["rec_t", "f64*", "rows"], ["rec", "f64*", "rows*nrec"], ["sat_time", "f64*", P.nj],
-               ["y_final", "f64*", 2 * nz], ["info", "i64*", 4], ["metrics", "f64*", len(K.metric_names(P.n))]])
+               ["y_final", "f64*", 2 * nz], ["info", "i64*", 4], ["metrics", "f64*", len(K.metric_names(P.n))],
+               ["sens", "sens", 1]])
 
 
 def simulate_args(P, nz: int, ni: int) -> list:

@@ -267,3 +267,149 @@ CASADI_SYMBOL_EXPORT int {prefix}_step(void* vctx, const casadi_real* const* in,
 }}
 """)
     return "\n".join(code)
+
+
+def driver_members_c(sample: ca.Function, step: ca.Function, meta: dict, prefix: str = "cd_sens_v") -> str:
+    """C of the sensitivity library of batches: members in the SIMD lanes of the batch loop
+    (CD_LANES, as its library), CD_ND directions each (set when compiling: -DCD_ND=p), and the
+    driver that the batch loop calls through cd_sens_v_t (templates/run_common.c).
+
+    Every value is computed with the operations of `driver_c`'s, lane by lane, so a member's
+    gradient equals its single run's bit for bit.
+
+    Parameters
+    ----------
+    sample, step : casadi.Function
+        From tangent_functions.
+    meta : dict
+        Its sizes.
+    prefix : str
+        Name prefix of the exported symbols: <prefix>_sample, <prefix>_step, <prefix>_lanes,
+        <prefix>_nd.
+
+    Returns
+    -------
+    str
+        C source (needs cd_math.h's lane type, which it includes inline).
+    """
+    ny, nx, nj, nth = meta["ny"], meta["nx"], meta["nj"], meta["nth"]
+    nc = len(COST_TERMS)
+    from .emit import BATCH_PREAMBLE
+    t_in = {SAMPLE_INPUTS.index(k) for k in SAMPLE_SEEDS}
+    code = [BATCH_PREAMBLE, "#ifndef CD_ND\n#error \"compile with -DCD_ND=<directions>\"\n#endif\n",
+            simd.tangent_kernel(sample, "sens_sample_m", t_in, {1, 2, 3}, members=True),
+            simd.tangent_kernel(step, "sens_step_m", {STEP_INPUTS.index(k) for k in STEP_SEEDS}, {1}, members=True)]
+    loop_in = ("y", "xs", "u", "p", "lp", "wp", "sched", "task", "w", "q0", "qref", "tau_max", "t", "dt_c",
+               "measuring", "sat")
+    fill = "\n".join(f"  narg[{SAMPLE_INPUTS.index(k)}] = in[{i}];" for i, k in enumerate(loop_in))
+    aw = ", ".join(str(a) for a in meta["anti_windup"]) or "0"
+    si = {k: SAMPLE_INPUTS.index(k) for k in SAMPLE_SEEDS}
+    code.append(f"""
+/* ---- the batch driver (derive/sensitivity.py): per block of CD_LANES members, S of CD_ND
+ * directions each, the costs and their gradients ---- */
+#define NY {ny}
+#define NX {nx}
+#define NJ {nj}
+#define NS ({ny} + {nx} + {nj})
+#define NTH {nth}
+#define NC {nc}
+#define ND CD_ND
+static const int anti_windup[{max(1, nx)}] = {{{aw}}};
+/* Block b holds members b * CD_LANES + l in lane l; its arrays of lanes are 64-byte aligned. */
+typedef struct {{
+  long long n_mem;            /* members of the batch call */
+  cdv* S;                     /* per block NS x ND: S[(b * NS + i) * ND + d] = d x_i / d direction d */
+  const cdv* seed;            /* per block NTH x ND */
+  const cdv* drho2;           /* per block ND */
+  const casadi_real* rho2;    /* per member */
+  casadi_real w0, w1, t_end, wq;  /* the window [w0, w1) and the end [s]; the weight [s] */
+  casadi_real* J;             /* per member NC: the integral costs over the window */
+  cdv* dJ;                    /* per block NC x ND */
+  casadi_real* tpk;           /* per member: the peak |applied torque| */
+  cdv* dtpk;                  /* per block ND: its derivative at the first sample of the peak */
+  long long n_samples, n_steps;
+}} cd_sens_v_ctx;
+
+CASADI_SYMBOL_EXPORT int {prefix}_lanes(void) {{ return CD_LANES; }}
+CASADI_SYMBOL_EXPORT int {prefix}_nd(void) {{ return CD_ND; }}
+
+/* At a control sample of the block of members m0 .. m0 + CD_LANES - 1, after the law and the
+ * saturation: in as the single run's (templates/run_common.c, cd_sens_v_t), over lanes. Lanes
+ * that no longer run (active[l] = 0) keep their costs and gradients. */
+CASADI_SYMBOL_EXPORT int {prefix}_sample(void* vctx, long long m0, const int* active, const cdv* const* in)
+{{
+  cd_sens_v_ctx* c = (cd_sens_v_ctx*)vctx;
+  const long long b = m0 / CD_LANES;
+  cdv* S = c->S + b * NS * ND;
+  cdv* dJ = c->dJ + b * NC * ND;
+  const cdv* narg[{len(SAMPLE_INPUTS)}] = {{0}};
+  const cdv* targ[{len(SAMPLE_INPUTS)}] = {{0}};
+  cdv rho2, r_c[NC], *nres[4] = {{0}};
+  cdv r_dxs[{max(1, nx)} * ND], r_dtau[NJ * ND], r_dc[NC * ND], *tres[4] = {{0}};
+  const casadi_real t = in[12][0][0];
+  const cdv hold = in[16][0], *tau = in[17];
+  const casadi_real wgt = (t >= c->w0 && t < c->w1 && t < c->t_end) ? c->wq : 0.0;
+  cdl act, held = hold != cd_splat(0.0);
+  long long i, m, d;
+  int l;
+  for (l = 0; l < CD_LANES; ++l) {{
+    act[l] = active[l] ? -1 : 0;
+    rho2[l] = c->rho2[m0 + l < c->n_mem ? m0 + l : c->n_mem - 1];
+  }}
+{fill}
+  narg[{SAMPLE_INPUTS.index("rho2")}] = &rho2;
+  nres[0] = r_c; tres[1] = r_dxs; tres[2] = r_dtau; tres[3] = r_dc;
+  targ[{si["dy"]}] = S; targ[{si["dxs"]}] = S + NY * ND; targ[{si["du"]}] = S + (NY + NX) * ND;
+  targ[{si["dth"]}] = c->seed + b * NTH * ND; targ[{si["drho2"]}] = c->drho2 + b * ND;
+  sens_sample_m(narg, targ, nres, tres);
+  for (l = 0; l < CD_LANES; ++l)
+    if (active[l])
+      for (m = 0; m < NC; ++m) c->J[(m0 + l) * NC + m] += wgt * r_c[m][l];
+  for (i = 0; i < NX; ++i) {{
+    cdl upd = anti_windup[i] ? act & ~held : act;
+    for (d = 0; d < ND; ++d) S[(NY + i) * ND + d] = cd_sel(upd, r_dxs[i * ND + d], S[(NY + i) * ND + d]);
+  }}
+  for (i = 0; i < NJ * ND; ++i) S[(NY + NX) * ND + i] = cd_sel(act, r_dtau[i], S[(NY + NX) * ND + i]);
+  for (i = 0; i < NC * ND; ++i) dJ[i] = cd_sel(act, dJ[i] + cd_splat(wgt) * r_dc[i], dJ[i]);
+  for (l = 0; l < CD_LANES; ++l) {{  /* the peak torque (strict: its first sample, as the metric) */
+    casadi_real* tpk = c->tpk + m0 + l;
+    if (!active[l]) continue;
+    for (i = 0; i < NJ; ++i)
+      if (fabs(tau[i][l]) > *tpk) {{
+        *tpk = fabs(tau[i][l]);
+        for (d = 0; d < ND; ++d)
+          c->dtpk[b * ND + d][l] = (tau[i][l] < 0 ? -1.0 : 1.0) * S[(NY + NX + i) * ND + d][l];
+      }}
+  }}
+  ++c->n_samples;
+  return 0;
+}}
+
+/* An RK4 step of the block: in = (y, tau, w, p, wp, dt) over lanes. Writes the next state to
+ * y_next (the batch loop's cstep_v, bit for bit) and the tangents to S. */
+CASADI_SYMBOL_EXPORT int {prefix}_step(void* vctx, long long m0, const cdv* const* in, cdv* y_next)
+{{
+  cd_sens_v_ctx* c = (cd_sens_v_ctx*)vctx;
+  const long long b = m0 / CD_LANES;
+  cdv* S = c->S + b * NS * ND;
+  const cdv* narg[{len(STEP_INPUTS)}] = {{in[0], in[1], in[2], in[3], in[4], in[5]}};
+  const cdv* targ[{len(STEP_INPUTS)}] = {{0}};
+  cdv* nres[2] = {{y_next, 0}};
+  cdv r_dy[NY * ND], *tres[2] = {{0, r_dy}};
+  long long i;
+  targ[6] = S; targ[7] = S + (NY + NX) * ND; targ[8] = c->seed + b * NTH * ND;
+  sens_step_m(narg, targ, nres, tres);
+  for (i = 0; i < NY * ND; ++i) S[i] = r_dy[i];
+  ++c->n_steps;
+  return 0;
+}}
+""")
+    return "\n".join(code)
+
+
+def operation_counts(sample: ca.Function, step: ca.Function) -> dict:
+    """{"sample": [nominal, tangent], "step": [nominal, tangent]}: the operations of each kernel
+    that run once per call and once per direction (simd.split_counts; the cost model of
+    coopdyn.sensitivity_batch's layouts)."""
+    return {"sample": list(simd.split_counts(sample, {SAMPLE_INPUTS.index(k) for k in SAMPLE_SEEDS})),
+            "step": list(simd.split_counts(step, {STEP_INPUTS.index(k) for k in STEP_SEEDS}))}

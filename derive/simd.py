@@ -148,8 +148,8 @@ def tangent_kernel(fn: ca.Function, cname: str, tangent_inputs, tangent_outputs,
     Every instruction is nominal (it depends on no input in `tangent_inputs`) or a tangent one.
     Directions in lanes (``members=False``, a single run): nominal values are scalars
     (``casadi_real``), tangent values are ``cdv``, direction l in lane l. Members in lanes
-    (``members=True``, a batch): nominal values are ``cdv`` (member l in lane l), and every
-    tangent value is ``CD_ND`` of them, one per direction. Either way each value is computed with
+    (``members=True``, a batch): nominal values are ``cdv`` (member l in lane l), and the tangent
+    part runs once per direction, ``CD_ND`` of them. Either way each value is computed with
     the operations of CasADi's scalar C (as `vector_kernel`), so a nominal output equals the
     function's scalar kernel bit for bit, and a direction's tangent is the same in both layouts
     and at any lane count.
@@ -183,43 +183,57 @@ def tangent_kernel(fn: ca.Function, cname: str, tangent_inputs, tangent_outputs,
     if not fn.is_a("SXFunction"):
         raise TypeError(f"{fn.name()}: only SX functions can be printed for SIMD lanes")
     tin, tout = set(tangent_inputs), set(tangent_outputs)
-    loop = "for (d = 0; d < CD_ND; ++d) " if members else ""
-    at = "[d]" if members else ""
-    kind = {}  # work slot -> whether it holds a tangent value now
-    body, n_slots, t_slots = [], set(), set()
+    nt = "cdv" if members else "casadi_real"
+    # Every value gets its own variable (n<k> nominal, t<k> tangent, k the instruction), so the
+    # nominal part can run first and the tangent part after it: with members, once per direction
+    # (a loop whose body is one direction's code, not CD_ND copies of it).
+    var, nominal, tangent = {}, [], []  # var: work slot -> (is_tangent, the variable holding it now)
 
-    def val(j):  # operand j inside a tangent instruction
-        return f"t{j}{at}" if kind[j] else (f"a{j}" if members else f"cd_splat(a{j})")
+    def as_t(entry):
+        is_t, v = entry
+        return v if is_t or members else f"cd_splat({v})"
+    for k in range(fn.n_instructions()):
+        op, o, i = fn.instruction_id(k), fn.instruction_output(k), fn.instruction_input(k)
+        if op == ca.OP_INPUT:
+            if i[0] in tin:
+                tangent.append(f"cdv t{k} = targ[{i[0]}][{f'{i[1]} * CD_ND + d' if members else i[1]}];")
+                var[o[0]] = (True, f"t{k}")
+            else:
+                nominal.append(f"{nt} n{k} = narg[{i[0]}][{i[1]}];")
+                var[o[0]] = (False, f"n{k}")
+        elif op == ca.OP_OUTPUT:
+            if o[0] in tout:
+                tangent.append(f"tres[{o[0]}][{f'{o[1]} * CD_ND + d' if members else o[1]}] = {as_t(var[i[0]])};")
+            elif var[i[0]][0]:
+                raise ValueError(f"{fn.name()}: output {fn.name_out(o[0])} is nominal but depends on a seed")
+            else:
+                nominal.append(f"nres[{o[0]}][{o[1]}] = {var[i[0]][1]};")
+        elif any(var[j][0] for j in i):
+            tangent.append(f"cdv t{k} = {_expr(fn, k, op, [as_t(var[j]) for j in i], True)};")
+            var[o[0]] = (True, f"t{k}")
+        else:
+            nominal.append(f"{nt} n{k} = {_expr(fn, k, op, [var[j][1] for j in i], members)};")
+            var[o[0]] = (False, f"n{k}")
+    lines = [tangent_prototype(cname, members, static), "{"] + ["  " + x for x in nominal]
+    if members:
+        lines += ["  int d;", "  for (d = 0; d < CD_ND; ++d) {"] + ["    " + x for x in tangent] + ["  }"]
+    else:
+        lines += ["  " + x for x in tangent]
+    return "\n".join(lines + ["}"]) + "\n"
+
+
+def split_counts(fn: ca.Function, tangent_inputs) -> tuple[int, int]:
+    """(nominal, tangent): fn's operations that `tangent_kernel` prints once and per direction
+    (inputs, outputs and constants not counted)."""
+    tin, kind, counts = set(tangent_inputs), {}, [0, 0]
     for k in range(fn.n_instructions()):
         op, o, i = fn.instruction_id(k), fn.instruction_output(k), fn.instruction_input(k)
         if op == ca.OP_INPUT:
             kind[o[0]] = i[0] in tin
-            if kind[o[0]]:
-                idx = f"{i[1]} * CD_ND + d" if members else f"{i[1]}"
-                s = f"{loop}t{o[0]}{at} = targ[{i[0]}][{idx}];"
-            else:
-                s = f"a{o[0]} = narg[{i[0]}][{i[1]}];"
-        elif op == ca.OP_OUTPUT:
-            if o[0] in tout:
-                idx = f"{o[1]} * CD_ND + d" if members else f"{o[1]}"
-                s = f"{loop}tres[{o[0]}][{idx}] = {val(i[0])};"
-            elif kind[i[0]]:
-                raise ValueError(f"{fn.name()}: output {fn.name_out(o[0])} is nominal but depends on a seed")
-            else:
-                s = f"nres[{o[0]}][{o[1]}] = a{i[0]};"
-        elif any(kind[j] for j in i):  # (the output slot may be an operand's: kind is set after)
-            s = f"{loop}t{o[0]}{at} = {_expr(fn, k, op, [val(j) for j in i], True)};"
-            kind[o[0]] = True
-        else:
-            s = f"a{o[0]} = {_expr(fn, k, op, [f'a{j}' for j in i], members)};"
+        elif op not in (ca.OP_OUTPUT, ca.OP_CONST):
+            t = any(kind[j] for j in i)
+            kind[o[0]] = t
+            counts[t] += 1
+        elif op == ca.OP_CONST:
             kind[o[0]] = False
-        if op != ca.OP_OUTPUT:
-            (t_slots if kind[o[0]] else n_slots).add(o[0])
-        body.append("  " + s)
-    nt = "cdv" if members else "casadi_real"
-    decl = []
-    for typ, name, slots in ((nt, "a{}", sorted(n_slots)), ("cdv", "t{}[CD_ND]" if members else "t{}", sorted(t_slots))):
-        for a in range(0, len(slots), 16):
-            decl.append(f"  {typ} " + ", ".join(name.format(j) for j in slots[a:a + 16]) + ";")
-    head = [tangent_prototype(cname, members, static), "{"] + (["  int d;"] if members else [])
-    return "\n".join(head + decl + body + ["}"]) + "\n"
+    return counts[0], counts[1]

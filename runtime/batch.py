@@ -327,8 +327,10 @@ def member_args(system, law, kw: dict, values: dict, names: dict) -> tuple[dict,
     return plant, mkw
 
 
-def _run_group(plans, members, keep, threads, rows, results):
-    """Members sharing mode, law and timing: one SIMD batch call per chunk of lanes, on threads."""
+def _run_group(plans, members, keep, threads, rows, results, sens=None):
+    """Members sharing mode, law and timing: one SIMD batch call per chunk of lanes, on threads.
+    sens: None, or sens(a, b) -> the batch loop's sensitivity hooks (coopdyn.sensitivity's
+    cd_sens_v_t) for the chunk of members a..b, which always starts at a whole lane block."""
     p0 = plans[0]
     system, law = p0.system, p0.law
     f, lanes = system.batch_loop(p0.mode)
@@ -357,7 +359,8 @@ def _run_group(plans, members, keep, threads, rows, results):
           sched=sched[a:b], ntask=pp.shape[1], task_data=pp[a:b], wp=wp[a:b], w_ext=w[a:b], tau_max=tau_max[a:b], measure=measure[a:b],
           mpar=mpar[a:b], dt=p0.dt, n_steps=p0.n_steps, n_sub=p0.n_sub, every=p0.record_every,
           sing_tol=p0.sing_tol, rec_rows=rows_per, rec_t=part(rec_t, a, b), rec=part(rec, a, b),
-          sat_time=sat_time[a:b], y_final=y_final[a:b], info=info[a:b], metrics=metrics[a:b])
+          sat_time=sat_time[a:b], y_final=y_final[a:b], info=info[a:b], metrics=metrics[a:b],
+          sens=None if sens is None else sens(a, b))
 
     blocks = -(-m // lanes)
     per = max(1, -(-blocks // (4 * threads)))  # several chunks per thread: members that fail early even out

@@ -114,7 +114,7 @@ class _Hooks(ctypes.Structure):
 # blocks of 8 on AVX2: the vectors no longer fit the registers.)
 LANES = (1, 4, 8)
 # Bumped when the generated tangent C changes shape, so no cache folder of another layout is used.
-_FORMAT = 2
+_FORMAT = 3
 
 
 def lanes_for(nd: int) -> int:
@@ -150,6 +150,15 @@ class _Tangents:
                                 ctypes.cast(lib.cd_sens_step, ctypes.c_void_p).value)
         return self.libs[lanes]
 
+    def members(self, nd: int):
+        """(library, sample, step) of batches: members in the batch loop's lanes, nd directions each."""
+        key = ("members", nd)
+        if key not in self.libs:
+            lib = build.load_library(self.folder / "sens_members.c", build.SIMD_FLAGS + (f"-DCD_ND={nd}", "-Wno-psabi"))
+            self.libs[key] = (lib, ctypes.cast(lib.cd_sens_v_sample, ctypes.c_void_p).value,
+                              ctypes.cast(lib.cd_sens_v_step, ctypes.c_void_p).value)
+        return self.libs[key]
+
 
 def _generate(system, plan, kinds, folder: Path):
     try:
@@ -165,7 +174,9 @@ def _generate(system, plan, kinds, folder: Path):
 
     def write(tmp):
         (tmp / "sens.c").write_text(D.driver_c(sample, step, meta))
-        info = dict(meta, n_instructions={"sample": int(sample.n_instructions()), "step": int(step.n_instructions())})
+        (tmp / "sens_members.c").write_text(D.driver_members_c(sample, step, meta))
+        info = dict(meta, n_instructions={"sample": int(sample.n_instructions()), "step": int(step.n_instructions())},
+                    ops=D.operation_counts(sample, step))
         (tmp / "sens.json").write_text(json.dumps(info, indent=1, sort_keys=True))
     build.write_folder(folder, "sens.json", write)
 
@@ -411,9 +422,40 @@ def _run(plan, names, seed, drho2, own, objective, w0, w1, store) -> Sensitivity
                         "lanes": lanes, "kinds": list(tg.meta["kinds"])})
 
 
+LAYOUTS = ("auto", "members", "directions")
+
+
+class _CtxV(ctypes.Structure):
+    """derive/sensitivity.py's cd_sens_v_ctx (a batch call)."""
+    _fields_ = [("n_mem", ctypes.c_longlong), ("S", ctypes.c_void_p), ("seed", ctypes.c_void_p),
+                ("drho2", ctypes.c_void_p), ("rho2", ctypes.c_void_p), ("w0", ctypes.c_double),
+                ("w1", ctypes.c_double), ("t_end", ctypes.c_double), ("wq", ctypes.c_double),
+                ("J", ctypes.c_void_p), ("dJ", ctypes.c_void_p), ("tpk", ctypes.c_void_p),
+                ("dtpk", ctypes.c_void_p), ("n_samples", ctypes.c_longlong), ("n_steps", ctypes.c_longlong)]
+
+
+def _layout(tg, n_mem, nd, lanes, threads, n_sub) -> str:
+    """The faster layout of a batch of n_mem members with nd directions each, by the kernels'
+    operation counts (sens.json "ops": nominal and tangent operations of the sample and the step;
+    the loops' own work is about the nominal part). A lane block of lanes members is one vector
+    operation wide; a single run's block of L directions is ceil(L / lanes) of them."""
+    ops = tg.meta["ops"]
+    nom = ops["step"][0] + 2 * ops["sample"][0] / n_sub   # the loop's step and law, the sample kernel's nominal
+    tan = ops["step"][1] + ops["sample"][1] / n_sub
+    L = lanes_for(nd)
+    blocks_d = max(1, -(-nd // L))
+    per_member = nom + (blocks_d - 1) * (ops["step"][0] + ops["sample"][0] / n_sub) + blocks_d * -(-L // lanes) * tan
+    per_block = nom + max(nd, 1) * tan
+    blocks = -(-n_mem // lanes)
+    directions = -(-n_mem // threads) * per_member  # each thread runs its share, one after the other
+    members = -(-blocks // threads) * per_block
+    return "members" if members < directions else "directions"
+
+
 def sensitivity_batch(scenario, params=(), objective=None, *, members=(), window=None, system=None,
-                      overrides: dict | None = None, threads: int | None = None) -> list:
-    """`sensitivity` for several members (parameter values) of one scenario, on threads.
+                      overrides: dict | None = None, threads: int | None = None, layout: str = "auto") -> list:
+    """`sensitivity` for several members (parameter values) of one scenario, in the SIMD batch
+    engine.
 
     Parameters
     ----------
@@ -422,28 +464,122 @@ def sensitivity_batch(scenario, params=(), objective=None, *, members=(), window
     members : sequence of dict
         One ``values`` dict per member.
     threads : int, optional
-        Worker threads (default: the CPU count); each member is one compiled run.
+        Worker threads (default: the CPU count).
+    layout : {"auto", "members", "directions"}
+        ``"members"``: members in the SIMD lanes of the batch loop (`coopdyn.rollout`'s engine),
+        every direction of a member beside its nominal values; ``"directions"``: one single run
+        per member on the threads, its directions in lanes (as `sensitivity`). ``"auto"`` picks
+        the faster for the number of members and directions (from the kernels' operation
+        counts): members in lanes once there are enough of them to fill the lanes of every
+        thread, unless each has many directions.
 
     Returns
     -------
     list of Sensitivity
-        In the order of `members`; each equals `sensitivity(..., values=member)` bit for bit.
+        In the order of `members`; each equals `sensitivity(..., values=member)` bit for bit
+        (value, gradient, terms, metrics), in either layout. ``seconds`` is the whole batch's
+        wall time, ``attrs["layout"]`` the layout used.
 
     Raises
     ------
     StateError
-        As `sensitivity`, for the first bad member.
+        As `sensitivity`, for the first bad member; an unknown layout or thread count.
     """
+    if layout not in LAYOUTS:
+        raise StateError(f"layout: expected one of {', '.join(LAYOUTS)}, got {layout!r}")
+    threads = threads or os.cpu_count() or 1
+    if isinstance(threads, bool) or not isinstance(threads, int) or threads < 1:
+        raise StateError(f"threads: expected an integer >= 1, got {threads!r}")
     objective = _check_objective(objective)
+    if system is None or isinstance(system, (str, Path)):  # load the scenario's system once for every member
+        system = scenario_args(scenario, system=system, **dict(overrides or {}))[0]
     setups = [_setup(scenario, params, mv, system, overrides) for mv in members]
     if not setups:
         return []
     w0, w1 = _check_window(window, setups[0][0].duration)
-    for st in setups:  # generate and compile once, before the threads
-        _tangents(st[0], _kinds(st[0], st[2])).single(lanes_for(len(st[1])))
-    threads = threads or os.cpu_count() or 1
-    with ThreadPoolExecutor(max_workers=threads) as ex:
-        return list(ex.map(lambda s: _run(*s, objective, w0, w1, False), setups))
+    t0 = time.perf_counter()
+    nd = len(setups[0][1])
+    tg = _tangents(setups[0][0], _kinds(setups[0][0], setups[0][2]))
+    lanes = setups[0][0].system.batch_loop(setups[0][0].mode)[1]
+    if layout == "auto":
+        layout = _layout(tg, len(setups), nd, lanes, threads, setups[0][0].n_sub)
+    if layout == "directions":
+        for st in setups:  # generate and compile once, before the threads
+            _tangents(st[0], _kinds(st[0], st[2])).single(lanes_for(nd))
+        with ThreadPoolExecutor(max_workers=threads) as ex:
+            out = list(ex.map(lambda s: _run(*s, objective, w0, w1, False), setups))
+    else:
+        out = _run_members(setups, objective, w0, w1, threads)
+    seconds = time.perf_counter() - t0
+    for s in out:
+        s.seconds = seconds
+        s.attrs["layout"] = layout
+    return out
 
 
-__all__ = ["Sensitivity", "sensitivity", "sensitivity_batch", "COST_TERMS", "GRADIENT_TERMS", "WALL_PARAMS"]
+def _run_members(setups, objective, w0, w1, threads) -> list:
+    """sensitivity_batch with members in lanes: the batch loop of coopdyn.batch, its sensitivity
+    hooks set per call (a chunk of whole lane blocks on one thread)."""
+    from .batch import _run_group
+    plans = [st[0] for st in setups]
+    groups = {}
+    for i, p in enumerate(plans):  # as rollout groups them, and by the kinds of the kernels
+        groups.setdefault((p.mode, id(p.law), p.pp.size, p.dt, p.n_steps, p.n_sub, p.sing_tol,
+                           _kinds(p, setups[i][2])), []).append(i)
+    out = [None] * len(plans)
+    for key, idx in groups.items():
+        g = [setups[i] for i in idx]
+        p0 = g[0][0]
+        tg = _tangents(p0, key[-1])
+        m = tg.meta
+        nd = len(g[0][1])
+        ND = max(nd, 1)
+        lib, sample, step = tg.members(ND)
+        lanes = p0.system.batch_loop(p0.mode)[1]
+        if lib.cd_sens_v_lanes() != lanes:
+            raise KernelError(f"sensitivity: the batch loop runs {lanes} lanes, the tangent kernels "
+                              f"{lib.cd_sens_v_lanes()}: both must be compiled with the same COOPDYN_SIMD_FLAGS")
+        ns, nth, nc = m["ny"] + m["nx"] + m["nj"], m["nth"], len(COST_TERMS)
+        n = len(g)
+        nb = -(-n // lanes)
+        S = _lanes_array((nb, ns, ND), lanes)
+        seed_b, drho2_b = _lanes_array((nb, nth, ND), lanes), _lanes_array((nb, ND), lanes)
+        for j, st in enumerate(g):
+            for d in range(nd):
+                seed_b[j // lanes, :, d, j % lanes] = st[2][d]
+                drho2_b[j // lanes, d, j % lanes] = st[3][d]
+        rho2 = np.ascontiguousarray([st[0].mpar[4] for st in g])
+        J, tpk = np.zeros((n, nc)), np.zeros(n)
+        dJ, dtpk = _lanes_array((nb, nc, ND), lanes), _lanes_array((nb, ND), lanes)
+        keep = []
+
+        def hooks(a, b):  # the chunk of members a..b (whole blocks): its own view of the arrays
+            ba, bb = a // lanes, -(-b // lanes)
+            ctx = _CtxV(b - a, S[ba:bb].ctypes.data, seed_b[ba:bb].ctypes.data, drho2_b[ba:bb].ctypes.data,
+                        rho2[a:b].ctypes.data, w0, w1, p0.mpar[2], p0.mpar[5], J[a:b].ctypes.data,
+                        dJ[ba:bb].ctypes.data, tpk[a:b].ctypes.data, dtpk[ba:bb].ctypes.data, 0, 0)
+            h = _Hooks(ctypes.addressof(ctx), sample, step)
+            keep.append((ctx, h))
+            return h
+        rows, results = [None] * n, [None] * n
+        _run_group([st[0] for st in g], list(range(n)), False, threads, rows, results, sens=hooks)
+        dJm = dJ.transpose(0, 3, 2, 1).reshape(nb * lanes, ND, nc)[:n]
+        dtpm = dtpk.transpose(0, 2, 1).reshape(nb * lanes, ND)[:n]
+        for j, (i, st) in enumerate(zip(idx, g)):
+            plan, names, _, _, own = st
+            row = rows[j]
+            terms = dict(zip(COST_TERMS, J[j].tolist()))
+            terms["torque_peak"] = float(tpk[j])
+            grads = {k: dJm[j, :nd, c].copy() for c, k in enumerate(COST_TERMS)}
+            grads["torque_peak"] = dtpm[j, :nd].copy()
+            out[i] = Sensitivity(float(sum(w * terms[k] for k, w in objective.items())),
+                                 sum((w * grads[k] for k, w in objective.items()), np.zeros(nd)), list(names),
+                                 own.copy(), terms, grads,
+                                 {k: v for k, v in row.items() if k not in ("success", "message", "stopped_at")},
+                                 None, bool(row["success"]), row["message"], 1, 0.0,
+                                 {"objective": dict(objective), "window": [w0, w1], "law": plan.law.name,
+                                  "mode": plan.mode, "lanes": lanes, "kinds": list(m["kinds"])})
+    return out
+
+
+__all__ = ["Sensitivity", "sensitivity", "sensitivity_batch", "COST_TERMS", "GRADIENT_TERMS", "WALL_PARAMS", "LAYOUTS"]

@@ -14,6 +14,7 @@ kernels' nominal step is the loop's own RK4 step bit for bit, their tangents are
 the lane count it ran at.
 """
 import ctypes
+import importlib
 import subprocess
 from pathlib import Path
 
@@ -40,10 +41,10 @@ SATURATING = {"duration": 2.0, "path": {"L": 0.3, "A": 0.1, "T": 1.0}, "gains": 
 ALL = {k: 1.0 for k in COST_TERMS}
 
 
-def _fd(scenario, name, value, overrides, terms=COST_TERMS + ("torque_peak",), h=H, **kw):
+def _fd(scenario, name, value, overrides, terms=COST_TERMS + ("torque_peak",), h=H, values=None, **kw):
     d = h * abs(value)
-    sp = coopdyn.sensitivity(scenario, [], ALL, values={name: value + d}, overrides=overrides, **kw)
-    sm = coopdyn.sensitivity(scenario, [], ALL, values={name: value - d}, overrides=overrides, **kw)
+    sp = coopdyn.sensitivity(scenario, [], ALL, values={**(values or {}), name: value + d}, overrides=overrides, **kw)
+    sm = coopdyn.sensitivity(scenario, [], ALL, values={**(values or {}), name: value - d}, overrides=overrides, **kw)
     return {t: (sp.terms[t] - sm.terms[t]) / (2 * d) for t in terms}, sp, sm
 
 
@@ -178,15 +179,68 @@ def test_rigid_grasps_and_the_batch_engine():
             m = b.metrics[t].to_numpy()
             fd = (m[2 * j] - m[2 * j + 1]) / (2 * H * abs(s.values[j]))
             assert _agree(s.term_gradients[t][j], fd), (k, t, s.term_gradients[t][j], fd)
-    # sensitivities of several members on threads: each equals its single run bit for bit
+    # sensitivities of several members, in the SIMD lanes or on threads: each equals its single run bit for bit
     members = [{"Kp": 250.0}, {"Kp": 350.0, "Kd": 50.0}, {"m_obj": 4.0}]
-    batch = coopdyn.sensitivity_batch("mic_rigid_contact", names, ALL, members=members, threads=2,
+    for layout in ("members", "directions"):
+        batch = coopdyn.sensitivity_batch("mic_rigid_contact", names, ALL, members=members, threads=2, layout=layout,
+                                          overrides={**ov, "obstacle": {"enabled": False}})
+        for m, got in zip(members, batch):
+            one = coopdyn.sensitivity("mic_rigid_contact", names, ALL, values=m,
                                       overrides={**ov, "obstacle": {"enabled": False}})
-    for m, got in zip(members, batch):
-        one = coopdyn.sensitivity("mic_rigid_contact", names, ALL, values=m,
-                                  overrides={**ov, "obstacle": {"enabled": False}})
-        assert got.value == one.value and np.array_equal(got.gradient, one.gradient)
-        assert np.array_equal(got.values, one.values)
+            assert got.value == one.value and np.array_equal(got.gradient, one.gradient), layout
+            assert np.array_equal(got.values, one.values) and got.attrs["layout"] == layout
+
+
+def _same(a, b):
+    return a == b or (a != a and b != b)
+
+
+def test_batched_sensitivities_equal_single_runs_bit_for_bit():
+    """sensitivity_batch with members in the batch loop's SIMD lanes (or one single run each, its
+    directions in lanes) gives every member its single run's value, terms, gradients and
+    metrics bit for bit: through torque saturation and anti-windup holds, a control period of two
+    steps, a member that diverges mid-run (its costs stop where the run stopped), and the spare
+    lanes of the last block. The batched gradients are central differences of the simulation."""
+    ov = {**SATURATING, "control_dt": 0.002}
+    names = ["Kp", "Kd", "Kti", "arm1.k"]
+    members = [{"Kp": 3000.0}, {"Kp": 2500.0, "Kd": 250.0}, {"arm1.k": 1e9}, {"m_obj": 4.0}, {"Kti": 30.0},
+               {"Kp": 2000.0, "m_des": 20.0}]
+    singles = [coopdyn.sensitivity("mic_flexible", names, ALL, values=m, overrides=ov) for m in members]
+    assert [s.success for s in singles] == [True, True, False, True, True, True]  # arm1.k = 1e9 diverges
+    assert 0 < singles[2].metrics["saturation_time_max"] and singles[0].metrics["saturation_time_max"] > 0.1
+    for layout in ("members", "directions"):
+        batch = coopdyn.sensitivity_batch("mic_flexible", names, ALL, members=members, overrides=ov, layout=layout)
+        for i, (got, one) in enumerate(zip(batch, singles)):
+            assert got.attrs["layout"] == layout and got.success == one.success and got.message == one.message
+            assert got.value == one.value or (not one.success and _same(got.value, one.value)), (layout, i)
+            for t in COST_TERMS + ("torque_peak",):
+                assert _same(got.terms[t], one.terms[t]), (layout, i, t)
+                assert np.array_equal(got.term_gradients[t], one.term_gradients[t], equal_nan=True), (layout, i, t)
+            assert set(got.metrics) == set(one.metrics)
+            assert all(_same(got.metrics[k], v) for k, v in one.metrics.items()), (layout, i)
+    assert 0 < singles[2].terms["torque_sq"] < singles[0].terms["torque_sq"]  # summed until it stopped
+    # the batched gradient is the derivative of the simulation (a saturating run: steps that keep
+    # every sample on its side of the limits)
+    for j, k in enumerate(names[:2]):
+        fd, _, _ = _fd("mic_flexible", k, singles[1].values[j], ov, values={"Kp": 2500.0, "Kd": 250.0})
+        for t in ("pose_err_sq", "ee_err_sq", "internal_err_sq", "torque_sq"):
+            assert _agree(batch[1].term_gradients[t][j], fd[t]), (k, t, batch[1].term_gradients[t][j], fd[t])
+
+
+def test_the_batch_layout_is_chosen_by_the_shape():
+    """Members in lanes once they fill the lanes of every thread, directions in lanes for a lone
+    member; an unknown layout is refused naming the choices."""
+    sens = importlib.import_module("coopdyn.sensitivity")
+    plan, names, seed, _, _ = sens._setup("mic_flexible", ["Kp", "Kd"], None, None, FAST)
+    tg = sens._tangents(plan, sens._kinds(plan, seed))
+    assert sens._layout(tg, 1, 2, 4, 2, 1) == "directions"
+    assert sens._layout(tg, 16, 2, 4, 2, 1) == "members"
+    assert sens._layout(tg, 64, 3, 8, 2, 1) == "members"
+    assert sens._layout(tg, 4, 8, 4, 2, 1) == "directions"  # few members with many directions each
+    one = coopdyn.sensitivity_batch("mic_flexible", ["Kp"], ALL, members=[{}], overrides=FAST)
+    assert one[0].attrs["layout"] == "directions"
+    with pytest.raises(StateError, match="layout: expected one of auto, members, directions"):
+        coopdyn.sensitivity_batch("mic_flexible", ["Kp"], ALL, members=[{}], overrides=FAST, layout="lanes")
 
 
 @pytest.mark.filterwarnings("ignore:gains")  # the base scenario's m_des: not this law's

@@ -10,6 +10,7 @@
  * sing_tol are shared. Outputs per member m, as @PRE@_law_run's: rec_t[m * rec_rows + r] and
  * rec[(m * rec_rows + r) * NREC + j] (rec NULL: nothing per sample), sat_time (NJ), y_final (NY),
  * info (4), metrics (NMET, or metrics NULL). A member that fails stops alone; the others go on.
+ * sens: the sensitivities' hooks (cd_sens_v_t, run_common.c), NULL in a plain batch.
  * ------------------------------------------------------------------------------------------- */
 CASADI_SYMBOL_EXPORT int @PRE@_law_batch(
     const cd_law_t* law, long long n_mem, const casadi_real* y0, const casadi_real* qref0, const casadi_real* p,
@@ -17,7 +18,7 @@ CASADI_SYMBOL_EXPORT int @PRE@_law_batch(
     const casadi_real* tau_max, const long long* measure, const casadi_real* mpar,
     casadi_real dt, long long n_steps, long long n_sub, long long every, casadi_real sing_tol,
     long long rec_rows, casadi_real* rec_t, casadi_real* rec, casadi_real* sat_time,
-    casadi_real* y_final, long long* info, casadi_real* metrics)
+    casadi_real* y_final, long long* info, casadi_real* metrics, const cd_sens_v_t* sens)
 {
   enum { W = CD_LANES, NA = @NA@, NJ = @NJ@, NF = @NF@, NQ = @NQ@, NY = 2 * @NZ@, NL = @NL@, NBASE = @NREC@, NPLANT = @NPLANT@,
          NP = @NP@, NSCH = @NSCH@, NPP = @NPP@, NWP = @NWP@, NMET = @NMET@ };
@@ -33,6 +34,7 @@ CASADI_SYMBOL_EXPORT int @PRE@_law_batch(
     cdv ee_des[2 * NA], row[NPLANT];
     cdv P[NP], LP[NLP > 0 ? NLP : 1], SCH[NSCH], PP[NPP], WP[NWP], WX[3], tv, dtv = cd_splat(dt), tcv = cd_splat(dt * (casadi_real)n_sub);
     casadi_real sat[NJ][W], rowbuf[NREC];
+    cdv xs_prev[NX > 0 ? NX : 1], u_prev[NJ], SAT[NJ], TMAX[NJ], HOLD;  /* for the sensitivities */
     long long mem[W], r[W], k = 0, any_meas = 0;
     int active[W], n_active = 0, l, rec_now, met_now;
     long long i;
@@ -94,9 +96,14 @@ CASADI_SYMBOL_EXPORT int @PRE@_law_batch(
           cd_knots_eval(t, task_data + mem[l] * ntask, d, d + 3, d + 6);
           for (i = 0; i < 9; ++i) task[i][l] = d[i];
         }
+        if (sens) {  /* the state before the sample, for the sensitivities */
+          for (i = 0; i < NX; ++i) xs_prev[i] = xs[i];
+          for (i = 0; i < NJ; ++i) u_prev[i] = tau[i];
+        }
         { const cdv* a[13] = {&tv, &tcv, q, qd, wall_w, f_meas, &meas, xs, P, LP, task, SCH, Q0};
           cdv* o[5] = {tau_cmd, xs_next, ee_des, t_des, sig};
           law_v(a, o); }
+        HOLD = cd_splat(0.0);
         for (l = 0; l < W; ++l) {
           long long m = mem[l];
           int bad_cmd = 0, any_sat = 0;
@@ -110,8 +117,16 @@ CASADI_SYMBOL_EXPORT int @PRE@_law_batch(
             tau[i][l] = c > tm ? tm : (c < -tm ? -tm : c);
           }
           for (i = 0; i < NX; ++i) if (!(any_sat && anti_windup[i])) xs[i][l] = xs_next[i][l];
+          HOLD[l] = any_sat ? 1.0 : 0.0;
         }
         if (!n_active) break;
+        if (sens) {
+          for (l = 0; l < W; ++l)
+            for (i = 0; i < NJ; ++i) { SAT[i][l] = sat[i][l]; TMAX[i][l] = tau_max[mem[l] * NJ + i]; }
+          { const cdv* a[18] = {y, xs_prev, u_prev, P, LP, WP, SCH, task, WX, Q0, qref, TMAX, &tv, &tcv, &meas, SAT,
+                                &HOLD, tau};
+            sens->sample(sens->ctx, m0, active, a); }
+        }
       }
       rec_now = k % every == 0 || k == n_steps;
       met_now = metrics && (k % n_sub == 0 || k == n_steps);
@@ -143,7 +158,12 @@ CASADI_SYMBOL_EXPORT int @PRE@_law_batch(
       }
       for (l = 0; l < W; ++l)
         if (active[l]) for (i = 0; i < NJ; ++i) if (sat[i][l] > 0) sat_time[mem[l] * NJ + i] += dt;
-      { const cdv* a[6] = {y, tau, WX, P, WP, &dtv}; cdv* o[1] = {y_new}; @PRE@_cstep_v(a, o); }
+      if (sens) {  /* the step and its tangents in one */
+        const cdv* a[6] = {y, tau, WX, P, WP, &dtv};
+        sens->step(sens->ctx, m0, a, y_new);
+      } else {
+        const cdv* a[6] = {y, tau, WX, P, WP, &dtv}; cdv* o[1] = {y_new}; @PRE@_cstep_v(a, o);
+      }
       for (l = 0; l < W; ++l) {
         int bad_y = 0;
         if (!active[l]) continue;

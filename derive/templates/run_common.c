@@ -32,6 +32,16 @@ typedef struct {
 } cd_sens_t;
 #ifdef CD_VECTOR
 typedef void (*cd_law_v_fn)(const cdv* const* arg, cdv* const* res);
+/* Forward sensitivities of a batch (coopdyn.sensitivity_batch): NULL in a plain batch. The batch
+ * loop calls sample(ctx, m0, active, in) at every control sample of the block of members m0 ..
+ * m0 + CD_LANES - 1 after the law and the saturation, active[l] = lane l still runs, in = the
+ * scalar loop's cd_sens_t sample inputs over lanes (tau_max, the saturation flags and hold per
+ * lane too), and step(ctx, m0, in, y_next) for every RK4 step instead of its own cstep_v. */
+typedef struct {
+  void* ctx;
+  int (*sample)(void* ctx, long long m0, const int* active, const cdv* const* in);
+  int (*step)(void* ctx, long long m0, const cdv* const* in, cdv* y_next);
+} cd_sens_v_t;
 #endif
 #endif
 #define @PRE@_NA @NA@

@@ -1,5 +1,5 @@
 /* coopdyn 0.2.0 generated file: DO NOT EDIT. SIMD batch loops of system 'four_arm', grasps RFRF.
- * inputs hash 367eaae82aa8ca5d; `make generate` rebuilds it from derive/ and the system file. */
+ * inputs hash 13c1cfb3eef87264; `make generate` rebuilds it from derive/ and the system file. */
 /* Lane (SIMD) versions of the kernels, printed by derive/simd.py from the same CasADi functions as
  * the scalar file; compiled with the host's vector instructions (coopdyn.build.SIMD_FLAGS). */
 #define CD_VECTOR
@@ -7841,6 +7841,16 @@ typedef struct {
 } cd_sens_t;
 #ifdef CD_VECTOR
 typedef void (*cd_law_v_fn)(const cdv* const* arg, cdv* const* res);
+/* Forward sensitivities of a batch (coopdyn.sensitivity_batch): NULL in a plain batch. The batch
+ * loop calls sample(ctx, m0, active, in) at every control sample of the block of members m0 ..
+ * m0 + CD_LANES - 1 after the law and the saturation, active[l] = lane l still runs, in = the
+ * scalar loop's cd_sens_t sample inputs over lanes (tau_max, the saturation flags and hold per
+ * lane too), and step(ctx, m0, in, y_next) for every RK4 step instead of its own cstep_v. */
+typedef struct {
+  void* ctx;
+  int (*sample)(void* ctx, long long m0, const int* active, const cdv* const* in);
+  int (*step)(void* ctx, long long m0, const cdv* const* in, cdv* y_next);
+} cd_sens_v_t;
 #endif
 #endif
 #define four_arm_RFRF_NA 4
@@ -8153,6 +8163,7 @@ static void four_arm_RFRF_acc_finish(const four_arm_RFRF_acc* a, const casadi_re
  * sing_tol are shared. Outputs per member m, as four_arm_RFRF_law_run's: rec_t[m * rec_rows + r] and
  * rec[(m * rec_rows + r) * NREC + j] (rec NULL: nothing per sample), sat_time (NJ), y_final (NY),
  * info (4), metrics (NMET, or metrics NULL). A member that fails stops alone; the others go on.
+ * sens: the sensitivities' hooks (cd_sens_v_t, run_common.c), NULL in a plain batch.
  * ------------------------------------------------------------------------------------------- */
 CASADI_SYMBOL_EXPORT int four_arm_RFRF_law_batch(
     const cd_law_t* law, long long n_mem, const casadi_real* y0, const casadi_real* qref0, const casadi_real* p,
@@ -8160,7 +8171,7 @@ CASADI_SYMBOL_EXPORT int four_arm_RFRF_law_batch(
     const casadi_real* tau_max, const long long* measure, const casadi_real* mpar,
     casadi_real dt, long long n_steps, long long n_sub, long long every, casadi_real sing_tol,
     long long rec_rows, casadi_real* rec_t, casadi_real* rec, casadi_real* sat_time,
-    casadi_real* y_final, long long* info, casadi_real* metrics)
+    casadi_real* y_final, long long* info, casadi_real* metrics, const cd_sens_v_t* sens)
 {
   enum { W = CD_LANES, NA = 4, NJ = 8, NF = 8, NQ = 11, NY = 2 * 7, NL = 5, NBASE = 96, NPLANT = 50,
          NP = 88, NSCH = 12, NPP = 7, NWP = 8, NMET = 37 };
@@ -8176,6 +8187,7 @@ CASADI_SYMBOL_EXPORT int four_arm_RFRF_law_batch(
     cdv ee_des[2 * NA], row[NPLANT];
     cdv P[NP], LP[NLP > 0 ? NLP : 1], SCH[NSCH], PP[NPP], WP[NWP], WX[3], tv, dtv = cd_splat(dt), tcv = cd_splat(dt * (casadi_real)n_sub);
     casadi_real sat[NJ][W], rowbuf[NREC];
+    cdv xs_prev[NX > 0 ? NX : 1], u_prev[NJ], SAT[NJ], TMAX[NJ], HOLD;  /* for the sensitivities */
     long long mem[W], r[W], k = 0, any_meas = 0;
     int active[W], n_active = 0, l, rec_now, met_now;
     long long i;
@@ -8237,9 +8249,14 @@ CASADI_SYMBOL_EXPORT int four_arm_RFRF_law_batch(
           cd_knots_eval(t, task_data + mem[l] * ntask, d, d + 3, d + 6);
           for (i = 0; i < 9; ++i) task[i][l] = d[i];
         }
+        if (sens) {  /* the state before the sample, for the sensitivities */
+          for (i = 0; i < NX; ++i) xs_prev[i] = xs[i];
+          for (i = 0; i < NJ; ++i) u_prev[i] = tau[i];
+        }
         { const cdv* a[13] = {&tv, &tcv, q, qd, wall_w, f_meas, &meas, xs, P, LP, task, SCH, Q0};
           cdv* o[5] = {tau_cmd, xs_next, ee_des, t_des, sig};
           law_v(a, o); }
+        HOLD = cd_splat(0.0);
         for (l = 0; l < W; ++l) {
           long long m = mem[l];
           int bad_cmd = 0, any_sat = 0;
@@ -8253,8 +8270,16 @@ CASADI_SYMBOL_EXPORT int four_arm_RFRF_law_batch(
             tau[i][l] = c > tm ? tm : (c < -tm ? -tm : c);
           }
           for (i = 0; i < NX; ++i) if (!(any_sat && anti_windup[i])) xs[i][l] = xs_next[i][l];
+          HOLD[l] = any_sat ? 1.0 : 0.0;
         }
         if (!n_active) break;
+        if (sens) {
+          for (l = 0; l < W; ++l)
+            for (i = 0; i < NJ; ++i) { SAT[i][l] = sat[i][l]; TMAX[i][l] = tau_max[mem[l] * NJ + i]; }
+          { const cdv* a[18] = {y, xs_prev, u_prev, P, LP, WP, SCH, task, WX, Q0, qref, TMAX, &tv, &tcv, &meas, SAT,
+                                &HOLD, tau};
+            sens->sample(sens->ctx, m0, active, a); }
+        }
       }
       rec_now = k % every == 0 || k == n_steps;
       met_now = metrics && (k % n_sub == 0 || k == n_steps);
@@ -8286,7 +8311,12 @@ CASADI_SYMBOL_EXPORT int four_arm_RFRF_law_batch(
       }
       for (l = 0; l < W; ++l)
         if (active[l]) for (i = 0; i < NJ; ++i) if (sat[i][l] > 0) sat_time[mem[l] * NJ + i] += dt;
-      { const cdv* a[6] = {y, tau, WX, P, WP, &dtv}; cdv* o[1] = {y_new}; four_arm_RFRF_cstep_v(a, o); }
+      if (sens) {  /* the step and its tangents in one */
+        const cdv* a[6] = {y, tau, WX, P, WP, &dtv};
+        sens->step(sens->ctx, m0, a, y_new);
+      } else {
+        const cdv* a[6] = {y, tau, WX, P, WP, &dtv}; cdv* o[1] = {y_new}; four_arm_RFRF_cstep_v(a, o);
+      }
       for (l = 0; l < W; ++l) {
         int bad_y = 0;
         if (!active[l]) continue;
