@@ -564,42 +564,69 @@ BEYOND = {  # scenario: what it shows
 
 
 def tuning_studies(tables, sweep_seconds, figdir) -> list[str]:
-    """The bundled tuning studies (coopdyn/tunes/tune_<grasps>.toml, issue 10): the paper's gain
-    study as an optimisation on exact gradients, against the paper's gains and the best member of
-    the bundled 192-member grid on the same objective (its terms are the grid's metric columns)."""
+    """The bundled tuning studies (coopdyn/tunes/tune_<grasps>.toml): the paper's gain study as an
+    optimisation on exact gradients, against the paper's gains and the best member of the bundled
+    192-member grid on the same objective (its terms are the grid's metric columns), with the
+    tuning's and the grid's wall times side by side: the whole tuning, and until its history
+    first reaches the grid's best."""
     from .tune import bundled_tunes, load_tune, tune_file
     L = ["\n## Tuning studies: the gain study as an optimisation (exact gradients)\n",
-         "`coopdyn tune coopdyn/tunes/tune_<grasps>.toml`: Kp, Kd and m_des within the grid's bounds, by L-BFGS-B in "
+         "`coopdyn tune coopdyn/tunes/tune_<grasps>.toml`: Kp, Kd and m_des within the grid's bounds, in "
          "log-parameters on the gradients of `coopdyn.sensitivity` (forward sensitivities through the compiled loop), "
          "from the paper's gains. Objective: the end-effector tracking error, the contact force and the internal-force "
          "error, each weighted by 1 / its value at the paper's gains (so the paper's gains score about 3). The grid's "
          "members are scored with the same weights on their metrics of the same names. A simulation is one 40 s run "
-         "(a tuning run carries the sensitivities along).\n",
-         "| grasps | paper's gains | tuned | tuned Kp, Kd, m_des | simulations, s | grid best | grid best Kp, Kd, m_des "
-         "| grid simulations, s | optimiser |", "|---|---|---|---|---|---|---|---|---|"]
+         "(a tuning run carries the sensitivities along). Wall times: the grid's sweep (192 members in the SIMD batch "
+         "engine), the whole tuning, and the tuning until a simulation first scored at or below the grid's best "
+         "(the tangent kernels generated and compiled beforehand, as the grid's batch loops are).\n",
+         "| grasps | paper's gains | tuned | tuned Kp, Kd, m_des | method, starts | tuning: simulations, s "
+         "| tuning reaches the grid's best: simulations, s | grid best | grid best Kp, Kd, m_des "
+         "| grid: members, s | optimiser |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+    from .sensitivity import sensitivity, sensitivity_batch
     for g in ("rigid", "one_flexible", "flexible"):
         path = bundled_tunes()[f"tune_{g}"]
-        weights = load_tune(path)["objective"]
+        spec = load_tune(path)
+        weights = spec["objective"]
+        # the tangent kernels are generated and compiled on first use: beforehand, not in the timing
+        short = {**(spec["overrides"] or {}), "duration": 1.0}
+        sensitivity(spec["scenario"], list(spec["params"]), weights, overrides=short)
+        sensitivity_batch(spec["scenario"], list(spec["params"]), weights, members=[{}] * 2, overrides=short,
+                          layout="members")
         res = tune_file(path, progress=False)
         df = tables[f"gain_study_{g}"]
         score = sum(w * df[k] for k, w in weights.items()).where(df["success"])
         i = int(np.nanargmin(score.to_numpy()))
+        h = res.history
+        reached = h[h["success"] & h["feasible"] & (h["objective"] <= score.iloc[i])]
+        when = (f"{int(reached['evaluation'].iloc[0]) + 1}, {reached['seconds'].iloc[0]:.1f}" if len(reached)
+                else "not reached")
+        n_starts = len(spec["starts"]) + 1 if isinstance(spec["starts"], list) else int(spec["starts"])
         b = res.best
         L.append(f"| {g} | {res.start_objective:.4f} | {res.objective:.4f} | {b['Kp']:.4g}, {b['Kd']:.4g}, "
-                 f"{b['m_des']:.4g} | {res.n_simulations}, {res.seconds:.1f} | {score.iloc[i]:.4f} | "
-                 f"{df['Kp'].iloc[i]:.4g}, {df['Kd'].iloc[i]:.4g}, {df['m_des'].iloc[i]:.4g} | "
+                 f"{b['m_des']:.4g} | {res.method}, {n_starts} | {res.n_simulations}, {res.seconds:.1f} | {when} | "
+                 f"{score.iloc[i]:.4f} | {df['Kp'].iloc[i]:.4g}, {df['Kd'].iloc[i]:.4g}, {df['m_des'].iloc[i]:.4g} | "
                  f"{int(df['success'].sum())} of {len(df)}, {sweep_seconds[f'gain_study_{g}']:.1f} | "
-                 f"{_cell(res.message)} |")
+                 f"{_cell(_start_messages(res))} |")
         res.plot(figdir / f"tune_{g}.png")
     L.append("\nFigures (history, and the tuned run against the paper's gains): "
              + ", ".join(f"[{g}](figures/tune_{g}.png)" for g in ("rigid", "one_flexible", "flexible")) + ".\n")
     L.append("Time to solution: the grid runs its 192 members in the SIMD batch engine, several members per "
-             "instruction on all cores. The tuning runs its simulations one after the other, each with the "
-             "sensitivities (several plain runs' worth, docs/sensitivity.md): fewer simulations than the grid "
-             "(the table) but more wall time. Where an optimiser stops ABNORMAL its line search "
-             "met a kink: with rigid grasps the arms saturate in steady contact, and the objective is only "
-             "piecewise smooth in the gains there (the gradient is that of the run's own saturation pattern).\n")
+             "instruction on all cores. A tuning simulation costs little more than a plain run (the tangent kernels "
+             "compute the nominal values once and the directions in SIMD lanes, docs/sensitivity.md), and several "
+             "starts are simulated together, members in SIMD lanes. With flexible grasps one start from the paper's "
+             "gains reaches the grid's best in a few simulations. With rigid grasps the objective is flat over the low "
+             "gains and has kinks where the arms saturate in steady contact (the gradient is that of the run's own "
+             "saturation pattern): from the paper's gains alone L-BFGS-B stops above the grid's best, so the study "
+             "runs SLSQP from 8 starts, simulated 8 at a time.\n")
     return L
+
+
+def _start_messages(res) -> str:
+    """The optimiser's message per start, starts with the same message said once."""
+    by = {}
+    for i, st in enumerate(res.starts):
+        by.setdefault(str(st.get("message", "")), []).append(i)
+    return "; ".join(f"start {ix[0]}: {m}" if len(ix) == 1 else f"{len(ix)} starts: {m}" for m, ix in by.items())
 
 
 def _cell(text) -> str:

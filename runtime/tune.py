@@ -7,8 +7,8 @@
     res.to_csv("history.csv"); res.plot("tune.png")
 
 The objective and its gradient come from `coopdyn.sensitivity` (one simulation per point, with its
-pathwise derivatives); scipy.optimize.minimize (L-BFGS-B, SLSQP or trust-constr, with bounds)
-moves the parameters. Tune files and ``coopdyn tune TUNE.toml``: `load_tune`; the user page is
+pathwise derivatives; several starts' points together from `coopdyn.sensitivity_batch`);
+scipy.optimize.minimize (L-BFGS-B, SLSQP or trust-constr, with bounds) moves the parameters. Tune files and ``coopdyn tune TUNE.toml``: `load_tune`; the user page is
 docs/tuning.md.
 """
 from __future__ import annotations
@@ -17,6 +17,7 @@ import json
 import math
 import numbers
 import sys
+import threading
 import time
 import tomllib
 import warnings
@@ -50,6 +51,17 @@ def _sensitivity():
         raise CoopdynError(f"coopdyn.tune needs coopdyn.sensitivity (the objective's gradients), which this "
                            f"installation does not have ({e})") from None
     return sensitivity
+
+
+def _sensitivity_batch():
+    """coopdyn.sensitivity_batch, imported on first use: how tune() simulates the points of several
+    starts at once (tests replace this function)."""
+    try:
+        from .sensitivity import sensitivity_batch
+    except ImportError as e:
+        raise CoopdynError(f"coopdyn.tune needs coopdyn.sensitivity (the objective's gradients), which this "
+                           f"installation does not have ({e})") from None
+    return sensitivity_batch
 
 
 # ---------------------------------------------------------------------------------------------
@@ -200,7 +212,8 @@ class TuneResult:
         points the optimiser accepted, and each start point), each parameter, ``objective``,
         ``grad_norm`` (the norm of d objective / d x, x the optimisation variables: log(theta) with
         ``log=True``), the terms (every integral cost and ``torque_peak``), ``feasible``,
-        ``success`` and ``message``. A failed run's objective, gradient and terms are NaN.
+        ``success``, ``message`` and ``seconds`` (the wall time since the tuning began when the
+        simulation ended [s]). A failed run's objective, gradient and terms are NaN.
     n_simulations : int
         Simulations run (each point once: the optimiser's repeated requests are memoised).
     method : str
@@ -397,22 +410,23 @@ def run_with_values(scenario, values: dict, overrides=None, system=None, **kw):
 # The optimisation
 
 class _Evaluator:
-    """The objective and constraints of the optimisation variables x, each point simulated once."""
+    """The objective and constraints of the optimisation variables x, shared by every start: each
+    point simulated once (memoised), the history. One start runs on the calling thread; several
+    run together (`_Batcher`), the points their optimisers ask for simulated in one batch."""
 
-    def __init__(self, sens, scenario, names, weights, constraints, window, system, overrides, log, xl, xu,
-                 method, penalty, ctol, progress, callback):
-        self.sens, self.scenario, self.names = sens, scenario, list(names)
+    def __init__(self, sens, sens_batch, scenario, names, weights, constraints, window, system, overrides, log,
+                 method, penalty, ctol, progress, callback, threads):
+        self.sens, self.sens_batch, self.scenario, self.names = sens, sens_batch, scenario, list(names)
         self.weights, self.constraints = dict(weights), dict(constraints or {})
         self.window, self.system, self.overrides = window, system, dict(overrides or {})
-        self.log, self.xl, self.xu, self.method = log, xl, xu, method
+        self.log, self.method = log, method
         self.penalty, self.ctol = penalty, ctol
-        self.progress, self.callback = progress, callback
+        self.progress, self.callback, self.threads = progress, callback, threads
         self.memo, self.rows, self.exact = {}, [], {}
-        self.lo = self.hi = None
+        self.lo = self.hi = self.xl = self.xu = None
         self.n_sim = 0
-        self.start, self.n_starts, self.iteration, self.first = 0, 1, 0, True
-        self.scale, self.anchor, self.anchor_row, self.accepted = 1.0, None, None, 0
-        self.round, self.lam = 0, np.zeros(len(self.constraints))  # L-BFGS-B's augmented Lagrangian
+        self.n_starts = 1
+        self.batcher = None
         self.t0 = time.perf_counter()
 
     # parameters <-> optimisation variables
@@ -432,19 +446,36 @@ class _Evaluator:
     def dtheta_dx(self, theta):
         return theta if self.log else np.ones_like(theta)
 
-    # one simulation
-    def simulate(self, theta):
-        """Run coopdyn.sensitivity at theta (None: the scenario's own values) and record it."""
-        vals = None if theta is None else dict(zip(self.names, map(float, theta)))
+    # simulations
+    def _values(self, theta):
+        return None if theta is None else dict(zip(self.names, map(float, theta)))
+
+    def simulate(self, theta, who=None):
+        """Run coopdyn.sensitivity at theta (None: the scenario's own values) and record it for
+        start `who` (None: the scenario's own run)."""
         try:
-            s = self.sens(self.scenario, params=list(self.names), objective=dict(self.weights), values=vals,
-                          window=self.window, system=self.system, overrides=dict(self.overrides) or None)
+            s = self.sens(self.scenario, params=list(self.names), objective=dict(self.weights),
+                          values=self._values(theta), window=self.window, system=self.system,
+                          overrides=dict(self.overrides) or None)
         except SimulationError as e:  # a diverged run is an outcome, not an error of the tuning
+            s = e
+        return self.outcome(s, theta, who)
+
+    def simulate_many(self, thetas, whos):
+        """coopdyn.sensitivity_batch at several points (one per start in `whos`), recorded in order."""
+        out = self.sens_batch(self.scenario, params=list(self.names), objective=dict(self.weights),
+                              members=[self._values(th) for th in thetas], window=self.window, system=self.system,
+                              overrides=dict(self.overrides) or None, threads=self.threads)
+        return [self.outcome(s, th, who) for s, th, who in zip(out, thetas, whos)]
+
+    def outcome(self, s, theta, who):
+        """The memo entry of one simulation's Sensitivity (or its SimulationError), recorded."""
+        if isinstance(s, SimulationError):
             self.n_sim += 1
             e_ = {"ok": False, "theta": None if theta is None else np.asarray(theta, dtype=float),
-                  "message": str(e), "f": np.nan,
+                  "message": str(s), "f": np.nan,
                   "g": np.full(len(self.names), np.nan), "terms": {}, "tgrad": {}, "fake": {}}
-            self.record(e_, probe=theta is None)
+            self.record(e_, who)
             return e_
         self.n_sim += int(getattr(s, "n_simulations", 1) or 1)
         order = list(getattr(s, "names", None) or self.names)
@@ -463,7 +494,7 @@ class _Evaluator:
         e_ = {"ok": ok, "theta": np.asarray(th, dtype=float), "message": msg or ("completed" if ok else "failed"),
               "f": float(s.value) if ok else np.nan, "g": g if ok else np.full(len(self.names), np.nan),
               "terms": terms if ok else {}, "tgrad": tgrad, "fake": {}}
-        self.record(e_, probe=theta is None)
+        self.record(e_, who)
         return e_
 
     def violation(self, e):
@@ -472,19 +503,21 @@ class _Evaluator:
             return -np.inf
         return max(e["terms"].get(k, np.inf) / ub - 1.0 for k, ub in self.constraints.items())
 
-    def record(self, e, probe=False):
+    def record(self, e, who=None):
         th = e["theta"] if e["theta"] is not None else np.full(len(self.names), np.nan)
         gx = e["g"] * self.dtheta_dx(th)
         feasible = e["ok"] and self.violation(e) <= self.ctol
-        row = {"evaluation": len(self.rows), "start": self.start, "iteration": self.iteration,
+        row = {"evaluation": len(self.rows), "start": 0 if who is None else who.start,
+               "iteration": 0 if who is None else who.iteration,
                "iterate": False, **dict(zip(self.names, map(float, th))), "objective": e["f"],
                "grad_norm": float(np.linalg.norm(gx)) if e["ok"] else np.nan,
                **{k: e["terms"].get(k, np.nan) if e["ok"] else np.nan for k in CONSTRAINT_TERMS},
-               "feasible": bool(feasible), "success": bool(e["ok"]), "message": e["message"]}
+               "feasible": bool(feasible), "success": bool(e["ok"]), "message": e["message"],
+               "seconds": time.perf_counter() - self.t0}
         e["row"] = len(self.rows)
         self.rows.append(row)
         if self.progress:
-            self.print_row(row, probe)
+            self.print_row(row, who is None)
         if self.callback is not None:
             self.callback(dict(row))
 
@@ -500,16 +533,31 @@ class _Evaluator:
             body = f"objective {row['objective']:.4e}  |grad| {row['grad_norm']:.2e}{cons}{best}"
         else:
             body = f"FAILED ({row['message']}){best}"
-        print(f"{head}  {body}  {vals}  [{time.perf_counter() - self.t0:.1f} s]", file=sys.stderr, flush=True)
+        print(f"{head}  {body}  {vals}  [{row['seconds']:.1f} s]", file=sys.stderr, flush=True)
+
+
+class _Start:
+    """One start's optimiser: its iterations, the anchor of failed trial points, the objective's
+    scale and the augmented Lagrangian's round and multipliers; points through the evaluator."""
+
+    def __init__(self, ev, s):
+        self.ev, self.start = ev, s
+        self.iteration, self.accepted, self.first = 0, 0, True
+        self.scale, self.anchor, self.anchor_row = 1.0, None, None
+        self.round, self.lam = 0, np.zeros(len(ev.constraints))
 
     def entry(self, x):
+        ev = self.ev
         key = np.asarray(x, dtype=float).tobytes()
-        e = self.memo.get(key)
+        e = ev.memo.get(key)
         if e is None:
-            e = self.simulate(self.to_theta(x))
-            self.memo[key] = e
+            if ev.batcher is not None:  # with the other starts' points, in one batch
+                e = ev.batcher.request(self, key, ev.to_theta(x))
+            else:
+                e = ev.simulate(ev.to_theta(x), self)
+                ev.memo[key] = e
             if self.first:
-                self.rows[e["row"]].update(iterate=True, iteration=0)
+                ev.rows[e["row"]].update(iterate=True, iteration=0)
         if self.first:
             self.first = False
             self.iteration = 1
@@ -520,12 +568,13 @@ class _Evaluator:
         """(F, dF/dx) of a successful point: objective / scale, and for L-BFGS-B with constraints
         the augmented Lagrangian's terms (c_j = metric_j / bound_j - 1, multipliers lam, weight mu):
         sum_j (max(0, lam_j + mu c_j)**2 - lam_j**2) / (2 mu)."""
+        ev = self.ev
         th = e["theta"]
-        d = self.dtheta_dx(th)
+        d = ev.dtheta_dx(th)
         F, G = e["f"] / self.scale, e["g"] * d / self.scale
-        if self.method == "L-BFGS-B" and self.constraints:
-            mu = self.penalty
-            for j, (k, ub) in enumerate(self.constraints.items()):
+        if ev.method == "L-BFGS-B" and ev.constraints:
+            mu = ev.penalty
+            for j, (k, ub) in enumerate(ev.constraints.items()):
                 lam = self.lam[j]
                 m = max(0.0, lam + mu * (e["terms"][k] / ub - 1.0))
                 F += (m * m - lam * lam) / (2.0 * mu)
@@ -555,23 +604,25 @@ class _Evaluator:
     def cons(self, x):
         """Each constraint's term / bound (<= 1 satisfied) and its Jacobian in x; a failed run
         reports the anchor's."""
+        ev = self.ev
         e = self.entry(np.asarray(x, dtype=float))
         if not e["ok"]:
-            e = self.memo[np.asarray(self.anchor[0], dtype=float).tobytes()]
-        d = self.dtheta_dx(e["theta"])
-        c = np.array([e["terms"][k] / ub for k, ub in self.constraints.items()])
-        J = np.array([e["tgrad"][k] * d / ub for k, ub in self.constraints.items()])
+            e = ev.memo[np.asarray(self.anchor[0], dtype=float).tobytes()]
+        d = ev.dtheta_dx(e["theta"])
+        c = np.array([e["terms"][k] / ub for k, ub in ev.constraints.items()])
+        J = np.array([e["tgrad"][k] * d / ub for k, ub in ev.constraints.items()])
         return c, J
 
     def mark(self, x):
         """The optimiser accepted x: the next iterate (and the anchor of failed trial points). A
         repeated or unknown point (a rejected step, a point it did not ask for) counts nothing."""
+        ev = self.ev
         x = np.asarray(x, dtype=float)
-        e = self.memo.get(x.tobytes())
-        if e is None or not e["ok"] or self.rows[e["row"]]["start"] != self.start or e["row"] == self.anchor_row:
+        e = ev.memo.get(x.tobytes())
+        if e is None or not e["ok"] or ev.rows[e["row"]]["start"] != self.start or e["row"] == self.anchor_row:
             return
         self.accepted += 1
-        self.rows[e["row"]].update(iterate=True, iteration=self.accepted)
+        ev.rows[e["row"]].update(iterate=True, iteration=self.accepted)
         self.anchor, self.anchor_row = (x.copy(), self._fg(x, e)[0]), e["row"]
         self.iteration = self.accepted + 1  # later evaluations search for the next iterate
 
@@ -583,14 +634,58 @@ class _Evaluator:
             self.anchor = (x.copy(), self._fg(x, e)[0])
         return e
 
-    def begin(self, s, x0):
-        self.start, self.iteration, self.accepted, self.first = s, 0, 0, True
-        self.round, self.lam = 0, np.zeros(len(self.constraints))
+    def begin(self, x0):
         e = self.entry(x0)
         if e["ok"]:
             self.scale = abs(e["f"]) if math.isfinite(e["f"]) and e["f"] != 0 else 1.0
             self.anchor, self.anchor_row = (np.asarray(x0, dtype=float).copy(), self._fg(x0, e)[0]), e["row"]
         return e
+
+
+class _Batcher:
+    """The starts together: each start's optimiser runs on its own thread and waits in `request`
+    for its point; once every running start waits, the last one in simulates all their points in
+    one coopdyn.sensitivity_batch call (members in SIMD lanes) and wakes them. A round's points
+    are recorded in the order of the starts, so the history does not depend on the threads."""
+
+    def __init__(self, ev, n):
+        self.ev, self.running = ev, n
+        self.cv = threading.Condition()
+        self.pending = {}  # start index -> (start, memo key, theta)
+        self.error = None
+
+    def request(self, who, key, theta):
+        with self.cv:
+            self.pending[who.start] = (who, key, theta)
+            self._flush_if_ready()
+            while key not in self.ev.memo and self.error is None:
+                self.cv.wait()
+            if self.error is not None:
+                raise self.error
+            return self.ev.memo[key]
+
+    def done(self):
+        """A start's optimiser returned (or failed): the others no longer wait for it."""
+        with self.cv:
+            self.running -= 1
+            self._flush_if_ready()
+
+    def _flush_if_ready(self):
+        if not self.pending or len(self.pending) < self.running or self.error is not None:
+            return
+        todo = [self.pending[s] for s in sorted(self.pending)]
+        self.pending = {}
+        first = {}  # a point two starts ask for in one round is simulated once
+        for who, key, theta in todo:
+            first.setdefault(key, (who, theta))
+        try:
+            entries = self.ev.simulate_many([th for _, th in first.values()], [w for w, _ in first.values()])
+        except BaseException as e:  # every waiting start raises it
+            self.error = e
+        else:
+            for key, e in zip(first, entries):
+                self.ev.memo[key] = e
+        self.cv.notify_all()
 
 
 def _lhs(n, xl, xu, rng):
@@ -608,7 +703,7 @@ def _raise(problems, where="tune"):
 def tune(scenario, params: dict, objective: dict, constraints: dict | None = None, *, log: bool = True,
          method: str = "L-BFGS-B", starts=1, seed: int = 0, max_iter: int = 50, tol: float | None = None,
          window=None, overrides: dict | None = None, start: dict | None = None, system=None,
-         penalty: float = 10.0, ctol: float = 1e-3, progress=False, callback=None) -> TuneResult:
+         penalty: float = 10.0, ctol: float = 1e-3, progress=False, callback=None, threads: int | None = None) -> TuneResult:
     """Tune a scenario's parameters by gradient-based optimisation on the sensitivities.
 
     Each point costs one simulation (`coopdyn.sensitivity`: the objective and its pathwise
@@ -652,7 +747,9 @@ def tune(scenario, params: dict, objective: dict, constraints: dict | None = Non
         1: one start (the scenario's values clipped into the bounds, or `start`). n > 1: that one
         and n - 1 Latin-hypercube points in the (log) box, drawn with `seed`. A list of dicts:
         that one, then one start per dict (values within the bounds; parameters not given take the
-        first start's values).
+        first start's values). Several starts run together: each round, the point every running
+        start's optimiser asks for is simulated in one `coopdyn.sensitivity_batch` call (members
+        in SIMD lanes), and each start's optimisation is the one it would run alone.
     seed : int
         Seed of the Latin hypercube.
     max_iter : int
@@ -681,6 +778,8 @@ def tune(scenario, params: dict, objective: dict, constraints: dict | None = Non
         far, parameters).
     callback : callable, optional
         Called after every simulation with its history row (a dict).
+    threads : int, optional
+        Threads of the batched simulations of several starts (default: the CPU count).
 
     Returns
     -------
@@ -720,6 +819,9 @@ def tune(scenario, params: dict, objective: dict, constraints: dict | None = Non
     constraints = dict(constraints or {})
     if overrides is not None and not isinstance(overrides, dict):
         raise StateError(f"tune: overrides: expected a dict of scenario fields, found {overrides!r}")
+    if system is None or isinstance(system, (str, Path)):  # loaded once: every simulation runs on it
+        from .scenario import scenario_args
+        system = scenario_args(scenario, system=system, **dict(overrides or {}))[0]
     known = known_params(scenario, overrides, system)
     bad = [k for k in params if k not in known]
     if bad:
@@ -727,11 +829,13 @@ def tune(scenario, params: dict, objective: dict, constraints: dict | None = Non
                          f"the law, the plant or the wall (law and wall: "
                          f"{', '.join(k for k in known if '.' not in k or k in WALL_NAMES)}; plant: "
                          f"System.param_names, e.g. arm1.k, m_obj)")
+    if threads is not None and (isinstance(threads, bool) or not isinstance(threads, int) or threads < 1):
+        raise StateError(f"tune: threads: expected an integer >= 1, found {threads!r}")
     names = list(params)
     lo = np.array([float(params[k][0]) for k in names])
     hi = np.array([float(params[k][1]) for k in names])
-    ev = _Evaluator(_sensitivity(), scenario, names, objective, constraints, window, system, overrides, bool(log),
-                    None, None, method, float(penalty), float(ctol), progress, callback)
+    ev = _Evaluator(_sensitivity(), _sensitivity_batch(), scenario, names, objective, constraints, window, system,
+                    overrides, bool(log), method, float(penalty), float(ctol), progress, callback, threads)
     ev.lo, ev.hi, ev.xl, ev.xu = lo, hi, ev.to_x(lo), ev.to_x(hi)
     ev.n_starts = len(starts) + 1 if isinstance(starts, list) else int(starts)
 
@@ -758,56 +862,83 @@ def tune(scenario, params: dict, objective: dict, constraints: dict | None = Non
     elif starts > 1:
         th0s += [ev.to_theta(x) for x in _lhs(int(starts) - 1, ev.xl, ev.xu, np.random.default_rng(seed))]
 
-    per_start, messages = [], []
-    for s, th in enumerate(th0s):
+    def optimise(st, th):
+        """One start's optimisation; returns its per-start record."""
         x0 = np.clip(ev.to_x(th), ev.xl, ev.xu)
-        ev.exact.setdefault(x0.tobytes(), np.asarray(th, dtype=float))  # simulated at the start values exactly
-        e0 = ev.begin(s, x0)
+        e0 = st.begin(x0)
         info = {"start": dict(zip(names, map(float, ev.to_theta(x0)))), "iterations": 0, "converged": False}
         if not e0["ok"]:
             info["message"] = f"the run at the start point failed ({e0['message']}); start skipped"
-        else:
-            kw = dict(fun=ev.fun, jac=ev.jac, method=method, bounds=Bounds(ev.xl, ev.xu), tol=tol,
-                      callback=lambda xk, *_: ev.mark(xk), options={"maxiter": int(max_iter)})
-            if constraints and method == "SLSQP":
-                kw["constraints"] = [{"type": "ineq", "fun": lambda x: 1.0 - ev.cons(x)[0],
-                                      "jac": lambda x: -ev.cons(x)[1]}]
-            elif constraints and method == "trust-constr":
-                kw["constraints"] = [NonlinearConstraint(lambda x: ev.cons(x)[0], -np.inf, 1.0,
-                                                         jac=lambda x: ev.cons(x)[1], hess=BFGS())]
-            if method == "trust-constr":
-                kw["hess"] = BFGS()
-            rounds = AL_ROUNDS if constraints and method == "L-BFGS-B" else 1
-            x, nit = x0, 0
-            for rnd in range(rounds):
-                ev.round = rnd
-                if rnd and not ev.reanchor(x)["ok"]:
-                    break
-                with warnings.catch_warnings():  # trust-constr: "delta_grad == 0.0" on a flat step, harmless
-                    warnings.filterwarnings("ignore", message="delta_grad == 0.0")
-                    res = minimize(x0=x, **kw)
-                nit += int(getattr(res, "nit", 0) or 0)
-                if rounds == 1:
-                    break
-                # the augmented Lagrangian's multiplier update, at the round's best (accepted) point
-                x = ev.anchor[0]
-                e = ev.entry(x)
-                c = np.array([e["terms"][k] / ub - 1.0 for k, ub in constraints.items()])
-                ev.lam = np.maximum(0.0, ev.lam + ev.penalty * c)
-                if np.max(np.abs(np.minimum(-c, ev.lam))) <= ctol:  # feasible and complementary
-                    break
-            msg = str(res.message)
-            if rounds > 1:
-                msg += (f" (augmented Lagrangian: {rnd + 1} round{'s' if rnd else ''}, multipliers "
-                        f"{', '.join(f'{k} {v:.3g}' for k, v in zip(constraints, ev.lam))})")
-            info.update(iterations=nit, converged=bool(res.success), message=msg)
+            return info
+        kw = dict(fun=st.fun, jac=st.jac, method=method, bounds=Bounds(ev.xl, ev.xu), tol=tol,
+                  callback=lambda xk, *_: st.mark(xk), options={"maxiter": int(max_iter)})
+        if constraints and method == "SLSQP":
+            kw["constraints"] = [{"type": "ineq", "fun": lambda x: 1.0 - st.cons(x)[0],
+                                  "jac": lambda x: -st.cons(x)[1]}]
+        elif constraints and method == "trust-constr":
+            kw["constraints"] = [NonlinearConstraint(lambda x: st.cons(x)[0], -np.inf, 1.0,
+                                                     jac=lambda x: st.cons(x)[1], hess=BFGS())]
+        if method == "trust-constr":
+            kw["hess"] = BFGS()
+        rounds = AL_ROUNDS if constraints and method == "L-BFGS-B" else 1
+        x, nit = x0, 0
+        for rnd in range(rounds):
+            st.round = rnd
+            if rnd and not st.reanchor(x)["ok"]:
+                break
+            with warnings.catch_warnings():  # trust-constr: "delta_grad == 0.0" on a flat step, harmless
+                warnings.filterwarnings("ignore", message="delta_grad == 0.0")
+                res = minimize(x0=x, **kw)
+            nit += int(getattr(res, "nit", 0) or 0)
+            if rounds == 1:
+                break
+            # the augmented Lagrangian's multiplier update, at the round's best (accepted) point
+            x = st.anchor[0]
+            e = st.entry(x)
+            c = np.array([e["terms"][k] / ub - 1.0 for k, ub in constraints.items()])
+            st.lam = np.maximum(0.0, st.lam + ev.penalty * c)
+            if np.max(np.abs(np.minimum(-c, st.lam))) <= ctol:  # feasible and complementary
+                break
+        msg = str(res.message)
+        if rounds > 1:
+            msg += (f" (augmented Lagrangian: {rnd + 1} round{'s' if rnd else ''}, multipliers "
+                    f"{', '.join(f'{k} {v:.3g}' for k, v in zip(constraints, st.lam))})")
+        info.update(iterations=nit, converged=bool(res.success), message=msg)
+        return info
+
+    for th in th0s:  # each start is simulated at its values exactly
+        ev.exact.setdefault(np.clip(ev.to_x(th), ev.xl, ev.xu).tobytes(), np.asarray(th, dtype=float))
+    runs = [_Start(ev, s) for s in range(len(th0s))]
+    if len(runs) == 1:
+        per_start = [optimise(runs[0], th0s[0])]
+    else:  # every start on its own thread, their points simulated together (_Batcher)
+        ev.batcher = _Batcher(ev, len(runs))
+        per_start = [None] * len(runs)
+        errors = []
+
+        def work(s):
+            try:
+                per_start[s] = optimise(runs[s], th0s[s])
+            except BaseException as e:  # re-raised below, once every start has stopped
+                errors.append(e)
+            finally:
+                ev.batcher.done()
+        workers = [threading.Thread(target=work, args=(s,), name=f"coopdyn-tune-start-{s}") for s in range(len(runs))]
+        for w in workers:
+            w.start()
+        for w in workers:
+            w.join()
+        ev.batcher = None
+        if errors:
+            raise errors[0]
+    messages = []
+    for s, info in enumerate(per_start):
         rows_s = [r for r in ev.rows if r["start"] == s and r["success"] and r["iteration"] >= 0]
         info["best_objective"] = min((r["objective"] for r in rows_s), default=float("nan"))
-        per_start.append(info)
         messages.append(f"start {s}: {info['message']}")
 
     hist = pd.DataFrame(ev.rows, columns=["evaluation", "start", "iteration", "iterate", *names, "objective",
-                                          "grad_norm", *CONSTRAINT_TERMS, "feasible", "success", "message"])
+                                          "grad_norm", *CONSTRAINT_TERMS, "feasible", "success", "message", "seconds"])
     inside = np.all([(hist[k] >= params[k][0]) & (hist[k] <= params[k][1]) for k in names], axis=0)
     cand = hist[hist["success"] & inside]
     feas = cand[cand["feasible"]]

@@ -86,8 +86,29 @@ def fake(monkeypatch):
     def install(**kw):
         s = FakeSensitivity(**kw)
         monkeypatch.setattr(tm, "_sensitivity", lambda: s)
+        monkeypatch.setattr(tm, "_sensitivity_batch", lambda: FakeBatch(s))
         return s
     return install
+
+
+class FakeBatch:
+    """coopdyn.sensitivity_batch's contract over a FakeSensitivity: one member after the other, a
+    raised SimulationError a failed member (the batch reports failures, it does not raise)."""
+
+    def __init__(self, sens):
+        self.sens = sens
+
+    def __call__(self, scenario, params, objective, *, members=(), window=None, system=None, overrides=None,
+                 threads=None):
+        out = []
+        for m in members:
+            try:
+                out.append(self.sens(scenario, params, objective, values=m, window=window, system=system,
+                                     overrides=overrides))
+            except SimulationError as e:
+                out.append(Sens(float("nan"), np.full(len(params), np.nan), list(params), None, {}, {},
+                                success=False, message=str(e)))
+        return out
 
 
 def _tune(**kw):
@@ -139,18 +160,19 @@ def test_log_transform_gradient_is_the_chain_rule(fake):
     for log in (True, False):
         lo = np.array([BOUNDS[k][0] for k in names])
         hi = np.array([BOUNDS[k][1] for k in names])
-        ev = tm._Evaluator(sens, SCENARIO, names, {"pose_err_sq": 1.0}, {}, None, None, None, log, None, None,
-                           "L-BFGS-B", 10.0, 1e-3, False, None)
+        ev = tm._Evaluator(sens, None, SCENARIO, names, {"pose_err_sq": 1.0}, {}, None, None, None, log,
+                           "L-BFGS-B", 10.0, 1e-3, False, None, None)
         ev.xl, ev.xu = ev.to_x(lo), ev.to_x(hi)
+        st = tm._Start(ev, 0)
         th = np.array([200.0, 40.0, 30.0])
         x = ev.to_x(th)
-        assert ev.begin(0, x)["ok"]
-        g = ev.jac(x)
+        assert st.begin(x)["ok"]
+        g = st.jac(x)
         h = 1e-6 * np.maximum(1.0, np.abs(x))
-        fd = [(ev.fun(x + h[i] * np.eye(3)[i]) - ev.fun(x - h[i] * np.eye(3)[i])) / (2 * h[i]) for i in range(3)]
+        fd = [(st.fun(x + h[i] * np.eye(3)[i]) - st.fun(x - h[i] * np.eye(3)[i])) / (2 * h[i]) for i in range(3)]
         assert g == pytest.approx(fd, rel=1e-6)
         _, dq = f(th)
-        assert g * ev.scale == pytest.approx(dq * th if log else dq, rel=1e-12)
+        assert g * st.scale == pytest.approx(dq * th if log else dq, rel=1e-12)
     r = _tune(max_iter=3)
     row = r.history.iloc[0]
     th0 = np.array([row[k] for k in names])
@@ -162,12 +184,12 @@ def test_log_transform_gradient_is_the_chain_rule(fake):
 def test_every_point_is_simulated_once(fake, method, monkeypatch):
     asked = {"n": 0}
     for name in ("fun", "jac", "cons"):
-        orig = getattr(tm._Evaluator, name)
+        orig = getattr(tm._Start, name)
 
         def counted(self, x, _orig=orig):
             asked["n"] += 1
             return _orig(self, x)
-        monkeypatch.setattr(tm._Evaluator, name, counted)
+        monkeypatch.setattr(tm._Start, name, counted)
     sens = fake()
     r = _tune(method=method, constraints={"torque_peak": 30.0})
     assert r.n_simulations == sens.calls == len(r.history)
@@ -270,11 +292,67 @@ def test_arguments_reach_the_sensitivity(fake):
     assert kw["scenario"] == SCENARIO and kw["params"] == list(BOUNDS) and kw["window"] == (1.0, 2.0)
     assert kw["overrides"] == {"duration": 5.0} and kw["objective"] == {"pose_err_sq": 2.0, "torque_sq": 1e-6}
     assert set(kw["values"]) == set(BOUNDS)
+    # the scenario's system is loaded once and every simulation runs on it
+    assert isinstance(kw["system"], coopdyn.System) and all(k["system"] is kw["system"] for k in sens.kwargs)
+
+
+def _rosenbrock(c=np.array([100.0, 30.0])):
+    """Rosenbrock's function of z = log(theta / c): minimum 0 at z = (1, 1), a curved valley."""
+    def rosen(th):
+        z = np.log(th / c)
+        f = (1 - z[0]) ** 2 + 100 * (z[1] - z[0] ** 2) ** 2
+        dz = np.array([-2 * (1 - z[0]) - 400 * z[0] * (z[1] - z[0] ** 2), 200 * (z[1] - z[0] ** 2)])
+        return f, dz / th
+    return rosen
+
+
+def test_starts_are_simulated_together_each_as_it_would_run_alone(fake, monkeypatch):
+    """With several starts, every round of their optimisers' points is one batch (the starts'
+    points together, in the order of the starts); each start's optimisation is the one it runs
+    alone, point for point; the history's clock runs forward."""
+    sizes = []
+    orig = FakeBatch.__call__
+
+    def spy(self, *a, **kw):
+        sizes.append(len(kw["members"]))
+        return orig(self, *a, **kw)
+    monkeypatch.setattr(FakeBatch, "__call__", spy)
+    fake(f=_rosenbrock(), defaults={"Kp": 60.0, "Kd": 20.0})
+    bounds = {"Kp": (30.0, 3000.0), "Kd": (6.0, 600.0)}
+    r = _tune(params=bounds, starts=[{"Kp": 1000.0}, {"Kd": 300.0}, {"Kp": 40.0, "Kd": 500.0}], max_iter=8)
+    assert sizes[0] == 4 and sum(sizes) == r.n_simulations - 1 == len(r.history) - 1  # (1: the scenario's run)
+    assert len(sizes) < r.n_simulations / 2  # rounds, not one simulation after the other
+    h = r.history
+    assert (h["seconds"].diff().dropna() >= 0).all() and 0 <= h["seconds"].iloc[0] <= h["seconds"].iloc[-1] <= r.seconds
+    assert set(h["start"]) == {0, 1, 2, 3}
+    for s, info in enumerate(r.starts):
+        alone = _tune(params=bounds, start=info["start"], max_iter=8).history
+        mine = h[(h["start"] == s) & (h["iteration"] >= 0)]
+        for k in ("Kp", "Kd", "objective", "iteration", "iterate"):
+            assert mine[k].tolist() == alone[k].tolist(), (s, k)
+
+
+def test_an_error_in_a_batch_stops_every_start(fake, monkeypatch):
+    """A batch that raises (an invalid member, say) stops the tuning with that error; no start
+    is left waiting."""
+    fake()
+    calls = {"n": 0}
+    orig = FakeBatch.__call__
+
+    def failing(self, *a, **kw):
+        calls["n"] += 1
+        if calls["n"] == 3:
+            raise StateError("internal: Kt = 1.5 makes the closed tension loop unstable")
+        return orig(self, *a, **kw)
+    monkeypatch.setattr(FakeBatch, "__call__", failing)
+    with pytest.raises(StateError, match="tension loop unstable"):
+        _tune(starts=3, max_iter=20)
+    assert calls["n"] == 3
 
 
 HISTORY_COLUMNS = ["evaluation", "start", "iteration", "iterate", "Kp", "Kd", "m_des", "objective", "grad_norm",
                    "pose_err_sq", "ee_err_sq", "internal_err_sq", "torque_sq", "contact_force_sq", "torque_peak",
-                   "feasible", "success", "message"]
+                   "feasible", "success", "message", "seconds"]
 
 
 def test_history_columns_and_csv_round_trip(fake, tmp_path):
@@ -454,3 +532,23 @@ def test_tuning_on_exact_gradients_beats_a_fine_grid():
         lo, hi = bounds[k]
         at_lo, at_hi = s.values[j] <= lo * (1 + 1e-6), s.values[j] >= hi * (1 - 1e-6)
         assert (at_lo and g > 0) or (at_hi and g < 0) or abs(g) < 2e-3, (k, s.values[j], g)
+
+
+def test_batched_starts_on_exact_gradients_are_the_starts_alone():
+    """Three starts on the real sensitivities, their points simulated together in the SIMD batch
+    engine: each start's history is the one it has when tuned alone, bit for bit."""
+    pytest.importorskip("casadi")
+    obj = {"ee_err_sq": 1.0, "torque_sq": 2e-6}
+    bounds = {"Kp": (30.0, 3000.0), "Kd": (6.0, 600.0)}
+    starts = [{"Kp": 100.0, "Kd": 10.0}, {"Kp": 2000.0, "Kd": 50.0}]
+    res = coopdyn.tune("mic_flexible", params=bounds, objective=obj, overrides=FAST, max_iter=6,
+                       start={"Kp": 500.0, "Kd": 200.0}, starts=starts)
+    h = res.history
+    assert set(h["start"]) == {0, 1, 2} and h["success"].all()
+    for s, info in enumerate(res.starts):
+        alone = coopdyn.tune("mic_flexible", params=bounds, objective=obj, overrides=FAST, max_iter=6,
+                             start=info["start"]).history
+        mine = h[h["start"] == s]
+        for k in ("Kp", "Kd", "objective", "grad_norm", "iterate"):
+            assert mine[k].tolist() == alone[k].tolist(), (s, k)
+
