@@ -358,8 +358,10 @@ def inert_warning_once(seen: set | None = None):
     ----------
     seen : set, optional
         The (parameters, mode) already warned about, kept by the caller across several contexts
-        (default: a new set).
+        (default: the enclosing context's, else a new set).
     """
+    if seen is None:  # nested (a sensitivity batch within a tuning): the outer context's record
+        seen = _INERT_WARNED.get()
     token = _INERT_WARNED.set(set() if seen is None else seen)
     try:
         yield

@@ -465,9 +465,10 @@ class _Evaluator:
 
     def simulate_many(self, thetas, whos):
         """coopdyn.sensitivity_batch at several points (one per start in `whos`), recorded in order."""
-        out = self.sens_batch(self.scenario, params=list(self.names), objective=dict(self.weights),
-                              members=[self._values(th) for th in thetas], window=self.window, system=self.system,
-                              overrides=dict(self.overrides) or None, threads=self.threads)
+        with inert_warning_once(self.inert_warned):
+            out = self.sens_batch(self.scenario, params=list(self.names), objective=dict(self.weights),
+                                  members=[self._values(th) for th in thetas], window=self.window,
+                                  system=self.system, overrides=dict(self.overrides) or None, threads=self.threads)
         return [self.outcome(s, th, who) for s, th, who in zip(out, thetas, whos)]
 
     def outcome(self, s, theta, who):
