@@ -32,11 +32,11 @@ from . import simd
 
 COST_TERMS = ("pose_err_sq", "ee_err_sq", "internal_err_sq", "torque_sq", "contact_force_sq")
 SAMPLE_INPUTS = ("y", "xs", "u", "p", "lp", "wp", "rho2", "sched", "task", "w", "q0", "qref", "tau_max", "t",
-                 "dt_c", "measuring", "sat", "dy", "dxs", "du", "dth", "drho2")
+                 "dt_c", "measuring", "sat", "dy", "dxs", "du", "dth", "drho2", "dq0")
 SAMPLE_OUTPUTS = ("c", "dxs_next", "dtau", "dc")
 STEP_INPUTS = ("y", "tau", "w", "p", "wp", "dt", "dy", "dtau", "dth")
 STEP_OUTPUTS = ("y_next", "dy_next")
-SAMPLE_SEEDS = ("dy", "dxs", "du", "dth", "drho2")
+SAMPLE_SEEDS = ("dy", "dxs", "du", "dth", "drho2", "dq0")
 STEP_SEEDS = ("dy", "dtau", "dth")
 # The parameter kinds, in theta's order: the plant's p, the law's lp, the wall's wp.
 KINDS = ("plant", "law", "wall")
@@ -68,7 +68,7 @@ def tangent_functions(name: str, law: L.LawFile, structure, links, mode: str, n_
     step : casadi.Function
         STEP_INPUTS -> STEP_OUTPUTS: the contact-aware RK4 step and its tangent.
     sizes : dict
-        ny, nx, nj, np, nlp, nwp, nth, the kinds and the sizes of every input.
+        ny, nx, nj, nw, np, nlp, nwp, nth, the kinds and the sizes of every input.
 
     Raises
     ------
@@ -95,7 +95,7 @@ def tangent_functions(name: str, law: L.LawFile, structure, links, mode: str, n_
         pos += sz
     sz = {"y": ny, "xs": nx, "u": nj, "p": npar, "lp": nlp, "wp": nwp, "rho2": 1, "sched": nsch, "task": 9,
           "w": 3, "q0": nj, "qref": nj, "tau_max": nj, "t": 1, "dt_c": 1, "measuring": 1, "sat": nj,
-          "dy": ny, "dxs": nx, "du": nj, "dth": nth, "drho2": 1}
+          "dy": ny, "dxs": nx, "du": nj, "dth": nth, "drho2": 1, "dq0": nj}
     s = {k: ca.SX.sym(k, v) for k, v in sz.items()}
     kind_of = ["plant"] * npar + ["law"] * nlp + ["wall"] * nwp
 
@@ -125,8 +125,11 @@ def tangent_functions(name: str, law: L.LawFile, structure, links, mode: str, n_
     fcy = sum(fcv[2 * i + 1] for i in range(fcv.numel() // 2))
     c = ca.vertcat(e[0] ** 2 + e[1] ** 2 + s["rho2"] * e[2] ** 2,
                    ca.sumsqr(ee_des - ee), ca.sumsqr(t_meas - t_des), ca.sumsqr(tau), fcx ** 2 + fcy ** 2)
-    wrt = ca.vertcat(y, xs, u, p, lp, wp, s["rho2"])
-    seed = ca.vertcat(s["dy"], s["dxs"], s["du"], seeds(s["dth"]), s["drho2"])
+    # q0, the joints at the start, is the law's posture reference: it moves with the geometric
+    # plant parameters (the closed chain closes elsewhere), so it has a seed too
+    wrt = ca.vertcat(y, xs, u, p, lp, wp, s["rho2"], s["q0"])
+    seed = ca.vertcat(s["dy"], s["dxs"], s["du"], seeds(s["dth"]), s["drho2"],
+                      s["dq0"] if "plant" in kinds else ca.SX.zeros(nj))
     outs = [c] + [ca.jtimes(v, wrt, seed) for v in (xs_next, tau, c)]
     outs = ca.cse([ca.densify(o) for o in outs])
     sample = ca.Function(f"{name}_{mode}_sens_sample", [s[k] for k in SAMPLE_INPUTS], outs,
@@ -141,17 +144,55 @@ def tangent_functions(name: str, law: L.LawFile, structure, links, mode: str, n_
     step = ca.Function(f"{name}_{mode}_sens_step", [t2[k] for k in STEP_INPUTS],
                        ca.cse([ca.densify(y_next), ca.densify(ca.jtimes(y_next, wrt2, seed2))]),
                        list(STEP_INPUTS), list(STEP_OUTPUTS))
-    meta = {"ny": ny, "nx": nx, "nj": nj, "np": npar, "nlp": nlp, "nwp": nwp, "nth": nth, "n_arms": n_arms,
+    meta = {"ny": ny, "nx": nx, "nj": nj, "nw": P.nw, "np": npar, "nlp": nlp, "nwp": nwp, "nth": nth, "n_arms": n_arms,
             "anti_windup": [int(a) for nm, size, a in _states(layout) for _ in range(size)],
             "sizes": sz, "cost_terms": list(COST_TERMS), "kinds": [k for k in KINDS if k in kinds]}
     return sample, step, meta
+
+
+def start_function(name: str, structure, links) -> ca.Function:
+    """d phi / d p at the start: how the grasp constraints' residuals (the system's constraints
+    kernel, phi = p_i - s_i per arm, and each weld's angle) move with the plant parameters at fixed
+    q. With their Jacobian in q it gives the start's joints' derivatives: the start closes the
+    chain, phi(q0(p), p) = 0, so A_dep dq0_dep = -(d phi / d p) dp.
+
+    Parameters
+    ----------
+    name : str
+        The system's name.
+    structure, links :
+        SystemSpec.structure()["arms"] and the virtual links.
+
+    Returns
+    -------
+    casadi.Function
+        (q (nq), p (np)) -> dphi_dp (nw x np, row-major).
+    """
+    cons = {k.name.rsplit("_", 1)[-1]: k.fn for k in K.common_kernels(name, structure, links)}["constraints"]
+    P = K.M.Params(structure)
+    q, p = ca.SX.sym("q", P.nq), ca.SX.sym("p", P.p.numel())
+    gap = cons(q, ca.SX.zeros(P.nq), p)[0]
+    return ca.Function(f"{name}_sens_start", [q, p], [ca.densify(K.M.row_major(ca.jacobian(gap, p)))],
+                       ["q", "p"], ["dphi_dp"])
+
+
+def _start_c(start: ca.Function, prefix: str) -> str:
+    """The start function as scalar C and its export <prefix>_start(q, p, dphi_dp)."""
+    return simd.tangent_kernel(start, "sens_start_n", set(), set()) + f"""
+CASADI_SYMBOL_EXPORT void {prefix}_start(const casadi_real* q, const casadi_real* p, casadi_real* dphi_dp)
+{{
+  const casadi_real* narg[2] = {{q, p}};
+  casadi_real* nres[1] = {{dphi_dp}};
+  sens_start_n(narg, 0, nres, 0);
+}}
+"""
 
 
 def _states(layout):
     return [(nm, int(size), bool(aw)) for nm, size, aw in layout["states"]]
 
 
-def driver_c(sample: ca.Function, step: ca.Function, meta: dict, prefix: str = "cd_sens") -> str:
+def driver_c(sample: ca.Function, step: ca.Function, meta: dict, start: ca.Function, prefix: str = "cd_sens") -> str:
     """C of the sensitivity library of single runs: the two tangent kernels, directions in SIMD
     lanes (CD_LANES of them per block, set when compiling: -DCD_LANES=1, 4, 8, ...), and the driver
     that the scalar loop calls through cd_sens_t (templates/run_common.c).
@@ -162,8 +203,11 @@ def driver_c(sample: ca.Function, step: ca.Function, meta: dict, prefix: str = "
         From tangent_functions.
     meta : dict
         Its sizes.
+    start : casadi.Function
+        From start_function.
     prefix : str
-        Name prefix of the exported symbols: <prefix>_sample, <prefix>_step, <prefix>_lanes.
+        Name prefix of the exported symbols: <prefix>_sample, <prefix>_step, <prefix>_lanes,
+        <prefix>_start.
 
     Returns
     -------
@@ -176,7 +220,8 @@ def driver_c(sample: ca.Function, step: ca.Function, meta: dict, prefix: str = "
     t_in = {SAMPLE_INPUTS.index(k) for k in SAMPLE_SEEDS}
     code = [BATCH_PREAMBLE,
             simd.tangent_kernel(sample, "sens_sample_t", t_in, {1, 2, 3}),
-            simd.tangent_kernel(step, "sens_step_t", {STEP_INPUTS.index(k) for k in STEP_SEEDS}, {1})]
+            simd.tangent_kernel(step, "sens_step_t", {STEP_INPUTS.index(k) for k in STEP_SEEDS}, {1}),
+            _start_c(start, prefix)]
     # the loop's in[] order for a sample (run_common.c, cd_sens_t):
     # y, xs, u, p, lp, wp, sched, task, w, q0, qref, tau_max, t, dt_c, measuring, sat, hold, tau
     loop_in = ("y", "xs", "u", "p", "lp", "wp", "sched", "task", "w", "q0", "qref", "tau_max", "t", "dt_c",
@@ -200,6 +245,7 @@ typedef struct {{
   cdv* S;                     /* nb x NS: S[b * NS + i] = d x_i / d the directions of block b */
   const cdv* seed;            /* nb x NTH: d theta / d direction */
   const cdv* drho2;           /* nb: d rho^2 / d direction */
+  const cdv* dq0;             /* nb x NJ: d q0 / d direction, the start's joints */
   casadi_real rho2, w0, w1, t_end, wq;  /* rho^2; the window [w0, w1) and the end [s]; the weight [s] */
   casadi_real* J;             /* NC: the integral costs over the window */
   cdv* dJ;                    /* nb x NC */
@@ -229,7 +275,7 @@ CASADI_SYMBOL_EXPORT int {prefix}_sample(void* vctx, const casadi_real* const* i
   for (b = 0; b < c->nb; ++b) {{
     cdv* S = c->S + b * NS;
     targ[{si["dy"]}] = S; targ[{si["dxs"]}] = S + NY; targ[{si["du"]}] = S + NY + NX;
-    targ[{si["dth"]}] = c->seed + b * NTH; targ[{si["drho2"]}] = c->drho2 + b;
+    targ[{si["dth"]}] = c->seed + b * NTH; targ[{si["drho2"]}] = c->drho2 + b; targ[{si["dq0"]}] = c->dq0 + b * NJ;
     sens_sample_t(narg, targ, nres, tres);
     if (b == 0)
       for (m = 0; m < NC; ++m) c->J[m] += wgt * r_c[m];
@@ -321,6 +367,7 @@ typedef struct {{
   cdv* S;                     /* per block NS x ND: S[(b * NS + i) * ND + d] = d x_i / d direction d */
   const cdv* seed;            /* per block NTH x ND */
   const cdv* drho2;           /* per block ND */
+  const cdv* dq0;             /* per block NJ x ND: d q0 / d direction, the start's joints */
   const casadi_real* rho2;    /* per member */
   casadi_real w0, w1, t_end, wq;  /* the window [w0, w1) and the end [s]; the weight [s] */
   casadi_real* J;             /* per member NC: the integral costs over the window */
@@ -361,6 +408,7 @@ CASADI_SYMBOL_EXPORT int {prefix}_sample(void* vctx, long long m0, const int* ac
   nres[0] = r_c; tres[1] = r_dxs; tres[2] = r_dtau; tres[3] = r_dc;
   targ[{si["dy"]}] = S; targ[{si["dxs"]}] = S + NY * ND; targ[{si["du"]}] = S + (NY + NX) * ND;
   targ[{si["dth"]}] = c->seed + b * NTH * ND; targ[{si["drho2"]}] = c->drho2 + b * ND;
+  targ[{si["dq0"]}] = c->dq0 + b * NJ * ND;
   sens_sample_m(narg, targ, nres, tres);
   for (l = 0; l < CD_LANES; ++l)
     if (active[l])

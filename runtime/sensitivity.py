@@ -98,7 +98,7 @@ class Sensitivity:
 class _Ctx(ctypes.Structure):
     """derive/sensitivity.py's cd_sens_ctx."""
     _fields_ = [("nb", ctypes.c_longlong), ("S", ctypes.c_void_p), ("seed", ctypes.c_void_p),
-                ("drho2", ctypes.c_void_p), ("rho2", ctypes.c_double), ("w0", ctypes.c_double),
+                ("drho2", ctypes.c_void_p), ("dq0", ctypes.c_void_p), ("rho2", ctypes.c_double), ("w0", ctypes.c_double),
                 ("w1", ctypes.c_double), ("t_end", ctypes.c_double), ("wq", ctypes.c_double),
                 ("J", ctypes.c_void_p), ("dJ", ctypes.c_void_p), ("tpk", ctypes.c_void_p),
                 ("dtpk", ctypes.c_void_p), ("n_samples", ctypes.c_longlong), ("n_steps", ctypes.c_longlong)]
@@ -114,7 +114,7 @@ class _Hooks(ctypes.Structure):
 # blocks of 8 on AVX2: the vectors no longer fit the registers.)
 LANES = (1, 4, 8)
 # Bumped when the generated tangent C changes shape, so no cache folder of another layout is used.
-_FORMAT = 3
+_FORMAT = 4
 
 
 def lanes_for(nd: int) -> int:
@@ -150,6 +150,15 @@ class _Tangents:
                                 ctypes.cast(lib.cd_sens_step, ctypes.c_void_p).value)
         return self.libs[lanes]
 
+    def start(self, q, p, lanes: int) -> np.ndarray:
+        """d phi / d p (nw, np) of the grasp constraints at full coordinates q (derive/sensitivity.py
+        start_function), from the library of `lanes` lanes."""
+        out = np.zeros((self.meta["nw"], self.meta["np"]))
+        q, p = np.ascontiguousarray(q, dtype=float), np.ascontiguousarray(p, dtype=float)
+        self.single(lanes)[0].cd_sens_start(ctypes.c_void_p(q.ctypes.data), ctypes.c_void_p(p.ctypes.data),
+                                            ctypes.c_void_p(out.ctypes.data))
+        return out
+
     def members(self, nd: int):
         """(library, sample, step) of batches: members in the batch loop's lanes, nd directions each."""
         key = ("members", nd)
@@ -173,7 +182,8 @@ def _generate(system, plan, kinds, folder: Path):
                                              plan.mode, system.n_pairs, kinds)
 
     def write(tmp):
-        (tmp / "sens.c").write_text(D.driver_c(sample, step, meta))
+        (tmp / "sens.c").write_text(D.driver_c(sample, step, meta, D.start_function(
+            system.name, system.spec.structure()["arms"], system.spec.links)))
         (tmp / "sens_members.c").write_text(D.driver_members_c(sample, step, meta))
         info = dict(meta, n_instructions={"sample": int(sample.n_instructions()), "step": int(step.n_instructions())},
                     ops=D.operation_counts(sample, step))
@@ -238,7 +248,8 @@ def _check_window(window, duration):
 
 
 def _setup(scenario, params, values, system, overrides):
-    """(plan, names, seed matrix (nd, nth), drho2 (nd,), parameter values (nd,))."""
+    """(plan, names, seed matrix (nd, nth), drho2 (nd,), parameter values (nd,), the start's
+    tangents (dy0 (nd, ny), dq0 (nd, nj)): _start_tangents)."""
     if isinstance(params, str):
         params = [params]
     params = list(params or [])
@@ -256,11 +267,6 @@ def _setup(scenario, params, values, system, overrides):
     plant, mkw = member_args(system, law, kw, {k: float(v) for k, v in values.items()}, kinds)
     msys = system.with_params(plant) if plant else system
     plan = plan_run(msys, **mkw)
-    geo = [k for k in params if k in kinds["plant"] and _moves_start(msys, plan, k)]
-    if geo:
-        raise StateError(f"params: {geo} change the run's initial state (geometric parameters: the closed chain "
-                         f"closes elsewhere); coopdyn.sensitivity keeps the initial state fixed, so it differentiates "
-                         f"masses, inertias, stiffnesses, damping, gains and wall parameters only")
     P = plan.system.param_dict()
     np_, nlp, nwp = plan.system.params.size, plan.lp.size, plan.wp.size
     nth = np_ + nlp + nwp
@@ -289,7 +295,49 @@ def _setup(scenario, params, values, system, overrides):
             drho2[j] = 1.0 / P["m_obj"]
         elif not rho > 0 and k == "m_obj":
             drho2[j] = -P["I_obj"] / P["m_obj"] ** 2
-    return plan, params, seed, drho2, own
+    return plan, params, seed, drho2, own, _start_tangents(plan, params, seed, kinds["plant"])
+
+
+def _start_tangents(plan, params, seed, plant_names):
+    """(dy0 (nd, ny), dq0 (nd, nj)): how the run's start moves along each direction.
+
+    The start is the system file's object pose with every grasp closed (System.initial_state:
+    the dependent joints by inverse kinematics, at rest), so a geometric plant parameter (a link
+    length, a base, a grasp point, a weld's angle) moves the joints: the closure phi(q0, p) = 0
+    gives A_dep dq0_dep = -(d phi / d p) dp per arm (the joints consistent_state solves for, the
+    pose and the independent joints fixed). dy0 is dq0 in the minimal coordinates (the rates stay
+    0); dq0 is also the law's posture reference. A parameter that moves the start without entering
+    the closure (an elbow's branch) has no derivative: refused."""
+    system = plan.system
+    nd, np_ = seed.shape[0], system.params.size
+    dy0, dq0 = np.zeros((nd, plan.y0.size)), np.zeros((nd, system.nj))
+    plant = [j for j, k in enumerate(params) if k in plant_names]
+    if not plant:
+        return dy0, dq0
+    q0 = np.r_[plan.qref, plan.y0[:3]]  # the start's joints and the object's pose
+    G = _tangents(plan, _kinds(plan, seed)).start(q0, system.params, lanes_for(nd))
+    A = system.constraints(q0)[1]
+    discrete = [params[j] for j in plant if not (G @ seed[j, :np_]).any() and _moves_start(system, plan, params[j])]
+    if discrete:
+        raise StateError(f"params: {discrete} move the run's initial state without a derivative (a choice of "
+                         f"elbow branch, +1 or -1): give them as values, not as parameters to differentiate")
+    for j in plant:
+        rhs = G @ seed[j, :np_]
+        if not rhs.any():
+            continue
+        dq, w = np.zeros(system.nq), 0
+        for i, a in enumerate(system.spec.arms):  # the joints System.consistent_state solves for
+            o, m = system.joint_offsets[i], a.grasp.n_constraints
+            Ai, ri = A[w:w + m], rhs[w:w + m]
+            w += m
+            if a.can_be_rigid:
+                dep = [o + k for k in a.dependent_joints]
+            else:  # a weld on an arm that can only be flexible: its tip on the grasp point
+                dep, Ai, ri = [o + a.n_links - 2, o + a.n_links - 1], Ai[:2], ri[:2]
+            dq[dep] = -np.linalg.solve(Ai[:, dep], ri)
+        dq0[j] = dq[:system.nj]
+        dy0[j] = system.to_minimal(dq, np.zeros(system.nq), plan.mode)
+    return dy0, dq0
 
 
 def _wall_indices(plan, name):
@@ -331,8 +379,9 @@ def sensitivity(scenario, params=(), objective=None, *, values: dict | None = No
         the law's parameters (the built-ins' ``m_des``, ``Kp``, ``Kd``, ``rho``, ``Kt``, ``Kti``;
         a user's law's PARAMS), the wall's ``wall_K``, ``wall_D`` (every wall alike with
         [[obstacles]]), and plant parameters (``m_obj``, ``I_obj``, ``arm1.k``, ``arm2.m1``,
-        ...). Parameters that move the initial state (link lengths, bases, grasp points) are
-        refused; so are the desired internal forces.
+        ...), geometric ones too (``arm1.l1``, ``arm2.base_x``, ``arm3.grasp_y``, a weld's
+        ``angle``: the start's joints move with them, as the closed chain closes elsewhere). The
+        elbow branches (``arm1.elbow``) and the desired internal forces are refused.
     objective : dict of str to float
         ``{term: weight}`` over COST_TERMS: pose_err_sq, ee_err_sq, internal_err_sq, torque_sq,
         contact_force_sq (integrals over the run, docs/signals.md).
@@ -378,12 +427,12 @@ def sensitivity(scenario, params=(), objective=None, *, values: dict | None = No
     small jump that the gradient does not see (docs/sensitivity.md).
     """
     objective = _check_objective(objective)
-    plan, names, seed, drho2, own = _setup(scenario, params, values, system, overrides)
-    w0, w1 = _check_window(window, plan.duration)
-    return _run(plan, names, seed, drho2, own, objective, w0, w1, store)
+    setup = _setup(scenario, params, values, system, overrides)
+    w0, w1 = _check_window(window, setup[0].duration)
+    return _run(*setup, objective, w0, w1, store)
 
 
-def _run(plan, names, seed, drho2, own, objective, w0, w1, store) -> Sensitivity:
+def _run(plan, names, seed, drho2, own, start, objective, w0, w1, store) -> Sensitivity:
     tg = _tangents(plan, _kinds(plan, seed))
     m = tg.meta
     nd = len(names)
@@ -397,13 +446,17 @@ def _run(plan, names, seed, drho2, own, objective, w0, w1, store) -> Sensitivity
     # direction j is lane j % lanes of block j // lanes
     S = _lanes_array((nb, ns), lanes)
     seed_b, drho2_b = _lanes_array((nb, m["nth"]), lanes), _lanes_array((nb,), lanes)
+    dq0_b = _lanes_array((nb, m["nj"]), lanes)
+    dy0, dq0 = start
     for j in range(nd):
         seed_b[j // lanes, :, j % lanes] = seed[j]
         drho2_b[j // lanes, j % lanes] = drho2[j]
+        S[j // lanes, :m["ny"], j % lanes] = dy0[j]  # the start's tangent (geometric parameters)
+        dq0_b[j // lanes, :, j % lanes] = dq0[j]
     J, dJ = np.zeros(len(COST_TERMS)), _lanes_array((nb, len(COST_TERMS)), lanes)
     tpk, dtpk = np.zeros(1), _lanes_array((nb,), lanes)
-    ctx = _Ctx(nb, S.ctypes.data, seed_b.ctypes.data, drho2_b.ctypes.data, plan.mpar[4], w0, w1, plan.mpar[2],
-               plan.mpar[5], J.ctypes.data, dJ.ctypes.data, tpk.ctypes.data, dtpk.ctypes.data, 0, 0)
+    ctx = _Ctx(nb, S.ctypes.data, seed_b.ctypes.data, drho2_b.ctypes.data, dq0_b.ctypes.data, plan.mpar[4], w0, w1,
+               plan.mpar[2], plan.mpar[5], J.ctypes.data, dJ.ctypes.data, tpk.ctypes.data, dtpk.ctypes.data, 0, 0)
     hooks = _Hooks(ctypes.addressof(ctx), sample, step)
     t0 = time.perf_counter()
     r = execute(plan, store=store, raise_on_failure=False, metrics=True, sens=hooks)
@@ -428,7 +481,7 @@ LAYOUTS = ("auto", "members", "directions")
 class _CtxV(ctypes.Structure):
     """derive/sensitivity.py's cd_sens_v_ctx (a batch call)."""
     _fields_ = [("n_mem", ctypes.c_longlong), ("S", ctypes.c_void_p), ("seed", ctypes.c_void_p),
-                ("drho2", ctypes.c_void_p), ("rho2", ctypes.c_void_p), ("w0", ctypes.c_double),
+                ("drho2", ctypes.c_void_p), ("dq0", ctypes.c_void_p), ("rho2", ctypes.c_void_p), ("w0", ctypes.c_double),
                 ("w1", ctypes.c_double), ("t_end", ctypes.c_double), ("wq", ctypes.c_double),
                 ("J", ctypes.c_void_p), ("dJ", ctypes.c_void_p), ("tpk", ctypes.c_void_p),
                 ("dtpk", ctypes.c_void_p), ("n_samples", ctypes.c_longlong), ("n_steps", ctypes.c_longlong)]
@@ -544,10 +597,14 @@ def _run_members(setups, objective, w0, w1, threads) -> list:
         nb = -(-n // lanes)
         S = _lanes_array((nb, ns, ND), lanes)
         seed_b, drho2_b = _lanes_array((nb, nth, ND), lanes), _lanes_array((nb, ND), lanes)
+        dq0_b = _lanes_array((nb, m["nj"], ND), lanes)
         for j, st in enumerate(g):
+            dy0, dq0 = st[5]
             for d in range(nd):
                 seed_b[j // lanes, :, d, j % lanes] = st[2][d]
                 drho2_b[j // lanes, d, j % lanes] = st[3][d]
+                S[j // lanes, :m["ny"], d, j % lanes] = dy0[d]
+                dq0_b[j // lanes, :, d, j % lanes] = dq0[d]
         rho2 = np.ascontiguousarray([st[0].mpar[4] for st in g])
         J, tpk = np.zeros((n, nc)), np.zeros(n)
         dJ, dtpk = _lanes_array((nb, nc, ND), lanes), _lanes_array((nb, ND), lanes)
@@ -556,7 +613,7 @@ def _run_members(setups, objective, w0, w1, threads) -> list:
         def hooks(a, b):  # the chunk of members a..b (whole blocks): its own view of the arrays
             ba, bb = a // lanes, -(-b // lanes)
             ctx = _CtxV(b - a, S[ba:bb].ctypes.data, seed_b[ba:bb].ctypes.data, drho2_b[ba:bb].ctypes.data,
-                        rho2[a:b].ctypes.data, w0, w1, p0.mpar[2], p0.mpar[5], J[a:b].ctypes.data,
+                        dq0_b[ba:bb].ctypes.data, rho2[a:b].ctypes.data, w0, w1, p0.mpar[2], p0.mpar[5], J[a:b].ctypes.data,
                         dJ[ba:bb].ctypes.data, tpk[a:b].ctypes.data, dtpk[ba:bb].ctypes.data, 0, 0)
             h = _Hooks(ctypes.addressof(ctx), sample, step)
             keep.append((ctx, h))
@@ -566,7 +623,7 @@ def _run_members(setups, objective, w0, w1, threads) -> list:
         dJm = dJ.transpose(0, 3, 2, 1).reshape(nb * lanes, ND, nc)[:n]
         dtpm = dtpk.transpose(0, 2, 1).reshape(nb * lanes, ND)[:n]
         for j, (i, st) in enumerate(zip(idx, g)):
-            plan, names, _, _, own = st
+            plan, names, _, _, own, _ = st
             row = rows[j]
             terms = dict(zip(COST_TERMS, J[j].tolist()))
             terms["torque_peak"] = float(tpk[j])

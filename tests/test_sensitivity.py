@@ -41,8 +41,8 @@ SATURATING = {"duration": 2.0, "path": {"L": 0.3, "A": 0.1, "T": 1.0}, "gains": 
 ALL = {k: 1.0 for k in COST_TERMS}
 
 
-def _fd(scenario, name, value, overrides, terms=COST_TERMS + ("torque_peak",), h=H, values=None, **kw):
-    d = h * abs(value)
+def _fd(scenario, name, value, overrides, terms=COST_TERMS + ("torque_peak",), h=H, values=None, step=None, **kw):
+    d = step or h * abs(value)
     sp = coopdyn.sensitivity(scenario, [], ALL, values={**(values or {}), name: value + d}, overrides=overrides, **kw)
     sm = coopdyn.sensitivity(scenario, [], ALL, values={**(values or {}), name: value - d}, overrides=overrides, **kw)
     return {t: (sp.terms[t] - sm.terms[t]) / (2 * d) for t in terms}, sp, sm
@@ -231,7 +231,7 @@ def test_the_batch_layout_is_chosen_by_the_shape():
     """Members in lanes once they fill the lanes of every thread, directions in lanes for a lone
     member; an unknown layout is refused naming the choices."""
     sens = importlib.import_module("coopdyn.sensitivity")
-    plan, names, seed, _, _ = sens._setup("mic_flexible", ["Kp", "Kd"], None, None, FAST)
+    plan, names, seed = sens._setup("mic_flexible", ["Kp", "Kd"], None, None, FAST)[:3]
     tg = sens._tangents(plan, sens._kinds(plan, seed))
     assert sens._layout(tg, 1, 2, 4, 2, 1) == "directions"
     assert sens._layout(tg, 16, 2, 4, 2, 1) == "members"
@@ -367,11 +367,82 @@ def test_a_gradient_has_the_same_bits_at_any_lane_count():
     assert runs["plant_four"].value == runs["one"].value
 
 
+GEOMETRY = ["arm1.l1", "arm2.base_x", "arm3.grasp_y", "arm1.grasp_x"]
+RIGID = {**FAST, "internal": {"Kt": 0.5, "Kti": 20.0}, "obstacle": {"enabled": False}}
+
+
+def _fd_any(scenario, name, value, overrides, h=H, **kw):
+    """_fd with a step of h * max(|value|, 1): a length, a position or an angle that may be 0."""
+    return _fd(scenario, name, value, overrides, step=h * max(abs(value), 1.0), **kw)
+
+
+def test_geometric_parameters_move_the_start_and_are_differentiated():
+    """Link lengths, bases and grasp points move the run's start (the closed chain closes
+    elsewhere: the start's joints by inverse kinematics). The start's tangent is the central
+    difference of the planned start, and the gradients are central differences of the
+    simulation, with flexible and with rigid grasps, one run and batched."""
+    sens = importlib.import_module("coopdyn.sensitivity")
+    plan, names, seed, _, own, (dy0, dq0) = sens._setup("mic_flexible", GEOMETRY, None, None, FAST)
+    for j, k in enumerate(GEOMETRY):
+        d = 1e-6
+        ends = [sens._setup("mic_flexible", [], {k: own[j] + e}, None, FAST)[0] for e in (d, -d)]
+        np.testing.assert_allclose(dy0[j], (ends[0].y0 - ends[1].y0) / (2 * d), rtol=1e-6, atol=1e-9)
+        np.testing.assert_allclose(dq0[j], (ends[0].qref - ends[1].qref) / (2 * d), rtol=1e-6, atol=1e-9)
+        assert np.abs(dy0[j]).max() > 1e-3, k  # the flexible arms' joints move with it
+    s = coopdyn.sensitivity("mic_flexible", GEOMETRY, ALL, overrides=FAST)
+    assert s.success and s.attrs["kinds"] == ["plant"]
+    for j, k in enumerate(GEOMETRY):
+        fd, _, _ = _fd("mic_flexible", k, s.values[j], FAST)
+        for t in ("pose_err_sq", "ee_err_sq", "internal_err_sq", "torque_sq", "torque_peak"):
+            assert _agree(s.term_gradients[t][j], fd[t]), (k, t, s.term_gradients[t][j], fd[t])
+    rigid = coopdyn.sensitivity("mic_rigid_contact", ["arm1.l1", "arm3.grasp_y", "Kp"], ALL, overrides=RIGID)
+    for j, k in enumerate(["arm1.l1", "arm3.grasp_y"]):  # the start's pose is the file's: y0 stays, q0 moves
+        fd, _, _ = _fd("mic_rigid_contact", k, rigid.values[j], RIGID)
+        for t in ("pose_err_sq", "ee_err_sq", "internal_err_sq", "torque_sq", "torque_peak"):
+            assert _agree(rigid.term_gradients[t][j], fd[t]), (k, t, rigid.term_gradients[t][j], fd[t])
+    members = [{}, {"arm1.l1": 1.05}, {"Kp": 250.0, "arm3.grasp_y": 0.18}]
+    for layout in ("members", "directions"):
+        batch = coopdyn.sensitivity_batch("mic_flexible", GEOMETRY, ALL, members=members, overrides=FAST,
+                                          layout=layout)
+        for m, got in zip(members, batch):
+            one = coopdyn.sensitivity("mic_flexible", GEOMETRY, ALL, values=m, overrides=FAST)
+            assert got.value == one.value and np.array_equal(got.gradient, one.gradient), (layout, m)
+    with pytest.raises(StateError, match=r"\['arm1.elbow'\] move the run's initial state without a derivative"):
+        coopdyn.sensitivity("mic_flexible", ["arm1.elbow"], ALL, overrides=FAST)
+
+
+@pytest.mark.slow  # generates the tangent kernels of two more systems
+def test_geometric_parameters_of_welds_and_redundant_arms():
+    """A weld's grasp angle and its third link (three equations per arm, a flexible and a rigid
+    weld), and the links of redundant 3-link arms (the independent joint kept, the law's posture
+    reference moving with the start): gradients equal central differences (steps that keep the
+    saturation pattern of the saturating run)."""
+    weld = {"duration": 2.0, "path": {"L": 0.1, "A": 0.0, "t0": 0.0, "T": 1.5}, "gains": {"Kp": 300.0, "Kd": 60.0},
+            "grasps": "FR"}
+    names = ["arm1.angle", "arm2.angle", "arm1.l3"]
+    s = coopdyn.sensitivity("mic_weld_carry", names, ALL, overrides=weld)
+    for j, k in enumerate(names):
+        fd, _, _ = _fd_any("mic_weld_carry", k, s.values[j], weld)
+        for t in ("pose_err_sq", "ee_err_sq", "internal_err_sq", "torque_sq", "torque_peak"):
+            assert _agree(s.term_gradients[t][j], fd[t]), (k, t, s.term_gradients[t][j], fd[t])
+    r3 = {"duration": 2.0, "path": {"L": 0.1, "A": 0.05, "T": 1.5}, "obstacle": {"enabled": False},
+          "gains": {"Kp": 300.0, "Kd": 60.0, "Kp_null": 50.0, "Kd_null": 20.0}, "internal": {"Kt": 0.5, "Kti": 20.0}}
+    names = ["arm1.l2", "arm2.l3", "arm3.base_y"]
+    s = coopdyn.sensitivity("mic_3r_contact", names, ALL, overrides=r3, store=True)
+    assert s.metrics["saturation_time_max"] > 0.1
+    for j, k in enumerate(names):
+        fd, sp, sm = _fd("mic_3r_contact", k, s.values[j], r3, h=1e-6, store=True)
+        assert np.array_equal(sp.result.signals["saturated"], s.result.signals["saturated"])
+        assert np.array_equal(sm.result.signals["saturated"], s.result.signals["saturated"])
+        for t in ("pose_err_sq", "ee_err_sq", "internal_err_sq", "torque_sq"):
+            assert _agree(s.term_gradients[t][j], fd[t]), (k, t, s.term_gradients[t][j], fd[t])
+
+
 def test_bad_input_is_refused_with_the_fix():
     with pytest.raises(StateError, match="Kq"):
         coopdyn.sensitivity("mic_flexible", ["Kq"], ALL, overrides=FAST)
-    with pytest.raises(StateError, match="initial state"):
-        coopdyn.sensitivity("mic_flexible", ["arm1.l1"], ALL, overrides=FAST)
+    with pytest.raises(StateError, match="elbow branch"):
+        coopdyn.sensitivity("mic_flexible", ["arm2.elbow"], ALL, overrides=FAST)
     with pytest.raises(StateError, match="not integral cost terms"):
         coopdyn.sensitivity("mic_flexible", ["Kp"], {"torque_peak": 1.0}, overrides=FAST)
     with pytest.raises(StateError, match="window"):
