@@ -688,6 +688,18 @@ class _Batcher:
         self.cv.notify_all()
 
 
+def _reentrant_optimisers() -> bool:
+    """Whether several scipy optimisers may run at once on threads: scipy 1.16 and later, whose
+    L-BFGS-B and SLSQP are C keeping their state per call (the Fortran ones of older releases are
+    not known to be re-entrant; trust-constr is Python)."""
+    import scipy
+    try:
+        major, minor = (int(v) for v in scipy.__version__.split(".")[:2])
+    except ValueError:
+        return False
+    return (major, minor) >= (1, 16)
+
+
 def _lhs(n, xl, xu, rng):
     """n points of a Latin hypercube in the box [xl, xu] (one per stratum of every axis)."""
     u = np.stack([(rng.permutation(n) + rng.uniform(size=n)) / n for _ in range(len(xl))], axis=1)
@@ -749,7 +761,8 @@ def tune(scenario, params: dict, objective: dict, constraints: dict | None = Non
         that one, then one start per dict (values within the bounds; parameters not given take the
         first start's values). Several starts run together: each round, the point every running
         start's optimiser asks for is simulated in one `coopdyn.sensitivity_batch` call (members
-        in SIMD lanes), and each start's optimisation is the one it would run alone.
+        in SIMD lanes), and each start's optimisation is the one it would run alone. (With scipy
+        older than 1.16 they run one after the other.)
     seed : int
         Seed of the Latin hypercube.
     max_iter : int
@@ -909,8 +922,8 @@ def tune(scenario, params: dict, objective: dict, constraints: dict | None = Non
     for th in th0s:  # each start is simulated at its values exactly
         ev.exact.setdefault(np.clip(ev.to_x(th), ev.xl, ev.xu).tobytes(), np.asarray(th, dtype=float))
     runs = [_Start(ev, s) for s in range(len(th0s))]
-    if len(runs) == 1:
-        per_start = [optimise(runs[0], th0s[0])]
+    if len(runs) == 1 or not _reentrant_optimisers():
+        per_start = [optimise(st, th) for st, th in zip(runs, th0s)]
     else:  # every start on its own thread, their points simulated together (_Batcher)
         ev.batcher = _Batcher(ev, len(runs))
         per_start = [None] * len(runs)

@@ -332,6 +332,22 @@ def test_starts_are_simulated_together_each_as_it_would_run_alone(fake, monkeypa
             assert mine[k].tolist() == alone[k].tolist(), (s, k)
 
 
+def test_starts_run_one_after_the_other_where_scipy_is_older(fake, monkeypatch):
+    """Where several optimisers may not run at once (scipy < 1.16) the starts run in turn, each
+    as it would alone, and no batch is asked for."""
+    fake(f=_rosenbrock(), defaults={"Kp": 60.0, "Kd": 20.0})
+    bounds = {"Kp": (30.0, 3000.0), "Kd": (6.0, 600.0)}
+    starts = [{"Kp": 1000.0}, {"Kd": 300.0}]
+    together = _tune(params=bounds, starts=starts, max_iter=8)
+    monkeypatch.setattr(tm, "_reentrant_optimisers", lambda: False)
+    monkeypatch.setattr(tm, "_sensitivity_batch", lambda: lambda *a, **kw: pytest.fail("a batch was asked for"))
+    alone = _tune(params=bounds, starts=starts, max_iter=8)
+    assert alone.history["start"].is_monotonic_increasing
+    for s in range(3):
+        a, b = (r.history[(r.history["start"] == s) & (r.history["iteration"] >= 0)] for r in (together, alone))
+        assert a["objective"].tolist() == b["objective"].tolist(), s
+
+
 def test_an_error_in_a_batch_stops_every_start(fake, monkeypatch):
     """A batch that raises (an invalid member, say) stops the tuning with that error; no start
     is left waiting."""
