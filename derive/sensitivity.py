@@ -222,13 +222,7 @@ def driver_c(sample: ca.Function, step: ca.Function, meta: dict, start: ca.Funct
             simd.tangent_kernel(sample, "sens_sample_t", t_in, {1, 2, 3}),
             simd.tangent_kernel(step, "sens_step_t", {STEP_INPUTS.index(k) for k in STEP_SEEDS}, {1}),
             _start_c(start, prefix)]
-    # the loop's in[] order for a sample (run_common.c, cd_sens_t):
-    # y, xs, u, p, lp, wp, sched, task, w, q0, qref, tau_max, t, dt_c, measuring, sat, hold, tau
-    loop_in = ("y", "xs", "u", "p", "lp", "wp", "sched", "task", "w", "q0", "qref", "tau_max", "t", "dt_c",
-               "measuring", "sat")
-    fill = "\n".join(f"  narg[{SAMPLE_INPUTS.index(k)}] = in[{i}];" for i, k in enumerate(loop_in))
-    aw = ", ".join(str(a) for a in meta["anti_windup"]) or "0"
-    si = {k: SAMPLE_INPUTS.index(k) for k in SAMPLE_SEEDS}
+    fill, aw, si = _driver_inputs(meta)
     code.append(f"""
 /* ---- the driver (derive/sensitivity.py): S per direction, the costs and their gradients ---- */
 #define NY {ny}
@@ -345,11 +339,7 @@ def driver_members_c(sample: ca.Function, step: ca.Function, meta: dict, prefix:
     code = [BATCH_PREAMBLE, "#ifndef CD_ND\n#error \"compile with -DCD_ND=<directions>\"\n#endif\n",
             simd.tangent_kernel(sample, "sens_sample_m", t_in, {1, 2, 3}, members=True),
             simd.tangent_kernel(step, "sens_step_m", {STEP_INPUTS.index(k) for k in STEP_SEEDS}, {1}, members=True)]
-    loop_in = ("y", "xs", "u", "p", "lp", "wp", "sched", "task", "w", "q0", "qref", "tau_max", "t", "dt_c",
-               "measuring", "sat")
-    fill = "\n".join(f"  narg[{SAMPLE_INPUTS.index(k)}] = in[{i}];" for i, k in enumerate(loop_in))
-    aw = ", ".join(str(a) for a in meta["anti_windup"]) or "0"
-    si = {k: SAMPLE_INPUTS.index(k) for k in SAMPLE_SEEDS}
+    fill, aw, si = _driver_inputs(meta)
     code.append(f"""
 /* ---- the batch driver (derive/sensitivity.py): per block of CD_LANES members, S of CD_ND
  * directions each, the costs and their gradients ---- */
@@ -461,3 +451,16 @@ def operation_counts(sample: ca.Function, step: ca.Function) -> dict:
     coopdyn.sensitivity_batch's layouts)."""
     return {"sample": list(simd.split_counts(sample, {SAMPLE_INPUTS.index(k) for k in SAMPLE_SEEDS})),
             "step": list(simd.split_counts(step, {STEP_INPUTS.index(k) for k in STEP_SEEDS}))}
+
+
+# The loops' in[] order for a sample (run_common.c, cd_sens_t; then hold, tau).
+LOOP_INPUTS = ("y", "xs", "u", "p", "lp", "wp", "sched", "task", "w", "q0", "qref", "tau_max", "t", "dt_c",
+               "measuring", "sat")
+
+
+def _driver_inputs(meta):
+    """(C lines filling the sample kernel's arguments from the loop's in[], the anti-windup
+    states' list, the seeded sample inputs' indices): shared by the single and batch drivers."""
+    fill = "\n".join(f"  narg[{SAMPLE_INPUTS.index(k)}] = in[{i}];" for i, k in enumerate(LOOP_INPUTS))
+    aw = ", ".join(str(a) for a in meta["anti_windup"]) or "0"
+    return fill, aw, {k: SAMPLE_INPUTS.index(k) for k in SAMPLE_SEEDS}
