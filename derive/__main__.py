@@ -12,8 +12,8 @@ import tempfile
 import time
 from pathlib import Path
 
-from coopdyn.errors import CoopdynError
-from coopdyn.spec import load_spec
+from coopdyn.core.errors import CoopdynError
+from coopdyn.model.spec import load_spec
 
 from .emit import generate
 

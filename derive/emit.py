@@ -16,32 +16,24 @@ from pathlib import Path
 
 import casadi as ca
 
-from coopdyn import signals, stamp
-from coopdyn.spec import SystemSpec, coordinate_names, param_names
+from coopdyn.loop import signals
+from coopdyn.model import stamp
+from coopdyn.model.planar.spec import SystemSpec, coordinate_names, param_names
 
-from . import emit_law
-from . import kernels as K
-from . import law as L
-from . import simd
-from . import stepper
-from .contact import PAIR_PARAMS
-from .task import PATH_PARAMS, WALL_PARAMS
+from .laws import emit_law
+from .planar import kernels as K
+from .laws import law as L
+from .codegen import simd
+from .codegen.simd import BATCH_PREAMBLE
+from .codegen import stepper
+from .planar.contact import PAIR_PARAMS
+from .planar.task import PATH_PARAMS, WALL_PARAMS
 
 DERIVE_DIR = Path(__file__).resolve().parent
 
 
-# Kernels the batch loop needs in lane form (by name suffix), and the batch file's preamble.
+# Kernels the batch loop needs in lane form (by name suffix).
 BATCH_KERNELS = ("state", "cstep", "fmeas", "crecord")
-BATCH_PREAMBLE = (
-    "/* Lane (SIMD) versions of the kernels, printed by derive/simd.py from the same CasADi functions as\n"
-    " * the scalar file; compiled with the host's vector instructions (coopdyn.build.SIMD_FLAGS). */\n"
-    "#define CD_VECTOR\n#include <math.h>\n" + simd.MATH_HEADER
-    + "#define casadi_real double\n#define casadi_int long long int\n"
-    "#ifndef CASADI_SYMBOL_EXPORT\n#if defined(__GNUC__)\n"
-    "#define CASADI_SYMBOL_EXPORT __attribute__((visibility(\"default\")))\n#else\n"
-    "#define CASADI_SYMBOL_EXPORT\n#endif\n#endif\n\n")
-
-
 def modes_for(spec: SystemSpec) -> list[str]:
     own = "".join("R" if g == "rigid" else "F" for g in spec.grasps)
     return stamp.modes_for(spec.n_arms, own, [a.can_be_rigid for a in spec.arms])
@@ -131,7 +123,7 @@ def generate(spec: SystemSpec, out_root: Path, n_pairs=None, replace: bool = Tru
                            f"templates/control_loop.c and batch_loop.c write {want}: change them together")
     n_plant = sum(sz for nm, sz in layout[:len(K.RECORD_PLANT)])
 
-    tdir = DERIVE_DIR / "templates"
+    tdir = stepper.TEMPLATES
     common_t, template = (tdir / "run_common.c").read_text(), (tdir / "loop.c").read_text()
     ctemplate, btemplate = (tdir / "control_loop.c").read_text(), (tdir / "batch_loop.c").read_text()
     # lane versions of the task and law kernels: one file shared by every mode's batch library,

@@ -8,23 +8,31 @@
     result = coopdyn.run_scenario("mic_flexible_contact")      # MIC along the S path into a wall
     result = coopdyn.run(system, "my_law.py", params={"Kp": 100.0})   # your own law (docs/laws.md)
 
-Conventions (shapes, signs, units) are in the README and in `coopdyn.system`.
+Conventions (shapes, signs, units) are in the README and docs/model.md; the layers (core, model,
+loop, study, report) and where each concept lives are in docs/architecture.md.
 """
-from . import environment, metrics, plots, tasks
-from .batch import Batch, rollout
-from .control import RUN_SIGNALS, RunResult, run
-from .errors import CoopdynError, KernelError, LawError, SimulationError, SpecError, StateError
-from .law import Law, load_law
-from .linear import Linearization, linearize, stability_map
-from .sensitivity import Sensitivity, sensitivity, sensitivity_batch
-from .result import SIGNALS, SimulationResult
-from .scenario import bundled_scenarios, load_scenario, run_scenario
-from .simulate import simulate
-from .spec import SystemSpec, load_spec, param_names
-from .stability_compare import compare_stability
-from .stepper import Stepper
-from .system import Dynamics, System, bundled_systems, load_system
-from .tune import TuneResult, tune
+from . import _legacy
+
+_legacy.install()  # the 0.2.0 module names (coopdyn.plots, coopdyn.control, ...) stay importable
+
+from .model.planar import system as _planar  # noqa: E402,F401  (registers the planar family with System)
+from .loop import environment, metrics, tasks
+from .report import plots
+from .study.batch import Batch, rollout
+from .loop.control import RUN_SIGNALS, RunResult, run
+from .core.errors import CoopdynError, KernelError, LawError, SimulationError, SpecError, StateError
+from .loop.law import Law, load_law
+from .study.linear import Linearization, linearize, stability_map
+from .study.sensitivity import Sensitivity, sensitivity, sensitivity_batch
+from .loop.result import SIGNALS, SimulationResult
+from .loop.scenario import bundled_scenarios, load_scenario, run_scenario
+from .loop.simulate import simulate
+from .model.spec import load_spec
+from .model.planar.spec import SystemSpec, param_names
+from .study.stability_compare import compare_stability
+from .loop.stepper import Stepper
+from .model.system import Dynamics, System, bundled_systems, load_system
+from .study.tune import TuneResult, tune
 from ._version import __version__
 
 __all__ = ["load_system", "simulate", "Stepper", "run", "run_scenario", "rollout", "Batch", "load_scenario", "bundled_scenarios",

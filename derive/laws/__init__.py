@@ -1,0 +1,2 @@
+"""The law compiler: a law file (Python) traced into a CasADi function (`law`) and emitted as C
+(`emit_law`)."""

@@ -1,0 +1,106 @@
+"""The module names of coopdyn 0.2.0's flat layout, kept importable.
+
+Until 0.2.0 every runtime module sat directly below ``coopdyn`` (``coopdyn.plots``,
+``coopdyn.control``, ...); now they live in layer folders (docs/architecture.md). Each old name
+is an alias of the module that holds it now, the same module object, so ``import coopdyn.plots``,
+``from coopdyn.sweep import run_sweep``, ``python -m coopdyn.reproduce`` and attributes set on
+``coopdyn.tasks`` all behave as before. The two modules that were split between the generic
+model and the planar family (``coopdyn.spec``, ``coopdyn.system``) are read-only views of their
+parts (`SPLIT`): every name is the same object as in its new home. The finder is lazy: an alias imports its module (and
+what that module needs, such as matplotlib or Gymnasium) only when it is imported itself.
+"""
+from __future__ import annotations
+
+import importlib
+import importlib.abc
+import importlib.machinery
+import sys
+import types
+
+# old name below coopdyn -> the module that holds it now
+MOVED = {
+    "errors": "coopdyn.core.errors", "checks": "coopdyn.core.checks",
+    "stamp": "coopdyn.model.stamp", "build": "coopdyn.model.build",
+    "kernels": "coopdyn.model.kernels",
+    "geometry": "coopdyn.model.planar.geometry",
+    "signals": "coopdyn.loop.signals", "result": "coopdyn.loop.result",
+    "environment": "coopdyn.loop.environment", "tasks": "coopdyn.loop.tasks", "law": "coopdyn.loop.law",
+    "loops": "coopdyn.model.loops", "simulate": "coopdyn.loop.simulate", "control": "coopdyn.loop.control",
+    "metrics": "coopdyn.loop.metrics", "stepper": "coopdyn.loop.stepper", "envs": "coopdyn.loop.envs",
+    "scenario": "coopdyn.loop.scenario",
+    "batch": "coopdyn.study.batch", "sweep": "coopdyn.study.sweep", "sensitivity": "coopdyn.study.sensitivity",
+    "tune": "coopdyn.study.tune", "linear": "coopdyn.study.linear",
+    "stability_compare": "coopdyn.study.stability_compare",
+    "plots": "coopdyn.report.plots", "reproduce": "coopdyn.report.reproduce", "cli": "coopdyn.report.cli",
+}
+
+# old name -> the modules its names are in now, looked up in this order
+SPLIT = {
+    "spec": ("coopdyn.model.spec", "coopdyn.model.planar.spec", "coopdyn.model.naming", "coopdyn.model.fields"),
+    "system": ("coopdyn.model.system", "coopdyn.model.planar.system"),
+}
+
+
+def _view(name: str, homes: tuple) -> types.ModuleType:
+    mods = [importlib.import_module(h) for h in homes]
+    view = types.ModuleType(name, f"coopdyn 0.2.0's {name}: now {', '.join(homes)} (docs/architecture.md).")
+
+    def __getattr__(attr):
+        for m in mods:
+            if hasattr(m, attr):
+                return getattr(m, attr)
+        raise AttributeError(f"module {name!r} has no attribute {attr!r} (its names are now in {', '.join(homes)})")
+
+    view.__getattr__ = __getattr__
+    view.__dir__ = lambda: sorted({a for m in mods for a in dir(m)})
+    return view
+
+
+class _SplitLoader(importlib.abc.Loader):
+    def __init__(self, homes: tuple):
+        self.homes = homes
+
+    def create_module(self, spec):
+        return _view(spec.name, self.homes)
+
+    def exec_module(self, module):
+        pass
+
+
+class _AliasLoader(importlib.abc.Loader):
+    def __init__(self, target: str):
+        self.target = target
+
+    def create_module(self, spec):
+        return types.ModuleType(spec.name)  # a placeholder: exec_module puts the real module in its place
+
+    def exec_module(self, module):
+        # importlib takes whatever sys.modules holds under the name after exec_module, so the
+        # alias and the new name are one module object
+        sys.modules[module.__name__] = importlib.import_module(self.target)
+
+    def get_code(self, fullname):
+        # `python -m coopdyn.<old>`: run the module under its new name as __main__
+        return compile(f"import runpy\nrunpy.run_module({self.target!r}, run_name='__main__', alter_sys=True)\n",
+                       f"<coopdyn alias {fullname} -> {self.target}>", "exec")
+
+    def is_package(self, fullname):
+        return False
+
+
+class _AliasFinder(importlib.abc.MetaPathFinder):
+    def find_spec(self, fullname, path=None, target=None):
+        pkg, _, leaf = fullname.partition(".")
+        if pkg != "coopdyn":
+            return None
+        if leaf in MOVED:
+            return importlib.machinery.ModuleSpec(fullname, _AliasLoader(MOVED[leaf]))
+        if leaf in SPLIT:
+            return importlib.machinery.ModuleSpec(fullname, _SplitLoader(SPLIT[leaf]))
+        return None
+
+
+def install() -> None:
+    """Put the alias finder on ``sys.meta_path`` (once)."""
+    if not any(isinstance(f, _AliasFinder) for f in sys.meta_path):
+        sys.meta_path.append(_AliasFinder())

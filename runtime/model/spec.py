@@ -1,0 +1,78 @@
+"""System files, for every model family: read the TOML, choose the family, and have it validate and
+freeze the file into its spec (the planar family's `coopdyn.model.planar.spec.SystemSpec`).
+
+The spec is the one object that crosses from `derive/` (which generates kernels for its
+*structure*) to the runtime (which feeds its *parameters* to the kernels).
+"""
+from __future__ import annotations
+
+import tomllib
+from pathlib import Path
+
+from ..core.errors import SpecError
+from .planar import spec as planar_spec
+
+# The families, in the order a system file is offered to them: (name, the module that reads it).
+FAMILIES = (("planar", planar_spec),)
+
+
+def family_of(data: dict) -> str:
+    """The model family a system file's table belongs to (today every file is planar)."""
+    return "planar"
+
+
+def family_spec_module(family: str = "planar"):
+    """The spec module of a family: its `spec_from_dict`, parameter layout and names."""
+    return dict(FAMILIES)[family]
+
+
+def load_spec(path):
+    """Read and validate a TOML system file.
+
+    Parameters
+    ----------
+    path : str or Path
+        The system file.
+
+    Returns
+    -------
+    SystemSpec
+        The family's validated, immutable spec.
+
+    Raises
+    ------
+    SpecError
+        The file is missing, not TOML, or invalid: every problem is listed with its field.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise SpecError(path, [f"file not found (looked for {path})"])
+    try:
+        data = tomllib.loads(path.read_text())
+    except tomllib.TOMLDecodeError as e:
+        raise SpecError(path, [f"not valid TOML: {e}"]) from None
+    return spec_from_dict(data, source=str(path))
+
+
+
+
+def spec_from_dict(data: dict, source: str = "<dict>"):
+    """Validate a system file's table (as `load_spec` reads it) into its family's spec.
+
+    Parameters
+    ----------
+    data : dict
+        The parsed TOML.
+    source : str
+        Where it came from, for the error messages.
+
+    Returns
+    -------
+    SystemSpec
+
+    Raises
+    ------
+    SpecError
+        Every problem, with its field.
+    """
+    return family_spec_module(family_of(data)).spec_from_dict(data, source=source)
