@@ -88,7 +88,7 @@ def _kernel_entry(k: K.Kernel, file: str) -> dict:
 
 def generate(spec: SystemSpec, out_root: Path, n_pairs=None, replace: bool = True) -> Path:
     """Write generated/<name>/ and return that directory (deterministic): name = the system's, or
-    with n_pairs wall/point contact pairs (derive/contact.py) `<system>_contacts<n_pairs>`.
+    with n_pairs wall/point contact pairs (derive/planar/contact.py) `<system>_contacts<n_pairs>`.
     The files are written into a fresh temporary folder and renamed into place; replace=False keeps
     a folder another process put there first."""
     n, links = spec.n_arms, spec.links
@@ -166,7 +166,7 @@ def generate(spec: SystemSpec, out_root: Path, n_pairs=None, replace: bool = Tru
         loops = common_t + template
         if laws:
             loops += "\n/* Kernels of " + ctrl_file + " (compiled into the same library). */\n" + protos + ctemplate
-        loops += stepper.scalar(ks)  # coopdyn.Stepper (derive/stepper.py)
+        loops += stepper.scalar(ks)  # coopdyn.Stepper (derive/codegen/stepper.py)
         for key, val in subs.items():
             loops = loops.replace(key, str(val))
         (tmp / fname).write_text(_stamp(h, f"Kernels of system '{name}', grasps {mode}.")

@@ -11,11 +11,7 @@
 Conventions (shapes, signs, units) are in the README and docs/model.md; the layers (core, model,
 loop, study, report) and where each concept lives are in docs/architecture.md.
 """
-from . import _legacy
-
-_legacy.install()  # the 0.2.0 module names (coopdyn.plots, coopdyn.control, ...) stay importable
-
-from .model.planar import system as _planar  # noqa: E402,F401  (registers the planar family with System)
+from .model.planar import system as _planar  # noqa: F401  (registers the planar family with System)
 from .loop import environment, metrics, tasks
 from .report import plots
 from .study.batch import Batch, rollout
@@ -41,3 +37,7 @@ __all__ = ["load_system", "simulate", "Stepper", "run", "run_scenario", "rollout
            "StateError", "SimulationError", "LawError", "Law", "load_law", "linearize", "stability_map", "Linearization",
            "sensitivity", "sensitivity_batch", "Sensitivity", "tune", "TuneResult",
            "compare_stability"]
+
+from . import _legacy  # noqa: E402
+
+_legacy.install()  # the 0.2.0 module names (coopdyn.plots, coopdyn.control, ...) stay importable

@@ -101,6 +101,23 @@ class _AliasFinder(importlib.abc.MetaPathFinder):
 
 
 def install() -> None:
-    """Put the alias finder on ``sys.meta_path`` (once)."""
+    """Put the alias finder on ``sys.meta_path`` (once), and give ``coopdyn`` the old names of the
+    modules it has imported, as 0.2.0's ``import coopdyn`` did (``coopdyn.sweep.run_sweep``).
+
+    Where ``coopdyn`` has a function of an old module's name (``coopdyn.simulate``,
+    ``coopdyn.sensitivity``, ``coopdyn.tune``), the old name goes into ``sys.modules`` instead:
+    importing it through the finder would set the module as that attribute, over the function,
+    and one found in ``sys.modules`` is not set (in 0.2.0 the package had imported them all).
+    """
+    pkg = sys.modules["coopdyn"]
+    for old, new in MOVED.items():
+        mod = sys.modules.get(new)
+        if mod is None:
+            continue
+        have = getattr(pkg, old, None)
+        if have is None:
+            setattr(pkg, old, mod)
+        elif have is not mod:
+            sys.modules.setdefault(f"coopdyn.{old}", mod)
     if not any(isinstance(f, _AliasFinder) for f in sys.meta_path):
         sys.meta_path.append(_AliasFinder())

@@ -116,7 +116,7 @@ def test_arm_kernel_matches_the_sympy_expressions(three_arm):
     """The compiled per-arm kernel against the SymPy derivation evaluated by NumPy (lambdify),
     i.e. across the SymPy -> CasADi -> C translation."""
     sp = pytest.importorskip("sympy")
-    from coopdyn_derive.arm import derive_arm
+    from coopdyn_derive.planar.arm import derive_arm
     m = derive_arm()
     names = list(m.params)
     args = list(m.trig) + list(m.rates) + [m.params[k] for k in names] + list(m.gravity)
@@ -145,12 +145,12 @@ def test_with_params_validates(three_arm):
 
 @pytest.mark.parametrize("n", [2, 3, 4])
 def test_recursive_arm_terms_equal_the_sympy_lagrangian(n):
-    """Two formulations of one n-link arm: the SymPy Lagrangian (derive/arm.py) and recursive
-    kinematics with Newton-Euler (derive/arm_recursive.py, used for n >= 3), at random trig values,
+    """Two formulations of one n-link arm: the SymPy Lagrangian (derive/planar/arm.py) and recursive
+    kinematics with Newton-Euler (derive/planar/arm_recursive.py, used for n >= 3), at random trig values,
     rates, parameters (off-axis centres of mass) and gravity."""
     casadi = pytest.importorskip("casadi")  # noqa: F841
-    from coopdyn_derive import model as M
-    from coopdyn_derive.arm_recursive import arm_terms_recursive
+    from coopdyn_derive.planar import model as M
+    from coopdyn_derive.planar.arm_recursive import arm_terms_recursive
     rng = np.random.default_rng(n)
     lagrange, recursive = M.sympy_arm_to_casadi(n), arm_terms_recursive(n)
     for _ in range(5):

@@ -15,7 +15,7 @@ from coopdyn import build
 from coopdyn.errors import KernelError
 
 casadi = pytest.importorskip("casadi")
-from coopdyn_derive import kernels as K  # noqa: E402
+from coopdyn_derive.planar import kernels as K  # noqa: E402
 from coopdyn.spec import arm_dyn_names  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -105,7 +105,7 @@ def test_every_generated_kernel_matches_its_symbolic_expression(system_name, bun
     for mode in modes:
         mk = system._mode_kernels(mode)
         compiled.update({v.name: v for k, v in mk.items() if k != "_lib"})
-    from coopdyn_derive import law as L
+    from coopdyn_derive.laws import law as L
     for law in man["laws"]:  # the built-in laws' kernels, from their law files
         lw = coopdyn.load_law(law, system)
         symbolic[lw.kernel.name] = L.law_function(lw.kernel.name, L.load_law_file(L.builtin_path(law)), arms, links)[0]
@@ -147,8 +147,8 @@ def test_generation_is_deterministic_and_committed_copy_is_fresh():
 
 def test_inputs_hash_covers_what_shapes_the_code_only(tmp_path, monkeypatch):
     """Comments, docstrings and the command line module of derive/ and non-layout parts of
-    runtime/spec.py do not mark generated/ stale; code, templates and the layout do."""
-    from coopdyn import spec as spec_mod
+    the family's spec module do not mark generated/ stale; code, templates and the layout do."""
+    from coopdyn.model.planar import spec as spec_mod
     from coopdyn import stamp
     d = tmp_path / "derive"
     shutil.copytree(ROOT / "derive", d, ignore=shutil.ignore_patterns("__pycache__"))
@@ -165,10 +165,10 @@ def test_inputs_hash_covers_what_shapes_the_code_only(tmp_path, monkeypatch):
     emit.write_text(src + "\nEXTRA = 1\n")
     assert h() != h0
     emit.write_text(src)
-    tpl = next((d / "templates").glob("*.c"))
+    tpl = next((d / "codegen" / "templates").glob("*.c"))
     tpl.write_text(tpl.read_text() + "\n/* changed */\n")
     assert h() != h0
-    tpl.write_text((ROOT / "derive" / "templates" / tpl.name).read_text())
+    tpl.write_text((ROOT / "derive" / "codegen" / "templates" / tpl.name).read_text())
     assert h() == h0
     monkeypatch.setattr(spec_mod, "GLOBAL_PARAMS", spec_mod.GLOBAL_PARAMS + ("extra",))
     assert h() != h0
@@ -244,7 +244,7 @@ def test_inputs_hash_follows_every_generator_source(tmp_path):
     args = ("three_arm", {"n_arms": 3, "links": [[0, 1], [0, 2], [1, 2]]}, ["RRR"])
     h0 = stamp.inputs_hash(*args, copy, v)
     assert h0 == stamp.inputs_hash(*args, ROOT / "derive", v)
-    f = copy / "model.py"
+    f = copy / "planar" / "model.py"
     f.write_bytes(f.read_bytes().replace(b"ldl_solve", b"ldl_solvf", 1))
     assert stamp.inputs_hash(*args, copy, v) != h0
     assert stamp.inputs_hash(*args, ROOT / "derive", dict(v, casadi="0.0")) != h0

@@ -1,5 +1,5 @@
 """Many walls, many object contact points, regularised Coulomb friction (docs/contacts.md): the
-CasADi model (coopdyn_derive.contact) against today's single wall bit for bit and against an
+CasADi model (coopdyn_derive.planar.contact) against today's single wall bit for bit and against an
 independent numpy formulation (coopdyn.environment.contacts_numpy), the friction law's
 properties, the resultant, the scenario parsing and its errors, and the energy balance of a rigid
 body sliding on a floor."""
@@ -12,8 +12,8 @@ import pytest
 import coopdyn
 import coopdyn.environment as env
 from coopdyn.errors import StateError
-from coopdyn_derive import contact as C
-from coopdyn_derive.task import WALL_PARAMS, wall_wrench
+from coopdyn_derive.planar import contact as C
+from coopdyn_derive.planar.task import WALL_PARAMS, wall_wrench
 
 NP = len(C.PAIR_PARAMS)
 

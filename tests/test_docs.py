@@ -15,11 +15,12 @@ import coopdyn
 
 ROOT = Path(__file__).resolve().parent.parent
 ENTRY_POINTS = {  # the main entry points: each documents every parameter and has an example that runs
-    "load_system": "coopdyn.system", "simulate": "coopdyn.simulate", "run": "coopdyn.control",
-    "run_scenario": "coopdyn.scenario", "rollout": "coopdyn.batch", "run_sweep": "coopdyn.sweep",
-    "sensitivity": "coopdyn.sensitivity", "tune": "coopdyn.tune",
+    "load_system": "coopdyn.model.system", "simulate": "coopdyn.loop.simulate", "run": "coopdyn.loop.control",
+    "run_scenario": "coopdyn.loop.scenario", "rollout": "coopdyn.study.batch", "run_sweep": "coopdyn.study.sweep",
+    "sensitivity": "coopdyn.study.sensitivity", "tune": "coopdyn.study.tune",
 }
-DOCTEST_MODULES = sorted(set(ENTRY_POINTS.values()) | {"coopdyn.result", "coopdyn.metrics"})
+DOCTEST_MODULES = sorted(set(ENTRY_POINTS.values()) | {"coopdyn.loop.result", "coopdyn.loop.metrics",
+                                                       "coopdyn.model.planar.system"})
 
 
 @pytest.mark.parametrize("module", DOCTEST_MODULES)

@@ -201,7 +201,7 @@ def test_sdist_carries_what_a_rebuild_needs(dists):
         names = {n.split("/", 1)[1] for n in t.getnames() if "/" in n}
     for rel in ("pyproject.toml", "README.md", "CHANGELOG.md"):
         assert rel in names, rel
-    for sub in ("generated", "derive/templates", "runtime/systems", "runtime/scenarios", "runtime/sweeps",
+    for sub in ("generated", "derive/codegen/templates", "runtime/systems", "runtime/scenarios", "runtime/sweeps",
                 "runtime/tunes", "runtime/laws", "examples/laws"):
         for p in (ROOT / sub).rglob("*"):
             if p.is_file() and "__pycache__" not in p.parts:

@@ -191,10 +191,7 @@ def test_old_module_names_are_the_new_modules(old):
 
 def test_old_names_keep_their_contents():
     """The names the docs and notebooks use through the old modules."""
-    import coopdyn.control as control
-    import coopdyn.plots as plots
-    import coopdyn.spec as spec
-    import coopdyn.tune as tune
+    control, plots, spec, tune = (importlib.import_module(f"coopdyn.{m}") for m in ("control", "plots", "spec", "tune"))
     from coopdyn.law import local_modules, sources_hash  # noqa: F401
     from coopdyn.sweep import load_sweep, read_series, read_sweep, run_sweep  # noqa: F401
     for mod, names in ((control, ("run", "plan_run", "execute", "wall_params", "path_params", "law_inputs",
@@ -212,3 +209,14 @@ def test_python_m_old_name_runs_the_module():
     new = subprocess.run([sys.executable, "-m", "coopdyn.loop.signals"], capture_output=True, text=True, cwd=ROOT)
     assert out.returncode == 0, out.stderr
     assert out.stdout == new.stdout and len(out.stdout) > 100
+
+
+def test_functions_named_like_old_modules_stay_functions():
+    """``import coopdyn.sensitivity`` (the old module) must not put the module over the function
+    ``coopdyn.sensitivity``, as it did not in 0.2.0."""
+    code = ("import coopdyn, coopdyn.sensitivity, coopdyn.simulate, coopdyn.tune\n"
+            "from coopdyn.tune import tune_file\n"
+            "assert callable(coopdyn.sensitivity) and callable(coopdyn.simulate) and callable(coopdyn.tune)\n"
+            "assert not isinstance(coopdyn.sensitivity, type(coopdyn))\n")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT)
+    assert r.returncode == 0, r.stderr

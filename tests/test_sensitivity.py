@@ -258,11 +258,11 @@ def test_a_users_law():
 
 
 def _tangent_step(tmp_path, step, lanes, tag=""):
-    """The step's tangent kernel (derive/simd.py tangent_kernel) compiled at `lanes` lanes:
+    """The step's tangent kernel (derive/codegen/simd.py tangent_kernel) compiled at `lanes` lanes:
     call(y, tau, w, p, wp, dt, dy (ny, lanes), dtau (nj, lanes), dth (nth, lanes)) -> (y_next, dy_next)."""
-    from coopdyn_derive import simd
+    from coopdyn_derive.codegen import simd
     from coopdyn_derive.emit import BATCH_PREAMBLE
-    from coopdyn_derive.sensitivity import STEP_INPUTS, STEP_SEEDS
+    from coopdyn_derive.studies.sensitivity import STEP_INPUTS, STEP_SEEDS
     code = BATCH_PREAMBLE + simd.tangent_kernel(step, "kern", {STEP_INPUTS.index(k) for k in STEP_SEEDS}, {1},
                                                  static=False)
     code += ("void call(const double* const* narg, const double* const* targ, double* const* nres, "
@@ -299,8 +299,8 @@ def test_the_tangent_step_is_the_loops_step_and_its_derivative_at_every_lane_cou
     step is the compiled cstep bit for bit, the tangents are its central differences, and a
     direction's tangent has the same bits at 1, 4 and 8 lanes, in any lane. Generated for the law's
     parameters alone, the plant's and wall's seeds are not read."""
-    from coopdyn_derive import law as L
-    from coopdyn_derive import sensitivity as D
+    from coopdyn_derive.laws import law as L
+    from coopdyn_derive.studies import sensitivity as D
     from coopdyn.scenario import scenario_args
     system, kw = scenario_args("mic_flexible_contact", **CONTACT)  # 2 mm into the wall at the start
     plan = coopdyn.control.plan_run(system, **kw)

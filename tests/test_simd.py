@@ -14,7 +14,7 @@ from coopdyn.control import run
 from coopdyn.scenario import scenario_args
 
 ROOT = Path(__file__).resolve().parent.parent
-HEADER = ROOT / "derive" / "templates" / "cd_math.h"
+HEADER = ROOT / "derive" / "codegen" / "templates" / "cd_math.h"
 
 SCALAR_C = """
 #include "{h}"

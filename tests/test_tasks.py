@@ -1,4 +1,4 @@
-"""Desired object trajectories (coopdyn.tasks, derive/templates/task_eval.c): the waypoint and
+"""Desired object trajectories (coopdyn.tasks, derive/codegen/templates/task_eval.c): the waypoint and
 table kinds are C2 through every knot and pass through their samples, the table spline reproduces
 what it should, rates and accelerations are the time derivatives of the pose for every kind, the
 s_curve equals the CasADi path kernel, the C evaluator equals NumPy, and bad input is refused
@@ -16,9 +16,9 @@ import pytest
 import coopdyn_derive
 from coopdyn import StateError, build, tasks
 from coopdyn.control import path_params
-from coopdyn_derive.task import PATH_PARAMS, path_expressions
+from coopdyn_derive.planar.task import PATH_PARAMS, path_expressions
 
-TEMPLATE = Path(coopdyn_derive.__file__).resolve().parent / "templates" / "task_eval.c"
+TEMPLATE = Path(coopdyn_derive.__file__).resolve().parent / "codegen" / "templates" / "task_eval.c"
 WAYPOINTS = {"kind": "waypoints", "times": [0.5, 1.5, 2.0, 4.0, 4.5],
              "poses": [[0.0, 0.0, 0.0], [0.3, 0.1, 0.4], [0.35, 0.3, 0.2], [0.1, 0.2, -0.3], [0.0, 0.05, 0.0]]}
 S_CURVE = {"L": 0.4, "A": 0.2, "t0": 1.0, "T": 6.0}

@@ -17,6 +17,7 @@ import casadi as ca
 MATH_HEADER = (Path(__file__).resolve().parent / "templates" / "cd_math.h").read_text()
 
 # The preamble of every file of lane kernels (the system's batch file, the laws', the sensitivities').
+# (The C text names this file by its 0.2.0 path, derive/simd.py: the generated C stays byte for byte.)
 BATCH_PREAMBLE = (
     "/* Lane (SIMD) versions of the kernels, printed by derive/simd.py from the same CasADi functions as\n"
     " * the scalar file; compiled with the host's vector instructions (coopdyn.build.SIMD_FLAGS). */\n"
@@ -45,7 +46,7 @@ def patch_scalar(code: str) -> str:
         old = f"return {fn}(x, y);"
         if f"casadi_real casadi_{fn}(" in body and body.count(old) != 1:  # the lanes would use cd_v{fn}
             raise RuntimeError(f"unexpected CasADi output: casadi_{fn} does not 'return {fn}(x, y);' once "
-                               f"(derive/simd.py must learn the new form)")
+                               f"(derive/codegen/simd.py must learn the new form)")
         body = body.replace(old, f"return cd_{fn}(x, y);")
     head, sep, tail = body.partition("#include <math.h>\n")
     if not sep:
@@ -118,7 +119,7 @@ def _expr(fn: ca.Function, k: int, op: int, x: list, vec: bool) -> str:
         if op == ca.OP_IF_ELSE_ZERO:
             return f"({x[0]} != 0.0 ? {x[1]} : 0.0)"
     raise NotImplementedError(f"{fn.name()}: CasADi operation {op} has no {'SIMD' if vec else 'scalar'} printer "
-                              f"(derive/simd.py); add one matching CasADi's scalar C")
+                              f"(derive/codegen/simd.py); add one matching CasADi's scalar C")
 
 
 def vector_kernel(fn: ca.Function, cname: str, static: bool = True) -> str:

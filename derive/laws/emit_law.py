@@ -4,7 +4,7 @@ libraries call the kernel through a pointer (templates/run_common.c: cd_law_t), 
 recompiles the plant.
 
     <sys>_law_<id>.c         the kernel <sys>_law_<id> (CasADi's C, coopdyn math helpers)
-    <sys>_law_<id>_batch.c   the lane kernel <sys>_law_<id>_v (derive/simd.py), compiled with SIMD_FLAGS
+    <sys>_law_<id>_batch.c   the lane kernel <sys>_law_<id>_v (derive/codegen/simd.py), compiled with SIMD_FLAGS
 """
 from __future__ import annotations
 

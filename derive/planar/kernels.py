@@ -265,7 +265,7 @@ N_REACH = 512
 def contact_model(n_pairs):
     """(number of parameters, f(pose, twist, params) -> force, wrench, point, depth) of the contact
     environment: None the single legacy wall (task.wall_wrench, WALL_PARAMS), else n_pairs
-    wall/point pairs with friction (derive/contact.py), forces, points and depths pair after pair."""
+    wall/point pairs with friction (derive/planar/contact.py), forces, points and depths pair after pair."""
     from .task import WALL_PARAMS, wall_wrench
     if n_pairs is None:
         return len(WALL_PARAMS), wall_wrench
@@ -320,7 +320,7 @@ def control_kernels(sys_name, structure, links, n_pairs=None):
 
 
 # The record row (coopdyn.signals.RECORD, the one declaration): the plant kernel's part, then the
-# loop's; then the law's own SIGNALS (derive/law.py), in their declaration order.
+# loop's; then the law's own SIGNALS (derive/laws/law.py), in their declaration order.
 RECORD_PLANT = signals.record("plant")
 RECORD_CTRL = signals.record("control")
 # The summary metrics the compiled loop accumulates, in its output order (coopdyn.signals.METRICS).

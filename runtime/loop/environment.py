@@ -5,7 +5,7 @@ points as ``contact_points = [[cx, cy], ...]`` (object frame, m), or the legacy 
 ``[obstacle]`` table with its own ``contact_point``. Every (wall, contact point) pair is a penalty
 contact with regularised Coulomb friction; `plan_contacts` turns the tables into the pairs'
 parameter rows (PAIR_PARAMS order, the layout of the generated ``<system>_contacts<n>`` kernel and
-of ``coopdyn_derive.contact``), `pair_names` labels them, and `contacts_numpy` is an independent
+of ``coopdyn_derive.planar.contact``), `pair_names` labels them, and `contacts_numpy` is an independent
 numpy implementation of the model (a cross-check of the CasADi one; not used by the compiled loop).
 A wall with friction and no ``v_eps`` gets, in a run, the smallest regularisation its RK4 step
 resolves (`run_v_eps`: `stable_v_eps` of the arms' `push_bound` and the contact's `point_mass`).

@@ -78,7 +78,7 @@ class Law:
 
     @property
     def kernel(self) -> Kernel:
-        """The law's scalar kernel as a callable `Kernel` (inputs derive/law.py LAW_INPUTS)."""
+        """The law's scalar kernel as a callable `Kernel` (inputs derive/laws/law.py LAW_INPUTS)."""
         if self._kernel is None:
             lib = build.load_library(self.folder / self.entry["file"])
             self._kernel = Kernel(lib, self.entry["kernel"])

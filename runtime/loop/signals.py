@@ -1,6 +1,6 @@
 """One declaration of every signal a controlled run records and of every summary metric: name,
 size, shape, unit and description. Everything else is generated from it: the C record layout
-(derive/kernels.py RECORD_PLANT/RECORD_CTRL, the record offsets and metric indices #defined in
+(derive/planar/kernels.py RECORD_PLANT/RECORD_CTRL, the record offsets and metric indices #defined in
 templates/run_common.c), the result's names and shapes (`coopdyn.RUN_SIGNALS`,
 `RunResult.signals`), the metrics table (`coopdyn.metrics`) and docs/signals.md
 (``python -m coopdyn.signals docs/signals.md``; a test checks the committed page is current).

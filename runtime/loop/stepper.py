@@ -42,7 +42,7 @@ class _NotGiven:
 
 
 _UNSET = _NotGiven()
-# Fields of <pre>_stepper_t (derive/templates/stepper.h), in order.
+# Fields of <pre>_stepper_t (derive/codegen/templates/stepper.h), in order.
 _ARRAYS = ("t", "y", "qref", "q", "qd", "s2", "tau_in", "tau", "tau_max", "w_ext", "p", "wp")
 _INTS = ("status", "bad", "k")
 V_EPS_COL = environment.PAIR_PARAMS.index("v_eps")  # of each pair's N_PAIR wall values

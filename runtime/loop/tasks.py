@@ -1,11 +1,11 @@
 """Desired object trajectories: the scenario's ``[path]`` table turned into one flat task data
 vector, and its evaluation in NumPy (the compiled loop evaluates the same vector in C:
-``derive/templates/task_eval.c``).
+``derive/codegen/templates/task_eval.c``).
 
 Three kinds (``path.kind``), described with their formulas in docs/tasks.md:
 
 ``"s_curve"`` (default)
-    The S path of ``coopdyn_derive.task.path_expressions``: fields L, A, t0, T, start.
+    The S path of ``coopdyn_derive.planar.task.path_expressions``: fields L, A, t0, T, start.
 ``"waypoints"``
     ``times`` and ``poses`` (x, y, phi) joined by quintic Hermite segments, at rest at every
     waypoint (``velocity = "rest"``) or passing through the interior ones (``"through"``).

@@ -10,7 +10,7 @@ The hash covers:
   links) and the grasp modes generated;
 - the generator's Python sources (``derive/*.py`` except the command line ``__main__.py``) as
   tokens, without comments, blank lines and docstrings, so editing those marks nothing stale;
-- the C templates (``derive/templates/*.c``, ``*.h``) byte for byte (their text is copied into
+- the C templates (``derive/codegen/templates/*.c``, ``*.h``) byte for byte (their text is copied into
   the generated files);
 - the built-in law files (``coopdyn/laws/*.py``, as tokens): the built-in laws' kernels come from them;
 - the run-time parameter layout from ``coopdyn.spec`` (:data:`SPEC_LAYOUT`: ``ARM_PARAMS``,

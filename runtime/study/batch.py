@@ -7,7 +7,7 @@ parameters and initial state, in compiled code.
     batch.signal("pose")     # the same stacked batch first: (N, T, 3), NaN after a member stopped
 
 Engines: "simd" (default) steps CD_LANES members at once in SIMD lanes (structure-of-arrays
-kernels printed by derive/simd.py; 8 lanes with AVX-512, else 4) and spreads lane blocks over
+kernels printed by derive/codegen/simd.py; 8 lanes with AVX-512, else 4) and spreads lane blocks over
 threads; "scalar" runs each member with the single-run loop on a thread pool. Both give every
 member exactly the single run's numbers (bit for bit).
 

@@ -6,7 +6,7 @@ loop (docs/sensitivity.md).
     s.value, s.gradient, s.terms["pose_err_sq"], s.term_gradients["torque_peak"]
 
 The scalar compiled loop runs as in `coopdyn.run` and, beside it, the tangent kernels of
-derive/sensitivity.py (the law, the saturation, the zero-order hold, the law's states, the wall
+derive/studies/sensitivity.py (the law, the saturation, the zero-order hold, the law's states, the wall
 and every RK4 step, differentiated by CasADi and printed as C: the nominal values once, in scalar
 code, the directions over SIMD lanes, 1, 4 or 8 of them by the number of parameters) carry
 S = dx/dtheta along the run and sum the integral costs' derivatives. The loop takes each next
@@ -96,7 +96,7 @@ class Sensitivity:
 
 
 class _Ctx(ctypes.Structure):
-    """derive/sensitivity.py's cd_sens_ctx."""
+    """derive/studies/sensitivity.py's cd_sens_ctx."""
     _fields_ = [("nb", ctypes.c_longlong), ("S", ctypes.c_void_p), ("seed", ctypes.c_void_p),
                 ("drho2", ctypes.c_void_p), ("dq0", ctypes.c_void_p), ("rho2", ctypes.c_double), ("w0", ctypes.c_double),
                 ("w1", ctypes.c_double), ("t_end", ctypes.c_double), ("wq", ctypes.c_double),
@@ -151,7 +151,7 @@ class _Tangents:
         return self.libs[lanes]
 
     def start(self, q, p, lanes: int) -> np.ndarray:
-        """d phi / d p (nw, np) of the grasp constraints at full coordinates q (derive/sensitivity.py
+        """d phi / d p (nw, np) of the grasp constraints at full coordinates q (derive/studies/sensitivity.py
         start_function), from the library of `lanes` lanes."""
         out = np.zeros((self.meta["nw"], self.meta["np"]))
         q, p = np.ascontiguousarray(q, dtype=float), np.ascontiguousarray(p, dtype=float)
@@ -200,7 +200,7 @@ def _tangents(plan, kinds) -> _Tangents:
 
 
 def _kinds(plan, seed) -> tuple:
-    """The parameter kinds (derive/sensitivity.py KINDS: plant, law, wall) the seeds move; the law's
+    """The parameter kinds (derive/studies/sensitivity.py KINDS: plant, law, wall) the seeds move; the law's
     alone when none does (no directions), so such runs share the gains' kernels."""
     np_, nlp = plan.system.params.size, plan.lp.size
     moved = np.any(seed != 0.0, axis=0)
@@ -479,7 +479,7 @@ LAYOUTS = ("auto", "members", "directions")
 
 
 class _CtxV(ctypes.Structure):
-    """derive/sensitivity.py's cd_sens_v_ctx (a batch call)."""
+    """derive/studies/sensitivity.py's cd_sens_v_ctx (a batch call)."""
     _fields_ = [("n_mem", ctypes.c_longlong), ("S", ctypes.c_void_p), ("seed", ctypes.c_void_p),
                 ("drho2", ctypes.c_void_p), ("dq0", ctypes.c_void_p), ("rho2", ctypes.c_void_p), ("w0", ctypes.c_double),
                 ("w1", ctypes.c_double), ("t_end", ctypes.c_double), ("wq", ctypes.c_double),
