@@ -248,3 +248,22 @@ def test_inputs_hash_follows_every_generator_source(tmp_path):
     f.write_bytes(f.read_bytes().replace(b"ldl_solve", b"ldl_solvf", 1))
     assert stamp.inputs_hash(*args, copy, v) != h0
     assert stamp.inputs_hash(*args, ROOT / "derive", dict(v, casadi="0.0")) != h0
+
+
+def test_another_familys_generator_does_not_mark_planar_kernels_stale(tmp_path):
+    """A planar system's inputs hash covers derive/'s shared folders and derive/planar/, not the
+    folder of another family (derive/spatial/): its kernels stay fresh when that one grows."""
+    from coopdyn import stamp
+    d = tmp_path / "derive"
+    shutil.copytree(ROOT / "derive", d, ignore=shutil.ignore_patterns("__pycache__"))
+    structure = {"n_arms": 3, "links": [[0, 1], [0, 2], [1, 2]]}
+    v = {"casadi": "x", "sympy": "y"}
+    h0 = stamp.inputs_hash("s", structure, ["RRR"], d, v)
+    (d / "spatial").mkdir(exist_ok=True)
+    (d / "spatial" / "new_module.py").write_text("X = 1\n")
+    assert stamp.inputs_hash("s", structure, ["RRR"], d, v) == h0
+    (d / "planar" / "new_module.py").write_text("X = 1\n")
+    assert stamp.inputs_hash("s", structure, ["RRR"], d, v) != h0
+    (d / "planar" / "new_module.py").unlink()
+    (d / "codegen" / "new_module.py").write_text("X = 1\n")  # shared by every family
+    assert stamp.inputs_hash("s", structure, ["RRR"], d, v) != h0

@@ -19,6 +19,7 @@ PACKAGES = {"coopdyn": ROOT / "runtime", "coopdyn_derive": ROOT / "derive"}
 # Layers, bottom first: a module may import its own layer and those below it, never one above.
 RUNTIME_LAYERS = ("core", "model", "loop", "study", "report")
 DERIVE_LAYERS = ("codegen", "planar", "laws", "studies", "emit")
+FAMILIES = ("planar", "spatial")  # the model families: derive/<family>/ and coopdyn/model/<family>/, side by side
 # What the generator may use of the runtime: the model layer's spec and stamp, the error types,
 # the signal names and the law-source hash (data), never a run, a study or a report.
 DERIVE_MAY_IMPORT = ("coopdyn.core", "coopdyn.model", "coopdyn.loop.signals", "coopdyn.loop.law_sources",
@@ -115,6 +116,8 @@ def layer(module: str):
     parts = module.split(".")
     if parts[0] == "coopdyn":
         return ("coopdyn", RUNTIME_LAYERS.index(parts[1])) if len(parts) > 1 and parts[1] in RUNTIME_LAYERS else None
+    if len(parts) > 1 and parts[1] in FAMILIES:
+        return "coopdyn_derive", DERIVE_LAYERS.index("planar")
     if len(parts) > 1 and parts[1] in DERIVE_LAYERS:
         return "coopdyn_derive", DERIVE_LAYERS.index(parts[1])
     if len(parts) > 1 and parts[1] == "__main__":
@@ -156,14 +159,17 @@ def test_imports_go_down_or_stay():
     assert not bad, "\n".join(sorted(bad))
 
 
-def test_the_generic_model_layer_knows_no_family():
-    """Nothing generic in coopdyn.model, nor the loop, study and report layers, imports a family's
-    module, except where a family is registered (`coopdyn.model`'s __init__) or chosen for a file
-    (`coopdyn.model.spec`)."""
-    allowed = {"coopdyn.model", "coopdyn.model.spec", "coopdyn.model.planar"}
+def test_no_generic_module_knows_a_family():
+    """Nothing generic in coopdyn (the model layer's shared modules, the loop, study and report
+    layers) imports a family's module, except where a system file's family is chosen
+    (`coopdyn.model.spec`); the families register themselves from the facade. Nor does one
+    family import another."""
+    def family(m):
+        parts = m.split(".")
+        return parts[2] if m.startswith("coopdyn.model.") and len(parts) > 2 and parts[2] in FAMILIES else None
     bad = sorted(f"{src} imports {t}" for src, ts in import_graph().items() for t in ts
-                 if t.startswith("coopdyn.model.planar") and not src.startswith("coopdyn.model.planar")
-                 and src not in allowed and src.startswith("coopdyn."))
+                 if src.startswith("coopdyn.") and family(t) and family(src) != family(t)
+                 and src != "coopdyn.model.spec")
     assert not bad, "\n".join(bad)
 
 

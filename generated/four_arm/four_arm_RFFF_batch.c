@@ -1,5 +1,5 @@
 /* coopdyn 0.2.0 generated file: DO NOT EDIT. SIMD batch loops of system 'four_arm', grasps RFFF.
- * inputs hash a554dfe7add59807; `make generate` rebuilds it from derive/ and the system file. */
+ * inputs hash a10157eb09c603a8; `make generate` rebuilds it from derive/ and the system file. */
 /* Lane (SIMD) versions of the kernels, printed by derive/simd.py from the same CasADi functions as
  * the scalar file; compiled with the host's vector instructions (coopdyn.build.SIMD_FLAGS). */
 #define CD_VECTOR

@@ -1,5 +1,5 @@
 /* coopdyn 0.2.0 generated file: DO NOT EDIT. Control law 'mic' (mic.py, sha256 0a56219d07435a07) for system 'four_arm'. SIMD lanes.
- * inputs hash a554dfe7add59807; regenerated from derive/ and the law file. */
+ * inputs hash a10157eb09c603a8; regenerated from derive/ and the law file. */
 /* Lane (SIMD) versions of the kernels, printed by derive/simd.py from the same CasADi functions as
  * the scalar file; compiled with the host's vector instructions (coopdyn.build.SIMD_FLAGS). */
 #define CD_VECTOR

@@ -1,5 +1,5 @@
 /* coopdyn 0.2.0 generated file: DO NOT EDIT. SIMD batch loops of system 'three_arm', grasps FFF.
- * inputs hash 0392157c4894ef97; `make generate` rebuilds it from derive/ and the system file. */
+ * inputs hash 27601105c602209a; `make generate` rebuilds it from derive/ and the system file. */
 /* Lane (SIMD) versions of the kernels, printed by derive/simd.py from the same CasADi functions as
  * the scalar file; compiled with the host's vector instructions (coopdyn.build.SIMD_FLAGS). */
 #define CD_VECTOR

@@ -1,5 +1,5 @@
 /* coopdyn 0.2.0 generated file: DO NOT EDIT. SIMD batch loops of system 'three_arm_3r', grasps RRF.
- * inputs hash 643d5d3e84615325; `make generate` rebuilds it from derive/ and the system file. */
+ * inputs hash 6bab0fe1b8f3bd66; `make generate` rebuilds it from derive/ and the system file. */
 /* Lane (SIMD) versions of the kernels, printed by derive/simd.py from the same CasADi functions as
  * the scalar file; compiled with the host's vector instructions (coopdyn.build.SIMD_FLAGS). */
 #define CD_VECTOR

@@ -1,5 +1,5 @@
 /* coopdyn 0.2.0 generated file: DO NOT EDIT. Control law 'aoc' (aoc.py, sha256 aaa6b41fa2a74ae7) for system 'three_arm_3r'. SIMD lanes.
- * inputs hash 643d5d3e84615325; regenerated from derive/ and the law file. */
+ * inputs hash 6bab0fe1b8f3bd66; regenerated from derive/ and the law file. */
 /* Lane (SIMD) versions of the kernels, printed by derive/simd.py from the same CasADi functions as
  * the scalar file; compiled with the host's vector instructions (coopdyn.build.SIMD_FLAGS). */
 #define CD_VECTOR

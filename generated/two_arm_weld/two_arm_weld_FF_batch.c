@@ -1,5 +1,5 @@
 /* coopdyn 0.2.0 generated file: DO NOT EDIT. SIMD batch loops of system 'two_arm_weld', grasps FF.
- * inputs hash 0f66484f524e0512; `make generate` rebuilds it from derive/ and the system file. */
+ * inputs hash 571064b7fedd7ecf; `make generate` rebuilds it from derive/ and the system file. */
 /* Lane (SIMD) versions of the kernels, printed by derive/simd.py from the same CasADi functions as
  * the scalar file; compiled with the host's vector instructions (coopdyn.build.SIMD_FLAGS). */
 #define CD_VECTOR

@@ -1,5 +1,5 @@
 /* coopdyn 0.2.0 generated file: DO NOT EDIT. Control law 'mic' (mic.py, sha256 0a56219d07435a07) for system 'two_arm_weld'. SIMD lanes.
- * inputs hash 0f66484f524e0512; regenerated from derive/ and the law file. */
+ * inputs hash 571064b7fedd7ecf; regenerated from derive/ and the law file. */
 /* Lane (SIMD) versions of the kernels, printed by derive/simd.py from the same CasADi functions as
  * the scalar file; compiled with the host's vector instructions (coopdyn.build.SIMD_FLAGS). */
 #define CD_VECTOR

@@ -8,8 +8,10 @@ The hash covers:
 
 - the system's structure (arms with their links, grasp kinds and independent joints, virtual
   links) and the grasp modes generated;
-- the generator's Python sources (``derive/*.py`` except the command line ``__main__.py``) as
-  tokens, without comments, blank lines and docstrings, so editing those marks nothing stale;
+- the generator's Python sources (``derive/**/*.py`` except the command line ``__main__.py`` and
+  the folders of the *other* model families, `FAMILY_DIRS`: a planar system's kernels do not go
+  stale when the spatial family's generator changes) as tokens, without comments, blank lines
+  and docstrings, so editing those marks nothing stale;
 - the C templates (``derive/codegen/templates/*.c``, ``*.h``) byte for byte (their text is copied into
   the generated files);
 - the built-in law files (``coopdyn/laws/*.py``, as tokens): the built-in laws' kernels come from them;
@@ -30,12 +32,14 @@ from pathlib import Path
 from .._version import __version__
 
 MANIFEST_VERSION = 1
-HASH_SCHEME = 4  # bump when what the hash covers changes
+HASH_SCHEME = 5  # bump when what the hash covers changes
 TOOLS = ("casadi", "sympy")
 # Names in coopdyn.spec that fix the layout of the kernels' parameter vectors.
 SPEC_LAYOUT = ("ARM_PARAMS", "GLOBAL_PARAMS", "GRASP_TYPES", "GRASP_KINDS", "WELD_PARAMS", "N_CONSTRAINTS")
 # derive/ files that do not shape the generated code.
 DERIVE_EXCLUDED = ("__main__.py",)
+# derive/ folders that belong to one model family: a system's hash covers its own family's only.
+FAMILY_DIRS = ("planar", "spatial")
 LAWS_DIR = Path(__file__).resolve().parent.parent / "laws"
 
 
@@ -106,11 +110,14 @@ def _merge_fstrings(toks, source):
     return out
 
 
-def derive_sources_digest(derive_dir: Path) -> list[tuple[str, str]]:
-    """(relative path, sha256) of every generator source that shapes the generated code."""
+def derive_sources_digest(derive_dir: Path, family: str | None = None) -> list[tuple[str, str]]:
+    """(relative path, sha256) of every generator source that shapes the generated code of a
+    system of `family` (None: every source, as for the law files' folder)."""
     derive_dir = Path(derive_dir)
+    others = tuple(f for f in FAMILY_DIRS if f != family) if family else ()
     files = sorted(p for p in derive_dir.rglob("*") if p.is_file() and p.suffix in (".py", ".c", ".h")
-                   and "__pycache__" not in p.parts and p.relative_to(derive_dir).as_posix() not in DERIVE_EXCLUDED)
+                   and "__pycache__" not in p.parts and p.relative_to(derive_dir).as_posix() not in DERIVE_EXCLUDED
+                   and p.relative_to(derive_dir).parts[0] not in others)
     out = []
     for p in files:
         data = p.read_bytes()
@@ -120,11 +127,16 @@ def derive_sources_digest(derive_dir: Path) -> list[tuple[str, str]]:
     return out
 
 
+def family_of_structure(structure) -> str:
+    """The model family of a structure (``SystemSpec.structure()``): its ``family`` entry, else planar."""
+    return structure.get("family", "planar") if isinstance(structure, dict) else "planar"
+
+
 def spec_layout(structure) -> dict:
     """The run-time parameter layout the kernels are generated for (from coopdyn.spec);
     structure: SystemSpec.structure() (or, for 2-link point-grasp arms, their number)."""
     from .spec import family_spec_module
-    spec = family_spec_module(structure.get("family", "planar") if isinstance(structure, dict) else "planar")
+    spec = family_spec_module(family_of_structure(structure))
     out = {}
     for name in SPEC_LAYOUT:
         if hasattr(spec, name):
@@ -139,7 +151,7 @@ def inputs_hash(name: str, structure: dict, modes: list[str], derive_dir: Path, 
     """16 hex digits over everything that shapes the generated code of one system (module docstring)."""
     h = hashlib.sha256(json.dumps({
         "manifest_version": MANIFEST_VERSION, "hash_scheme": HASH_SCHEME, "coopdyn": __version__, "name": name, "structure": structure,
-        "modes": sorted(modes), "derive": derive_sources_digest(derive_dir),
+        "modes": sorted(modes), "derive": derive_sources_digest(derive_dir, family_of_structure(structure)),
         "laws": derive_sources_digest(LAWS_DIR),
         "spec_layout": spec_layout(structure), "tools": versions,
     }, sort_keys=True).encode())
