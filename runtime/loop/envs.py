@@ -38,7 +38,7 @@ try:
 except ImportError as e:  # pragma: no cover - exercised only without the extra
     raise ImportError("coopdyn.envs needs Gymnasium: pip install 'coopdyn[gym]'") from e
 
-from .control import plan_run
+from .plan import plan_run
 from ..core.errors import StateError
 from .scenario import scenario_args
 from .stepper import Stepper

@@ -91,7 +91,7 @@ def run_metrics(r, settle: float = 2.0, tail: float = 2.0) -> dict:
     """
     t = r.t
     e = r.pose_des - r.pose
-    dv = r.vel_des - r.qd[:, -3:]
+    dv = r.vel_des - r.qd[:, -r.vel_des.shape[1]:]  # the object's twist: the last entries of qd
     n = r.ee_pos.shape[1]
     sat = list(r.attrs.get("saturation_time", [0.0] * r.tau.shape[1]))
     cols = arm_joint_columns(r.attrs.get("coordinate_names"), n)  # each arm's joints

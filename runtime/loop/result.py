@@ -14,6 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from ..core.errors import CoopdynError, StateError
+from . import signals
 from ..model.naming import OBJECT_COORDINATES, OBJECT_TAILS, joint_indices, joint_name
 
 SIGNALS = {
@@ -383,3 +384,119 @@ def _stored_name(names, k: str) -> str:
         return k
     old = [a for a, c in ALIASES.items() if c == k and a in names]
     return old[0] if old else k
+
+
+# ---------------------------------------------------------------------------------------------
+# Controlled runs (coopdyn.run)
+
+@dataclass
+class RunResult:
+    """Signals of a controlled run (`coopdyn.run`, `coopdyn.run_scenario`) and its metadata.
+
+    Every signal is an attribute (``result.pose``) and an entry of ``result.signals``, time first;
+    names, shapes and units are in :data:`RUN_SIGNALS`. The names are those of
+    `SimulationResult` where both have the quantity: ``f_grasp`` (alias ``grasp_forces``) and
+    ``internal`` (alias ``internal_forces``).
+
+    Attributes
+    ----------
+    signals : dict of str to ndarray
+        ``t`` (T,) [s], ``pose`` (T, 3), ``f_grasp`` (T, n, 2) [N], ``internal`` (T, ni) [N, N m]
+        (2n-3 tensions, then one moment per weld), ...
+        (:data:`RUN_SIGNALS`), plus the per-run ``saturation_time`` (n_joints,) [s] and ``y_final``.
+    success : bool
+        False when the run stopped early; `message` says when and why.
+    attrs : dict
+        Scenario, controller, gains, parameters, kernel stamp.
+    metrics : dict
+        Metrics accumulated in the compiled loop (:func:`coopdyn.metrics.metric_names`).
+    """
+    signals: dict
+    success: bool = True
+    message: str = "completed"
+    attrs: dict = field(default_factory=dict)
+    metrics: dict = field(default_factory=dict)  # accumulated in the compiled loop (coopdyn.metrics)
+
+    def __getattr__(self, name):
+        sig = self.__dict__.get("signals", {})
+        if name in sig:
+            return sig[name]
+        if name in ALIASES and ALIASES[name] in sig:
+            return sig[ALIASES[name]]
+        raise AttributeError(f"RunResult has no signal '{name}'; signals: {', '.join(sig)}")
+
+    def __len__(self):
+        return len(self.signals["t"])
+
+    def signal(self, name: str) -> np.ndarray:
+        """One recorded signal by name (a name of RUN_SIGNALS, or an alias such as grasp_forces)."""
+        key = ALIASES.get(name, name)
+        if key not in self.signals:
+            raise StateError(f"RunResult.signal: no signal '{name}'; signals: {', '.join(self.signals)} "
+                             f"(aliases: {', '.join(ALIASES)})")
+        return self.signals[key]
+
+    def to_dataframe(self):
+        """The recorded signals as a pandas DataFrame: index ``t`` [s], one column per component.
+
+        Returns
+        -------
+        pandas.DataFrame
+            Columns such as ``pose.x``, ``f_grasp[arm2].y``, ``internal[1-2]``, ``tau[theta_11]``,
+            ``penetration`` (units as in :data:`RUN_SIGNALS`); with ``[[obstacles]]`` one set per
+            (wall, point) pair, named by both: ``f_contact[wall2,p3].x``, ``contact_point[wall2,p3].y``,
+            ``penetration[wall2,p3]`` (the pairs of ``attrs["contact_pairs"]``). Per-run values
+            (``saturation_time``, ``y_final``) are not columns: they stay in ``signals``.
+
+        Examples
+        --------
+        >>> import coopdyn
+        >>> r = coopdyn.run_scenario("mic_flexible_contact", duration=0.02)
+        >>> df = r.to_dataframe()
+        >>> df.index.name, df["f_grasp[arm2].y"].shape
+        ('t', (21,))
+        """
+        n = self.signals["f_grasp"].shape[1] if "f_grasp" in self.signals else None
+        coords = self.attrs.get("coordinate_names", ())
+        sig = {k: v for k, v in self.signals.items() if k not in RUN_FINALS}
+        return signals_dataframe(sig, coords, self.attrs.get("links", ()), n, self.attrs.get("welds"),
+                                 self.attrs.get("contact_pairs"))
+
+    def save(self, path) -> Path:
+        """Write .npz (default) or .mat with the signals' names; returns the path."""
+        d = dict(self.signals)
+        d.update(success=np.asarray(self.success), message=np.asarray(self.message),
+                 attrs_json=np.asarray(json.dumps(self.attrs, sort_keys=True, default=_json)))
+        return save_arrays(path, d)
+
+    @classmethod
+    def load(cls, path) -> "RunResult":
+        path = Path(path)
+        if path.suffix == ".mat":
+            from scipy.io import loadmat
+            raw = {k: v for k, v in loadmat(path).items() if not k.startswith("__")}
+            meta = {k: np.asarray(raw.pop(k)).reshape(-1)[0] for k in ("success", "message", "attrs_json")}
+            attrs = json.loads(str(meta["attrs_json"]))
+            shapes = attrs.get("signal_shapes", {})
+            sig = {k: np.asarray(v).reshape([-1] + shapes.get(k, [])) if k in shapes else v for k, v in raw.items()}
+            for k in RUN_FINALS:  # per-run vectors: MATLAB stores them as 1 x n
+                if k in sig:
+                    sig[k] = np.asarray(sig[k]).reshape(-1)
+            return cls(sig, bool(meta["success"]), str(meta["message"]), attrs)
+        with np.load(path) as z:
+            sig = {k: z[k] for k in z.files if k not in ("success", "message", "attrs_json")}
+            return cls(sig, bool(z["success"]), str(z["message"]), json.loads(str(z["attrs_json"])))
+
+
+def _json(o):
+    if isinstance(o, np.ndarray):
+        return o.tolist()
+    if isinstance(o, (np.floating, np.integer)):
+        return o.item()
+    raise TypeError(type(o))
+
+
+# name: "(T, ...) unit: description" of every per-sample signal (declared in coopdyn.signals)
+RUN_SIGNALS = signals.run_signal_docs()
+# Per run, not per sample (no time axis): also in RunResult.signals.
+RUN_FINALS = dict(signals.FINALS)

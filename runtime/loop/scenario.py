@@ -11,7 +11,9 @@ import tomllib
 from importlib import resources
 from pathlib import Path
 
-from .control import CONTROLLERS, GAIN_NAMES, INTERNAL_NAMES, PATH_NAMES, WALL_NAMES, run
+from .control import run
+from .environment import WALL_NAMES
+from .plan import CONTROLLERS, GAIN_NAMES, INTERNAL_NAMES, PATH_NAMES
 from ..core.errors import CoopdynError, SpecError, StateError
 from ..model.system import load_system, resolve_system_file
 

@@ -160,6 +160,9 @@ class Model(Protocol):
     def consistent_state(self, pose, twist=None, joints=None, joint_rates=None) -> tuple:
         """(q, qd) on the grasps with the object at pose (pose_size,) moving with twist (twist_size,)."""
 
+    def recovered_joints(self, i: int) -> tuple:
+        """(dependent q indices, independent q indices, grasp rows used) of arm i's state recovery."""
+
     def check_state(self, q, qd, mode: str, tol: float | None = 1e-6) -> tuple:
         """q, qd as float arrays; refuses a state off the rigid grasps of mode."""
 

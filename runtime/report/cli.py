@@ -87,7 +87,7 @@ def _cmd_simulate(a):
     initial = None
     if a.twist is not None:
         q0, _ = system.initial_state()
-        initial = system.consistent_state(q0[-3:], a.twist)
+        initial = system.consistent_state(q0[-system.layout.pose_size:], a.twist)
     t0 = time.perf_counter()
     failed = None
     try:

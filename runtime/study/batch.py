@@ -29,7 +29,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..loop.control import RUN_FINALS, execute, finish, metrics_of, plan_run, record_rows, run
+from ..loop.control import run
+from ..loop.execute import execute
+from ..loop.plan import plan_run, record_rows
+from ..loop.record import finish, metrics_of
+from ..loop.result import RUN_FINALS
 from ..core.errors import CoopdynError, InertParameterWarning, StateError
 from ..loop.law import load_law
 from ..loop.metrics import metric_names

@@ -21,7 +21,8 @@ from pathlib import Path
 import numpy as np
 
 from ..model import build
-from ..loop.control import execute, plan_run
+from ..loop.execute import execute
+from ..loop.plan import plan_run
 from ..core.errors import KernelError, StateError
 from ..model.kernels import Kernel
 from ..loop.scenario import scenario_args
@@ -129,12 +130,12 @@ def _held(scenario, at, system, overrides, settle):
     system, kw = scenario_args(scenario, system=system, **dict(overrides or {}))
     q0, _ = system.initial_state()
     if at is None:
-        pose = q0[-3:]
+        pose = q0[-system.layout.pose_size:]
     elif np.ndim(at) == 0:
         from ..loop import tasks
-        pose = tasks.evaluate(tasks.plan_path(kw.get("path") or {}, q0[-3:]), [float(at)])[0][0]
+        pose = tasks.evaluate(tasks.plan_path(kw.get("path") or {}, q0[-system.layout.pose_size:]), [float(at)])[0][0]
     else:
-        pose = np.asarray(at, dtype=float).reshape(3)
+        pose = np.asarray(at, dtype=float).reshape(system.layout.pose_size)
     kw = dict(kw, path={"L": 0.0, "A": 0.0, "start": [float(v) for v in pose]}, duration=settle)
     ini = system.consistent_state(pose)
     kw.pop("record_every", None)

@@ -31,7 +31,8 @@ import numpy as np
 
 from ..model import build
 from .batch import WALL_PARAMS, inert_warning_once, member_args, parameter_names
-from ..loop.control import execute, plan_run
+from ..loop.execute import execute
+from ..loop.plan import plan_run
 from ..core.errors import CoopdynError, KernelError, StateError
 from ..loop.law import load_law
 from ..loop.scenario import scenario_args
@@ -314,7 +315,7 @@ def _start_tangents(plan, params, seed, plant_names):
     plant = [j for j, k in enumerate(params) if k in plant_names]
     if not plant:
         return dy0, dq0
-    q0 = np.r_[plan.qref, plan.y0[:3]]  # the start's joints and the object's pose
+    q0 = np.r_[plan.qref, plan.y0[:system.layout.pose_size]]  # the start's joints and the object's pose (z first)
     G = _tangents(plan, _kinds(plan, seed)).start(q0, system.params, lanes_for(nd))
     A = system.constraints(q0)[1]
     discrete = [params[j] for j in plant if not (G @ seed[j, :np_]).any() and _moves_start(system, plan, params[j])]
@@ -326,14 +327,10 @@ def _start_tangents(plan, params, seed, plant_names):
         if not rhs.any():
             continue
         dq, w = np.zeros(system.nq), 0
-        for i, a in enumerate(system.spec.arms):  # the joints System.consistent_state solves for
-            o, m = system.joint_offsets[i], a.grasp.n_constraints
-            Ai, ri = A[w:w + m], rhs[w:w + m]
+        for i, m in enumerate(system.layout.grasp_rows):  # the joints System.consistent_state solves for
+            dep, _, rows = system.recovered_joints(i)
+            Ai, ri = A[w:w + m][:rows], rhs[w:w + m][:rows]
             w += m
-            if a.can_be_rigid:
-                dep = [o + k for k in a.dependent_joints]
-            else:  # a weld on an arm that can only be flexible: its tip on the grasp point
-                dep, Ai, ri = [o + a.n_links - 2, o + a.n_links - 1], Ai[:2], ri[:2]
             dq[dep] = -np.linalg.solve(Ai[:, dep], ri)
         dq0[j] = dq[:system.nj]
         dy0[j] = system.to_minimal(dq, np.zeros(system.nq), plan.mode)

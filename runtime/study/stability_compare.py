@@ -26,7 +26,7 @@ import numpy as np
 from . import linear as LZ
 from ..loop import tasks
 from .batch import rollout
-from ..loop.control import plan_run
+from ..loop.plan import plan_run
 from ..core.errors import StateError
 from .classify import stability_class
 from ..loop.scenario import scenario_args
@@ -239,7 +239,7 @@ def compare_stability(law: str = "mic", grasps: str = "flexible", *, m_des=(10.0
     # the held end pose: the desired pose when the runs end, which must be at rest by then
     system, kw_run = scenario_args(scenario, system=system, **fixed)
     duration = float(kw_run["duration"])
-    data = tasks.plan_path(kw_run.get("path") or {}, system.initial_state()[0][-3:])
+    data = tasks.plan_path(kw_run.get("path") or {}, system.initial_state()[0][-system.layout.pose_size:])
     pose_end, vel_end, acc_end = (v[0] for v in tasks.evaluate(data, [duration]))
     if np.abs(vel_end).max() > 1e-12 or np.abs(acc_end).max() > 1e-12:
         raise StateError(f"compare_stability: the path of '{scenario}' is still moving at the end of the run "

@@ -125,7 +125,7 @@ def load_sweep(path) -> dict:
     series_unknown = []
     known = []
     if series is not None:
-        from ..loop.control import RUN_FINALS, RUN_SIGNALS
+        from ..loop.result import RUN_FINALS, RUN_SIGNALS
         if not isinstance(series, dict) or [k for k in series if k not in ("every", "signals")]:
             problems.append(f"field 'series': expected a table {{every, signals}}, found {series!r}")
         else:

@@ -187,22 +187,40 @@ class PlanarSystem(System):
         qd[self.nj:] = twist
         w_off = 0
         for i, a in enumerate(self.spec.arms):
-            o, m = self.joint_offsets[i], a.grasp.n_constraints
-            Ai = A[w_off:w_off + m]
-            w_off += m
-            if not a.can_be_rigid:  # only flexible: its tip moves with the grasp point (2 x 2)
-                n = a.n_links
-                dep = [o + n - 2, o + n - 1]
-                Ai = Ai[:2]
-                idx = [o + j for j in range(n - 2)]
-            else:
-                dep = [o + j for j in a.dependent_joints]
-                idx = [o + j for j in a.independent_joints]
+            dep, idx, rows = self.recovered_joints(i)
+            Ai = A[w_off:w_off + a.grasp.n_constraints][:rows]
+            w_off += a.grasp.n_constraints
             if rates[i] is not None:
                 qd[idx] = rates[i]
             rhs = -Ai[:, self.nj:] @ twist - Ai[:, idx] @ qd[idx]
             qd[dep] = np.linalg.solve(Ai[:, dep], rhs)
         return q, qd
+
+    def recovered_joints(self, i: int) -> tuple[list, list, int]:
+        """Which joints of arm `i` `consistent_state` solves for, and from which grasp rows.
+
+        Parameters
+        ----------
+        i : int
+            Arm index, 0-based.
+
+        Returns
+        -------
+        dependent : list of int
+            Indices in q of the joints recovered from the grasp (two per arm: the last two of a
+            flexible-only weld arm, else the arm's ``dependent_joints``).
+        independent : list of int
+            Indices in q of the joints given (``independent_joints``; a flexible-only weld arm's
+            first n - 2).
+        rows : int
+            How many of the arm's grasp-constraint rows fix them (2: the tip's position; a weld
+            arm that can be rigid uses all 3).
+        """
+        a, o = self.spec.arms[i], self.joint_offsets[i]
+        if not a.can_be_rigid:  # only flexible: its tip moves with the grasp point (2 x 2)
+            n = a.n_links
+            return [o + n - 2, o + n - 1], [o + j for j in range(n - 2)], 2
+        return [o + j for j in a.dependent_joints], [o + j for j in a.independent_joints], a.grasp.n_constraints
 
     def _per_arm(self, vals, ind, name):
         if vals is None:
