@@ -5,8 +5,8 @@ Until 0.2.0 every runtime module sat directly below ``coopdyn`` (``coopdyn.plots
 is an alias of the module that holds it now, the same module object, so ``import coopdyn.plots``,
 ``from coopdyn.sweep import run_sweep``, ``python -m coopdyn.reproduce`` and attributes set on
 ``coopdyn.tasks`` all behave as before. The two modules that were split between the generic
-model and the planar family (``coopdyn.spec``, ``coopdyn.system``) are read-only views of their
-parts (`SPLIT`): every name is the same object as in its new home. The finder is lazy: an alias imports its module (and
+model and the planar family (``coopdyn.spec``, ``coopdyn.system``) are views of their
+parts (`SPLIT`): every name is the same object as in its new home, and setting one sets it there. The finder is lazy: an alias imports its module (and
 what that module needs, such as matplotlib or Gymnasium) only when it is imported itself.
 """
 from __future__ import annotations
@@ -41,19 +41,38 @@ SPLIT = {
 }
 
 
-def _view(name: str, homes: tuple) -> types.ModuleType:
-    mods = [importlib.import_module(h) for h in homes]
-    view = types.ModuleType(name, f"coopdyn 0.2.0's {name}: now {', '.join(homes)} (docs/architecture.md).")
+class _View(types.ModuleType):
+    """A split module's old name: its attributes are looked up in its new homes, in order, and set
+    there (so patching ``coopdyn.spec.X`` patches the module that uses X)."""
 
-    def __getattr__(attr):
-        for m in mods:
+    def __init__(self, name: str, homes: tuple):
+        super().__init__(name, f"coopdyn 0.2.0's {name}: now {', '.join(homes)} (docs/architecture.md).")
+        object.__setattr__(self, "_homes", tuple(importlib.import_module(h) for h in homes))
+        object.__setattr__(self, "__all__", sorted({n for m in self._homes for n, v in vars(m).items()
+                                                    if not n.startswith("_") and not isinstance(v, types.ModuleType)
+                                                    and getattr(v, "__module__", m.__name__) in homes}))
+
+    def __getattr__(self, attr):
+        for m in object.__getattribute__(self, "_homes"):
             if hasattr(m, attr):
                 return getattr(m, attr)
-        raise AttributeError(f"module {name!r} has no attribute {attr!r} (its names are now in {', '.join(homes)})")
+        raise AttributeError(f"module {self.__name__!r} has no attribute {attr!r} (its names are now in "
+                             f"{', '.join(m.__name__ for m in self._homes)})")
 
-    view.__getattr__ = __getattr__
-    view.__dir__ = lambda: sorted({a for m in mods for a in dir(m)})
-    return view
+    def __setattr__(self, attr, value):
+        if attr.startswith("__"):
+            return object.__setattr__(self, attr, value)
+        for m in self._homes:
+            if hasattr(m, attr):
+                return setattr(m, attr, value)
+        return setattr(self._homes[0], attr, value)
+
+    def __dir__(self):
+        return sorted({a for m in self._homes for a in dir(m)})
+
+
+def _view(name: str, homes: tuple) -> types.ModuleType:
+    return _View(name, homes)
 
 
 class _SplitLoader(importlib.abc.Loader):
@@ -110,6 +129,11 @@ def install() -> None:
     and one found in ``sys.modules`` is not set (in 0.2.0 the package had imported them all).
     """
     pkg = sys.modules["coopdyn"]
+    for old, homes in SPLIT.items():  # their parts are imported by now: the views, as 0.2.0's modules were
+        if f"coopdyn.{old}" not in sys.modules and all(h in sys.modules for h in homes):
+            sys.modules[f"coopdyn.{old}"] = view = _view(f"coopdyn.{old}", homes)
+            if getattr(pkg, old, None) is None:
+                setattr(pkg, old, view)
     for old, new in MOVED.items():
         mod = sys.modules.get(new)
         if mod is None:

@@ -19,7 +19,9 @@ PACKAGES = {"coopdyn": ROOT / "runtime", "coopdyn_derive": ROOT / "derive"}
 # Layers, bottom first: a module may import its own layer and those below it, never one above.
 RUNTIME_LAYERS = ("core", "model", "loop", "study", "report")
 DERIVE_LAYERS = ("codegen", "planar", "laws", "studies", "emit")
-FAMILIES = ("planar", "spatial")  # the model families: derive/<family>/ and coopdyn/model/<family>/, side by side
+FAMILIES = ("planar", "spatial")
+# Packages of data beside the layers (law files, example laws, generated kernels, bundled files).
+DATA_PACKAGES = ("laws", "example_laws", "generated", "systems", "scenarios", "sweeps", "tunes")  # the model families: derive/<family>/ and coopdyn/model/<family>/, side by side
 # What the generator may use of the runtime: the model layer's spec and stamp, the error types,
 # the signal names and the law-source hash (data), never a run, a study or a report.
 DERIVE_MAY_IMPORT = ("coopdyn.core", "coopdyn.model", "coopdyn.loop.signals", "coopdyn.loop.law_sources",
@@ -45,11 +47,21 @@ def import_graph() -> dict[str, set[str]]:
     ``from a.b import c`` loads a.b (and a.b.c if that is a module); importing a submodule
     also runs its packages' ``__init__``, except the two top-level packages (the facade that
     imports everything, and whose own imports are checked apart)."""
+    from coopdyn import _legacy
     mods = _modules()
     graph = {m: set() for m in mods}
 
     def add(src, target):
         parts = target.split(".")
+        if parts[0] == "coopdyn" and len(parts) > 1 and parts[1] in _legacy.MOVED:  # an old name: its module
+            parts = _legacy.MOVED[parts[1]].split(".") + parts[2:]
+        elif parts[0] == "coopdyn" and len(parts) > 1 and parts[1] in _legacy.SPLIT:
+            for home in _legacy.SPLIT[parts[1]]:
+                add(src, home)
+            return
+        if len(parts) == 1:  # the facade itself (`import coopdyn`, `from coopdyn import x`)
+            graph[src].add(parts[0])
+            return
         for i in range(2, len(parts) + 1):  # the packages on the way (not the top level), then the module
             name = ".".join(parts[:i])
             if name in mods and name != src:
@@ -69,10 +81,13 @@ def import_graph() -> dict[str, set[str]]:
                     target = node.module or ""
                 if target.split(".")[0] not in PACKAGES:
                     continue
-                add(m, target)
-                for a in node.names:
-                    if f"{target}.{a.name}" in mods:
-                        add(m, f"{target}.{a.name}")
+                names = [a.name for a in node.names]
+                subs = [f"{target}.{n}" for n in names if f"{target}.{n}" in mods
+                        or (target == "coopdyn" and (n in _legacy.MOVED or n in DATA_PACKAGES))]
+                if target not in PACKAGES or len(subs) < len(names):  # `from coopdyn import load_system`: the facade
+                    add(m, target)
+                for sub in subs:
+                    add(m, sub)
     return graph
 
 
@@ -108,6 +123,32 @@ def _cycles(graph):
         if v not in index:
             visit(v)
     return out
+
+
+def test_no_layer_imports_the_facade():
+    """A layered module imports the module it needs, never `coopdyn` or `coopdyn_derive` itself
+    (the facade imports every layer: through it, any module would import every other)."""
+    bad = sorted(f"{src} imports {t}" for src, ts in import_graph().items() for t in ts
+                 if t in PACKAGES and layer(src) is not None)
+    assert not bad, "\n".join(bad)
+
+
+def test_old_names_and_the_facade_are_followed(tmp_path, monkeypatch):
+    """An import through a 0.2.0 name counts as one of the module it names now, and one of the
+    facade is seen (a check on the checker, on a small tree of its own)."""
+    root = tmp_path / "runtime"
+    for f in ("__init__.py", "model/__init__.py", "model/naming.py", "loop/__init__.py", "loop/control.py",
+              "report/__init__.py", "report/plots.py", "model/planar/__init__.py", "model/planar/spec.py",
+              "model/spec.py", "model/fields.py", "model/system.py", "model/planar/system.py"):
+        (root / f).parent.mkdir(parents=True, exist_ok=True)
+        (root / f).write_text("")
+    (root / "model/naming.py").write_text("from coopdyn.control import run\nfrom coopdyn import plots\n"
+                                          "import coopdyn.spec\n\ndef f():\n    from coopdyn import load_system\n")
+    monkeypatch.setitem(PACKAGES, "coopdyn", root)
+    monkeypatch.setitem(PACKAGES, "coopdyn_derive", tmp_path / "none")
+    g = import_graph()["coopdyn.model.naming"]
+    assert {"coopdyn.loop.control", "coopdyn.report.plots", "coopdyn.model.planar.spec", "coopdyn"} <= g
+    assert not any(t.split(".")[1:2] in (["control"], ["plots"], ["spec"]) for t in g)
 
 
 def layer(module: str):

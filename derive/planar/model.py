@@ -227,7 +227,7 @@ def rotate_trig(c, s, cr, sr):
 
 
 def chain_ik(P: Params, i: int, target, th, psi=None):
-    """Recover arm i's dependent joints in closed form (see runtime/geometry.chain_ik for the
+    """Recover arm i's dependent joints in closed form (see runtime/model/planar/geometry.chain_ik for the
     construction): the two IK joints j < k solve a two-link problem on the rigid groups of links
     between them (group A = links j..k-1, group B = links k..end, or ..n-2 for a weld, whose last
     link is at absolute angle psi). th: SX list of the arm's joint angles, only the independent

@@ -297,8 +297,7 @@ def _plan_run(system, controller="mic", *, duration: float = 40.0, dt: float = 1
             _cache[key] = (y0, qref, pp, q0)
     w = _floats(wrench, "wrench")
     if w.size != system.layout.wrench_size:
-        raise StateError(f"wrench: expected {system.layout.wrench_size} values (force, then moment, on the object's "
-                         f"centre of mass: (fx, fy, mz) in the plane), got {wrench!r}")
+        raise StateError(f"wrench: expected ({', '.join(system.layout.wrench_names)}), got {wrench!r}")
     if pairs is not None:  # again, now that the start is known: walls with friction and no v_eps get a stable one
         pairs = environment.plan_contacts(obstacles, wall_enabled(_table(obstacle, "obstacle", {})), contact_points,
                                           default_v_eps=environment.run_v_eps(system, mode, q0, dt, w))

@@ -15,7 +15,7 @@ import numpy as np
 
 from ..core.errors import CoopdynError, StateError
 from . import signals
-from ..model.naming import OBJECT_COORDINATES, OBJECT_TAILS, joint_indices, joint_name
+from ..model.naming import OBJECT_TAILS, joint_indices, joint_name
 
 SIGNALS = {
     # name: (unit, description); shapes for T samples, n arms, nq = n_joints + 3 coordinates,
@@ -117,15 +117,15 @@ def current_coordinate_names(names) -> tuple:
     links had names of their own (``theta_110``) reads as a new one (``theta_1_10``); anything else
     is returned as given."""
     names = tuple(names or ())
-    tail = next((i for i, nm in enumerate(names) if nm in OBJECT_COORDINATES), len(names))
-    if names[tail:] not in OBJECT_TAILS:
+    tail = next((t for t in OBJECT_TAILS if len(names) >= len(t) and names[-len(t):] == t), None)
+    if tail is None:
         return names
     try:
         idx = joint_indices(names)
     except StateError:
         return names
     links = [sum(1 for a, _ in idx if a == i) for i in range(idx[-1][0] + 1)] if idx else []
-    return tuple(joint_name(i, j, links) for i, n in enumerate(links) for j in range(n)) + names[tail:]
+    return tuple(joint_name(i, j, links) for i, n in enumerate(links) for j in range(n)) + tail
 
 
 def signals_dataframe(signals: dict, coordinate_names=(), links=(), n_arms=None, welds=None, contact_pairs=None):

@@ -160,9 +160,9 @@ def simulate(system, duration: float = 10.0, dt: float = 1e-3, *, torques=None, 
 
 
 def _buffers(system, nrec):
-    n, nq, ni = system.n_arms, system.nq, system.nw - 3
-    return {"t": np.zeros(nrec), "q": np.zeros((nrec, nq)), "qd": np.zeros((nrec, nq)),
-            "qdd": np.zeros((nrec, nq)), "tau": np.zeros((nrec, system.nj)),
+    n, nq, nv, ni = system.n_arms, system.nq, system.nv, system.layout.n_internal
+    return {"t": np.zeros(nrec), "q": np.zeros((nrec, nq)), "qd": np.zeros((nrec, nv)),
+            "qdd": np.zeros((nrec, nv)), "tau": np.zeros((nrec, system.nj)),
             "f_grasp": np.zeros((nrec, system.nw)), "internal": np.zeros((nrec, ni)),
             "constraint_residual": np.zeros(nrec), "energy": np.zeros(nrec), "power": np.zeros(nrec),
             "grasp_gap": np.zeros((nrec, n))}
@@ -172,7 +172,7 @@ def _trim(b, r, system):
     out = {k: v[:r].copy() for k, v in b.items()}
     wr = system.wrench_rows(out["f_grasp"])  # the kernels write the stacked wrenches (nw per row)
     out["grasp_wrenches"] = wr
-    out["f_grasp"] = wr[:, :, :2].copy()
+    out["f_grasp"] = wr[:, :, :system.layout.force_size].copy()
     return out
 
 

@@ -189,7 +189,7 @@ class Stepper:
             "q": np.zeros((N, sz["NQ"])), "qd": np.zeros((N, sz["NQ"])), "s2": np.zeros((N, sz["NS"])),
             "tau_in": np.zeros((N, sz["NT"])), "tau": np.zeros((N, sz["NT"])),
             "tau_max": np.broadcast_to(system.torque_limits, (N, sz["NT"])).copy(),
-            "w_ext": np.zeros((N, 3)), "p": np.broadcast_to(system.params, (N, sz["NP"])).copy(),
+            "w_ext": np.zeros((N, system.layout.wrench_size)), "p": np.broadcast_to(system.params, (N, sz["NP"])).copy(),
             "wp": np.zeros((N, sz["NWP"])),
             "status": np.zeros(N, dtype=np.int64), "bad": np.full(N, -1, dtype=np.int64),
             "k": np.zeros(N, dtype=np.int64)}

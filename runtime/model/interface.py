@@ -51,6 +51,8 @@ class Layout:
         Constraint equations (and stacked wrench components) of each arm's grasp, in arm order.
     n_internal : int
         Internal forces: virtual-link tensions, then internal moments at weld grasps.
+    wrench_names : tuple of str
+        Names of a wrench's components (planar ``("fx", "fy", "mz")``).
     """
     family: str
     nj: int
@@ -60,6 +62,7 @@ class Layout:
     force_size: int
     grasp_rows: tuple
     n_internal: int
+    wrench_names: tuple = ("fx", "fy", "mz")
 
     @property
     def pose_size(self) -> int:
@@ -157,8 +160,9 @@ class Model(Protocol):
     def initial_state(self) -> tuple:
         """(q (nq,), qd (nv,)): the system file's configuration, assembled, at rest."""
 
-    def consistent_state(self, pose, twist=None, joints=None, joint_rates=None) -> tuple:
-        """(q, qd) on the grasps with the object at pose (pose_size,) moving with twist (twist_size,)."""
+    def consistent_state(self, pose, twist=..., joints=None, joint_rates=None) -> tuple:
+        """(q, qd) on the grasps with the object at pose (pose_size,) moving with twist
+        (twist_size,; the default: at rest)."""
 
     def recovered_joints(self, i: int) -> tuple:
         """(dependent q indices, independent q indices, grasp rows used) of arm i's state recovery."""

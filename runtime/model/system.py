@@ -11,6 +11,7 @@ object pose), torques tau (nj,), the wrench on the object (wrench_size,), grasp 
 """
 from __future__ import annotations
 
+import inspect
 import math
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
@@ -26,6 +27,9 @@ from .interface import Layout
 from .spec import load_spec
 
 DEFAULT_SYSTEM = "three_arm"
+# spec class -> the System subclass of its family (System.register_family); kept across a reload
+_FAMILIES: dict = globals().get("_FAMILIES", {})
+_MIXED: dict = globals().get("_MIXED", {})  # (a user's System subclass, family) -> their combined class
 _NO_WRENCH = (0.0, 0.0, 0.0)  # the default wrench (identity-checked by the fast paths)
 
 
@@ -173,22 +177,30 @@ class System:
         version (the message says how to regenerate them).
     """
 
-    _FAMILIES: dict = {}  # spec class -> the System subclass of its family (`register_family`)
-
     def __new__(cls, spec=None, *args, **kw):
-        if cls is System:
+        family = cls if cls.layout_of.__func__ is not System.layout_of.__func__ else None
+        if family is None:  # System itself, or a user's subclass of it: the spec's family decides
             try:
-                cls = System._FAMILIES[type(spec)]
+                family = _FAMILIES[type(spec)]
             except KeyError:
                 raise TypeError(f"System: no model family takes a {type(spec).__name__} (known: "
-                                f"{', '.join(c.__name__ for c in System._FAMILIES) or 'none'}); load "
+                                f"{', '.join(c.__name__ for c in _FAMILIES) or 'none'}); load "
                                 f"systems with coopdyn.load_system(file)") from None
-        return super().__new__(cls)
+            if cls is not System:  # class My(coopdyn.System): My(spec) is My on the family's class
+                key = (cls, family)
+                if key not in _MIXED:
+                    _MIXED[key] = type(cls.__name__, (cls, family), {"__module__": cls.__module__,
+                                                                     "__qualname__": cls.__qualname__})
+                family = _MIXED[key]
+        if not issubclass(family, System):  # this module was reloaded, the family's was not
+            raise TypeError(f"System: the {family.__name__} registered for {type(spec).__name__} subclasses an "
+                            f"older System (was coopdyn.model.system reloaded?); reload {family.__module__} too")
+        return super().__new__(family)
 
     @staticmethod
     def register_family(spec_class, system_class) -> None:
         """Make ``System(spec)`` of a `spec_class` build a `system_class` (a family's subclass)."""
-        System._FAMILIES[spec_class] = system_class
+        _FAMILIES[spec_class] = system_class
 
     # -- what a family provides ---------------------------------------------------------------
     @classmethod
@@ -217,6 +229,7 @@ class System:
         self.n_arms = spec.n_arms
         self.nj = layout.nj
         self.nq = layout.nq
+        self.nv = layout.nv
         self.nw = layout.nw
         self.joint_offsets = spec.joint_offsets
         # where each stacked wrench component goes in the (n_arms, wrench_size) rows: (arm, component, index)
@@ -1118,6 +1131,11 @@ class System:
     def __repr__(self):
         return (f"<coopdyn.System '{self.name}': {self.n_arms} arms, grasps {self.mode()}, "
                 f"kernels {self.inputs_hash}>")
+
+
+# help(), IDEs and the API docs show __init__'s parameters, not __new__'s
+System.__signature__ = inspect.Signature([p for n, p in inspect.signature(System.__init__).parameters.items()
+                                          if n != "self"])
 
 
 def _vec(a, n, name):

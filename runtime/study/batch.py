@@ -290,7 +290,7 @@ def parameter_names(system, law, kw: dict, given) -> dict:
         without an obstacle.
     """
     plant_names = set(system.param_names)
-    nl = system.nw - 3  # internal forces: virtual-link tensions, then one moment per weld
+    nl = system.layout.n_internal  # internal forces: virtual-link tensions, then one moment per weld
     tdes_names = tuple(f"t_des{j + 1}" for j in range(nl))
     law_names = set(GAIN_PARAMS + INTERNAL_PARAMS) if law.builtin else set(law.params)
     shared = sorted(law_names & (set(tdes_names) | set(WALL_PARAMS) | plant_names))

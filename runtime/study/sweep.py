@@ -187,9 +187,9 @@ def load_sweep(path) -> dict:
                                 f"'{law.name}''s signals {', '.join(nm for nm, *_ in law.signals) or '(none)'})")
             if not law.builtin:
                 allowed |= set(law.params)
-            n_int = sys_.nw - 3  # virtual-link tensions, then one internal moment per weld
+            n_int = sys_.layout.n_internal  # virtual-link tensions, then one internal moment per weld
             allowed |= set(sys_.param_names) | {f"t_des{j + 1}" for j in range(n_int)}
-            welds = sys_.nw != 2 * sys_.n_arms
+            welds = sys_.nw != sys_.layout.force_size * sys_.n_arms
             if isinstance(d.get("series"), dict) and "grasp_wrenches" in d["series"].get("signals", ()) and not welds:
                 problems.append(f"field 'series.signals': 'grasp_wrenches' is recorded only for systems with weld "
                                 f"grasps; '{sys_.name}' has none (its f_grasp holds every grasp force)")
