@@ -147,8 +147,7 @@ class _UJoint:
 class _Reader:
     """Parses a URDF tree, collecting problems instead of stopping at the first."""
 
-    def __init__(self, source: str):
-        self.source = source
+    def __init__(self):
         self.problems: list[str] = []
 
     def floats(self, el, attr, n, where, problems, default=None):
@@ -339,7 +338,7 @@ def read_chain(path, base_link=None, tip_link=None, *, where="arms[0]") -> Chain
     path = Path(path)
     source = str(path)
     root = _parse(path)
-    rd = _Reader(source)
+    rd = _Reader()
 
     links = {}
     for i, el in enumerate(root.findall("link")):
