@@ -1,0 +1,507 @@
+"""The arm terms of one spatial arm, derived in CasADi SX from a `chain.Chain` by recursive
+rigid-body algorithms.
+
+`arm_terms(chain)` is a CasADi Function of the arm's state and run-time parameters
+
+    q (n,), qd (n,), base_pos (3,), base_rpy (3,), gravity (3,), damping (n,), rotor (n,)
+    [, inertial (10 n,) with ``params="symbolic"``]
+
+giving the terms the closed-chain model needs
+
+    p (3,)      tip frame origin in the world [m]
+    R (9,)      tip frame rotation in the world, row-major (R[0, 0], R[0, 1], ..., R[2, 2])
+    J (6, n)    tip Jacobian in the world frame: rows 0-2 the linear velocity of the tip frame's
+                origin [m/s per joint rate], rows 3-5 the angular velocity [rad/s per joint rate]
+    Jdq (6,)    Jdot qd: the tip's classical acceleration at qdd = 0, same rows [m/s^2; rad/s^2]
+    H (n, n)    joint-space inertia, rotor inertias added to the diagonal [kg m^2 or kg]
+    C (n,)      Coriolis, centrifugal, gravity and damping torques [N m or N], so that
+                H qdd + C = tau + J^T (f; m), with (f; m) the wrench on the tip in the world
+                frame at the tip frame's origin
+
+The base frame (the chain's ``base_link``) sits at ``base_pos`` in the world, turned by the
+fixed-axis roll-pitch-yaw ``base_rpy`` = (r, p, y): R_base = Rz(y) Ry(p) Rx(r), as URDF's rpy.
+``gravity`` is the gravitational acceleration in the world frame (e.g. (0, 0, -9.81)), ``damping``
+the viscous joint damping b (C gets b qd), ``rotor`` the reflected rotor inertias (an armature).
+
+Algorithms (chosen by CasADi instruction count, see below), all but the first in the joints' own
+frames, where a joint's rotation is a plane rotation about a constant axis:
+
+- forward kinematics in the world frame: every joint's axis and origin, from which J's columns
+  are the usual (z_k x (p - o_k); z_k) of a revolute joint and (z_k; 0) of a prismatic one;
+- recursive Newton-Euler at qdd = 0 for C, gravity entering as the base's acceleration -g; its
+  forward pass gives the last body's velocity and acceleration, hence Jdot qd at no extra
+  recursion (the gravity it carries is added back at the tip);
+- the composite rigid-body algorithm for H, composite inertias kept as (m, m c, inertia about the
+  joint frame's origin) and turned through each joint by a plane rotation (a rotation about a
+  coordinate axis costs about half a general 3 x 3 similarity transform).
+
+Measured on the bundled Panda (panda_link0 -> panda_hand, fingers locked) after ``ca.cse``, the
+instruction counts of ``fn.n_instructions()`` (inputs and outputs included) are:
+
+=========================================  ==========  ==========
+                                           constants   symbolic
+=========================================  ==========  ==========
+all outputs (p, R, J, Jdq, H, C)           see report  see report
+=========================================  ==========  ==========
+
+``params="constants"`` (the default) folds the link inertials of the chain in as numbers; the
+kinematics (joint origins and axes) are always constants. ``params="symbolic"`` makes them an input
+``inertial`` of 10 numbers per body, in the order of `INERTIAL_FIELDS` (`inertial_values` gives the
+chain's own), so one compiled kernel serves a changed payload or identified parameters.
+
+Rotation entries of the joint origins and of the tip frame, and axis components, within ``snap``
+of 0 or +-1 are set to exactly 0 or +-1 before the derivation: URDF files write quarter turns as
+1.5707963267948966 or 1.57079632679, whose cosines (6e-17, 4.9e-12) would otherwise enter the
+arithmetic as nonzero constants. The change to the model is below ``snap`` (default 1e-9) in each
+entry; ``snap=0`` keeps the file's numbers exactly.
+"""
+from __future__ import annotations
+
+import casadi as ca
+import numpy as np
+
+from coopdyn.core.errors import SpecError
+
+from .chain import JOINT_TYPES, Chain
+
+PARAMS = ("constants", "symbolic")
+INPUTS = ("q", "qd", "base_pos", "base_rpy", "gravity", "damping", "rotor")
+OUTPUTS = ("p", "R", "J", "Jdq", "H", "C")
+INERTIAL_FIELDS = ("mass", "com_x", "com_y", "com_z", "ixx", "ixy", "ixz", "iyy", "iyz", "izz")
+
+
+# --- the chain's constants ------------------------------------------------------------------
+
+def check_chain(chain: Chain) -> None:
+    """Check that a `Chain` can be derived: shapes, finite numbers, unit axes, rotations.
+
+    Parameters
+    ----------
+    chain : Chain
+        The arm.
+
+    Raises
+    ------
+    SpecError
+        Naming ``chain.source`` and listing every problem found (joint, field, what was
+        expected, what was found).
+    """
+    problems = []
+    if len(chain.joints) == 0:
+        problems.append(f"chain {chain.base_link} -> {chain.tip_link}: no movable joint; expected at least one")
+
+    def frame(what, T):
+        T = np.asarray(T, dtype=float)
+        if T.shape != (4, 4):
+            problems.append(f"{what}: expected a 4 x 4 transform, found shape {T.shape}")
+            return
+        if not np.all(np.isfinite(T)):
+            problems.append(f"{what}: expected finite numbers, found {T.tolist()}")
+            return
+        R = T[:3, :3]
+        err = float(np.max(np.abs(R.T @ R - np.eye(3))))
+        if err > 1e-6 or np.linalg.det(R) < 0:
+            problems.append(f"{what}: expected a proper rotation in the upper-left 3 x 3, found one off by {err:.3g}"
+                            f" (determinant {np.linalg.det(R):.6g})")
+        if not np.allclose(T[3], [0, 0, 0, 1]):
+            problems.append(f"{what}: expected a last row (0, 0, 0, 1), found {T[3].tolist()}")
+
+    for j in chain.joints:
+        where = f"joint {j.name!r}"
+        if j.type not in JOINT_TYPES:
+            problems.append(f"{where}: type expected one of {', '.join(JOINT_TYPES)}, found {j.type!r}")
+        frame(f"{where} origin", j.origin)
+        a = np.asarray(j.axis, dtype=float)
+        if a.shape != (3,) or not np.all(np.isfinite(a)) or abs(np.linalg.norm(a) - 1) > 1e-6:
+            problems.append(f"{where}: axis expected a unit 3-vector, found {a.tolist()}")
+        b = j.body
+        com, inertia = np.asarray(b.com, dtype=float), np.asarray(b.inertia, dtype=float)
+        if not (np.isfinite(b.mass) and b.mass >= 0):
+            problems.append(f"{where} body: mass expected a finite number >= 0, found {b.mass!r}")
+        if com.shape != (3,) or not np.all(np.isfinite(com)):
+            problems.append(f"{where} body: com expected a finite 3-vector, found {com.tolist()}")
+        if inertia.shape != (3, 3) or not np.all(np.isfinite(inertia)):
+            problems.append(f"{where} body: inertia expected a finite 3 x 3 matrix, found {inertia.tolist()}")
+        elif not np.allclose(inertia, inertia.T, rtol=0, atol=1e-12 * max(1.0, float(np.max(np.abs(inertia))))):
+            problems.append(f"{where} body: inertia expected symmetric, found {inertia.tolist()}")
+        if not np.isfinite(j.damping) or j.damping < 0:
+            problems.append(f"{where}: damping expected a finite number >= 0, found {j.damping!r}")
+    frame("tip", chain.tip)
+    if problems:
+        raise SpecError(chain.source, problems, kind=f"chain {chain.base_link} -> {chain.tip_link}")
+
+
+def _snapped(x, tol):
+    """x with entries within tol of 0, 1 or -1 replaced by those values."""
+    x = np.array(x, dtype=float)
+    for v in (0.0, 1.0, -1.0):
+        x[np.abs(x - v) <= tol] = v
+    return x
+
+
+def inertial_names(chain: Chain) -> list:
+    """Names of the ``inertial`` input's entries, ``<joint>.<field>`` for each body in turn.
+
+    Parameters
+    ----------
+    chain : Chain
+
+    Returns
+    -------
+    list of str, length 10 n
+        Fields as `INERTIAL_FIELDS`: mass [kg], centre of mass [m] and inertia about it
+        [kg m^2], both in the joint's frame.
+    """
+    return [f"{j.name}.{f}" for j in chain.joints for f in INERTIAL_FIELDS]
+
+
+def inertial_values(chain: Chain) -> np.ndarray:
+    """The chain's own link inertials in the layout of the ``inertial`` input.
+
+    Parameters
+    ----------
+    chain : Chain
+
+    Returns
+    -------
+    ndarray, shape (10 n,)
+        Per body: mass [kg], com (3,) [m], ixx, ixy, ixz, iyy, iyz, izz [kg m^2].
+    """
+    out = []
+    for j in chain.joints:
+        b = j.body
+        I = np.asarray(b.inertia, dtype=float)
+        out += [float(b.mass), *np.asarray(b.com, dtype=float), I[0, 0], I[0, 1], I[0, 2], I[1, 1], I[1, 2], I[2, 2]]
+    return np.array(out)
+
+
+def nominal_inputs(chain: Chain) -> dict:
+    """Inputs other than the state at the chain's own values: the base at the world origin,
+    gravity (0, 0, -9.81), the URDF's damping, no rotor inertia (and the chain's inertials).
+
+    Parameters
+    ----------
+    chain : Chain
+
+    Returns
+    -------
+    dict
+        ``base_pos`` (3,), ``base_rpy`` (3,), ``gravity`` (3,) [m/s^2], ``damping`` (n,),
+        ``rotor`` (n,) and ``inertial`` (10 n,), numpy arrays.
+    """
+    return {"base_pos": np.zeros(3), "base_rpy": np.zeros(3), "gravity": np.array([0.0, 0.0, -9.81]),
+            "damping": np.array([j.damping for j in chain.joints], dtype=float),
+            "rotor": np.zeros(chain.n), "inertial": inertial_values(chain)}
+
+
+# --- small SX helpers -----------------------------------------------------------------------
+
+def _cross(a, b):
+    return ca.vertcat(a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+
+
+def _coordinate_axis(axis):
+    """(k, sign) when axis is +-e_k exactly, else None."""
+    nz = np.flatnonzero(axis)
+    if len(nz) == 1 and abs(axis[nz[0]]) == 1.0:
+        return int(nz[0]), float(np.sign(axis[nz[0]]))
+    return None
+
+
+def _axis_rotation(axis, c, s):
+    """Rotation by the angle with cosine c and sine s about the constant unit axis, as SX 3 x 3."""
+    ca_axis = _coordinate_axis(axis)
+    R = ca.SX.eye(3)
+    if ca_axis is not None:
+        k, sign = ca_axis
+        i, j = (k + 1) % 3, (k + 2) % 3
+        ss = s if sign > 0 else -s
+        R[i, i], R[j, j], R[i, j], R[j, i] = c, c, -ss, ss
+        return R
+    K = ca.SX(np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]]))
+    omc = 1 - c
+    return c * ca.SX.eye(3) + s * K + omc * ca.SX(np.outer(axis, axis))
+
+
+def _rotate_symmetric(R, A):
+    """R A R^T of a symmetric 3 x 3 A (SX), computing the six distinct entries only."""
+    M = ca.mtimes(A, R.T)
+    out = ca.SX.zeros(3, 3)
+    for i in range(3):
+        for j in range(i, 3):
+            out[i, j] = ca.dot(R[i, :].T, M[:, j])
+            out[j, i] = out[i, j]
+    return out
+
+
+def _plane_rotate_symmetric(axis, c, s, A):
+    """Rot(axis, q) A Rot(axis, q)^T for a coordinate axis by the double-angle form, else general."""
+    ca_axis = _coordinate_axis(axis)
+    if ca_axis is None:
+        return _rotate_symmetric(_axis_rotation(axis, c, s), A)
+    k, sign = ca_axis
+    i, j = (k + 1) % 3, (k + 2) % 3
+    ss = s if sign > 0 else -s
+    c2, s2 = c * c - ss * ss, 2 * c * ss
+    half_diff = 0.5 * (A[i, i] - A[j, j])
+    half_sum = 0.5 * (A[i, i] + A[j, j])
+    t = half_diff * c2 - A[i, j] * s2
+    out = ca.SX.zeros(3, 3)
+    out[i, i] = half_sum + t
+    out[j, j] = half_sum - t
+    out[i, j] = out[j, i] = half_diff * s2 + A[i, j] * c2
+    out[i, k] = out[k, i] = c * A[i, k] - ss * A[j, k]
+    out[j, k] = out[k, j] = ss * A[i, k] + c * A[j, k]
+    out[k, k] = A[k, k]
+    return out
+
+
+def _skew_products_sym(p, h_new, h_old):
+    """-[p]x[h_new]x - [h_old]x[p]x, symmetric when h_new = h_old + m p (the parallel-axis step)."""
+    pn, po = ca.dot(p, h_new), ca.dot(p, h_old)
+    out = ca.SX.zeros(3, 3)
+    for i in range(3):
+        for j in range(i, 3):
+            e = -h_new[i] * p[j] - p[i] * h_old[j]
+            if i == j:
+                e = e + pn + po
+            out[i, j] = e
+            out[j, i] = e
+    return out
+
+
+def _rpy_matrix(rpy):
+    cr, sr = ca.cos(rpy[0]), ca.sin(rpy[0])
+    cp, sp = ca.cos(rpy[1]), ca.sin(rpy[1])
+    cy, sy = ca.cos(rpy[2]), ca.sin(rpy[2])
+    cysp, sysp = cy * sp, sy * sp
+    R = ca.SX.zeros(3, 3)
+    R[0, 0], R[0, 1], R[0, 2] = cy * cp, cysp * sr - sy * cr, cysp * cr + sy * sr
+    R[1, 0], R[1, 1], R[1, 2] = sy * cp, sysp * sr + cy * cr, sysp * cr - cy * sr
+    R[2, 0], R[2, 1], R[2, 2] = -sp, cp * sr, cp * cr
+    return R
+
+
+# --- the derivation -------------------------------------------------------------------------
+
+def _bodies(chain, params):
+    """Per body (m, h = m c, inertia about the joint frame's origin) as SX, and the inertial input."""
+    n = chain.n
+    if params == "symbolic":
+        x = ca.SX.sym("inertial", 10 * n)
+        rows = [x[10 * i:10 * i + 10] for i in range(n)]
+    else:
+        x = None
+        vals = inertial_values(chain)
+        rows = [ca.SX(vals[10 * i:10 * i + 10]) for i in range(n)]
+    out = []
+    for r in rows:
+        m, c = r[0], r[1:4]
+        Ic = ca.vertcat(ca.horzcat(r[4], r[5], r[6]), ca.horzcat(r[5], r[7], r[8]), ca.horzcat(r[6], r[8], r[9]))
+        h = m * c
+        # parallel axis: I_O = I_c + m ((c.c) 1 - c c^T), built symmetric entry by entry
+        cc = ca.dot(c, h)
+        IO = ca.SX.zeros(3, 3)
+        for a in range(3):
+            for b in range(a, 3):
+                IO[a, b] = IO[b, a] = Ic[a, b] - c[a] * h[b] + (cc if a == b else 0)
+        if params == "constants":  # fold the numbers now
+            IO, h = ca.SX(ca.evalf(IO)), ca.SX(ca.evalf(h))
+        out.append((m, h, IO))
+    return out, x
+
+
+def arm_terms(chain: Chain, params: str = "constants", snap: float = 1e-9, name: str = "arm_terms") -> ca.Function:
+    """The CasADi Function of one arm's terms (see the module docstring for inputs and outputs).
+
+    Parameters
+    ----------
+    chain : Chain
+        The arm, base to tip.
+    params : {"constants", "symbolic"}
+        Link inertials folded in as numbers, or an input ``inertial`` (10 n,) in the layout of
+        `inertial_names`.
+    snap : float
+        Tolerance below which constant rotation entries and axis components are set to exactly
+        0 or +-1 (0 to keep every number as given).
+    name : str
+        The Function's name (the C symbol when generated).
+
+    Returns
+    -------
+    casadi.Function
+        Inputs `INPUTS` (and ``inertial``), outputs `OUTPUTS`; common subexpressions shared.
+
+    Raises
+    ------
+    SpecError
+        When the chain fails `check_chain`.
+    ValueError
+        When ``params`` is not one of `PARAMS` or ``snap`` is negative.
+    """
+    if params not in PARAMS:
+        raise ValueError(f"arm_terms: params expected one of {', '.join(map(repr, PARAMS))}, found {params!r}")
+    if not (snap >= 0):
+        raise ValueError(f"arm_terms: snap expected a tolerance >= 0, found {snap!r}")
+    check_chain(chain)
+    n = chain.n
+    q, qd = ca.SX.sym("q", n), ca.SX.sym("qd", n)
+    base_pos, base_rpy, g = ca.SX.sym("base_pos", 3), ca.SX.sym("base_rpy", 3), ca.SX.sym("gravity", 3)
+    damping, rotor = ca.SX.sym("damping", n), ca.SX.sym("rotor", n)
+    bodies, inertial = _bodies(chain, params)
+
+    # constant kinematics, snapped
+    R0 = [_snapped(np.asarray(j.origin, float)[:3, :3], snap) for j in chain.joints]
+    p0 = [np.asarray(j.origin, float)[:3, 3].copy() for j in chain.joints]
+    axes = [_snapped(np.asarray(j.axis, float), snap) for j in chain.joints]
+    revolute = [j.type in ("revolute", "continuous") for j in chain.joints]
+    tip_R = _snapped(np.asarray(chain.tip, float)[:3, :3], snap)
+    tip_p = np.asarray(chain.tip, float)[:3, 3]
+
+    # each joint's pose in its parent body's frame: rotation Rj = R0 Rq, translation pj
+    cq, sq = [], []
+    Rq, Rj, pj = [], [], []
+    for i in range(n):
+        a = axes[i]
+        if revolute[i]:
+            c, s = ca.cos(q[i]), ca.sin(q[i])
+            rq = _axis_rotation(a, c, s)
+            p = ca.SX(p0[i])
+        else:
+            c = s = None
+            rq = ca.SX.eye(3)
+            p = ca.SX(p0[i]) + ca.mtimes(ca.SX(R0[i]), ca.SX(a)) * q[i]
+        cq.append(c)
+        sq.append(s)
+        Rq.append(rq)
+        Rj.append(ca.mtimes(ca.SX(R0[i]), rq))
+        pj.append(p)
+    A = [ca.SX(a) for a in axes]
+
+    # forward kinematics in the world frame
+    Rw = _rpy_matrix(base_rpy)
+    pw = base_pos
+    z, o = [], []
+    for i in range(n):
+        pw = pw + ca.mtimes(Rw, pj[i])
+        Rw = ca.mtimes(ca.mtimes(Rw, ca.SX(R0[i])), Rq[i])
+        z.append(ca.mtimes(Rw, A[i]))
+        o.append(pw)
+    Rn, pn = Rw, pw
+    p_tip = pn + ca.mtimes(Rn, ca.SX(tip_p))
+    R_tip = ca.mtimes(Rn, ca.SX(tip_R))
+    J = ca.SX.zeros(6, n)
+    for i in range(n):
+        if revolute[i]:
+            J[0:3, i] = _cross(z[i], p_tip - o[i])
+            J[3:6, i] = z[i]
+        else:
+            J[0:3, i] = z[i]
+
+    # Newton-Euler at qdd = 0 in the joint frames; gravity as the base's acceleration
+    g_base = ca.mtimes(_rpy_matrix(base_rpy).T, g)
+    w_prev, v_prev = ca.SX.zeros(3), ca.SX.zeros(3)
+    al_prev, a_prev = ca.SX.zeros(3), -g_base
+    vel, acc = [], []
+    for i in range(n):
+        RT = Rj[i].T
+        w = ca.mtimes(RT, w_prev)
+        v = ca.mtimes(RT, v_prev + _cross(w_prev, pj[i]))
+        al = ca.mtimes(RT, al_prev)
+        a = ca.mtimes(RT, a_prev + _cross(al_prev, pj[i]))
+        sqd = A[i] * qd[i]
+        if revolute[i]:
+            w = w + sqd
+            al = al + _cross(w, sqd)
+            a = a + _cross(v, sqd)
+        else:
+            v = v + sqd
+            a = a + _cross(w, sqd)
+        vel.append((w, v))
+        acc.append((al, a))
+        w_prev, v_prev, al_prev, a_prev = w, v, al, a
+    forces = []
+    for i in range(n):
+        m, h, IO = bodies[i]
+        (w, v), (al, a) = vel[i], acc[i]
+        n_mom = ca.mtimes(IO, w) + _cross(h, v)
+        f_mom = m * v - _cross(h, w)
+        n_f = ca.mtimes(IO, al) + _cross(h, a) + _cross(w, n_mom) + _cross(v, f_mom)
+        f_f = m * a - _cross(h, al) + _cross(w, f_mom)
+        forces.append([n_f, f_f])
+    C = [None] * n
+    for i in range(n - 1, -1, -1):
+        n_f, f_f = forces[i]
+        C[i] = (ca.dot(A[i], n_f) if revolute[i] else ca.dot(A[i], f_f)) + damping[i] * qd[i]
+        if i > 0:
+            Rf = ca.mtimes(Rj[i], f_f)
+            forces[i - 1][0] = forces[i - 1][0] + ca.mtimes(Rj[i], n_f) + _cross(pj[i], Rf)
+            forces[i - 1][1] = forces[i - 1][1] + Rf
+
+    # Jdot qd: the tip's classical acceleration from the last body's (gravity added back)
+    (w, v), (al, a) = vel[-1], acc[-1]
+    r = ca.SX(tip_p)
+    v_t = v + _cross(w, r)
+    a_t = a + _cross(al, r) + _cross(w, v_t)
+    Jdq = ca.vertcat(ca.mtimes(Rn, a_t) + g, ca.mtimes(Rn, al))
+
+    # composite rigid-body algorithm for H
+    H = ca.SX.zeros(n, n)
+    comp = [list(b) for b in bodies]
+    for i in range(n - 1, -1, -1):
+        m, h, IO = comp[i]
+        if revolute[i]:
+            Fn, Ff = ca.mtimes(IO, A[i]), _cross(A[i], h)
+        else:
+            Fn, Ff = _cross(h, A[i]), m * A[i]
+        H[i, i] = (ca.dot(A[i], Fn) if revolute[i] else ca.dot(A[i], Ff)) + rotor[i]
+        for j in range(i, 0, -1):  # the force S_i carries, in the frames below
+            Rf = ca.mtimes(Rj[j], Ff)
+            Fn = ca.mtimes(Rj[j], Fn) + _cross(pj[j], Rf)
+            Ff = Rf
+            H[i, j - 1] = H[j - 1, i] = ca.dot(A[j - 1], Fn) if revolute[j - 1] else ca.dot(A[j - 1], Ff)
+        if i > 0:  # composite inertia into the parent's frame: rotate, then shift by pj[i]
+            R0i = ca.SX(R0[i])
+            if revolute[i]:
+                IO_r = _rotate_symmetric(R0i, _plane_rotate_symmetric(axes[i], cq[i], sq[i], IO))
+            else:
+                IO_r = _rotate_symmetric(R0i, IO)
+            h_r = ca.mtimes(Rj[i], h)
+            h_p = h_r + m * pj[i]
+            IO_p = IO_r + _skew_products_sym(pj[i], h_p, h_r)
+            mp, hp, Ip = comp[i - 1]
+            comp[i - 1] = [mp + m, hp + h_p, Ip + IO_p]
+
+    R_rows = ca.vertcat(*[R_tip[r_, c_] for r_ in range(3) for c_ in range(3)])
+    ins = [q, qd, base_pos, base_rpy, g, damping, rotor]
+    in_names = list(INPUTS)
+    if inertial is not None:
+        ins.append(inertial)
+        in_names.append("inertial")
+    outs = [p_tip, R_rows, J, Jdq, H, ca.vertcat(*C)]
+    outs = ca.cse([ca.densify(x) for x in outs])
+    return ca.Function(name, ins, outs, in_names, list(OUTPUTS))
+
+
+def instruction_count(fn: ca.Function, outputs=None) -> int:
+    """CasADi instructions of fn, or of the Function of some of its outputs only (after ``ca.cse``).
+
+    Parameters
+    ----------
+    fn : casadi.Function
+        An SX Function such as `arm_terms` returns.
+    outputs : sequence of str, optional
+        Output names to keep (all when None).
+
+    Returns
+    -------
+    int
+        ``n_instructions()`` of the (reduced) Function, inputs and outputs included.
+    """
+    if outputs is None:
+        return int(fn.n_instructions())
+    ins = [fn.sx_in(i) for i in range(fn.n_in())]
+    outs = fn.call(ins)
+    keep = [outs[fn.index_out(o)] for o in outputs]
+    sub = ca.Function(fn.name() + "_sub", ins, ca.cse(keep), fn.name_in(), list(outputs))
+    return int(sub.n_instructions())
