@@ -234,28 +234,6 @@ def _rotate_symmetric(R, A):
     return out
 
 
-def _plane_rotate_symmetric(axis, c, s, A):
-    """Rot(axis, q) A Rot(axis, q)^T for a coordinate axis by the double-angle form, else general."""
-    ca_axis = _coordinate_axis(axis)
-    if ca_axis is None:
-        return _rotate_symmetric(_axis_rotation(axis, c, s), A)
-    k, sign = ca_axis
-    i, j = (k + 1) % 3, (k + 2) % 3
-    ss = s if sign > 0 else -s
-    c2, s2 = c * c - ss * ss, 2 * c * ss
-    half_diff = 0.5 * (A[i, i] - A[j, j])
-    half_sum = 0.5 * (A[i, i] + A[j, j])
-    t = half_diff * c2 - A[i, j] * s2
-    out = ca.SX.zeros(3, 3)
-    out[i, i] = half_sum + t
-    out[j, j] = half_sum - t
-    out[i, j] = out[j, i] = half_diff * s2 + A[i, j] * c2
-    out[i, k] = out[k, i] = c * A[i, k] - ss * A[j, k]
-    out[j, k] = out[k, j] = ss * A[i, k] + c * A[j, k]
-    out[k, k] = A[k, k]
-    return out
-
-
 def _skew_products_sym(p, h_new, h_old):
     """-[p]x[h_new]x - [h_old]x[p]x, symmetric when h_new = h_old + m p (the parallel-axis step)."""
     pn, po = ca.dot(p, h_new), ca.dot(p, h_old)
@@ -311,7 +289,153 @@ def _bodies(chain, params):
     return out, x
 
 
-def arm_terms(chain: Chain, params: str = "constants", snap: float = 1e-9, name: str = "arm_terms") -> ca.Function:
+class _Joints:
+    """The chain's constant kinematics (snapped) and each joint's pose in its parent body's
+    frame as SX: rotation R[i] = R0[i] Rq[i] and translation p[i]."""
+
+    def __init__(self, chain, q, snap):
+        self.n = chain.n
+        self.R0 = [_snapped(np.asarray(j.origin, float)[:3, :3], snap) for j in chain.joints]
+        self.axes = [_snapped(np.asarray(j.axis, float), snap) for j in chain.joints]
+        self.revolute = [j.type in ("revolute", "continuous") for j in chain.joints]
+        self.tip_R = _snapped(np.asarray(chain.tip, float)[:3, :3], snap)
+        self.tip_p = np.asarray(chain.tip, float)[:3, 3].copy()
+        self.A = [ca.SX(a) for a in self.axes]
+        self.Rq, self.R, self.p = [], [], []
+        for i, j in enumerate(chain.joints):
+            p0 = ca.SX(np.asarray(j.origin, float)[:3, 3])
+            if self.revolute[i]:
+                rq, p = _axis_rotation(self.axes[i], ca.cos(q[i]), ca.sin(q[i])), p0
+            else:
+                rq, p = ca.SX.eye(3), p0 + ca.mtimes(ca.SX(self.R0[i]), self.A[i]) * q[i]
+            self.Rq.append(rq)
+            self.R.append(ca.mtimes(ca.SX(self.R0[i]), rq))
+            self.p.append(p)
+
+    def subspace_component(self, i, n_part, f_part):
+        """S_i^T of a force (n_part, f_part) in joint i's frame."""
+        return ca.dot(self.A[i], n_part if self.revolute[i] else f_part)
+
+    def force_to_parent(self, i, n_part, f_part):
+        """A force (moment about the origin, force) in joint i's frame, in its parent's frame."""
+        f = ca.mtimes(self.R[i], f_part)
+        return ca.mtimes(self.R[i], n_part) + _cross(self.p[i], f), f
+
+
+def _kinematics(J_, base_pos, base_rpy):
+    """World-frame forward kinematics: tip position, tip rotation (SX 3 x 3), J (6 x n), and
+    the last joint's frame (rotation, origin) in the world."""
+    Rw, pw = _rpy_matrix(base_rpy), base_pos
+    z, o = [], []
+    for i in range(J_.n):
+        pw = pw + ca.mtimes(Rw, J_.p[i])
+        Rw = ca.mtimes(ca.mtimes(Rw, ca.SX(J_.R0[i])), J_.Rq[i])
+        z.append(ca.mtimes(Rw, J_.A[i]))
+        o.append(pw)
+    p_tip = pw + ca.mtimes(Rw, ca.SX(J_.tip_p))
+    R_tip = ca.mtimes(Rw, ca.SX(J_.tip_R))
+    J = ca.SX.zeros(6, J_.n)
+    for i in range(J_.n):
+        if J_.revolute[i]:
+            J[0:3, i] = _cross(z[i], p_tip - o[i])
+            J[3:6, i] = z[i]
+        else:
+            J[0:3, i] = z[i]
+    return p_tip, R_tip, J, (Rw, pw)
+
+
+def _rnea(J_, bodies, qd, a_base):
+    """Newton-Euler at qdd = 0 with the base accelerating at a_base (-g in the base frame).
+
+    Returns the joint forces S^T f (list of SX), and the last body's velocity (w, v) and
+    spatial acceleration (alpha, a) in its own frame."""
+    n = J_.n
+    w_prev, v_prev, al_prev, a_prev = ca.SX.zeros(3), ca.SX.zeros(3), ca.SX.zeros(3), a_base
+    forces = []
+    for i in range(n):
+        RT = J_.R[i].T
+        w = ca.mtimes(RT, w_prev)
+        v = ca.mtimes(RT, v_prev + _cross(w_prev, J_.p[i]))
+        al = ca.mtimes(RT, al_prev)
+        a = ca.mtimes(RT, a_prev + _cross(al_prev, J_.p[i]))
+        sqd = J_.A[i] * qd[i]
+        if J_.revolute[i]:
+            w = w + sqd
+            al = al + _cross(w, sqd)
+            a = a + _cross(v, sqd)
+        else:
+            v = v + sqd
+            a = a + _cross(w, sqd)
+        m, h, IO = bodies[i]
+        # I a + v x* I v, rearranged (Jacobi identity) around the origin's classical acceleration
+        a_c = a + _cross(w, v)
+        n_f = ca.mtimes(IO, al) + _cross(w, ca.mtimes(IO, w)) + _cross(h, a_c)
+        f_f = m * a_c + _cross(al, h) + _cross(w, _cross(w, h))
+        forces.append([n_f, f_f])
+        w_prev, v_prev, al_prev, a_prev = w, v, al, a
+    tau = [None] * n
+    for i in range(n - 1, -1, -1):
+        tau[i] = J_.subspace_component(i, *forces[i])
+        if i > 0:
+            dn, df = J_.force_to_parent(i, *forces[i])
+            forces[i - 1] = [forces[i - 1][0] + dn, forces[i - 1][1] + df]
+    return tau, (w_prev, v_prev), (al_prev, a_prev)
+
+
+def _crba(J_, bodies):
+    """Joint-space inertia by the composite rigid-body algorithm (no rotors), SX n x n."""
+    n = J_.n
+    H = ca.SX.zeros(n, n)
+    comp = [list(b) for b in bodies]
+    for i in range(n - 1, -1, -1):
+        m, h, IO = comp[i]
+        if J_.revolute[i]:
+            Fn, Ff = ca.mtimes(IO, J_.A[i]), _cross(J_.A[i], h)
+        else:
+            Fn, Ff = _cross(h, J_.A[i]), m * J_.A[i]
+        H[i, i] = J_.subspace_component(i, Fn, Ff)
+        for j in range(i, 0, -1):  # the force S_i carries, in the frames below
+            Fn, Ff = J_.force_to_parent(j, Fn, Ff)
+            H[i, j - 1] = H[j - 1, i] = J_.subspace_component(j - 1, Fn, Ff)
+        if i > 0:  # composite inertia into the parent's frame: rotate, then shift by p[i]
+            # by Rq, then by the constant R0 (a signed permutation, free, in most URDF files)
+            IO_r = _rotate_symmetric(ca.SX(J_.R0[i]), _rotate_symmetric(J_.Rq[i], IO))
+            h_r = ca.mtimes(J_.R[i], h)
+            h_p = h_r + m * J_.p[i]
+            IO_p = IO_r + _skew_products_sym(J_.p[i], h_p, h_r)
+            mp, hp, Ip = comp[i - 1]
+            comp[i - 1] = [mp + m, hp + h_p, Ip + IO_p]
+    return H
+
+
+def _rnea_columns(J_, bodies):
+    """Joint-space inertia column by column, H[:, j] = RNEA(q, 0, e_j) without gravity (rows
+    i >= j; the rest by symmetry). Kept to measure against `_crba`."""
+    n = J_.n
+    H = ca.SX.zeros(n, n)
+    for j in range(n):
+        al, a = (J_.A[j], ca.SX.zeros(3)) if J_.revolute[j] else (ca.SX.zeros(3), J_.A[j])
+        forces = []
+        for k in range(j, n):
+            if k > j:
+                RT = J_.R[k].T
+                al, a = ca.mtimes(RT, al), ca.mtimes(RT, a + _cross(al, J_.p[k]))
+            m, h, IO = bodies[k]
+            forces.append([ca.mtimes(IO, al) + _cross(h, a), m * a + _cross(al, h)])
+        for k in range(n - 1, j - 1, -1):
+            Fn, Ff = forces[k - j]
+            H[k, j] = H[j, k] = J_.subspace_component(k, Fn, Ff)
+            if k > j:
+                dn, df = J_.force_to_parent(k, Fn, Ff)
+                forces[k - j - 1] = [forces[k - j - 1][0] + dn, forces[k - j - 1][1] + df]
+    return H
+
+
+H_ALGORITHMS = {"crba": _crba, "rnea_columns": _rnea_columns}
+
+
+def arm_terms(chain: Chain, params: str = "constants", snap: float = 1e-9, name: str = "arm_terms",
+              h_algorithm: str = "crba") -> ca.Function:
     """The CasADi Function of one arm's terms (see the module docstring for inputs and outputs).
 
     Parameters
@@ -326,6 +450,8 @@ def arm_terms(chain: Chain, params: str = "constants", snap: float = 1e-9, name:
         0 or +-1 (0 to keep every number as given).
     name : str
         The Function's name (the C symbol when generated).
+    h_algorithm : {"crba", "rnea_columns"}
+        How H is built; "rnea_columns" (more instructions) is kept for the measurement.
 
     Returns
     -------
@@ -337,140 +463,33 @@ def arm_terms(chain: Chain, params: str = "constants", snap: float = 1e-9, name:
     SpecError
         When the chain fails `check_chain`.
     ValueError
-        When ``params`` is not one of `PARAMS` or ``snap`` is negative.
+        When ``params``, ``snap`` or ``h_algorithm`` is not one of the accepted values.
     """
     if params not in PARAMS:
         raise ValueError(f"arm_terms: params expected one of {', '.join(map(repr, PARAMS))}, found {params!r}")
-    if not (snap >= 0):
+    if not (isinstance(snap, (int, float)) and snap >= 0):
         raise ValueError(f"arm_terms: snap expected a tolerance >= 0, found {snap!r}")
+    if h_algorithm not in H_ALGORITHMS:
+        raise ValueError(f"arm_terms: h_algorithm expected one of {', '.join(map(repr, H_ALGORITHMS))}, "
+                         f"found {h_algorithm!r}")
     check_chain(chain)
     n = chain.n
     q, qd = ca.SX.sym("q", n), ca.SX.sym("qd", n)
     base_pos, base_rpy, g = ca.SX.sym("base_pos", 3), ca.SX.sym("base_rpy", 3), ca.SX.sym("gravity", 3)
     damping, rotor = ca.SX.sym("damping", n), ca.SX.sym("rotor", n)
     bodies, inertial = _bodies(chain, params)
+    J_ = _Joints(chain, q, snap)
 
-    # constant kinematics, snapped
-    R0 = [_snapped(np.asarray(j.origin, float)[:3, :3], snap) for j in chain.joints]
-    p0 = [np.asarray(j.origin, float)[:3, 3].copy() for j in chain.joints]
-    axes = [_snapped(np.asarray(j.axis, float), snap) for j in chain.joints]
-    revolute = [j.type in ("revolute", "continuous") for j in chain.joints]
-    tip_R = _snapped(np.asarray(chain.tip, float)[:3, :3], snap)
-    tip_p = np.asarray(chain.tip, float)[:3, 3]
-
-    # each joint's pose in its parent body's frame: rotation Rj = R0 Rq, translation pj
-    cq, sq = [], []
-    Rq, Rj, pj = [], [], []
-    for i in range(n):
-        a = axes[i]
-        if revolute[i]:
-            c, s = ca.cos(q[i]), ca.sin(q[i])
-            rq = _axis_rotation(a, c, s)
-            p = ca.SX(p0[i])
-        else:
-            c = s = None
-            rq = ca.SX.eye(3)
-            p = ca.SX(p0[i]) + ca.mtimes(ca.SX(R0[i]), ca.SX(a)) * q[i]
-        cq.append(c)
-        sq.append(s)
-        Rq.append(rq)
-        Rj.append(ca.mtimes(ca.SX(R0[i]), rq))
-        pj.append(p)
-    A = [ca.SX(a) for a in axes]
-
-    # forward kinematics in the world frame
-    Rw = _rpy_matrix(base_rpy)
-    pw = base_pos
-    z, o = [], []
-    for i in range(n):
-        pw = pw + ca.mtimes(Rw, pj[i])
-        Rw = ca.mtimes(ca.mtimes(Rw, ca.SX(R0[i])), Rq[i])
-        z.append(ca.mtimes(Rw, A[i]))
-        o.append(pw)
-    Rn, pn = Rw, pw
-    p_tip = pn + ca.mtimes(Rn, ca.SX(tip_p))
-    R_tip = ca.mtimes(Rn, ca.SX(tip_R))
-    J = ca.SX.zeros(6, n)
-    for i in range(n):
-        if revolute[i]:
-            J[0:3, i] = _cross(z[i], p_tip - o[i])
-            J[3:6, i] = z[i]
-        else:
-            J[0:3, i] = z[i]
-
-    # Newton-Euler at qdd = 0 in the joint frames; gravity as the base's acceleration
+    p_tip, R_tip, J, (Rn, _) = _kinematics(J_, base_pos, base_rpy)
     g_base = ca.mtimes(_rpy_matrix(base_rpy).T, g)
-    w_prev, v_prev = ca.SX.zeros(3), ca.SX.zeros(3)
-    al_prev, a_prev = ca.SX.zeros(3), -g_base
-    vel, acc = [], []
-    for i in range(n):
-        RT = Rj[i].T
-        w = ca.mtimes(RT, w_prev)
-        v = ca.mtimes(RT, v_prev + _cross(w_prev, pj[i]))
-        al = ca.mtimes(RT, al_prev)
-        a = ca.mtimes(RT, a_prev + _cross(al_prev, pj[i]))
-        sqd = A[i] * qd[i]
-        if revolute[i]:
-            w = w + sqd
-            al = al + _cross(w, sqd)
-            a = a + _cross(v, sqd)
-        else:
-            v = v + sqd
-            a = a + _cross(w, sqd)
-        vel.append((w, v))
-        acc.append((al, a))
-        w_prev, v_prev, al_prev, a_prev = w, v, al, a
-    forces = []
-    for i in range(n):
-        m, h, IO = bodies[i]
-        (w, v), (al, a) = vel[i], acc[i]
-        n_mom = ca.mtimes(IO, w) + _cross(h, v)
-        f_mom = m * v - _cross(h, w)
-        n_f = ca.mtimes(IO, al) + _cross(h, a) + _cross(w, n_mom) + _cross(v, f_mom)
-        f_f = m * a - _cross(h, al) + _cross(w, f_mom)
-        forces.append([n_f, f_f])
-    C = [None] * n
-    for i in range(n - 1, -1, -1):
-        n_f, f_f = forces[i]
-        C[i] = (ca.dot(A[i], n_f) if revolute[i] else ca.dot(A[i], f_f)) + damping[i] * qd[i]
-        if i > 0:
-            Rf = ca.mtimes(Rj[i], f_f)
-            forces[i - 1][0] = forces[i - 1][0] + ca.mtimes(Rj[i], n_f) + _cross(pj[i], Rf)
-            forces[i - 1][1] = forces[i - 1][1] + Rf
-
-    # Jdot qd: the tip's classical acceleration from the last body's (gravity added back)
-    (w, v), (al, a) = vel[-1], acc[-1]
-    r = ca.SX(tip_p)
-    v_t = v + _cross(w, r)
-    a_t = a + _cross(al, r) + _cross(w, v_t)
+    tau, (w, v), (al, a) = _rnea(J_, bodies, qd, -g_base)
+    C = ca.vertcat(*tau) + damping * qd
+    # Jdot qd: the tip's classical acceleration from the last body's; the -g the recursion
+    # carries as the base's acceleration is added back
+    r = ca.SX(J_.tip_p)
+    a_t = a + _cross(al, r) + _cross(w, v + _cross(w, r))
     Jdq = ca.vertcat(ca.mtimes(Rn, a_t) + g, ca.mtimes(Rn, al))
-
-    # composite rigid-body algorithm for H
-    H = ca.SX.zeros(n, n)
-    comp = [list(b) for b in bodies]
-    for i in range(n - 1, -1, -1):
-        m, h, IO = comp[i]
-        if revolute[i]:
-            Fn, Ff = ca.mtimes(IO, A[i]), _cross(A[i], h)
-        else:
-            Fn, Ff = _cross(h, A[i]), m * A[i]
-        H[i, i] = (ca.dot(A[i], Fn) if revolute[i] else ca.dot(A[i], Ff)) + rotor[i]
-        for j in range(i, 0, -1):  # the force S_i carries, in the frames below
-            Rf = ca.mtimes(Rj[j], Ff)
-            Fn = ca.mtimes(Rj[j], Fn) + _cross(pj[j], Rf)
-            Ff = Rf
-            H[i, j - 1] = H[j - 1, i] = ca.dot(A[j - 1], Fn) if revolute[j - 1] else ca.dot(A[j - 1], Ff)
-        if i > 0:  # composite inertia into the parent's frame: rotate, then shift by pj[i]
-            R0i = ca.SX(R0[i])
-            if revolute[i]:
-                IO_r = _rotate_symmetric(R0i, _plane_rotate_symmetric(axes[i], cq[i], sq[i], IO))
-            else:
-                IO_r = _rotate_symmetric(R0i, IO)
-            h_r = ca.mtimes(Rj[i], h)
-            h_p = h_r + m * pj[i]
-            IO_p = IO_r + _skew_products_sym(pj[i], h_p, h_r)
-            mp, hp, Ip = comp[i - 1]
-            comp[i - 1] = [mp + m, hp + h_p, Ip + IO_p]
+    H = H_ALGORITHMS[h_algorithm](J_, bodies) + ca.diag(rotor)
 
     R_rows = ca.vertcat(*[R_tip[r_, c_] for r_ in range(3) for c_ in range(3)])
     ins = [q, qd, base_pos, base_rpy, g, damping, rotor]
@@ -478,7 +497,7 @@ def arm_terms(chain: Chain, params: str = "constants", snap: float = 1e-9, name:
     if inertial is not None:
         ins.append(inertial)
         in_names.append("inertial")
-    outs = [p_tip, R_rows, J, Jdq, H, ca.vertcat(*C)]
+    outs = [p_tip, R_rows, J, Jdq, H, C]
     outs = ca.cse([ca.densify(x) for x in outs])
     return ca.Function(name, ins, outs, in_names, list(OUTPUTS))
 
