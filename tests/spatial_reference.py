@@ -130,6 +130,39 @@ def arm_chain(arm):
     return chain, model, base, tip
 
 
+def random_arm_model(rng, n=6):
+    """A Pinocchio model of a serial arm with random joint placements (no quarter turns), joint
+    types drawn from coordinate-axis and unaligned revolute and prismatic joints, random inertias,
+    a base frame off the universe's origin and a tip frame off the last joint.
+
+    Returns
+    -------
+    (model, base_frame, tip_frame)
+    """
+    def placement(scale=0.3):
+        return pin.SE3(pin.rpy.rpyToMatrix(*rng.uniform(-np.pi, np.pi, 3)), rng.normal(0, scale, 3))
+
+    def unit():
+        a = rng.normal(size=3)
+        return a / np.linalg.norm(a)
+
+    kinds = [lambda: pin.JointModelRX(), lambda: pin.JointModelRY(), lambda: pin.JointModelRZ(),
+             lambda: pin.JointModelRevoluteUnaligned(*unit()), lambda: pin.JointModelPX(),
+             lambda: pin.JointModelPrismaticUnaligned(*unit())]
+    model = pin.Model()
+    parent = 0
+    for i in range(n):
+        # revolute joints mostly, a prismatic one now and then
+        k = int(rng.choice(len(kinds), p=[0.2, 0.2, 0.2, 0.2, 0.1, 0.1]))
+        parent = model.addJoint(parent, kinds[k](), placement(), f"joint{i + 1}")
+        A = rng.normal(size=(3, 3))
+        model.appendBodyToJoint(parent, pin.Inertia(float(rng.uniform(0.5, 3.0)), rng.normal(0, 0.1, 3),
+                                                    0.05 * (A @ A.T) + 0.01 * np.eye(3)), pin.SE3.Identity())
+    model.addFrame(pin.Frame("base", 0, placement(), pin.FrameType.OP_FRAME))
+    model.addFrame(pin.Frame("tip", parent, placement(), pin.FrameType.OP_FRAME))
+    return model, "base", "tip"
+
+
 def reference_terms(model, base_frame, tip_frame, q, qd, base_pos, base_rpy, gravity, damping, rotor):
     """The arm terms by Pinocchio, with the base placed in the world by transforming its results.
 
