@@ -240,8 +240,18 @@ double bench_arm(long iters, const casadi_real **arg, casadi_real **res, casadi_
 
 
 def compile_and_time(fn, inputs, iters=200000, workdir=None):
-    """Generate fn's C, compile it with ``cc -O3 -march=native``, check one call against fn and
-    time it.
+    """Generate fn's C, compile it with ``cc -O3 -march=native`` into a shared library, check one
+    call (through ctypes) against fn and time ``iters`` calls in a C loop (best of three).
+
+    Parameters
+    ----------
+    fn : casadi.Function
+    inputs : dict
+        Values of fn's inputs by name.
+    iters : int
+        Calls per timing.
+    workdir : str, optional
+        Where the C and the library go (a new temporary folder by default).
 
     Returns
     -------
@@ -295,6 +305,7 @@ def ca_codegen(fn, workdir):
 def main(argv=None):
     from coopdyn_derive.spatial import dynamics as dyn
     rng = np.random.default_rng(0)
+    print("instructions: casadi Function.n_instructions() after ca.cse, inputs and outputs included")
     subset = ("H", "C", "J", "Jdq")
     for arm in ARMS:
         chain = arm_chain(arm)[0]
@@ -304,7 +315,11 @@ def main(argv=None):
                 fn = dyn.arm_terms(chain, params=params, snap=snap, name=f"{arm}_{params}")
                 t_build = time.perf_counter() - t0
                 print(f"{arm:6s} params={params:9s} snap={snap:g}: {dyn.instruction_count(fn)} instructions "
-                      f"(H, C, J, Jdq only: {dyn.instruction_count(fn, subset)}), built in {t_build:.2f} s")
+                      f"(H, C, J, Jdq only: {dyn.instruction_count(fn, subset)}; H only: "
+                      f"{dyn.instruction_count(fn, ['H'])}), built in {t_build:.2f} s")
+            fn = dyn.arm_terms(chain, params=params, h_algorithm="rnea_columns")
+            print(f"{arm:6s} params={params:9s} H by RNEA columns: {dyn.instruction_count(fn)} instructions "
+                  f"(H only: {dyn.instruction_count(fn, ['H'])})")
         for params in dyn.PARAMS:
             fn = dyn.arm_terms(chain, params=params, name=f"{arm}_{params}")
             inputs = random_inputs(chain, rng)

@@ -185,7 +185,8 @@ def test_jdot_qd_is_the_time_derivative_of_j_qd(arm):
 
 def test_coriolis_power_is_half_qd_hdot_qd(arm):
     """qd . (C(q, qd) - C(q, 0) - b qd) = 1/2 qd . Hdot qd: the velocity terms do no work beyond
-    the change of the kinetic energy's metric (Hdot by central differences along qd)."""
+    the change of the kinetic energy's metric (Hdot by central differences along qd). Terms that
+    do no work at all (the gyroscopic w x I w) escape this check; the Pinocchio tests catch them."""
     chain = arm[0]
     fn = dyn.arm_terms(chain)
     rng = np.random.default_rng(23)
@@ -258,3 +259,17 @@ def test_interface(arm):
     assert len(dyn.inertial_names(chain)) == 10 * n == len(dyn.inertial_values(chain))
     assert dyn.inertial_names(chain)[10] == f"{chain.joints[1].name}.mass"
     assert dyn.inertial_values(chain)[10] == chain.joints[1].body.mass
+
+
+def test_nominal_inputs_are_the_chains_and_match_pinocchio(arm):
+    """The base at the world origin, gravity down, the URDF's damping (the Panda's 0.003 N m s)."""
+    chain, model, base, tip = arm
+    nominal = dyn.nominal_inputs(chain)
+    assert np.array_equal(nominal["damping"], model.damping)
+    if chain.source == "panda.urdf":
+        assert np.allclose(nominal["damping"], 0.003)
+    fn = dyn.arm_terms(chain, params="symbolic")
+    rng = np.random.default_rng(41)
+    inputs = dict(nominal, q=rng.uniform(-2, 2, chain.n), qd=rng.normal(0, 1, chain.n))
+    assert_matches_pinocchio(fn, model, base, tip, inputs)
+    assert np.allclose(pin.Model(model).gravity.linear, nominal["gravity"])

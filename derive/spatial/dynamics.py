@@ -23,31 +23,39 @@ fixed-axis roll-pitch-yaw ``base_rpy`` = (r, p, y): R_base = Rz(y) Ry(p) Rx(r), 
 ``gravity`` is the gravitational acceleration in the world frame (e.g. (0, 0, -9.81)), ``damping``
 the viscous joint damping b (C gets b qd), ``rotor`` the reflected rotor inertias (an armature).
 
-Algorithms (chosen by CasADi instruction count, see below), all but the first in the joints' own
-frames, where a joint's rotation is a plane rotation about a constant axis:
+Algorithms, chosen by CasADi instruction count; every recursion but the first runs in the joints'
+own frames, where a joint's motion is a rotation about (or a shift along) a constant axis:
 
-- forward kinematics in the world frame: every joint's axis and origin, from which J's columns
-  are the usual (z_k x (p - o_k); z_k) of a revolute joint and (z_k; 0) of a prismatic one;
+- forward kinematics in the world frame: every joint's axis z_k and origin o_k, from which J's
+  columns are (z_k x (p - o_k); z_k) for a revolute joint and (z_k; 0) for a prismatic one;
 - recursive Newton-Euler at qdd = 0 for C, gravity entering as the base's acceleration -g; its
-  forward pass gives the last body's velocity and acceleration, hence Jdot qd at no extra
-  recursion (the gravity it carries is added back at the tip);
+  forward pass gives the last body's velocity and acceleration, hence Jdot qd without a
+  recursion of its own (the -g it carries is added back at the tip);
 - the composite rigid-body algorithm for H, composite inertias kept as (m, m c, inertia about the
-  joint frame's origin) and turned through each joint by a plane rotation (a rotation about a
-  coordinate axis costs about half a general 3 x 3 similarity transform).
+  joint frame's origin) and turned into the parent's frame by the joint's rotation, then by the
+  origin's constant one (free when it is a signed permutation, as in most URDF files). H by
+  columns of Newton-Euler (``h_algorithm="rnea_columns"``) costs more and is kept for comparison.
 
-Measured on the bundled Panda (panda_link0 -> panda_hand, fingers locked) after ``ca.cse``, the
-instruction counts of ``fn.n_instructions()`` (inputs and outputs included) are:
+Counts of ``fn.n_instructions()`` (after ``ca.cse``, inputs and outputs included), rerun with
+``python tests/spatial_reference.py``:
 
-=========================================  ==========  ==========
-                                           constants   symbolic
-=========================================  ==========  ==========
-all outputs (p, R, J, Jdq, H, C)           see report  see report
-=========================================  ==========  ==========
+===============================================  ===========  ===========  ===========  ===========
+arm, tip                                         constants    symbolic     H (CRBA)     H (columns)
+===============================================  ===========  ===========  ===========  ===========
+Panda, panda_link0 -> panda_hand (7 joints)      1954         2081         597          1420
+UR5, base_link -> tool0 (6 joints)               1206         1807         319          442
+===============================================  ===========  ===========  ===========  ===========
 
-``params="constants"`` (the default) folds the link inertials of the chain in as numbers; the
+(all six outputs; the H columns count the Function of H alone, constants). Without snapping
+(``snap=0``) the Panda takes 2512 instructions, the UR5 1284.
+
+``params="constants"`` (the default) folds the chain's link inertials in as numbers; the
 kinematics (joint origins and axes) are always constants. ``params="symbolic"`` makes them an input
 ``inertial`` of 10 numbers per body, in the order of `INERTIAL_FIELDS` (`inertial_values` gives the
-chain's own), so one compiled kernel serves a changed payload or identified parameters.
+chain's own), so that one compiled kernel serves a changed payload or identified parameters. It
+costs 6 % more instructions on the Panda, whose inertias are full, and 50 % more on the UR5, whose
+diagonal inertias and centres on an axis leave many zeros for the constants to fold away; hence
+the default.
 
 Rotation entries of the joint origins and of the tip frame, and axis components, within ``snap``
 of 0 or +-1 are set to exactly 0 or +-1 before the derivation: URDF files write quarter turns as
