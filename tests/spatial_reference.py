@@ -20,7 +20,7 @@ from importlib import resources
 import numpy as np
 import pinocchio as pin
 
-from coopdyn_derive.spatial.chain import Body, Chain, Joint
+from coopdyn.model.spatial.chain import Body, Chain, Joint
 
 # The bundled arms: URDF file, base link, tip frame, joints locked (at zero) off the chain.
 ARMS = {

@@ -267,3 +267,13 @@ def test_functions_named_like_old_modules_stay_functions():
             "assert not isinstance(coopdyn.sensitivity, type(coopdyn))\n")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT)
     assert r.returncode == 0, r.stderr
+
+
+def test_every_package_is_packaged():
+    """Every folder of Python modules below runtime/ and derive/ is in pyproject.toml's packages
+    (a folder left out is missing from the wheel and the sdist)."""
+    import tomllib
+    listed = set(tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["setuptools"]["packages"])
+    found = {".".join([pkg] + list(d.relative_to(root).parts)) for pkg, root in PACKAGES.items()
+             for d in [root, *root.rglob("*")] if d.is_dir() and (d / "__init__.py").is_file()}
+    assert found <= listed, f"not in pyproject.toml's packages: {sorted(found - listed)}"

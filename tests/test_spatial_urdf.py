@@ -1,4 +1,4 @@
-"""The URDF reader of the spatial family (`coopdyn_derive.spatial.urdf.read_chain`).
+"""The URDF reader of the spatial family (`coopdyn.model.spatial.urdf.read_chain`).
 
 * Against Pinocchio's URDF parser as the independent reference, on the bundled Panda and UR5
   and on a small hand-written arm: joints, placements, axes, bodies (mass, centre of mass,
@@ -20,7 +20,7 @@ import pinocchio as pin
 import pytest
 
 from coopdyn.core.errors import SpecError
-from coopdyn_derive.spatial.urdf import LockedJointWarning, read_chain
+from coopdyn.model.spatial.urdf import LockedJointWarning, read_chain
 
 DATA = Path(__file__).resolve().parent / "data" / "urdf"
 BUNDLED = resources.files("coopdyn.systems") / "urdf"

@@ -1,2 +1,2 @@
-"""The spatial family's symbolic model (in progress): arms read from URDF files (`urdf`) into a
-`chain.Chain`, and their rigid-body terms derived in CasADi (`dynamics`)."""
+"""The spatial family's symbolic model (in progress): the rigid-body terms of an arm read from a URDF
+(`coopdyn.model.spatial.chain.Chain`, `coopdyn.model.spatial.urdf`) derived in CasADi (`dynamics`)."""

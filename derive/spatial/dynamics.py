@@ -70,7 +70,7 @@ import numpy as np
 
 from coopdyn.core.errors import SpecError
 
-from .chain import JOINT_TYPES, Chain
+from coopdyn.model.spatial.chain import JOINT_TYPES, Chain
 
 PARAMS = ("constants", "symbolic")
 INPUTS = ("q", "qd", "base_pos", "base_rpy", "gravity", "damping", "rotor")

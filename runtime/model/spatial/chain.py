@@ -2,7 +2,7 @@
 frame to a tip frame, every fixed joint already merged and every link's inertia expressed in the
 frame of the joint that moves it.
 
-This is the contract between the URDF reader (`coopdyn_derive.spatial.urdf`, which builds a
+This is the contract between the URDF reader (`coopdyn.model.spatial.urdf`, which builds a
 `Chain` from a URDF file) and the spatial rigid-body algorithms (`coopdyn_derive.spatial.dynamics`,
 which build the arm terms from it). Conventions:
 

@@ -11,7 +11,7 @@ The file is parsed with the standard library's ElementTree: the reader needs a d
 ``<link>`` and ``<joint>``, and the URDF libraries on PyPI bring mesh and scene-graph stacks along
 (yourdfpy requires ``trimesh[easy]``), none of which the generator uses.
 
-Conventions are those of `coopdyn_derive.spatial.chain`; in particular a URDF ``<origin xyz rpy>``
+Conventions are those of `coopdyn.model.spatial.chain`; in particular a URDF ``<origin xyz rpy>``
 is the transform with translation xyz and rotation R = Rz(yaw) Ry(pitch) Rx(roll).
 """
 from __future__ import annotations
@@ -24,7 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
-from coopdyn.core.errors import SpecError
+from ...core.errors import SpecError
 
 from .chain import JOINT_TYPES, Body, Chain, Joint
 
