@@ -108,7 +108,7 @@ def law_inputs(system, law, gains: dict, internal: dict, params: dict | None = N
 def path_params(system, q0, path: dict) -> np.ndarray:
     """(x0, y0, phi0, L, A, t0, T): the S path's parameters (the path kernel's input) from the
     object's initial pose; other kinds of task: coopdyn.tasks.plan_path."""
-    data = tasks.plan_path(path, np.asarray(q0, dtype=float)[-system.layout.pose_size:])
+    data = tasks.plan_path(path, np.asarray(q0, dtype=float)[-3:])  # the planar S path: (x, y, phi) last
     if data[0] != 0.0:
         raise StateError(f"path.kind: path_params gives the S path's parameters; kind {path.get('kind')!r} has "
                          f"knots (coopdyn.tasks.plan_path)")
