@@ -33,7 +33,7 @@ from coopdyn.model.spatial import kinematics as kin
 from coopdyn.model.spatial.spec import (SpatialSpec, is_spatial, param_names, spatial_spec_from_dict,
                                         spec_from_dict)
 from coopdyn.model.spatial.urdf import LockedJointWarning, read_chain
-from spatial_reference import arm_model, chain_from_pinocchio, random_arm_model, reference_terms, urdf_path
+from spatial_reference import arm_model, chain_from_pinocchio, random_arm_model, reference_terms
 
 DATA = Path(__file__).resolve().parent / "data"
 SYSTEM = DATA / "spatial" / "two_ur5_bar.toml"
@@ -218,7 +218,7 @@ def test_spec_is_frozen_and_json_able_with_hashes():
 def test_missing_urdf_is_named_with_the_arm_field():
     d = load()
     d["arms"][1]["urdf"] = "no_such_file.urdf"
-    p = one_problem(d, "field 'arms[1].urdf'", "no_such_file.urdf", "file not found")
+    one_problem(d, "field 'arms[1].urdf'", "no_such_file.urdf", "file not found")
 
 
 def test_invalid_urdf_and_missing_tip_link_are_reported_with_the_arm_field():
@@ -351,7 +351,7 @@ def test_weld_orientation_must_close_within_one_degree():
     d["arms"][0]["grasp"]["rpy_deg"] = [180.5, 0.0, 0.0]
     build(d)  # half a degree: assembles
     d["arms"][0]["grasp"]["rpy_deg"] = [180.0, 0.0, 2.0]
-    p = one_problem(d, "field 'arms[0].initial_joints_deg'", "arm 1 ('left') does not assemble", "turned 2 deg",
+    one_problem(d, "field 'arms[0].initial_joints_deg'", "arm 1 ('left') does not assemble", "turned 2 deg",
                     "tolerance 1 deg")
 
 

@@ -274,7 +274,8 @@ class SpatialArm:
     grasp : SpatialGrasp
     independent_joints : tuple of int
         0-based joints that stay coordinates under a rigid grasp, ascending (empty when the arm
-        has no more joints than constraint rows).
+        has no more joints than constraint rows). Chosen for a flexible grasp too (by the same
+        rule), for a run that makes the grasp rigid; only a rigid grasp refuses a singular choice.
     independent_given : bool
         Whether the file named them (else `default_independent` chose them).
     """
@@ -358,8 +359,6 @@ class SpatialSpec:
     gravity: tuple
     source: str = "<dict>"
     raw: dict = field(default_factory=dict, compare=False, repr=False)
-
-    family = "spatial"
 
     @property
     def n_arms(self) -> int:
@@ -528,8 +527,8 @@ def spatial_spec_from_dict(data: dict, source: str = "<dict>", base_dir=None) ->
         spatial one; a URDF that is missing or invalid (read_chain's problems, prefixed with
         ``arms[i].urdf``); per-joint lists of the wrong length; a rigid grasp on an arm with fewer
         joints than its constraint rows; ``independent_joints`` not distinct, out of range, of the
-        wrong count, or leaving a singular dependent Jacobian (smallest singular value <= 1e-6);
-        and, once all that passes, an initial state that does not assemble (a tip farther than
+        wrong count, or (on a rigid grasp) leaving a singular dependent Jacobian (smallest singular
+        value <= 1e-6), or a rigid arm starting where every choice does; and, once all that passes, an initial state that does not assemble (a tip farther than
         ``assembly_tolerance`` from its grasp target, or a weld's orientation more than 1 deg off),
         naming the arm and the residual.
     """
