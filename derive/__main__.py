@@ -47,6 +47,11 @@ def main(argv=None) -> int:
     except CoopdynError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
+    later = [str(f) for f, s in zip(files, specs) if s.structure().get("family", "planar") != "planar"]
+    if later:
+        print(f"error: {', '.join(later)}: a spatial system (arms from URDF files); this version reads and checks "
+              f"such files (coopdyn.load_spec) but cannot generate their kernels yet", file=sys.stderr)
+        return 2
     if args.out == ROOT / "generated" and not (ROOT / "pyproject.toml").is_file():
         print(f"error: {ROOT} is not a coopdyn checkout; pass --out DIR (or use `coopdyn generate`)",
               file=sys.stderr)

@@ -11,13 +11,21 @@ from pathlib import Path
 
 from ..core.errors import SpecError
 from .planar import spec as planar_spec
+from .spatial import spec as spatial_spec
 
-# The families, in the order a system file is offered to them: (name, the module that reads it).
-FAMILIES = (("planar", planar_spec),)
+# The families: (name, the module that reads their system files).
+FAMILIES = (("planar", planar_spec), ("spatial", spatial_spec))
 
 
 def family_of(data: dict) -> str:
-    """The model family a system file's table belongs to (today every file is planar)."""
+    """The model family of a system file's table: spatial when an arm names a ``urdf`` (its
+    reader refuses a file that mixes them) or ``gravity`` has three entries, else planar."""
+    arms = data.get("arms") if isinstance(data, dict) else None
+    if isinstance(arms, list) and any(isinstance(a, dict) and "urdf" in a for a in arms):
+        return "spatial"
+    g = data.get("gravity") if isinstance(data, dict) else None
+    if isinstance(g, list) and len(g) == 3 and not any(isinstance(a, dict) and "link_lengths" in a for a in arms or ()):
+        return "spatial"
     return "planar"
 
 

@@ -183,6 +183,11 @@ class System:
             try:
                 family = _FAMILIES[type(spec)]
             except KeyError:
+                fam = spec.structure().get("family") if hasattr(spec, "structure") else None
+                if fam:
+                    raise KernelError(f"{getattr(spec, 'source', spec)}: a {fam} system; this version reads and "
+                                      f"checks its file (coopdyn.load_spec) but has no {fam} model to simulate it "
+                                      f"yet") from None
                 raise TypeError(f"System: no model family takes a {type(spec).__name__} (known: "
                                 f"{', '.join(c.__name__ for c in _FAMILIES) or 'none'}); load "
                                 f"systems with coopdyn.load_system(file)") from None
