@@ -161,22 +161,53 @@ def test_matches_reference(arms_of, scenario, modes):
         assert np.max(np.abs(got["grasp_wrenches"])) > 1.0
 
 
+def energy_rate(fn, N, x0, tau, wrench, flat, h=1e-4):
+    """d(energy)/dt along the flow by the fourth-order central difference, the states at
+    +-h and +-2h from single RK4 steps (their O(h^5) error is below the stencil's O(h^4))."""
+    def E(t):
+        return energy(fn, N, rk4(fn, N, x0, t, 1, tau, wrench, flat, renormalise=False)[0], flat)
+    return (8 * (E(h) - E(-h)) - (E(2 * h) - E(-2 * h))) / (12 * h)
+
+
+@pytest.mark.parametrize("stretch", [1e-3, 3e-5, 1e-6])
+def test_small_weld_misalignments_match_reference(arms_of, stretch):
+    """Rotation vectors from 3e-3 rad down to 3e-6 rad, where the log map's closed form gives way
+    to its series (sin^2 of the angle below 1e-8)."""
+    s, chains, rarms, fn = setup(arms_of, "pandas_weld_box", "FF")
+    rng = np.random.default_rng(9)
+    q, qd, tau, wrench, P, flat = sample(s, chains, rarms, rng, stretch=stretch)
+    got = evaluate(fn, q, qd, tau, wrench, flat)
+    want = ref.reference(rarms, q, qd, tau, wrench, P)
+    errs = {k: rel_err(got[k], np.atleast_1d(want[k])) for k in cc.OUTPUTS}
+    assert max(errs.values()) < RTOL, errs
+
+
+def test_quaternion_scale_does_not_matter(arms_of):
+    """The rotation is built from the quaternion divided by its norm (RK4's stages leave it
+    off unit length)."""
+    s, chains, rarms, fn = setup(arms_of, "pandas_weld_box", "RF")
+    N = sum(c.n for c in chains)
+    q, qd, tau, wrench, P, flat = sample(s, chains, rarms, np.random.default_rng(10))
+    q2 = q.copy()
+    q2[N + 3:] *= 1.7
+    a, b = evaluate(fn, q, qd, tau, wrench, flat), evaluate(fn, q2, qd, tau, wrench, flat)
+    assert max(rel_err(a[k], b[k]) for k in cc.OUTPUTS) < 1e-13
+
+
 @pytest.mark.parametrize("scenario,modes", [("pandas_weld_box", "RF"), ("ur5s_point_plate", "FRF"),
                                             ("ur5s_point_plate", "RRR")])
 def test_energy_rate_is_the_power(arms_of, scenario, modes):
-    """Central differences of the energy along the flow (RK4 steps of 1e-4 s both ways) against
-    the power, with torques, the wrench, gravity and every damper on."""
+    """d(energy)/dt along the flow against the power, with torques, the wrench, gravity and
+    every damper on (the second-order difference converges as h^2 to the same number: 4e-5
+    relative at h = 1e-4, 4e-7 at 1e-5)."""
     s, chains, rarms, fn = setup(arms_of, scenario, modes)
     N = sum(c.n for c in chains)
     rng = np.random.default_rng(5)
     q, qd, tau, wrench, P, flat = sample(s, chains, rarms, rng)
-    x0, h = np.concatenate([q, qd]), 1e-4
-    xp, _ = rk4(fn, N, x0, h, 1, tau, wrench, flat, renormalise=False)
-    xm, _ = rk4(fn, N, x0, -h, 1, tau, wrench, flat, renormalise=False)
-    dE = (energy(fn, N, xp, flat) - energy(fn, N, xm, flat)) / (2 * h)
+    dE = energy_rate(fn, N, np.concatenate([q, qd]), tau, wrench, flat)
     power = evaluate(fn, q, qd, tau, wrench, flat)["power"][0]
     assert abs(power) > 1.0
-    assert abs(dE - power) < 1e-6 * abs(power), (dE, power)
+    assert abs(dE - power) < 1e-8 * abs(power), (dE, power)
 
 
 @pytest.mark.parametrize("scenario,modes", [("pandas_weld_box", "RF"), ("ur5s_point_plate", "FRF")])
@@ -190,10 +221,7 @@ def test_conservative_flow_keeps_its_energy(arms_of, scenario, modes):
     x0 = np.concatenate([q, qd])
     E0 = energy(fn, N, x0, flat)
     assert abs(evaluate(fn, q, qd, tau, wrench, flat)["power"][0]) < 1e-12 * E0
-    h = 1e-4
-    xp, _ = rk4(fn, N, x0, h, 1, tau, wrench, flat, renormalise=False)
-    xm, _ = rk4(fn, N, x0, -h, 1, tau, wrench, flat, renormalise=False)
-    assert abs(energy(fn, N, xp, flat) - energy(fn, N, xm, flat)) / (2 * h) < 1e-6 * E0
+    assert abs(energy_rate(fn, N, x0, tau, wrench, flat)) < 1e-8 * E0
     x, _ = rk4(fn, N, x0, 1e-3, 300, tau, wrench, flat)
     assert abs(energy(fn, N, x, flat) - E0) < 1e-6 * E0, (energy(fn, N, x, flat), E0)
     assert np.max(np.abs(x[:N] - x0[:N])) > 0.01  # it moved
@@ -258,3 +286,13 @@ def test_param_names_follow_the_layout(arms_of):
     assert len(names) == 3 + 2 * (16 + 2 * 6) + 7
     assert names[:4] == ["gravity[0]", "gravity[1]", "gravity[2]", "arm0.base_pos[0]"]
     assert names[-8:] == ["arm1.d_rot", "object.m"] + [f"object.I_b[{j}]" for j in range(6)]
+
+
+if __name__ == "__main__":  # the measurement: instruction counts of the Function
+    import time
+    for scenario, modes in CASES:
+        sc = SCENARIOS[scenario]
+        chains = [sr.arm_chain(sc["arm"])[0]] * sc["n_arms"]
+        t0 = time.perf_counter()
+        fn = cc.closed_chain(chains, [sc["grasp"]] * sc["n_arms"], modes)
+        print(f"{scenario:18s} {modes:4s} {fn.n_instructions():6d} instructions, built in {time.perf_counter() - t0:.2f} s")

@@ -50,6 +50,16 @@ Parameters, in this order (`param_names` gives every entry's name):
 k, d are unused by a rigid grasp, k_rot, d_rot by a point grasp or a rigid one (kept so that the
 layout depends on the arms only). The arms' link inertials are constants (`dynamics.arm_terms`
 with ``params="constants"``).
+
+Counts of ``fn.n_instructions()`` (after ``ca.cse``, inputs and outputs included), rerun with
+``python tests/test_spatial_closed_chain.py``:
+
+==========================================  ======  ======  ======
+arms, grasps                                all R   all F   mixed
+==========================================  ======  ======  ======
+two Pandas, welds (RR / FF / RF)            8683    5929    6869
+three UR5s, point grasps (RRR / FFF / FRF)  6735    4967    5374
+==========================================  ======  ======  ======
 """
 from __future__ import annotations
 
@@ -320,7 +330,7 @@ def closed_chain(chains, grasps, modes, name: str = "closed_chain", snap: float 
     energy = 0.5 * m * ca.dot(v, v) + 0.5 * ca.dot(w, Iw) - m * ca.dot(g, p)
     power = ca.dot(wrench[0:3], v) + ca.dot(wrench[3:6], w)
 
-    qdd_free, rigid_arms, gw = [], [], [None] * len(chains)
+    arm_eqs, rigid_arms, gw = [], [], [None] * len(chains)  # arm_eqs: H qdd_i = rhs per arm
     at = 0
     for i, (ch, kind, mode) in enumerate(zip(chains, grasps, modes)):
         n = ch.n
@@ -360,12 +370,12 @@ def closed_chain(chains, grasps, modes, name: str = "closed_chain", snap: float 
             Ao = ca.vertcat(ca.horzcat(-ca.SX.eye(3), _skew(r)), ca.horzcat(ca.SX.zeros(3, 3), -ca.SX.eye(3)))[:rows, :]
             b = Jdq[:rows] - ca.vertcat(_cross(w, _cross(w, r)), ca.SX.zeros(3))[:rows]
             rigid_arms.append((i, at, n, J[:rows, :], Ao, b))
-        qdd_free.append((H, rhs, n, at))
+        arm_eqs.append((H, rhs, n, at))
         at += n
 
     # free accelerations and, per rigid arm, H^-1 J_c^T
     qdd_f, HinvJT = ca.SX.zeros(N + 6), {}
-    for idx, (H, rhs, n, a0) in enumerate(qdd_free):
+    for idx, (H, rhs, n, a0) in enumerate(arm_eqs):
         cols = [rhs]
         rig = [ra for ra in rigid_arms if ra[0] == idx]
         if rig:
