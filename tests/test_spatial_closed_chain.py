@@ -169,6 +169,19 @@ def energy_rate(fn, N, x0, tau, wrench, flat, h=1e-4):
     return (8 * (E(h) - E(-h)) - (E(2 * h) - E(-2 * h))) / (12 * h)
 
 
+@pytest.mark.parametrize("scenario,modes", [("pandas_weld_box", "RF"), ("ur5s_point_plate", "FRF")])
+def test_unsnapped_matches_reference_to_rounding(arms_of, scenario, modes):
+    """snap=0 keeps the URDF's numbers: the 1e-10 differences the UR5's snapped 1.57079632679
+    quarter turns make through the grasp springs are gone."""
+    s, chains, rarms, _ = setup(arms_of, scenario, modes)
+    fn = cc.closed_chain(chains, [s["grasp"]] * len(chains), modes, snap=0.0)
+    q, qd, tau, wrench, P, flat = sample(s, chains, rarms, np.random.default_rng(11))
+    got = evaluate(fn, q, qd, tau, wrench, flat)
+    want = ref.reference(rarms, q, qd, tau, wrench, P)
+    errs = {k: rel_err(got[k], np.atleast_1d(want[k])) for k in cc.OUTPUTS}
+    assert max(errs.values()) < 1e-12, errs
+
+
 @pytest.mark.parametrize("stretch", [1e-3, 3e-5, 1e-6])
 def test_small_weld_misalignments_match_reference(arms_of, stretch):
     """Rotation vectors from 3e-3 rad down to 3e-6 rad, where the log map's closed form gives way
