@@ -371,8 +371,7 @@ def two_point_note(kinds) -> bool:
 def degeneracy(points, kinds, tol: float = 1e-6, names=None) -> list:
     """What makes a grasp layout degenerate, one message per problem (empty: not degenerate).
 
-    Checked, with lengths compared against ``tol`` times the largest distance between grasps:
-    coincident grasp points; two point grasps (G has rank 5: no moment about their line);
+    Checked, a length of at most ``tol`` counting as zero: coincident grasp points; two point grasps (G has rank 5: no moment about their line);
     three or more grasps on one line (no rank-6 force map, the tensions dependent); grasps 0, 1, 2
     on one line (the truss's base triangle); for four or more grasps, a grasp j >= 3 in the plane
     of grasps 0, 1, 2 (its three lines cannot hold it across that plane: the truss is not rigid).
@@ -385,7 +384,8 @@ def degeneracy(points, kinds, tol: float = 1e-6, names=None) -> list:
     kinds : sequence of str
         ``"point"`` or ``"weld"`` per grasp.
     tol : float
-        Relative length tolerance (> 0).
+        Length tolerance (> 0), m: distances between grasps, a layout's spread across a line and
+        distances off a plane of at most ``tol`` count as zero.
     names : sequence of str, optional
         A label per grasp for the messages (default ``grasps[i]``).
 
@@ -414,8 +414,7 @@ def _find_problems(points, kinds, tol, names) -> list:
     if not tol > 0:
         raise ValueError(f"degeneracy: expected tol > 0, found {tol}")
     dist = np.linalg.norm(P[:, None, :] - P[None, :, :], axis=-1)
-    size = float(dist.max())
-    eps = tol * size
+    eps = tol
     out = []
     for i in range(n):
         for j in range(i + 1, n):
