@@ -104,7 +104,7 @@ def test_grasp_map_is_the_sum_of_r_cross_f(kinds):
 
 
 @pytest.mark.parametrize("kinds", COMBOS, ids="-".join)
-def test_self_equilibrated_basis_of_the_issue_size(kinds):
+def test_self_equilibrated_basis_of_the_documented_size(kinds):
     n, k = len(kinds), kinds.count("weld")
     names = grasp.internal_names(kinds)
     expected = {(2, 0): 1, (2, 1): 1 + 2, (2, 2): 1 + 5}.get((n, k), 3 * n - 6 + 3 * k)

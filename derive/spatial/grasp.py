@@ -21,6 +21,10 @@ what each arm applies on the object, arm by arm, world frame (nw components in a
 
 The Function does not check the layout; `degeneracy(points, kinds)` names what makes it degenerate
 and `grasp_map` (NumPy) evaluates the Function and marks a degenerate layout by NaN.
+
+Counts of ``grasp_function(kinds).n_instructions()`` (after ``ca.cse``; most of it the LDL solve
+of E^T E for E_bar): two points 233, two welds 1456, three points 573, three welds 5225, four
+points 1533, four welds 12786.
 """
 from __future__ import annotations
 
