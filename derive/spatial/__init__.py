@@ -1,2 +1,4 @@
 """The spatial family's symbolic model (in progress): the rigid-body terms of an arm read from a URDF
-(`coopdyn.model.spatial.chain.Chain`, `coopdyn.model.spatial.urdf`) derived in CasADi (`dynamics`)."""
+(`dynamics`, from a `coopdyn.model.spatial.chain.Chain`), the closed chain of arms and object in full
+coordinates with its exact rigid grasps (`closed_chain`), and the grasp map with the virtual-linkage
+internal forces (`grasp`)."""

@@ -1,5 +1,5 @@
 """The spatial family's system file: arms read from URDF files holding one object in 3-D, parsed,
-validated and frozen into a `SpatialSpec` (coopdyn issue 19, "The system file").
+validated and frozen into a `SpatialSpec`.
 
 The file (TOML, read into a dict by `coopdyn.model.spec.load_spec`)::
 

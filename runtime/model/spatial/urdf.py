@@ -1,4 +1,4 @@
-"""Read one arm of a URDF file into a `Chain` (coopdyn issue 19, "URDF in").
+"""Read one arm of a URDF file into a `Chain`.
 
 `read_chain` takes the serial chain of movable joints from a base link to a tip link and folds
 everything else into the bodies of that chain: fixed joints are merged (their transforms into the
