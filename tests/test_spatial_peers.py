@@ -33,6 +33,7 @@ def test_mjcf_loads_with_two_seven_joint_arms_and_the_box():
         assert names == [f"{side}_panda_joint{k}" for k in range(1, 8)]
         assert all(m.jnt_type[m.joint(nm).id] == mujoco.mjtJoint.mjJNT_HINGE for nm in names)
     assert m.nq == 2 * 7 + 7 and m.nv == 2 * 7 + 6 and m.nu == 14
+    assert m.nbody == 1 + 2 * 7 + 1  # world, the arms' moving links (the fixed ones fused), the box
     box = m.body("box").id
     assert m.body_mass[box] == pytest.approx(3.0)
     a, b, c = sp.BOX_SIZE

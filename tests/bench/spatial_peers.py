@@ -235,6 +235,9 @@ def two_panda_box_spec(integrator="Euler"):
     spec.option.timestep = DT
     spec.option.gravity = GRAVITY
     spec.option.integrator = kinds[integrator]
+    # As MuJoCo's URDF import does by default: the fixed links (link0, link8, hand, fingers) fused into
+    # their parents, so that MuJoCo steps 15 bodies rather than 27 (the hand sites move with them).
+    spec.compiler.fusestatic = True
     urdf = _panda_urdf_for_mujoco()
     _, _, tip = _arm()
     for side in SIDES:
