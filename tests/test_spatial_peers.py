@@ -142,3 +142,13 @@ def test_free_fall_opening_finite_and_positive():
     assert 0.0 < r["position"] < 0.01 and 0.0 < r["angle"] < 0.1
     pos, ang = sp.PinocchioScene().fall(seconds=0.05)
     assert np.isfinite(pos) and np.isfinite(ang) and 0.0 < pos < 0.01 and 0.0 < ang < 0.1
+
+
+def test_pinocchio_fall_drift_is_the_integrators(pinocchio_scene):
+    """The constraints hold at the acceleration level, so the residual of the semi-implicit Euler
+    fall is the integrator's first-order error: it halves with the step."""
+    S = pinocchio_scene
+    coarse = S.fall(seconds=0.1, dt=2e-3)
+    fine = S.fall(seconds=0.1, dt=1e-3)
+    for c, f in zip(coarse, fine):
+        assert 1.8 < c / f < 2.2

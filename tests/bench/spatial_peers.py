@@ -426,9 +426,16 @@ class PinocchioScene:
             ang = max(ang, rotation_angle(M.rotation))
         return pos, ang
 
-    def fall(self, seconds=FALL_SECONDS):
+    def fall(self, seconds=FALL_SECONDS, dt=DT):
         """Torque-free fall from the assembled configuration at rest, semi-implicit Euler
         (v += dt a(q, v); q = q (+) dt v), no constraint stabilisation.
+
+        Parameters
+        ----------
+        seconds : float
+            Length of the fall [s].
+        dt : float
+            Step [s].
 
         Returns
         -------
@@ -438,9 +445,9 @@ class PinocchioScene:
         import pinocchio as pin
         q, v = self.q0.copy(), np.zeros(self.model.nv)
         pos, ang = 0.0, 0.0
-        for _ in range(int(round(seconds / DT))):
-            v = v + DT * self.acceleration(q, v, -self.damping * v)
-            q = pin.integrate(self.model, q, DT * v)
+        for _ in range(int(round(seconds / dt))):
+            v = v + dt * self.acceleration(q, v, -self.damping * v)
+            q = pin.integrate(self.model, q, dt * v)
             p, a = self.residual(q)
             pos, ang = max(pos, p), max(ang, a)
         return pos, ang
