@@ -1,4 +1,4 @@
-"""The peers of the spatial benchmark (coopdyn issue 19, "Speed"): two Franka Pandas rigidly welded
+"""The peers of the spatial benchmark: two Franka Pandas rigidly welded
 to a 3 kg box, built in MuJoCo (from the bundled URDF with MjSpec) and in Pinocchio (a closed chain
 for ``pin.constraintDynamics`` with two 6-D rigid constraints), at one assembled configuration.
 

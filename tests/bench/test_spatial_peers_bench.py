@@ -1,4 +1,4 @@
-"""The peers' side of the spatial benchmark (coopdyn issue 19, "Speed"): MuJoCo and Pinocchio on two
+"""The peers' side of the spatial benchmark: MuJoCo and Pinocchio on two
 Franka Pandas rigidly welded to a 3 kg box (tests/bench/spatial_peers.py builds both), gravity on,
 dt = 1 ms. coopdyn's own RK4 step on the same scene is to be set beside these (the issue's goal: at
 most MuJoCo's Euler mj_step and at most 0.3x its RK4 mj_step).
