@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import time
 
+import casadi as ca
 import numpy as np
 import pinocchio as pin
 import pytest
@@ -43,9 +44,34 @@ def settle(chains, cfn, q, P, T=3.0, h=2e-3):
     return x[:N + 7], np.zeros(N + 6)
 
 
-def build(scenario, modes, seed=0, settled=False, **sample_kw):
+def equilibrium(chains, grasps, modes, cfn, q0, flat):
+    """The potential's minimum over closed configurations near q0 (Ipopt in full coordinates, the
+    orientation as exp(sigma) times q0's): a stable equilibrium of the torque-free chain. The
+    closure rows come from the reduced model's own residual; nothing checked depends on them
+    (the runs are checked against Pinocchio)."""
+    N = sum(ch.n for ch in chains)
+    m = rd._Model(chains, grasps, modes, [None if md == "F" else tuple(range(ch.n - rd.ROWS[g]))
+                                          for ch, g, md in zip(chains, grasps, modes)], 0.0)
+    F = m.fields(ca.DM(flat))
+    x = ca.SX.sym("x", N + 6)
+    quat = rd._quat_mul(rd._quat_exp(x[N + 3:N + 6]), ca.DM(q0[N + 3:N + 7]))
+    p = ca.DM(q0[N:N + 3]) + x[N:N + 3]
+    q = ca.vertcat(ca.DM(q0[:N]) + x[:N], p, quat)
+    V = cfn(q, ca.DM.zeros(N + 6), ca.DM.zeros(N), ca.DM.zeros(6), ca.DM(flat))[2]
+    R = cc._quat_matrix(quat[0], quat[1:4])
+    g = [m._residual(i, *m._kin(i, q[a["q"]], F)[:2], p, R, F) for i, a in m.L.rigid()]
+    solver = ca.nlpsol("equilibrium", "ipopt", {"x": x, "f": V, "g": ca.vertcat(*g)},
+                       {"ipopt.print_level": 0, "print_time": 0, "ipopt.tol": 1e-12, "ipopt.sb": "yes"})
+    sol = solver(x0=np.zeros(N + 6), lbg=0, ubg=0)
+    assert solver.stats()["success"], solver.stats()["return_status"]
+    return np.array(ca.Function("q", [x], [q])(sol["x"])).reshape(-1)
+
+
+def build(scenario, modes, seed=0, settled=False, at_rest=None, **sample_kw):
     """(dict of everything a test needs) for a sampled closed state of the scenario, or (settled)
-    for the state `settle` reaches from it, closed again by the reduced model's recovery."""
+    for the state `settle` reaches from it, closed again by the reduced model's recovery, or
+    (at_rest = a speed) for the `equilibrium` near that state with random reduced velocities of
+    that size; the independent joints chosen at the state (`default_independent`)."""
     s = tcc.SCENARIOS[scenario]
     chain, model, base, tip = sr.arm_chain(s["arm"])
     chains = [chain] * s["n_arms"]
@@ -53,10 +79,13 @@ def build(scenario, modes, seed=0, settled=False, **sample_kw):
     rng = np.random.default_rng(seed)
     q, qd, tau, wrench, P, flat = tcc.sample(s, chains, rarms, rng, **sample_kw)
     if settled:
-        key = ("settled", scenario, modes, seed)
+        key = ("settled", scenario, modes, seed, at_rest is not None)
         if key not in _CACHE:
             cfn = cc.closed_chain(chains, [s["grasp"]] * len(chains), modes, snap=0.0)
             _CACHE[key] = settle(chains, cfn, q, P)
+            if at_rest is not None:
+                _CACHE[key] = (equilibrium(chains, [s["grasp"]] * len(chains), modes, cfn, _CACHE[key][0], flat),
+                               _CACHE[key][1])
         q, qd = _CACHE[key]
     rows = 3 if s["grasp"] == "point" else 6
     independent, at = [], 0
@@ -73,6 +102,8 @@ def build(scenario, modes, seed=0, settled=False, **sample_kw):
     fns, cfn = _CACHE[key]
     if settled:  # the damped run's small constraint drift removed: the object's pose and twist kept
         z, v, dep = fns["layout"].reduce(q, qd)
+        if at_rest is not None:
+            v = at_rest * rng.normal(size=v.size)
         fs = num(fns["full_state"](z=z, v=v, qdep_warm=dep, params=flat))
         assert fs["ok"][0] == 1.0
         q, qd = fs["q"], fs["qd"]
@@ -222,15 +253,29 @@ def test_energy_drift_is_fourth_order():
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("scenario,modes", [("pandas_weld_box", "RR"), ("ur5s_point_plate", "RRR")])
-def test_forty_second_run_does_not_drift(scenario, modes):
-    c = build(scenario, modes, seed=40, settled=True, dissipation=False, loads=False)
-    own, pino, unit, E0, E1, secs, _ = simulate(c, 40.0, check_every=100)
-    print(f"40 s {scenario} {modes}: max residual {own:.2e} (Pinocchio every 0.1 s {pino:.2e}), |q| - 1 max "
-          f"{unit:.1e}, energy drift {E1 - E0:.2e} J ({(E1 - E0) / abs(E0):.1e} relative), {secs:.1f} s")
+@pytest.mark.parametrize("scenario,modes,gravity,speed", [("pandas_weld_box", "RR", True, 0.002),
+                                                          ("ur5s_point_plate", "RRR", True, 0.002),
+                                                          ("ur5s_point_plate", "RRR", False, 0.1)])
+def test_forty_second_run_does_not_drift(scenario, modes, gravity, speed):
+    """40 s at h = 1 ms, torque-free and undamped. With gravity: from a stable equilibrium (the
+    settled state's `equilibrium`) with reduced velocities of `speed`; every equilibrium found
+    has an arm close to a singularity (the Pandas' second arm: smallest singular value of its
+    6 x 7 Jacobian 0.0026), so the swing must stay small there. Without gravity: the sampled state
+    at 0.1 of its sampled velocities (the joints travel over 3 rad)."""
+    if gravity:
+        c = build(scenario, modes, seed=40, settled=True, at_rest=speed, dissipation=False, loads=False)
+    else:
+        c = build(scenario, modes, seed=60, gravity=False, dissipation=False, loads=False)
+        c = dict(c, qd=speed * c["qd"])
+    own, pino, unit, E0, E1, secs, q1 = simulate(c, 40.0, check_every=100)
+    moved = np.max(np.abs(q1[:c["N"]] - c["q"][:c["N"]]))
+    print(f"40 s {scenario} {modes} gravity {gravity}: max residual {own:.2e} (Pinocchio every 0.1 s {pino:.2e}), "
+          f"|q| - 1 max {unit:.1e}, energy drift {E1 - E0:.2e} J ({(E1 - E0) / abs(E0):.1e} relative), "
+          f"largest joint change {moved:.3f} rad, {secs:.1f} s")
     assert own < 1e-10 and pino < 1e-10
     assert unit < 1e-14
-    assert secs < 60
+    assert abs(E1 - E0) < 1e-8 * abs(E0)
+    assert moved > 1e-3
 
 
 def test_unreachable_pose_reports_non_convergence():

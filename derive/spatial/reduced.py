@@ -298,10 +298,10 @@ def _ok(res, piv, tol, sv_tol):
     return ca.logic_and(ca.mmax(res) < tol, ca.mmin(piv) > sv_tol)
 
 
-def _check_args(K, tol, sv_tol):
+def _check_args(K, tol, sv_tol, name="K"):
     problems = []
     if not (isinstance(K, (int, np.integer)) and 1 <= K <= 50):
-        problems.append(f"K: expected a whole number of Newton steps in 1..50, found {K!r}")
+        problems.append(f"{name}: expected a whole number of Newton steps in 1..50, found {K!r}")
     if not (isinstance(tol, (int, float)) and tol > 0):
         problems.append(f"tol: expected a positive tolerance [m, rad], found {tol!r}")
     if not (isinstance(sv_tol, (int, float)) and sv_tol >= 0):
@@ -356,7 +356,7 @@ def reduced(chains, grasps, modes, independent, K: int = 8, K_stage: int = 4, to
         sv_tol are out of range.
     """
     _check_args(K, tol, sv_tol)
-    _check_args(K_stage, tol, sv_tol)
+    _check_args(K_stage, tol, sv_tol, name="K_stage")
     m = _Model(chains, grasps, modes, independent, snap)
     L = m.L
     L.tol, L.sv_tol = tol, sv_tol
