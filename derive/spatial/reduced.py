@@ -32,23 +32,45 @@ same QR (r_i = R g_i).
 Dynamics. vdot is closed_chain's qdd at the recovered full state (q, qd), its entries picked into
 v's layout: the object's 6, then the kept joints'. The alternative, projecting the KKT system
 onto the reduced velocities (G^T M G vdot = G^T (F - M Gdot v) with qd = G v), needs G =
-(-J_dep^-1 J_ind, ...) and its time derivative on top of the same arm terms; the exact KKT
-solve by the Schur complement needs only the c x c constraint block, so reusing it costs the
-recovery and nothing else (counts below).
+(-J_dep^-1 J_ind, ...) and its time derivative on top of the same arm terms and the same
+recovery; the exact KKT solve by the Schur complement needs only the c x c constraint block. The
+projected form was not built, so it is not counted: the KKT route's cost over closed_chain is the
+recovery and the rate solve (vdot minus closed_chain in the table below), which the projected
+form needs as well.
 
-Integration (`rk4_step`). Runge-Kutta-Munthe-Kaas of order 4 on the object's orientation: over a
+Integration (``step``). Runge-Kutta-Munthe-Kaas of order 4 on the object's orientation: over a
 step from the unit quaternion q0, the orientation is exp(sigma) * q0 with sigma in R^3, sigma(0) = 0,
-sigma' = dexp^-1_sigma(w) = w - sigma x w / 2 + sigma x (sigma x w) / 12, truncated after the
-terms a fourth-order method needs (Munthe-Kaas 1999: after order p - 2 in sigma), and the
+sigma' = dexp^-1_sigma(w) = w - sigma x w / 2 + sigma x (sigma x w) / 12, the series cut where
+the dropped terms are O(|sigma|^4 |w|) = O(h^4) in sigma', O(h^5) over a step, and the
 classical RK4 tableau runs on (p, sigma, kept joints, v). Each stage's quaternion is
 exp(sigma_k) * q0, exactly unit up to rounding; the step ends with exp(sigma_1) * q0 divided by
 its norm (a change of order 1e-16). The error is that of RK4: O(h^5) per step, O(h^4) over a run,
-in every coordinate; sigma stays O(h |w|) so the truncated series is exact to that order. The
+in every coordinate (sigma stays O(h |w|)). The
 dependent joints are recovered at every stage, each warm-started from the previous stage's, and
 once more at the step's end (what ``qdep`` returns, the next step's warm start).
 
-Counts of ``fn.n_instructions()`` (after ``ca.cse``), K = 8 Newton steps per recovery, rerun with
-``python tests/test_spatial_reduced.py``: see the report table there.
+A fixed choice of independent joints has its own singularities: where an arm's dependent
+columns lose rank the chart ends, though the arm itself may be regular. Torque-free runs under
+gravity from the test states reach one within 0.3 to 4 s (the recovery then reports ok = 0, as it
+must); staying on one chart for a long run needs motion that keeps away from them, or a change of
+independent joints at run time (not done here).
+
+Counts of ``fn.n_instructions()`` (after ``ca.cse``, inputs and outputs included), K = 8 and
+K_stage = 4 (the defaults), rerun with ``python tests/test_spatial_reduced.py``; closed_chain's own
+count for comparison:
+
+==========================================  =======  ==========  =====  ======  ============
+arms, grasps, modes                         recover  full_state  vdot   step    closed_chain
+==========================================  =======  ==========  =====  ======  ============
+two Pandas, welds, RR                       15192    15631       22695  71500   8683
+three UR5s, point grasps, RRR               7753     8153        13264  42294   6735
+two Pandas, welds, RF                       7630     7887        13495  44178   6869
+three UR5s, point grasps, FRF               2625     2819        7111   24765   5374
+==========================================  =======  ==========  =====  ======  ============
+
+One Newton step costs about 840 instructions per Panda under a weld (kinematics, 6 x 6 QR and
+solve, the rotation's log) and 280 per UR5 under a point grasp (recover with K = 1: 3474 and
+1852). With K = 4, K_stage = 2 the step takes 54760 (RR) and 33864 (RRR) instructions.
 """
 from __future__ import annotations
 
