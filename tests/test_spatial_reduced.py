@@ -225,7 +225,7 @@ def test_torque_free_run_keeps_the_grasps_closed(scenario, modes, seed):
     unit to 1e-14, the energy kept to RK4 accuracy.
 
     From the sampled states themselves a torque-free fall brings some arm's dependent Jacobian
-    (for the independent joints chosen at the start) to a singularity within 0.3 to 1.5 s, and the
+    (for the independent joints chosen at the start) to a singularity within 0.3 to 4 s, and the
     step reports it (ok = 0): a run that long needs the motion to stay where the chosen joints
     can be recovered."""
     c = build(scenario, modes, seed=seed, settled=True, dissipation=False, loads=False)
@@ -240,16 +240,23 @@ def test_torque_free_run_keeps_the_grasps_closed(scenario, modes, seed):
     assert moved > 1e-3
 
 
-def test_energy_drift_is_fourth_order():
-    """Halving h divides the energy error of a 0.5 s run by about 16 (RK4 with the RKMK
-    orientation update)."""
-    c = build("ur5s_point_plate", "RRR", seed=40, settled=True, dissipation=False, loads=False)
+@pytest.mark.parametrize("scenario,modes", [("pandas_weld_box", "RR"), ("ur5s_point_plate", "RRR")])
+def test_energy_drift_is_fourth_order(scenario, modes):
+    """A large motion (joints moving over 0.8 to 1.3 rad in 0.25 s, gravity on, from the sampled
+    state): the residual stays below 1e-10, and doubling h multiplies the energy error by about
+    16 (RK4 with the RKMK orientation update)."""
+    c = build(scenario, modes, seed=70, dissipation=False, loads=False)
     drifts = []
-    for h in (8e-3, 4e-3):
-        _, _, _, E0, E1, _, _ = simulate(c, 0.48, h=h, check_every=0)
+    for h in (1e-3, 2e-3):
+        own, pino, _, E0, E1, _, q1 = simulate(c, 0.25, h=h, check_every=10)
+        assert own < 1e-10 and pino < 1e-10
         drifts.append(abs(E1 - E0))
-    print("energy drift at h = 8, 4 ms:", drifts, "ratio", drifts[0] / drifts[1])
-    assert 10 < drifts[0] / drifts[1] < 25, drifts
+    moved = np.max(np.abs(q1[:c["N"]] - c["q"][:c["N"]]))
+    print(f"{scenario} {modes}: energy drift over 0.25 s at h = 1, 2 ms: {drifts[0]:.2e}, {drifts[1]:.2e} J "
+          f"(of {abs(E0):.1f}), ratio {drifts[1] / drifts[0]:.1f}, largest joint change {moved:.2f} rad")
+    assert moved > 0.5
+    assert drifts[0] < 1e-7 * abs(E0)
+    assert 12 < drifts[1] / drifts[0] < 20, drifts
 
 
 @pytest.mark.slow
