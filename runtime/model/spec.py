@@ -11,10 +11,9 @@ from pathlib import Path
 
 from ..core.errors import SpecError
 from .planar import spec as planar_spec
-from .spatial import spec as spatial_spec
 
-# The families: (name, the module that reads their system files).
-FAMILIES = (("planar", planar_spec), ("spatial", spatial_spec))
+# The model families whose system files coopdyn reads.
+FAMILIES = ("planar", "spatial")
 
 
 def family_of(data: dict) -> str:
@@ -30,8 +29,14 @@ def family_of(data: dict) -> str:
 
 
 def family_spec_module(family: str = "planar"):
-    """The spec module of a family: its `spec_from_dict`, parameter layout and names."""
-    return dict(FAMILIES)[family]
+    """The spec module of a family: its `spec_from_dict`, parameter layout and names (the
+    spatial reader, with its URDF parser, is imported when a spatial file is first read)."""
+    if family == "planar":
+        return planar_spec
+    if family == "spatial":
+        from .spatial import spec as spatial_spec
+        return spatial_spec
+    raise ValueError(f"no model family {family!r} (known: {', '.join(FAMILIES)})")
 
 
 def load_spec(path):
