@@ -26,6 +26,7 @@ from coopdyn.core.errors import SpecError
 from coopdyn.model.spatial.spec import default_independent
 from coopdyn_derive.spatial import closed_chain as cc
 from coopdyn_derive.spatial import reduced as rd
+from coopdyn_derive.spatial import so3
 
 CASES = [("pandas_weld_box", "RR"), ("ur5s_point_plate", "RRR"), ("pandas_weld_box", "RF"),
          ("ur5s_point_plate", "FRF")]
@@ -58,7 +59,7 @@ def equilibrium(chains, grasps, modes, cfn, q0, flat):
     p = ca.DM(q0[N:N + 3]) + x[N:N + 3]
     q = ca.vertcat(ca.DM(q0[:N]) + x[:N], p, quat)
     V = cfn(q, ca.DM.zeros(N + 6), ca.DM.zeros(N), ca.DM.zeros(6), ca.DM(flat))[2]
-    R = cc._quat_matrix(quat[0], quat[1:4])
+    R = so3.quat_matrix(quat[0], quat[1:4])
     g = [m._residual(i, *m._kin(i, q[a["q"]], F)[:2], p, R, F) for i, a in m.L.rigid()]
     solver = ca.nlpsol("equilibrium", "ipopt", {"x": x, "f": V, "g": ca.vertcat(*g)},
                        {"ipopt.print_level": 0, "print_time": 0, "ipopt.tol": 1e-12, "ipopt.sb": "yes"})

@@ -70,6 +70,7 @@ from coopdyn.core.errors import SpecError
 from coopdyn.model.spatial.chain import Chain
 
 from coopdyn_derive.spatial import dynamics as dyn
+from coopdyn_derive.spatial import so3
 
 GRASPS = ("point", "weld")
 MODES = ("R", "F")
@@ -169,36 +170,6 @@ def pack_params(chains, gravity, arms, obj) -> np.ndarray:
 
 # --- SX helpers -----------------------------------------------------------------------------
 
-_cross = dyn._cross
-_rpy_matrix = dyn._rpy_matrix
-
-
-def _skew(a):
-    return ca.vertcat(ca.horzcat(0, -a[2], a[1]), ca.horzcat(a[2], 0, -a[0]), ca.horzcat(-a[1], a[0], 0))
-
-
-def _quat_matrix(qw, qv):
-    """Rotation of the quaternion (qw, qv) divided by its norm: 1 + 2 (qw [v] + [v]^2) / |q|^2."""
-    s = 2 / (qw * qw + ca.dot(qv, qv))
-    K = _skew(qv)
-    return ca.SX.eye(3) + s * (qw * K + ca.mtimes(K, K))
-
-
-def _log_rotation(E):
-    """Rotation vector of the rotation E (SX 3 x 3), angle below a half turn.
-
-    theta = angle / sin(angle) * vee(E - E^T) / 2, the factor by its series near angle 0 where the
-    closed form is 0 / 0."""
-    w = 0.5 * ca.vertcat(E[2, 1] - E[1, 2], E[0, 2] - E[2, 0], E[1, 0] - E[0, 1])  # sin(angle) * axis
-    c = 0.5 * (E[0, 0] + E[1, 1] + E[2, 2] - 1)
-    x = ca.dot(w, w)
-    small = x < 1e-8
-    xs = ca.if_else(small, 1, x)
-    sn = ca.sqrt(xs)
-    factor = ca.if_else(small, 1 + x / 6 + 3 * x * x / 40, ca.atan2(sn, c) / sn)
-    return factor * w
-
-
 def _ldl_solve(M, B):
     """M^-1 B for a symmetric positive definite SX M (n x n) by M = L D L^T, B (n x k)."""
     n = M.size1()
@@ -244,7 +215,7 @@ def _inverse_sym3(A):
 def _arm_potential(chain, q, base_pos, base_rpy, g, snap):
     """-sum m_k g . c_k over the arm's bodies, c_k their centres of mass in the world."""
     J_ = dyn._Joints(chain, q, snap)
-    Rw, pw = _rpy_matrix(base_rpy), base_pos
+    Rw, pw = so3.rpy_matrix(base_rpy), base_pos
     V = 0
     for i, j in enumerate(chain.joints):
         pw = pw + ca.mtimes(Rw, J_.p[i])
@@ -318,7 +289,7 @@ def closed_chain(chains, grasps, modes, name: str = "closed_chain", snap: float 
     # the object
     p, qw, qv = q[N:N + 3], q[N + 3], q[N + 4:N + 7]
     v, w = qd[N:N + 3], qd[N + 3:N + 6]
-    R = _quat_matrix(qw, qv)
+    R = so3.quat_matrix(qw, qv)
     m = field["object.m"]
     ib = field["object.I_b"]
     Ib = ca.vertcat(ca.horzcat(ib[0], ib[1], ib[2]), ca.horzcat(ib[1], ib[3], ib[4]), ca.horzcat(ib[2], ib[4], ib[5]))
@@ -326,7 +297,7 @@ def closed_chain(chains, grasps, modes, name: str = "closed_chain", snap: float 
     Iinv = dyn._rotate_symmetric(R, _inverse_sym3(Ib))
     Iw = ca.mtimes(I, w)
     F_obj = m * g + wrench[0:3]
-    M_obj = wrench[3:6] - _cross(w, Iw)
+    M_obj = wrench[3:6] - so3.cross(w, Iw)
     energy = 0.5 * m * ca.dot(v, v) + 0.5 * ca.dot(w, Iw) - m * ca.dot(g, p)
     power = ca.dot(wrench[0:3], v) + ca.dot(wrench[3:6], w)
 
@@ -341,22 +312,22 @@ def closed_chain(chains, grasps, modes, name: str = "closed_chain", snap: float 
         Rt = ca.reshape(Rt, 3, 3).T  # row-major
         r = ca.mtimes(R, f_["grasp_pos"])
         s = p + r
-        Rg = ca.mtimes(R, _rpy_matrix(f_["grasp_rpy"]))
+        Rg = ca.mtimes(R, so3.rpy_matrix(f_["grasp_rpy"]))
         energy = energy + 0.5 * ca.dot(qdi, ca.mtimes(H, qdi)) + _arm_potential(ch, qi, f_["base_pos"], f_["base_rpy"], g, snap)
         power = power + ca.dot(ti, qdi) - ca.dot(f_["damping"] * qdi, qdi)
         rhs = ti - C
         if mode == "F":
             vt, wt = ca.mtimes(J[0:3, :], qdi), ca.mtimes(J[3:6, :], qdi)
-            e, edot = s - pt, v + _cross(w, r) - vt
+            e, edot = s - pt, v + so3.cross(w, r) - vt
             f = f_["k"] * e + f_["d"] * edot
             energy = energy + 0.5 * f_["k"] * ca.dot(e, e)
             power = power - f_["d"] * ca.dot(edot, edot)
             F_obj = F_obj - f
-            M_obj = M_obj - _cross(r, f)
+            M_obj = M_obj - so3.cross(r, f)
             tip = ca.vertcat(f, ca.SX.zeros(3))
             gw[i] = -f
             if kind == "weld":
-                th = _log_rotation(ca.mtimes(Rg, Rt.T))
+                th = so3.log_rotation(ca.mtimes(Rg, Rt.T))
                 mt = f_["k_rot"] * th + f_["d_rot"] * (w - wt)
                 energy = energy + 0.5 * f_["k_rot"] * ca.dot(th, th)
                 power = power - f_["d_rot"] * ca.dot(w - wt, w - wt)
@@ -367,8 +338,8 @@ def closed_chain(chains, grasps, modes, name: str = "closed_chain", snap: float 
         rows = 3 if kind == "point" else 6
         if mode == "R":
             # constraint rows on (qd_i, v, w): [J_i, -1, [r]x] for the position, [J_i, 0, -1] for the orientation
-            Ao = ca.vertcat(ca.horzcat(-ca.SX.eye(3), _skew(r)), ca.horzcat(ca.SX.zeros(3, 3), -ca.SX.eye(3)))[:rows, :]
-            b = Jdq[:rows] - ca.vertcat(_cross(w, _cross(w, r)), ca.SX.zeros(3))[:rows]
+            Ao = ca.vertcat(ca.horzcat(-ca.SX.eye(3), so3.skew(r)), ca.horzcat(ca.SX.zeros(3, 3), -ca.SX.eye(3)))[:rows, :]
+            b = Jdq[:rows] - ca.vertcat(so3.cross(w, so3.cross(w, r)), ca.SX.zeros(3))[:rows]
             rigid_arms.append((i, at, n, J[:rows, :], Ao, b))
         arm_eqs.append((H, rhs, n, at))
         at += n

@@ -72,6 +72,8 @@ from coopdyn.core.errors import SpecError
 
 from coopdyn.model.spatial.chain import JOINT_TYPES, Chain
 
+from . import so3
+
 PARAMS = ("constants", "symbolic")
 INPUTS = ("q", "qd", "base_pos", "base_rpy", "gravity", "damping", "rotor")
 OUTPUTS = ("p", "R", "J", "Jdq", "H", "C")
@@ -204,10 +206,6 @@ def nominal_inputs(chain: Chain) -> dict:
 
 # --- small SX helpers -----------------------------------------------------------------------
 
-def _cross(a, b):
-    return ca.vertcat(a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
-
-
 def _coordinate_axis(axis):
     """(k, sign) when axis is +-e_k exactly, else None."""
     nz = np.flatnonzero(axis)
@@ -254,18 +252,6 @@ def _skew_products_sym(p, h_new, h_old):
             out[i, j] = e
             out[j, i] = e
     return out
-
-
-def _rpy_matrix(rpy):
-    cr, sr = ca.cos(rpy[0]), ca.sin(rpy[0])
-    cp, sp = ca.cos(rpy[1]), ca.sin(rpy[1])
-    cy, sy = ca.cos(rpy[2]), ca.sin(rpy[2])
-    cysp, sysp = cy * sp, sy * sp
-    R = ca.SX.zeros(3, 3)
-    R[0, 0], R[0, 1], R[0, 2] = cy * cp, cysp * sr - sy * cr, cysp * cr + sy * sr
-    R[1, 0], R[1, 1], R[1, 2] = sy * cp, sysp * sr + cy * cr, sysp * cr - cy * sr
-    R[2, 0], R[2, 1], R[2, 2] = -sp, cp * sr, cp * cr
-    return R
 
 
 # --- the derivation -------------------------------------------------------------------------
@@ -327,13 +313,13 @@ class _Joints:
     def force_to_parent(self, i, n_part, f_part):
         """A force (moment about the origin, force) in joint i's frame, in its parent's frame."""
         f = ca.mtimes(self.R[i], f_part)
-        return ca.mtimes(self.R[i], n_part) + _cross(self.p[i], f), f
+        return ca.mtimes(self.R[i], n_part) + so3.cross(self.p[i], f), f
 
 
 def _kinematics(J_, base_pos, base_rpy):
     """World-frame forward kinematics: tip position, tip rotation (SX 3 x 3), J (6 x n), and
     the last joint's frame (rotation, origin) in the world."""
-    Rw, pw = _rpy_matrix(base_rpy), base_pos
+    Rw, pw = so3.rpy_matrix(base_rpy), base_pos
     z, o = [], []
     for i in range(J_.n):
         pw = pw + ca.mtimes(Rw, J_.p[i])
@@ -345,7 +331,7 @@ def _kinematics(J_, base_pos, base_rpy):
     J = ca.SX.zeros(6, J_.n)
     for i in range(J_.n):
         if J_.revolute[i]:
-            J[0:3, i] = _cross(z[i], p_tip - o[i])
+            J[0:3, i] = so3.cross(z[i], p_tip - o[i])
             J[3:6, i] = z[i]
         else:
             J[0:3, i] = z[i]
@@ -363,22 +349,22 @@ def _rnea(J_, bodies, qd, a_base):
     for i in range(n):
         RT = J_.R[i].T
         w = ca.mtimes(RT, w_prev)
-        v = ca.mtimes(RT, v_prev + _cross(w_prev, J_.p[i]))
+        v = ca.mtimes(RT, v_prev + so3.cross(w_prev, J_.p[i]))
         al = ca.mtimes(RT, al_prev)
-        a = ca.mtimes(RT, a_prev + _cross(al_prev, J_.p[i]))
+        a = ca.mtimes(RT, a_prev + so3.cross(al_prev, J_.p[i]))
         sqd = J_.A[i] * qd[i]
         if J_.revolute[i]:
             w = w + sqd
-            al = al + _cross(w, sqd)
-            a = a + _cross(v, sqd)
+            al = al + so3.cross(w, sqd)
+            a = a + so3.cross(v, sqd)
         else:
             v = v + sqd
-            a = a + _cross(w, sqd)
+            a = a + so3.cross(w, sqd)
         m, h, IO = bodies[i]
         # I a + v x* I v, rearranged (Jacobi identity) around the origin's classical acceleration
-        a_c = a + _cross(w, v)
-        n_f = ca.mtimes(IO, al) + _cross(w, ca.mtimes(IO, w)) + _cross(h, a_c)
-        f_f = m * a_c + _cross(al, h) + _cross(w, _cross(w, h))
+        a_c = a + so3.cross(w, v)
+        n_f = ca.mtimes(IO, al) + so3.cross(w, ca.mtimes(IO, w)) + so3.cross(h, a_c)
+        f_f = m * a_c + so3.cross(al, h) + so3.cross(w, so3.cross(w, h))
         forces.append([n_f, f_f])
         w_prev, v_prev, al_prev, a_prev = w, v, al, a
     tau = [None] * n
@@ -398,9 +384,9 @@ def _crba(J_, bodies):
     for i in range(n - 1, -1, -1):
         m, h, IO = comp[i]
         if J_.revolute[i]:
-            Fn, Ff = ca.mtimes(IO, J_.A[i]), _cross(J_.A[i], h)
+            Fn, Ff = ca.mtimes(IO, J_.A[i]), so3.cross(J_.A[i], h)
         else:
-            Fn, Ff = _cross(h, J_.A[i]), m * J_.A[i]
+            Fn, Ff = so3.cross(h, J_.A[i]), m * J_.A[i]
         H[i, i] = J_.subspace_component(i, Fn, Ff)
         for j in range(i, 0, -1):  # the force S_i carries, in the frames below
             Fn, Ff = J_.force_to_parent(j, Fn, Ff)
@@ -427,9 +413,9 @@ def _rnea_columns(J_, bodies):
         for k in range(j, n):
             if k > j:
                 RT = J_.R[k].T
-                al, a = ca.mtimes(RT, al), ca.mtimes(RT, a + _cross(al, J_.p[k]))
+                al, a = ca.mtimes(RT, al), ca.mtimes(RT, a + so3.cross(al, J_.p[k]))
             m, h, IO = bodies[k]
-            forces.append([ca.mtimes(IO, al) + _cross(h, a), m * a + _cross(al, h)])
+            forces.append([ca.mtimes(IO, al) + so3.cross(h, a), m * a + so3.cross(al, h)])
         for k in range(n - 1, j - 1, -1):
             Fn, Ff = forces[k - j]
             H[k, j] = H[j, k] = J_.subspace_component(k, Fn, Ff)
@@ -489,13 +475,13 @@ def arm_terms(chain: Chain, params: str = "constants", snap: float = 1e-9, name:
     J_ = _Joints(chain, q, snap)
 
     p_tip, R_tip, J, (Rn, _) = _kinematics(J_, base_pos, base_rpy)
-    g_base = ca.mtimes(_rpy_matrix(base_rpy).T, g)
+    g_base = ca.mtimes(so3.rpy_matrix(base_rpy).T, g)
     tau, (w, v), (al, a) = _rnea(J_, bodies, qd, -g_base)
     C = ca.vertcat(*tau) + damping * qd
     # Jdot qd: the tip's classical acceleration from the last body's; the -g the recursion
     # carries as the base's acceleration is added back
     r = ca.SX(J_.tip_p)
-    a_t = a + _cross(al, r) + _cross(w, v + _cross(w, r))
+    a_t = a + so3.cross(al, r) + so3.cross(w, v + so3.cross(w, r))
     Jdq = ca.vertcat(ca.mtimes(Rn, a_t) + g, ca.mtimes(Rn, al))
     H = H_ALGORITHMS[h_algorithm](J_, bodies) + ca.diag(rotor)
 

@@ -31,9 +31,12 @@ from __future__ import annotations
 from functools import lru_cache
 
 import casadi as ca
+
 import numpy as np
 
 from ..codegen.kernel import finish
+from . import so3
+from .so3 import quaternion_matrix
 
 WRENCH_ROWS = {"point": 3, "weld": 6}   # wrench components per grasp kind
 AXES = ("x", "y", "z")
@@ -139,31 +142,6 @@ def internal_names(kinds) -> tuple:
     else:
         names += [f"m_{i}_{a}" for i in welds for a in AXES]
     return tuple(names)
-
-
-def quaternion_matrix(quat):
-    """Rotation matrix of a scalar-first quaternion (w, x, y, z), divided by its squared norm so
-    that any nonzero quaternion gives a rotation.
-
-    Parameters
-    ----------
-    quat : SX or array_like, shape (4,)
-
-    Returns
-    -------
-    SX, shape (3, 3)
-        R with v_world = R v_object.
-    """
-    w, x, y, z = (quat[k] for k in range(4))
-    s = 2 / (w * w + x * x + y * y + z * z)
-    return ca.vertcat(
-        ca.horzcat(1 - s * (y * y + z * z), s * (x * y - w * z), s * (x * z + w * y)),
-        ca.horzcat(s * (x * y + w * z), 1 - s * (x * x + z * z), s * (y * z - w * x)),
-        ca.horzcat(s * (x * z - w * y), s * (y * z + w * x), 1 - s * (x * x + y * y)))
-
-
-def _skew(v):
-    return ca.vertcat(ca.horzcat(0, -v[2], v[1]), ca.horzcat(v[2], 0, -v[0]), ca.horzcat(-v[1], v[0], 0))
 
 
 def _unit(v):
@@ -274,7 +252,7 @@ def grasp_expressions(kinds, pos, quat, points):
     for i in range(n):
         o = off[i]
         G[0:3, o:o + 3] = ca.SX.eye(3)
-        G[3:6, o:o + 3] = _skew(r[i])
+        G[3:6, o:o + 3] = so3.skew(r[i])
         if kinds[i] == "weld":
             G[3:6, o + 3:o + 6] = ca.SX.eye(3)
 

@@ -81,6 +81,7 @@ from coopdyn.core.errors import SpecError
 
 from coopdyn_derive.spatial import closed_chain as cc
 from coopdyn_derive.spatial import dynamics as dyn
+from coopdyn_derive.spatial import so3
 
 ROWS = {"point": 3, "weld": 6}
 
@@ -196,7 +197,7 @@ def _qr_solve(fact, b):
 
 def _quat_mul(a, b):
     aw, av, bw, bv = a[0], a[1:4], b[0], b[1:4]
-    return ca.vertcat(aw * bw - ca.dot(av, bv), aw * bv + bw * av + dyn._cross(av, bv))
+    return ca.vertcat(aw * bw - ca.dot(av, bv), aw * bv + bw * av + so3.cross(av, bv))
 
 
 def _quat_exp(sig):
@@ -226,7 +227,7 @@ class _Model:
 
     def _pose(self, z):
         p, quat = z[0:3], z[3:7]
-        return p, cc._quat_matrix(quat[0], quat[1:4])
+        return p, so3.quat_matrix(quat[0], quat[1:4])
 
     def _kin(self, i, qi, F):
         J_ = dyn._Joints(self.chains[i], qi, self.snap)
@@ -248,8 +249,8 @@ class _Model:
         s = p + ca.mtimes(R, F[f"arm{i}.grasp_pos"])
         phi = pt - s
         if rows == 6:
-            Rg = ca.mtimes(R, dyn._rpy_matrix(F[f"arm{i}.grasp_rpy"]))
-            phi = ca.vertcat(phi, cc._log_rotation(ca.mtimes(Rt, Rg.T)))
+            Rg = ca.mtimes(R, so3.rpy_matrix(F[f"arm{i}.grasp_rpy"]))
+            phi = ca.vertcat(phi, so3.log_rotation(ca.mtimes(Rt, Rg.T)))
         return phi
 
     def recover(self, z, qdep, F, K):
@@ -290,7 +291,7 @@ class _Model:
                 continue
             qi, J, fact = at[i]
             r = ca.mtimes(R, F[f"arm{i}.grasp_pos"])
-            target = ca.vertcat(vel + dyn._cross(w, r), w)[:a["rows"]]
+            target = ca.vertcat(vel + so3.cross(w, r), w)[:a["rows"]]
             rhs = target - ca.mtimes(J[:a["rows"], a["kept"]], vj[a["z"]]) if a["kept"] else target
             qd_dep = _qr_solve(fact, rhs)
             qdi = [None] * a["n"]
@@ -414,7 +415,7 @@ def reduced(chains, grasps, modes, independent, K: int = 8, K_stage: int = 4, to
         z_ = ca.vertcat(p_, _quat_mul(_quat_exp(sig), q0), zj)
         a, d_, r_, pv_ = vdot_of(z_, v_, qdep_, K_stage)
         w = v_[3:6]
-        sdot = w - 0.5 * dyn._cross(sig, w) + dyn._cross(sig, dyn._cross(sig, w)) / 12
+        sdot = w - 0.5 * so3.cross(sig, w) + so3.cross(sig, so3.cross(sig, w)) / 12
         return (v_[0:3], sdot, v_[6:], a), d_, r_, pv_
 
     y0 = (z[0:3], ca.SX.zeros(3), z[7:], v)
