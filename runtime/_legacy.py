@@ -41,9 +41,13 @@ SPLIT = {
 }
 
 
+_MISSING = object()
+
+
 class _View(types.ModuleType):
     """A split module's old name: its attributes are looked up in its new homes, in order, and set
-    there (so patching ``coopdyn.spec.X`` patches the module that uses X)."""
+    there (so patching ``coopdyn.spec.X`` patches the module that uses X); deleting a name set
+    through the view puts the home's value back."""
 
     def __init__(self, name: str, homes: tuple):
         super().__init__(name, f"coopdyn 0.2.0's {name}: now {', '.join(homes)} (docs/architecture.md).")
@@ -62,17 +66,24 @@ class _View(types.ModuleType):
     def __setattr__(self, attr, value):
         if attr.startswith("__"):
             return object.__setattr__(self, attr, value)
-        for m in self._homes:
-            if hasattr(m, attr):
-                return setattr(m, attr, value)
-        return setattr(self._homes[0], attr, value)
+        home = next((m for m in self._homes if hasattr(m, attr)), self._homes[0])
+        saved = self.__dict__.setdefault("_saved", {})
+        if attr not in saved:  # what a later delete restores (pytest's monkeypatch undoes by deleting)
+            saved[attr] = (home, getattr(home, attr, _MISSING))
+        setattr(home, attr, value)
+
+    def __delattr__(self, attr):
+        saved = self.__dict__.get("_saved", {})
+        if attr not in saved:
+            raise AttributeError(f"{self.__name__}.{attr}: only a name set through this view can be deleted")
+        home, old = saved.pop(attr)
+        if old is _MISSING:
+            delattr(home, attr)
+        else:
+            setattr(home, attr, old)
 
     def __dir__(self):
         return sorted({a for m in self._homes for a in dir(m)})
-
-
-def _view(name: str, homes: tuple) -> types.ModuleType:
-    return _View(name, homes)
 
 
 class _SplitLoader(importlib.abc.Loader):
@@ -80,7 +91,7 @@ class _SplitLoader(importlib.abc.Loader):
         self.homes = homes
 
     def create_module(self, spec):
-        return _view(spec.name, self.homes)
+        return _View(spec.name, self.homes)
 
     def exec_module(self, module):
         pass
@@ -131,7 +142,7 @@ def install() -> None:
     pkg = sys.modules["coopdyn"]
     for old, homes in SPLIT.items():  # their parts are imported by now: the views, as 0.2.0's modules were
         if f"coopdyn.{old}" not in sys.modules and all(h in sys.modules for h in homes):
-            sys.modules[f"coopdyn.{old}"] = view = _view(f"coopdyn.{old}", homes)
+            sys.modules[f"coopdyn.{old}"] = view = _View(f"coopdyn.{old}", homes)
             if getattr(pkg, old, None) is None:
                 setattr(pkg, old, view)
     for old, new in MOVED.items():

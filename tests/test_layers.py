@@ -277,3 +277,30 @@ def test_every_package_is_packaged():
     found = {".".join([pkg] + list(d.relative_to(root).parts)) for pkg, root in PACKAGES.items()
              for d in [root, *root.rglob("*")] if d.is_dir() and (d / "__init__.py").is_file()}
     assert found <= listed, f"not in pyproject.toml's packages: {sorted(found - listed)}"
+
+
+def test_a_view_sets_a_name_in_its_home(monkeypatch):
+    """Setting a name on ``coopdyn.spec`` sets it where the code using it reads it, and
+    monkeypatch's undo puts the old value back."""
+    import coopdyn.model.planar.spec as planar_spec
+    view = importlib.import_module("coopdyn.spec")
+    old = planar_spec.GLOBAL_PARAMS
+    marker = old + ("marker",)
+    with monkeypatch.context() as mp:
+        mp.setattr(view, "GLOBAL_PARAMS", marker)
+        assert planar_spec.GLOBAL_PARAMS is marker and view.GLOBAL_PARAMS is marker
+    assert planar_spec.GLOBAL_PARAMS is old and view.GLOBAL_PARAMS is old
+    view.GLOBAL_PARAMS = marker  # plain assignment; deleting it puts the home's value back
+    assert planar_spec.GLOBAL_PARAMS is marker
+    del view.GLOBAL_PARAMS
+    assert planar_spec.GLOBAL_PARAMS is old
+
+
+def test_import_coopdyn_gives_the_old_module_attributes():
+    """As in 0.2.0, a bare ``import coopdyn`` reaches ``coopdyn.sweep.run_sweep`` and
+    ``coopdyn.system.load_system`` without importing them by name."""
+    code = ("import coopdyn\n"
+            "assert callable(coopdyn.sweep.run_sweep) and callable(coopdyn.system.load_system)\n"
+            "assert coopdyn.spec.load_spec is coopdyn.load_spec and coopdyn.metrics.run_metrics\n")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT)
+    assert r.returncode == 0, r.stderr
