@@ -156,8 +156,8 @@ def test_jacobian_is_the_derivative_of_the_tip_pose(arm):
     h = 1e-6
     for _ in range(3):
         inputs = sr.random_inputs(chain, rng)
-        J = sr.evaluate(fn, inputs)["J"]
-        R = sr.evaluate(fn, inputs)["R"]
+        out = sr.evaluate(fn, inputs)
+        J, R = out["J"], out["R"]
         fd = np.zeros_like(J)
         for k in range(chain.n):
             plus, minus = dict(inputs), dict(inputs)
