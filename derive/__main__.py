@@ -47,11 +47,6 @@ def main(argv=None) -> int:
     except CoopdynError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
-    later = [str(f) for f, s in zip(files, specs) if s.structure().get("family", "planar") != "planar"]
-    if later:
-        print(f"error: {', '.join(later)}: a spatial system (arms from URDF files); this version reads and checks "
-              f"such files (coopdyn.load_spec) but cannot generate their kernels yet", file=sys.stderr)
-        return 2
     if args.out == ROOT / "generated" and not (ROOT / "pyproject.toml").is_file():
         print(f"error: {ROOT} is not a coopdyn checkout; pass --out DIR (or use `coopdyn generate`)",
               file=sys.stderr)
@@ -68,7 +63,11 @@ def _generate(specs, target: Path):
     (target / "__init__.py").write_text(INIT)
     for spec in specs:
         t0 = time.perf_counter()
-        d = generate(spec, target)
+        if spec.structure().get("family", "planar") == "spatial":
+            from .spatial.emit import generate as generate_spatial
+            d = generate_spatial(spec, target)
+        else:
+            d = generate(spec, target)
         print(f"generated {d.name}/ ({len(list(d.iterdir()))} files) in {time.perf_counter() - t0:.1f} s")
 
 

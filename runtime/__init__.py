@@ -12,6 +12,8 @@ Conventions (shapes, signs, units) are in the README and docs/model.md; the laye
 loop, study, report) and where each concept lives are in docs/architecture.md.
 """
 from .model.planar import system as _planar  # noqa: F401  (registers the planar family with System)
+from .model.system import System as _System
+_System.register_family_module("spatial", "coopdyn.model.spatial.system")  # imported with the first spatial System
 from .loop import environment, metrics, tasks
 from .report import plots
 from .study.batch import Batch, rollout

@@ -33,7 +33,7 @@ def _arr(x, n, name):
 
 
 def simulate(system, duration: float = 10.0, dt: float = 1e-3, *, torques=None, grasps=None,
-             initial=None, wrench=(0.0, 0.0, 0.0), kp=DEFAULT_KP, kd=DEFAULT_KD, tau_bias=0.0,
+             initial=None, wrench=None, kp=DEFAULT_KP, kd=DEFAULT_KD, tau_bias=0.0,
              q_hold=None, record_every: int = 1, sing_tol: float = SINGULAR_SIN, clip_torques: bool = True,
              raise_on_failure: bool = True) -> SimulationResult:
     """Simulate a system for `duration` s with RK4 steps of `dt` s (no task controller).
@@ -52,10 +52,11 @@ def simulate(system, duration: float = 10.0, dt: float = 1e-3, *, torques=None, 
     grasps : str or sequence of str, optional
         ``"rigid"``/``"flexible"`` per arm or a string like ``"RFR"``; default the file's.
     initial : (ndarray, ndarray), optional
-        ``(q, qd)``, each (nq,) = (n_joints + 3,), consistent with the rigid grasps; default
-        ``system.initial_state()``.
-    wrench : (float, float, float)
-        Constant external wrench (fx [N], fy [N], mz [N m]) on the object, world frame.
+        ``(q, qd)``, shapes (nq,) and (nv,) (planar both n_joints + 3; spatial n_joints + 7 and
+        n_joints + 6), consistent with the rigid grasps; default ``system.initial_state()``.
+    wrench : array_like, shape (wrench_size,), optional
+        Constant external wrench on the object at its centre of mass, world frame (default
+        zeros): planar (fx [N], fy [N], mz [N m]), spatial (fx, fy, fz [N], mx, my, mz [N m]).
     kp, kd : float or ndarray of shape (n_joints,)
         Joint PD stiffness [N m/rad] and damping [N m s/rad].
     tau_bias : float or ndarray of shape (n_joints,)
@@ -65,7 +66,9 @@ def simulate(system, duration: float = 10.0, dt: float = 1e-3, *, torques=None, 
     record_every : int
         Keep every k-th sample (and the last).
     sing_tol : float
-        Stop when the absolute sine of a rigid arm's recovered elbow falls below it.
+        Planar: stop when the absolute sine of a rigid arm's recovered elbow falls below it.
+        Spatial: stop when the smallest QR pivot of a rigid arm's dependent Jacobian (an upper
+        bound of its smallest singular value) falls below it.
     clip_torques : bool
         Clip the callback's torques to the system's limits (the PD's always are).
     raise_on_failure : bool
@@ -112,7 +115,8 @@ def simulate(system, duration: float = 10.0, dt: float = 1e-3, *, torques=None, 
     q0, qd0 = system.initial_state() if initial is None else initial
     q0, qd0 = system.check_state(q0, qd0, mode, 1e-6)
     y0 = np.ascontiguousarray(system.to_minimal(q0, qd0, mode))
-    w = _arr(wrench, 3, "wrench")
+    ws = system.layout.wrench_size
+    w = _arr(np.zeros(ws) if wrench is None else wrench, ws, "wrench")
     attrs = {
         "system": system.name, "grasps": mode, "dt": dt, "duration": duration,
         "record_every": record_every, "integrator": "RK4, torques held over each step",
@@ -139,6 +143,7 @@ def simulate(system, duration: float = 10.0, dt: float = 1e-3, *, torques=None, 
                                         clip_torques)
     nrec, status, arm, k = info[:4]
     cause = info[4] if len(info) > 4 else None
+    fail = info[5] if len(info) > 5 else None
     res = SimulationResult(**sig, attrs=attrs)
     if status:
         t_stop = k * dt
@@ -148,7 +153,9 @@ def simulate(system, duration: float = 10.0, dt: float = 1e-3, *, torques=None, 
             dep = ", ".join(system.coordinate_names[system.joint_offsets[arm] + j] for j in a.dependent_joints)
             where = f" (arm {arm + 1}, recovered joints {dep})" if status in (2, 3) else f" (arm {arm + 1})"
         res.success = False
-        why = STATUS[status] if status != 4 else f"the torques callback raised {cause!r}"
+        why = getattr(system, "STATUS", STATUS)[status] if status != 4 else f"the torques callback raised {cause!r}"
+        if fail is not None and status in (2, 3):
+            why += f" ({'pivot' if status == 2 else 'residual'} {fail[0]:.3e})"
         res.message = (f"stopped at t = {t_stop:.6g} s (step {k}){where}: {why}; "
                        f"{nrec} samples up to t = {res.t[-1] if nrec else 0:.6g} s kept")
         attrs["stopped_at"] = t_stop
@@ -186,12 +193,15 @@ def _run_compiled(system, mode, y0, q0, w, tb, kp, kd, qh, dt, n_steps, every, s
         from ..model.loops import Loop
         loops[mode] = Loop(system.kernels(mode)["_lib"], system.manifest["modes"][mode]["simulate_loop"])
     C = lambda a: np.ascontiguousarray(a, dtype=float)  # noqa: E731
+    # a spatial loop also reports the pivot or residual that stopped it and when (fail)
+    extra = {"fail": np.zeros(2)} if any(x[0] == "fail" for x in system.manifest["modes"][mode]["simulate_loop"]["args"]) else {}
     loops[mode]({"rows": nrec}, y0=C(y0), qref0=C(q0[:system.nj]), p=system.params, w_ext=C(w), tau_bias=C(tb),
                 kp=C(kp), kd=C(kd), q_hold=C(qh), tau_max=system.torque_limits, dt=dt, n_steps=n_steps,
                 every=every, sing_tol=sing_tol, rec_t=b["t"], rec_q=b["q"], rec_qd=b["qd"], rec_qdd=b["qdd"],
                 rec_tau=b["tau"], rec_f=b["f_grasp"], rec_int=b["internal"], rec_res=b["constraint_residual"],
-                rec_energy=b["energy"], rec_power=b["power"], rec_gap=b["grasp_gap"], y_final=y_final, info=info)
-    return _trim(b, int(info[0]), system), [int(v) for v in info], y_final
+                rec_energy=b["energy"], rec_power=b["power"], rec_gap=b["grasp_gap"], y_final=y_final, info=info,
+                **extra)
+    return _trim(b, int(info[0]), system), [int(v) for v in info] + [None, extra.get("fail")], y_final
 
 
 # outputs kernel (<sys>_<mode>_outputs) output name -> SimulationResult signal
@@ -201,6 +211,8 @@ _OUTPUT_SIGNAL = {"f": "f_grasp", "t": "internal", "residual": "constraint_resid
 def _run_python(system, mode, initial, w, torques, dt, n_steps, every, sing_tol, clip):
     """The callback loop on a one-member Stepper: per step one Python call of `torques` and one
     ctypes call that clips, records (outputs kernel, into the buffers' row) and takes the RK4 step."""
+    if hasattr(system, "python_loop"):  # a family with its own callback loop (spatial)
+        return system.python_loop(mode, initial, w, torques, dt, n_steps, every, sing_tol, clip)
     from .stepper import Stepper
     nrec = n_steps // every + 2
     sim = Stepper(system, grasps=mode, dt=dt, initial=initial, wrench=w,

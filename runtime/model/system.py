@@ -11,6 +11,7 @@ object pose), torques tau (nj,), the wrench on the object (wrench_size,), grasp 
 """
 from __future__ import annotations
 
+import importlib
 import inspect
 import math
 from concurrent.futures import ThreadPoolExecutor
@@ -30,6 +31,8 @@ DEFAULT_SYSTEM = "three_arm"
 # spec class -> the System subclass of its family (System.register_family); kept across a reload
 _FAMILIES: dict = globals().get("_FAMILIES", {})
 _MIXED: dict = globals().get("_MIXED", {})  # (a user's System subclass, family) -> their combined class
+# family name -> the module that registers its System class when imported (System.register_family_module)
+_FAMILY_MODULES: dict = globals().get("_FAMILY_MODULES", {})
 _NO_WRENCH = (0.0, 0.0, 0.0)  # the default wrench (identity-checked by the fast paths)
 
 
@@ -104,7 +107,7 @@ def _mode_of(grasps, default: tuple[str, ...], n: int, arms=None) -> str:
     mode = "".join("R" if g == "rigid" else "F" for g in grasps)
     for i, a in enumerate(arms or ()):
         if mode[i] == "R" and not a.can_be_rigid:
-            raise StateError(f"argument 'grasps': arm {i + 1} has {a.n_links} joints and a {a.grasp.kind} grasp "
+            raise StateError(f"argument 'grasps': arm {i + 1} has {getattr(a, 'n_links', None) or a.n_joints} joints and a {a.grasp.kind} grasp "
                              f"({a.grasp.n_constraints} constraint equations): it cannot be rigid (over-"
                              f"constrained); give 'F' for it")
     return mode
@@ -180,10 +183,14 @@ class System:
     def __new__(cls, spec=None, *args, **kw):
         family = cls if cls.layout_of.__func__ is not System.layout_of.__func__ else None
         if family is None:  # System itself, or a user's subclass of it: the spec's family decides
+            fam = None
+            if type(spec) not in _FAMILIES and hasattr(spec, "structure"):
+                fam = spec.structure().get("family")
+                if fam in _FAMILY_MODULES:  # a family registered by name: its module registers its class
+                    importlib.import_module(_FAMILY_MODULES[fam])
             try:
                 family = _FAMILIES[type(spec)]
             except KeyError:
-                fam = spec.structure().get("family") if hasattr(spec, "structure") else None
                 if fam:
                     raise KernelError(f"{getattr(spec, 'source', spec)}: a {fam} system; this version reads and "
                                       f"checks its file (coopdyn.load_spec) but has no {fam} model to simulate it "
@@ -206,6 +213,12 @@ class System:
     def register_family(spec_class, system_class) -> None:
         """Make ``System(spec)`` of a `spec_class` build a `system_class` (a family's subclass)."""
         _FAMILIES[spec_class] = system_class
+
+    @staticmethod
+    def register_family_module(family: str, module: str) -> None:
+        """Import `module` (which calls `register_family`) when a spec of `family` (its
+        ``structure()["family"]``) first asks for a System: a family costs nothing at import."""
+        _FAMILY_MODULES[family] = module
 
     # -- what a family provides ---------------------------------------------------------------
     @classmethod
@@ -263,7 +276,7 @@ class System:
         self._kname = man["system"]
         self.coordinate_names = tuple(man["coordinate_names"])
         self.grasps = spec.grasps
-        self.links = spec.links
+        self.links = getattr(spec, "links", ())
         self.torque_limits = spec.torque_limits()
         self._fast_modes = {}
 
@@ -629,7 +642,7 @@ class System:
 
     def _check_state(self, q, qd, mode, tol):
         q = _vec(q, self.nq, "q")
-        qd = _vec(qd, self.nq, "qd")
+        qd = _vec(qd, self.nv, "qd")
         if tol is not None and "R" in mode:
             phi, A, _ = self.constraints(q)
             vel = A @ qd
@@ -682,8 +695,7 @@ class System:
         """The fd kernel's Fixed call with its outputs filled, for float64-convertible ndarrays of
         the exact shapes (q, qd (nq,), tau None or (NT,), wrench the default or (wrench_size,)); None if the
         inputs need the checked path. No validation: NaN in gives NaN out."""
-        nq = self.nq
-        if type(q) is not np.ndarray or type(qd) is not np.ndarray or q.shape != (nq,) or qd.shape != (nq,):
+        if type(q) is not np.ndarray or type(qd) is not np.ndarray or q.shape != (self.nq,) or qd.shape != (self.nv,):
             return None
         try:
             mode = self._fast_modes[grasps]
@@ -976,6 +988,38 @@ class System:
         """
         return self.dynamics(q, qd, None, _NO_WRENCH, grasps, None).energy
 
+    def power(self, q, qd, tau=None, wrench=_NO_WRENCH, grasps=None) -> float:
+        """Power of the torques, the external wrench, the grasp dampers and the joint dampers, W.
+
+        In a run it is the rate of change of ``energy``: the two are checked against each other.
+
+        Parameters
+        ----------
+        q : array_like, shape (nq,)
+            Full coordinates (rad, m); the grasp constraints are not checked.
+        qd : array_like, shape (nv,)
+            Full rates (rad/s, m/s).
+        tau : array_like, shape (n_joints,), optional
+            Joint torques, N m (default zeros).
+        wrench : array_like, shape (wrench_size,)
+            External wrench on the object at its centre of mass, world frame (default zeros).
+        grasps : str or sequence, optional
+            ``"rigid"``/``"flexible"`` per arm or a mode string (default: the file's).
+
+        Returns
+        -------
+        float
+            The power, W.
+
+        Raises
+        ------
+        StateError
+            Wrong sizes, non-finite values or an invalid ``grasps``.
+        KernelError
+            The grasp mode was not generated for this system.
+        """
+        return self.dynamics(q, qd, tau, wrench, grasps, None).power
+
     def internal_forces(self, q, f, *, check: bool = True) -> np.ndarray:
         """Internal forces t = E_bar w, shape (2n-3 + n_weld,).
 
@@ -1059,9 +1103,9 @@ class System:
             Wrong sizes or non-finite values.
         """
         q = _vec(q, self.nq, "q")
-        qd = np.zeros(self.nq) if qd is None else _vec(qd, self.nq, "qd")
+        qd = np.zeros(self.nv) if qd is None else _vec(qd, self.nv, "qd")
         phi, A, Adq = self._common("constraints")(q, qd, self._p)
-        return phi, A.reshape(self.nw, self.nq), Adq
+        return phi, A.reshape(self.nw, self.nv), Adq
 
     def mass_matrix(self, q, qd=None):
         """Unconstrained M and c with M qdd + c = (tau, wrench) + constraint forces.
@@ -1086,9 +1130,9 @@ class System:
             Wrong sizes or non-finite values.
         """
         q = _vec(q, self.nq, "q")
-        qd = np.zeros(self.nq) if qd is None else _vec(qd, self.nq, "qd")
+        qd = np.zeros(self.nv) if qd is None else _vec(qd, self.nv, "qd")
         M, c = self._common("mass")(q, qd, self._p)
-        return M.reshape(self.nq, self.nq), c
+        return M.reshape(self.nv, self.nv), c
 
     # -- minimal state ----------------------------------------------------------------------------
     def z_indices(self, mode: str) -> list[int]:
