@@ -8,6 +8,9 @@ current ``initial_joints_deg`` (the starting guess) and print them::
     .venv/bin/python tests/spatial_assembly.py runtime/systems/two_panda_box.toml
     .venv/bin/python tests/spatial_assembly.py runtime/systems/three_ur5_plate.toml --tool-axis 0 0 -1
 
+(``--write`` puts the solution into the file; ``--report`` prints an assembled file's numbers:
+assembly error, limit margins, singular values, static torques, the flexible grasps' fastest mode).
+
 A weld fixes the tip's pose (6 equations); a point grasp only its position (3), so for a point
 grasp the tip's z axis can be required to point along a world direction (``--tool-axis``, 2 more
 equations); the rest of the redundancy is resolved by damped least squares from the guess (the
@@ -27,7 +30,7 @@ from pathlib import Path
 
 import numpy as np
 
-from coopdyn.model.spatial.kinematics import tip_jacobian, tip_pose
+from coopdyn.model.spatial.kinematics import rpy_quaternion, tip_jacobian, tip_pose
 from coopdyn.model.spatial.urdf import read_chain, rpy_matrix
 
 
@@ -204,14 +207,13 @@ def static_torques(spec, terms=None):
     if terms is None:
         terms = _derived_terms(spec)
     kinds = [a.grasp.kind for a in spec.arms]
-    quat = _rpy_quat(spec.initial_rpy)
+    quat = rpy_quaternion(spec.initial_rpy)
     G = gr.grasp_map([a.grasp.point for a in spec.arms], kinds, quat, spec.initial_position)[0]
     b = -np.concatenate([spec.object_mass * np.asarray(spec.gravity), np.zeros(3)])
     w0 = np.linalg.lstsq(G, b, rcond=None)[0]
     _, s, Vt = np.linalg.svd(G)
     N = Vt[int(np.sum(s > 1e-10 * s[0])):].T
-    JT, C, lim, k = [], [], [], 0
-    blocks = []
+    JT, C, lim, blocks, k = [], [], [], [], 0
     for i, a in enumerate(spec.arms):
         J, g = terms(i, a)
         r = a.grasp.n_constraints
@@ -227,17 +229,14 @@ def static_torques(spec, terms=None):
 
     D = np.concatenate(lim)
     base = np.concatenate(tau_of(w0)) / D
-    cols = np.column_stack([np.concatenate(tau_of(N[:, j])) - np.concatenate(tau_of(np.zeros(nw))) for j in range(N.shape[1])]) / D[:, None]
+    # tau is affine in w: each internal-force direction's column is tau(n_j) - tau(0)
+    tau_zero = np.concatenate(tau_of(np.zeros(nw)))
+    cols = np.column_stack([np.concatenate(tau_of(N[:, j])) - tau_zero for j in range(N.shape[1])]) / D[:, None]
     t = np.linalg.lstsq(cols, -base, rcond=None)[0]
     w = w0 + N @ t
     tau, tau0 = tau_of(w), tau_of(w0)
     return {"tau": tau, "ratio": [np.abs(x) / l for x, l in zip(tau, lim)], "tau_min_norm": tau0,
             "ratio_min_norm": [np.abs(x) / l for x, l in zip(tau0, lim)], "wrench": w}
-
-
-def _rpy_quat(rpy):
-    from coopdyn.model.spatial.kinematics import rpy_quaternion
-    return rpy_quaternion(rpy)
 
 
 def _derived_terms(spec):
@@ -280,7 +279,7 @@ def closed_chain_params(spec):
 def initial_state(spec):
     """(q (N + 7,), qd (N + 6,)) of the initial state at rest, closed_chain's layout."""
     q = np.concatenate([np.asarray(a.initial_joints) for a in spec.arms] + [np.asarray(spec.initial_position),
-                        _rpy_quat(spec.initial_rpy)])
+                        rpy_quaternion(spec.initial_rpy)])
     return q, np.zeros(spec.nv)
 
 
@@ -335,15 +334,65 @@ def rk4_gain(z):
     return np.abs(1 + z + z ** 2 / 2 + z ** 3 / 6 + z ** 4 / 24)
 
 
+def report(path, dt=1e-3) -> list:
+    """The assembled state's numbers of a spatial system file that loads (`coopdyn.load_spec`):
+    per arm the assembly error, the smallest joint-limit margin and the default independent
+    joints' smallest singular value; the static torques' largest fraction of the limits; the
+    fastest linearised mode with every grasp flexible.
+
+    Parameters
+    ----------
+    path : str or Path
+    dt : float
+        Step [s] the modes are compared with.
+
+    Returns
+    -------
+    list of str
+        Lines to print.
+    """
+    import coopdyn
+    from coopdyn.model.spatial.spec import constraint_rows, dependent_sv
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        spec = coopdyn.load_spec(path)
+    out = []
+    for i, a in enumerate(spec.arms):
+        p, R = a.tip_pose()
+        s, Rg = spec.grasp_target(i)
+        ang = np.linalg.norm(_log_rotation(Rg @ R.T)) if a.grasp.kind == "weld" else float("nan")
+        q = np.asarray(a.initial_joints)
+        margin = min(min(x - j.lower, j.upper - x) for x, j in zip(q, a.chain.joints))
+        sv = dependent_sv(a.tip_jacobian()[constraint_rows(a.grasp.kind)], a.independent_joints)
+        out.append(f"{a.name}: assembly {np.linalg.norm(p - s):.2e} m, {ang:.2e} rad; limit margin "
+                   f"{margin:.3f} rad; independent joints {[j + 1 for j in a.independent_joints]}, "
+                   f"dependent smallest singular value {sv:.4f}")
+    st = static_torques(spec)
+    for a, t, r, r0 in zip(spec.arms, st["tau"], st["ratio"], st["ratio_min_norm"]):
+        out.append(f"{a.name}: static torques [{', '.join(f'{x:.3f}' for x in t)}] N m, largest "
+                   f"{r.max():.1%} of its limit (minimum-norm wrench: {r0.max():.1%})")
+    lam = flexible_modes(spec, np.concatenate(st["tau"]))
+    fast = lam[np.argmax(np.abs(lam))]
+    out.append(f"all grasps flexible: fastest mode {fast.real:.1f} {fast.imag:+.1f}i 1/s, |lambda| dt = "
+               f"{abs(fast) * dt:.3f}, 2 pi / |lambda| = {2 * np.pi / abs(fast) / dt:.1f} dt; RK4 gain "
+               f"of the decaying modes at most {rk4_gain(lam[lam.real < -1e-9] * dt).max():.6f}")
+    return out
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("file", help="a spatial system file (TOML)")
     ap.add_argument("--tool-axis", nargs=3, type=float, default=None,
                     help="world direction of the tip's z axis for point grasps (e.g. 0 0 -1)")
     ap.add_argument("--digits", type=int, default=9, help="decimals of the printed degrees")
+    ap.add_argument("--report", action="store_true",
+                    help="print the assembled file's numbers (`report`) instead of solving")
     ap.add_argument("--write", action="store_true",
                     help="replace the file's initial_joints_deg lines (in arm order) by the solution")
     args = ap.parse_args(argv)
+    if args.report:
+        print("\n".join(report(args.file)))
+        return 0
     lines = []
     for name, q, err in solve_file(args.file, args.tool_axis):
         lines.append(f"initial_joints_deg = [{', '.join(f'{x:.{args.digits}f}' for x in np.degrees(q))}]")
