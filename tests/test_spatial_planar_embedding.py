@@ -16,7 +16,8 @@ first joint is the planar absolute theta_i1, so the joint angles carry over unch
 twist (vx, vy, omega) the spatial (vx, vy, 0; 0, 0, omega); the planar wrench (fx, fy, mz) the
 spatial (fx, fy, 0; 0, 0, mz).
 
-Compared, to 1e-9 absolute (N, N m, J, W, rad/s^2, m/s^2: the quantities are of order 1 to 500):
+Compared, to 1e-9 absolute (N, N m, J, W, rad/s^2, m/s^2; the quantities reach 44 rad/s^2, 540 J and,
+for the tensions, 4.5e3 N):
 in-plane accelerations, grasp forces, energy and power equal the planar model's; the out-of-plane
 accelerations (z, and the rotations about x and y) and grasp forces (z) are zero. States: the
 planar initial state and random consistent states (`consistent_state`) with random twists, joint
@@ -24,13 +25,15 @@ torques and wrenches; the flexible arms' joints moved off their grasp, so their 
 stretched; with and without an in-plane gravity, joint damping and rotor inertias. Out-of-plane
 gravity on the rigid system is checked against statics (the z forces hold the object's weight and
 no moment about x or y). One negative control shows that the comparison sees a wrong joint-angle
-convention.
+convention. Pinocchio, reading the same URDF, gives the planar arm kernel's H, bias torques and tip
+position: the file is the planar arm independently of the spatial derivation.
 """
 from __future__ import annotations
 
 from pathlib import Path
 
 import numpy as np
+import pinocchio as pin
 import pytest
 
 import coopdyn
@@ -170,7 +173,6 @@ def test_forward_dynamics_matches_planar(planar, chain, mode, kind):
     fn = spatial_fn(chain, mode)
     params = spatial_params(chain, system)
     rng = np.random.default_rng(10 * MODES.index(mode) + KINDS.index(kind))
-    worst = {}
     for label, q, qd, tau, w in states(system, mode, rng):
         d = system.dynamics(q, qd, tau, w, grasps=mode)
         qs, qds, ws = embed(q, qd, w)
@@ -184,8 +186,6 @@ def test_forward_dynamics_matches_planar(planar, chain, mode, kind):
                 "power": abs(out["power"][0] - d.power)}
         for k, e in errs.items():
             assert e <= TOL, f"{mode} {kind} {label}: {k} differs by {e:.3e} (qdd planar {d.qdd})"
-            worst[k] = max(worst.get(k, 0.0), e)
-    assert max(worst.values()) <= TOL
 
 
 def test_energy_agrees_off_the_grasps(planar, chain):
@@ -296,3 +296,29 @@ def test_wrong_joint_convention_is_seen(planar, chain):
     d = system.dynamics(q, qd, grasps="FFF")
     assert np.abs(out["qdd"][IN_PLANE] - d.qdd).max() > 1e3 * TOL
     assert abs(out["energy"][0] - d.energy) > 1e3 * TOL
+
+
+def test_pinocchio_reads_the_urdf_as_the_planar_arm(planar):
+    """A third source for the URDF itself: Pinocchio's joint-space inertia, bias torques and tip
+    position of the file equal the planar arm kernel's (each arm at its own joints, gravity in
+    the plane), so the URDF is the planar arm independently of the spatial derivation."""
+    model = pin.buildModelFromUrdf(str(URDF))
+    data = model.createData()
+    tip = model.getFrameId("tip")
+    system = variant(planar, "gravity")
+    P = system.param_dict()
+    model.gravity.linear[:] = [P["gravity_x"], P["gravity_y"], 0.0]
+    rng = np.random.default_rng(2)
+    for _ in range(5):
+        th, thd = rng.uniform(-np.pi, np.pi, 2), rng.normal(0, 1.0, 2)
+        for i in range(N_ARMS):
+            t = system.arm_terms(i, th, thd)
+            base = np.array([P[f"arm{i + 1}.base_x"], P[f"arm{i + 1}.base_y"]])
+            # continuous joints: Pinocchio's configuration is (cos, sin) per joint
+            qp = np.r_[np.cos(th[0]), np.sin(th[0]), np.cos(th[1]), np.sin(th[1])]
+            H = pin.crba(model, data, qp)
+            H = np.triu(H) + np.triu(H, 1).T
+            assert np.abs(H - t["H"]).max() <= TOL
+            assert np.abs(pin.nonLinearEffects(model, data, qp, thd) - t["C"]).max() <= TOL
+            pin.framesForwardKinematics(model, data, qp)
+            assert np.abs(data.oMf[tip].translation - np.r_[t["ee"] - base, 0.0]).max() <= TOL
