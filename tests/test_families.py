@@ -17,10 +17,16 @@ ROOT = Path(__file__).resolve().parent.parent
 SPATIAL = ROOT / "tests" / "data" / "spatial" / "two_ur5_bar.toml"
 
 
-def test_every_bundled_system_is_planar_and_the_spatial_file_is_spatial():
+SPATIAL_BUNDLED = {"two_panda_box", "three_ur5_plate"}
+
+
+def test_each_bundled_system_is_read_by_its_family_and_the_spatial_file_is_spatial():
+    names = set(coopdyn.bundled_systems())
+    assert SPATIAL_BUNDLED <= names
     for name, path in coopdyn.bundled_systems().items():
-        assert family_of(tomllib.loads(path.read_text())) == "planar", name
-        assert type(coopdyn.load_spec(path)).__name__ == "SystemSpec"
+        fam = "spatial" if name in SPATIAL_BUNDLED else "planar"
+        assert family_of(tomllib.loads(path.read_text())) == fam, name
+        assert type(coopdyn.load_spec(path)).__name__ == ("SpatialSpec" if fam == "spatial" else "SystemSpec")
     spec = coopdyn.load_spec(SPATIAL)
     assert type(spec).__name__ == "SpatialSpec" and spec.structure()["family"] == "spatial"
 
