@@ -1,12 +1,14 @@
-"""Which model family reads a system file (`coopdyn.model.spec.family_of`), and what a family that
-can be read but not yet simulated says (the spatial family, while its model is being built)."""
+"""Which model family reads a system file (`coopdyn.model.spec.family_of`), and a spatial system file
+of ones own going from `coopdyn generate` to a loaded `SpatialSystem`."""
 from __future__ import annotations
 
+import json
 import subprocess
 import sys
 import tomllib
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 import coopdyn
@@ -49,9 +51,17 @@ def test_a_planar_file_with_a_3_entry_gravity_stays_planar_and_is_refused_there(
         coopdyn.model.spec.spec_from_dict(data)
 
 
-def test_a_spatial_system_is_read_but_not_simulated_yet_and_says_so():
-    with pytest.raises(KernelError, match="reads and checks its file"):
-        coopdyn.load_system(SPATIAL)
-    r = subprocess.run([sys.executable, "-m", "coopdyn_derive", str(SPATIAL), "--out", "unused"],
+def test_a_spatial_system_of_ones_own_is_generated_by_the_command_line_and_then_loads(tmp_path):
+    with pytest.raises(KernelError, match="coopdyn generate"):
+        coopdyn.load_system(SPATIAL)  # not generated yet: the message says how
+    out = tmp_path / "gen"
+    r = subprocess.run([sys.executable, "-m", "coopdyn.report.cli", "generate", str(SPATIAL), "--out", str(out)],
                        capture_output=True, text=True, cwd=ROOT)
-    assert r.returncode == 2 and "cannot generate their kernels yet" in r.stderr
+    assert r.returncode == 0, r.stderr
+    man = json.loads((out / "two_ur5_bar" / "manifest.json").read_text())
+    assert man["family"] == "spatial" and sorted(man["modes"]) == ["FF", "FR", "RF", "RR"]
+    s = coopdyn.load_system(SPATIAL, generated=out)
+    assert type(s).__name__ == "SpatialSystem" and s.nq == 19 and s.nv == 18
+    q, qd = s.initial_state()
+    assert abs(s.constraints(q)[0][:6]).max() < 1e-12   # the rigid (left) weld closed by Newton's method
+    assert np.all(np.isfinite(s.forward_dynamics(q, qd)))
