@@ -236,6 +236,8 @@ def _plan_run(system, controller="mic", *, duration: float = 40.0, dt: float = 1
               obstacles: list | None = None, contact_points=None, initial=None,
               wrench=(0.0, 0.0, 0.0), record_every: int | None = None, sing_tol: float = 1e-3,
               attrs: dict | None = None, base_dir=None, _cache: dict | None = None) -> RunPlan:
+    if hasattr(system, "require_control"):
+        system.require_control("a controlled run (coopdyn.run, rollout, sweeps, sensitivity, tune, linearize)")
     if not isinstance(controller, (str, Path)) and type(controller).__name__ != "Law":
         raise StateError(f"controller: expected a law name ({', '.join(CONTROLLERS)}), a law file or a Law, "
                          f"got {controller!r}")

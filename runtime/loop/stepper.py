@@ -136,6 +136,8 @@ class Stepper:
     def __init__(self, system, grasps=None, dt: float = 1e-3, substeps: int = 1, n: int = 1, initial=None,
                  obstacles=None, *, obstacle=_UNSET, contact_points=None, wrench=(0.0, 0.0, 0.0),
                  sing_tol: float = SINGULAR_SIN, clip_torques: bool = True, engine: str = "auto"):
+        if hasattr(system, "require_control"):
+            system.require_control("coopdyn.Stepper")
         if not (isinstance(n, numbers.Integral) and not isinstance(n, bool) and n >= 1):
             raise StateError(f"argument 'n': expected an integer >= 1 (members), got {n!r}")
         if not (isinstance(substeps, numbers.Integral) and not isinstance(substeps, bool) and substeps >= 1):

@@ -214,6 +214,25 @@ class System:
         """Make ``System(spec)`` of a `spec_class` build a `system_class` (a family's subclass)."""
         _FAMILIES[spec_class] = system_class
 
+    # Whether the family's kernels include the controlled loops (laws, tasks, contacts, batches,
+    # the stepper) that runs, rollouts, sweeps, sensitivities, tuning, linearisation and the
+    # environments are built on; a family without them says so through `require_control`.
+    HAS_CONTROL = True
+
+    def require_control(self, tool: str) -> None:
+        """Refuse `tool` (e.g. ``"coopdyn.run"``) on a family whose kernels have no controlled loops.
+
+        Raises
+        ------
+        KernelError
+            Naming the tool, the system and what runs it instead.
+        """
+        if not self.HAS_CONTROL:
+            raise KernelError(f"{tool}: system '{self.name}' is a {self.layout.family} system, and this version "
+                              f"has no controlled loops (laws, tasks, contacts, batches, the stepper) for "
+                              f"{self.layout.family} systems yet; coopdyn.simulate runs it (joint PD or a "
+                              f"torques callback)")
+
     @staticmethod
     def register_family_module(family: str, module: str) -> None:
         """Import `module` (which calls `register_family`) when a spec of `family` (its

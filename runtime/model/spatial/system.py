@@ -78,6 +78,7 @@ class SpatialSystem(System):
     """
 
     STATUS = STATUS
+    HAS_CONTROL = False
 
     @classmethod
     def layout_of(cls, spec: SpatialSpec) -> Layout:
