@@ -43,8 +43,9 @@ from . import so3
 DERIVE_DIR = Path(__file__).resolve().parent.parent
 TEMPLATES = Path(__file__).resolve().parent / "templates"
 # Newton steps of the recoveries: from the user's guess (recover, called again until it converges),
-# at the start of a step from the last step's converged joints, and per RK4 stage (reduced.py).
-K_RECOVER, K_START, K_STAGE = 8, 1, 4
+# at the start of a step from the last step's converged joints, and per RK4 stage from the joints
+# the dependent rates predict (reduced.py, predict=True; the step's end takes one).
+K_RECOVER, K_START, K_STAGE = 8, 1, 2
 NEWTON_TOL = 1e-12    # m, rad: the largest accepted loop-closure residual after a recovery
 SNAP = 1e-9
 
@@ -196,7 +197,7 @@ def mode_kernels(name: str, pl: _Plant, mode: str) -> tuple[list[Kernel], rd.Lay
     pre = f"{name}_{mode}"
     independent = [a.independent_joints if m == "R" else None for a, m in zip(spec.arms, mode)]
     red = {K: rd.reduced(pl.chains, pl.kinds, mode, independent, K=K, K_stage=K_STAGE, tol=NEWTON_TOL,
-                         snap=SNAP, prefix=f"{pre}_r{K}")
+                         snap=SNAP, prefix=f"{pre}_r{K}", predict=True)
            for K in (K_RECOVER, K_START)}
     L = red[K_RECOVER]["layout"]
     fd = cc.closed_chain(pl.chains, pl.kinds, mode, name=f"{pre}_cc", snap=SNAP)

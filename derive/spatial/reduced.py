@@ -71,6 +71,9 @@ three UR5s, point grasps, FRF               2625     2819        7111   24765   
 One Newton step costs about 840 instructions per Panda under a weld (kinematics, 6 x 6 QR and
 solve, the rotation's log) and 280 per UR5 under a point grasp (recover with K = 1: 3474 and
 1852). With K = 4, K_stage = 2 the step takes 54760 (RR) and 33864 (RRR) instructions.
+With ``predict=True`` (what the generated kernels use, derive/spatial/emit.py: the first stage
+checks the converged start, the later stages and the step's end start from the joints the
+dependent rates predict) and K_stage = 2, the two Pandas' RR step takes 50316 instructions.
 """
 from __future__ import annotations
 
@@ -334,7 +337,7 @@ def _check_args(K, tol, sv_tol, name="K"):
 
 
 def reduced(chains, grasps, modes, independent, K: int = 8, K_stage: int = 4, tol: float = 1e-12,
-            sv_tol: float = 1e-6, snap: float = 1e-9, prefix: str = "reduced") -> dict:
+            sv_tol: float = 1e-6, snap: float = 1e-9, prefix: str = "reduced", predict: bool = False) -> dict:
     """The reduced closed chain's CasADi Functions (conventions in the module docstring).
 
     Parameters
@@ -358,6 +361,14 @@ def reduced(chains, grasps, modes, independent, K: int = 8, K_stage: int = 4, to
         As `closed_chain.closed_chain` (the same constant kinematics in both).
     prefix : str
         The Functions' names start with it.
+    predict : bool
+        False: each recovery in ``step`` starts from the previous one's joints (``qdep_warm``
+        itself for the first stage). True: ``qdep_warm`` must be converged at z (the first
+        stage then takes no Newton step, only checks it), each later stage starts from the
+        joints the dependent rates predict, qdep_warm + c h qd_dep of the stage before (an
+        O(h^2) error, so K_stage = 2 Newton steps reach rounding), and the end of the step from
+        qdep_warm + h/6 (qd_dep1 + 2 qd_dep2 + 2 qd_dep3 + qd_dep4), the RK4 combination of the
+        stages' dependent rates (O(h^5)), followed by one Newton step.
 
     Returns
     -------
@@ -398,9 +409,11 @@ def reduced(chains, grasps, modes, independent, K: int = 8, K_stage: int = 4, to
                                   ["q", "qd", "qdep", "residual", "pivot", "ok"])
     cfn = cc.closed_chain(m.chains, m.grasps, modes, name=f"{prefix}_cc", snap=snap)
 
-    def vdot_of(z_, v_, qdep_, K_=K):
+    def vdot_of(z_, v_, qdep_, K_=K, rates=False):
         q_, qd_, d_, r_, p_ = m.full_state(z_, v_, qdep_, F, K_)
         qdd = cfn(q_, qd_, tau, wrench, P)[0]
+        if rates:  # the dependent joints' rates, qdep's order
+            return m.pick(qdd), d_, r_, p_, ca.vertcat(*[qd_[a["q"]][a["dep"]] for _, a in L.rigid()])
         return m.pick(qdd), d_, r_, p_
 
     vd, d, res, piv = vdot_of(z, v, qdep)
@@ -411,26 +424,36 @@ def reduced(chains, grasps, modes, independent, K: int = 8, K_stage: int = 4, to
     # RKMK4: y = (p, sigma, kept joints, v), the orientation exp(sigma) q0
     q0 = z[3:7] / ca.norm_2(z[3:7])
 
-    def stage(p_, sig, zj, v_, qdep_):
+    def stage(p_, sig, zj, v_, qdep_, K_):
         z_ = ca.vertcat(p_, _quat_mul(_quat_exp(sig), q0), zj)
-        a, d_, r_, pv_ = vdot_of(z_, v_, qdep_, K_stage)
+        a, d_, r_, pv_, rd_ = vdot_of(z_, v_, qdep_, K_, rates=True)
         w = v_[3:6]
         sdot = w - 0.5 * so3.cross(sig, w) + so3.cross(sig, so3.cross(sig, w)) / 12
-        return (v_[0:3], sdot, v_[6:], a), d_, r_, pv_
+        return (v_[0:3], sdot, v_[6:], a), d_, r_, pv_, rd_
 
     y0 = (z[0:3], ca.SX.zeros(3), z[7:], v)
-    ks, ress, pivs, dq = [], [], [], qdep
+    ks, ress, pivs, rates, dq = [], [], [], [], qdep
     for c in (0.0, 0.5, 0.5, 1.0):
         y = y0 if not ks else tuple(a + c * h * k for a, k in zip(y0, ks[-1]))
-        k, dq, r_, pv_ = stage(*y, dq)
+        if predict:
+            warm, K_ = (qdep, 0) if not ks else (qdep + c * h * rates[-1], K_stage)
+        else:
+            warm, K_ = dq, K_stage
+        k, dq, r_, pv_, rd_ = stage(*y, warm, K_)
         ks.append(k)
         ress.append(r_)
         pivs.append(pv_)
+        rates.append(rd_)
     y1 = tuple(a + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4) for a, k1, k2, k3, k4 in zip(y0, *ks))
     quat1 = _quat_mul(_quat_exp(y1[1]), q0)
     quat1 = quat1 / ca.norm_2(quat1)
     z1 = ca.vertcat(y1[0], quat1, y1[2])
-    d1, r1, pv1, _ = m.recover(z1, dq, F, K_stage)
+    if predict:
+        warm = qdep + h / 6 * (rates[0] + 2 * rates[1] + 2 * rates[2] + rates[3])
+        d1, r1, pv1, _ = m.recover(z1, warm, F, 1)
+    else:
+        d1, r1, pv1, _ = m.recover(z1, dq, F, K_stage)
+    ress.append(r1)
     ress.append(r1)
     pivs.append(pv1)
     if L.D:
