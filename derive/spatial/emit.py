@@ -235,27 +235,40 @@ def mode_kernels(name: str, pl: _Plant, mode: str) -> tuple[list[Kernel], rd.Lay
                                            ["z_next", "v_next", "qdep", "residual", "pivot", "ok"]),
                      "One RKMK4 step of h [s], torques and wrench held: the next minimal state, the "
                      "dependent joints at its end, the worst residual and pivot of its recoveries, ok."))
-    # what a time loop records at a full state: the dynamics, the grasps' residual, each tip's gap
-    phis, gaps = [], []
-    at = 0
-    pos, R = q[nj:nj + 3], so3.quat_matrix(quat[0], quat[1:4])
-    for i, (n, kind) in enumerate(zip(pl.ns, pl.kinds)):
-        pt, Rt, *_ = pl.arm(i, q[at:at + n], qd[at:at + n])
-        gap = pt - (pos + ca.mtimes(R, pl.F[f"arm{i}.grasp_pos"]))
-        gaps.append(ca.norm_2(gap))
-        if mode[i] == "R":
-            phis.append(ca.mmax(ca.fabs(gap)))
-            if kind == "weld":
-                Rg = ca.mtimes(R, so3.rpy_matrix(pl.F[f"arm{i}.grasp_rpy"]))
-                phis.append(ca.mmax(ca.fabs(so3.log_rotation(ca.mtimes(Rt, Rg.T)))))
-        at += n
-    resid = ca.mmax(ca.vertcat(*phis)) if phis else ca.SX(0)
-    ks.append(Kernel(f"{pre}_outputs", finish(
-        f"{pre}_outputs", [q, qd, tau, wrench, p], [qdd, gw, t, resid, energy, power, ca.vertcat(*gaps)],
-        ["q", "qd", "tau", "wrench", "p"], ["qdd", "f", "t", "residual", "energy", "power", "gap"]),
-        "What the time loop records: qdd, grasp wrenches f, internal forces t, the rigid grasps' "
-        "largest residual [m or rad] recomputed from q, energy, power and each tip's distance from "
-        "its grasp point [m]."))
+
+    def record(q_, qd_):
+        """What a time loop records at a full state: the dynamics, the grasps' residual, each tip's gap."""
+        qdd_, gw_, energy_, power_ = fd(q_, qd_, tau, wrench, P)
+        pos, R = q_[nj:nj + 3], so3.quat_matrix(q_[nj + 3], q_[nj + 4:nj + 7])
+        _, _, Eb_, _, _ = gr.grasp_expressions(pl.kinds, pos, q_[nj + 3:nj + 7], pl.grasp_points())
+        phis, gaps, at = [], [], 0
+        for i, (n, kind) in enumerate(zip(pl.ns, pl.kinds)):
+            pt, Rt, *_ = pl.arm(i, q_[at:at + n], qd_[at:at + n])
+            gap = pt - (pos + ca.mtimes(R, pl.F[f"arm{i}.grasp_pos"]))
+            gaps.append(ca.norm_2(gap))
+            if mode[i] == "R":
+                phis.append(ca.mmax(ca.fabs(gap)))
+                if kind == "weld":
+                    Rg = ca.mtimes(R, so3.rpy_matrix(pl.F[f"arm{i}.grasp_rpy"]))
+                    phis.append(ca.mmax(ca.fabs(so3.log_rotation(ca.mtimes(Rt, Rg.T)))))
+            at += n
+        resid_ = ca.mmax(ca.vertcat(*phis)) if phis else ca.SX(0)
+        return [qdd_, gw_, ca.mtimes(Eb_, gw_), resid_, energy_, power_, ca.vertcat(*gaps)]
+
+    rec_names = ["qdd", "f", "t", "residual", "energy", "power", "gap"]
+    ks.append(Kernel(f"{pre}_outputs", finish(f"{pre}_outputs", [q, qd, tau, wrench, p], record(q, qd),
+                                              ["q", "qd", "tau", "wrench", "p"], rec_names),
+                     "What the time loop records: qdd, grasp wrenches f, internal forces t, the rigid grasps' "
+                     "largest residual [m or rad] recomputed from q, energy, power and each tip's distance "
+                     "from its grasp point [m]."))
+    adv = red[K_START]["advance"](z, v, qdep, tau, wrench, P, h)
+    ks.append(Kernel(f"{pre}_advance", finish(
+        f"{pre}_advance", [z, v, qdep, tau, wrench, p, h], list(adv[:6]) + list(adv[8:10]) + record(adv[6], adv[7]),
+        ["z", "v", "qdep_warm", "tau", "wrench", "p", "h"],
+        ["z_next", "v_next", "qdep", "residual", "pivot", "ok", "q_next", "qd_next"] + [f"start_{x}" for x in rec_names]),
+        "The time loop's step: `step` from a start whose qdep_warm is converged (its first stage "
+        "checks it), the full state at the step's end (q_next, qd_next), and `outputs` at its start "
+        "(sharing the first stage's dynamics)."))
     return ks, L, {"nz": 7 + L.Z, "nvz": 6 + L.Z, "nd": L.D, "n_rigid": len(L.rigid())}
 
 

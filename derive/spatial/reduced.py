@@ -381,6 +381,8 @@ def reduced(chains, grasps, modes, independent, K: int = 8, K_stage: int = 4, to
         pivot, ok);
         ``step``: (z, v, qdep_warm, tau, wrench, params, h ()) [h in s] -> (z_next, v_next, qdep at the end,
         residual (the largest over the step's five recoveries), pivot (the smallest), ok);
+        ``advance`` (with ``predict`` only): ``step``'s inputs -> ``step``'s outputs, then the full
+        state (q (N + 7), qd (N + 6)) at the step's start and at its end;
         ``layout``: the `Layout`.
 
     Raises
@@ -424,9 +426,14 @@ def reduced(chains, grasps, modes, independent, K: int = 8, K_stage: int = 4, to
     # RKMK4: y = (p, sigma, kept joints, v), the orientation exp(sigma) q0
     q0 = z[3:7] / ca.norm_2(z[3:7])
 
+    full = []  # each stage's full (q, qd)
+
     def stage(p_, sig, zj, v_, qdep_, K_):
         z_ = ca.vertcat(p_, _quat_mul(_quat_exp(sig), q0), zj)
-        a, d_, r_, pv_, rd_ = vdot_of(z_, v_, qdep_, K_, rates=True)
+        q_, qd_, d_, r_, pv_ = m.full_state(z_, v_, qdep_, F, K_)
+        full.append((q_, qd_))
+        a = m.pick(cfn(q_, qd_, tau, wrench, P)[0])
+        rd_ = ca.vertcat(*[qd_[a_["q"]][a_["dep"]] for _, a_ in L.rigid()])
         w = v_[3:6]
         sdot = w - 0.5 * so3.cross(sig, w) + so3.cross(sig, so3.cross(sig, w)) / 12
         return (v_[0:3], sdot, v_[6:], a), d_, r_, pv_, rd_
@@ -450,7 +457,7 @@ def reduced(chains, grasps, modes, independent, K: int = 8, K_stage: int = 4, to
     z1 = ca.vertcat(y1[0], quat1, y1[2])
     if predict:
         warm = qdep + h / 6 * (rates[0] + 2 * rates[1] + 2 * rates[2] + rates[3])
-        d1, r1, pv1, _ = m.recover(z1, warm, F, 1)
+        q1, qd1, d1, r1, pv1 = m.full_state(z1, y1[3], warm, F, 1)
     else:
         d1, r1, pv1, _ = m.recover(z1, dq, F, K_stage)
     ress.append(r1)
@@ -465,6 +472,13 @@ def reduced(chains, grasps, modes, independent, K: int = 8, K_stage: int = 4, to
                             ["z", "v", "qdep_warm", "tau", "wrench", "params", "h"],
                             [z1, y1[3], d1, res_all, piv_all, _ok(res_all, piv_all, tol, sv_tol)],
                             ["z_next", "v_next", "qdep", "residual", "pivot", "ok"])
+    if predict:  # the step with the full states at its start (the first stage's) and its end
+        out["advance"] = _function(f"{prefix}_advance", [z, v, qdep, tau, wrench, P, h],
+                                   ["z", "v", "qdep_warm", "tau", "wrench", "params", "h"],
+                                   [z1, y1[3], d1, res_all, piv_all, _ok(res_all, piv_all, tol, sv_tol),
+                                    full[0][0], full[0][1], q1, qd1],
+                                   ["z_next", "v_next", "qdep", "residual", "pivot", "ok", "q", "qd",
+                                    "q_next", "qd_next"])
     return out
 
 

@@ -33,7 +33,7 @@ def _arr(x, n, name):
 
 
 def simulate(system, duration: float = 10.0, dt: float = 1e-3, *, torques=None, grasps=None,
-             initial=None, wrench=None, kp=DEFAULT_KP, kd=DEFAULT_KD, tau_bias=0.0,
+             initial=None, wrench=None, kp=None, kd=None, tau_bias=0.0,
              q_hold=None, record_every: int = 1, sing_tol: float = SINGULAR_SIN, clip_torques: bool = True,
              raise_on_failure: bool = True) -> SimulationResult:
     """Simulate a system for `duration` s with RK4 steps of `dt` s (no task controller).
@@ -57,8 +57,10 @@ def simulate(system, duration: float = 10.0, dt: float = 1e-3, *, torques=None, 
     wrench : array_like, shape (wrench_size,), optional
         Constant external wrench on the object at its centre of mass, world frame (default
         zeros): planar (fx [N], fy [N], mz [N m]), spatial (fx, fy, fz [N], mx, my, mz [N m]).
-    kp, kd : float or ndarray of shape (n_joints,)
-        Joint PD stiffness [N m/rad] and damping [N m s/rad].
+    kp, kd : float or ndarray of shape (n_joints,), optional
+        Joint PD stiffness [N m/rad] and damping [N m s/rad]. Default: planar systems 400 and
+        40 on every joint; spatial systems each joint's own, scaled by its inertia
+        (`SpatialSystem.default_pd_gains`).
     tau_bias : float or ndarray of shape (n_joints,)
         Constant torque added to the PD's [N m].
     q_hold : ndarray of shape (n_joints,), optional
@@ -129,6 +131,9 @@ def simulate(system, duration: float = 10.0, dt: float = 1e-3, *, torques=None, 
         "q0": q0.tolist(), "qd0": qd0.tolist(),
     }
     if torques is None:
+        if kp is None or kd is None:
+            kp0, kd0 = system.default_pd_gains() if hasattr(system, "default_pd_gains") else (DEFAULT_KP, DEFAULT_KD)
+            kp, kd = kp0 if kp is None else kp, kd0 if kd is None else kd
         kp_, kd_ = _arr(kp, nj, "kp"), _arr(kd, nj, "kd")
         tb = _arr(tau_bias, nj, "tau_bias")
         qh = _arr(q0[:nj] if q_hold is None else q_hold, nj, "q_hold")

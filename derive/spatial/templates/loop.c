@@ -1,11 +1,12 @@
 /* ---------------------------------------------------------------------------------------------
  * Fixed-step time loop of the spatial system @PRE@ (template derive/spatial/templates/loop.c).
- * The minimal state (z (NZ), v (NVZ)) is advanced by the RKMK4 kernel @PRE@_step; the rigid arms'
- * dependent joints are recovered by Newton's method inside the kernels, warm-started from the
- * last step's. Joint torques come from a joint PD law held over each step (zero-order hold):
+ * The minimal state (z (NZ), v (NVZ)) is advanced by the RKMK4 kernel @PRE@_advance, which also
+ * gives the full state at the step's end and the record of its start; the rigid arms' dependent
+ * joints are recovered by Newton's method inside the kernels, warm-started from the last step's
+ * (the start once by @PRE@_start_state). Joint torques come from a joint PD law held over each step (zero-order hold):
  *     tau = tau_bias + kp .* (q_hold - q) - kd .* qd,   clipped to +-tau_max.
- * Every `every` steps (and at the last one) the outputs kernel is recorded into caller-owned
- * buffers, time first: rec_X[r * size_X + j].
+ * Every `every` steps (and at the last one, by @PRE@_outputs) the record is written into
+ * caller-owned buffers, time first: rec_X[r * size_X + j].
  * info[0] = records written, info[1] = status (0 ok, 1 non-finite state, 2 a rigid arm's
  * dependent Jacobian lost rank (its smallest QR pivot below sing_tol), 3 Newton's method did not
  * bring a rigid arm's loop-closure residual below @TOL@), info[2] = arm index (0-based, -1 none),
@@ -45,7 +46,8 @@ CASADI_SYMBOL_EXPORT int @PRE@_simulate(
   enum { NA = @NA@, NJ = @NJ@, NF = @NF@, NQ = @NQ@, NV = @NV@, NZ = @NZ@, NVZ = @NVZ@, ND = @ND@,
          NR = @NR@, NL = @NL@ };
   casadi_real z[NZ], v[NVZ], z_new[NZ], v_new[NVZ], qdep[ND + 1], qdep_new[ND + 1];
-  casadi_real q[NQ], qd[NV], res[NR + 1], piv[NR + 1], ok, tau[NJ];
+  casadi_real q[NQ], qd[NV], q_new[NQ], qd_new[NV], res[NR + 1], piv[NR + 1], ok, tau[NJ];
+  casadi_real scratch[NV + NF + NL + 3 + NA];
   casadi_real dt_v = dt, value = 0;
   casadi_real w[@WORK_W@];
   casadi_int iw[@WORK_IW@ + 1];
@@ -57,25 +59,39 @@ CASADI_SYMBOL_EXPORT int @PRE@_simulate(
   for (i = 0; i < NVZ; ++i) v[i] = y0[NZ + i];
   for (i = 0; i < ND; ++i) qdep[i] = qref0[@PRE@_dep_index[i]];
   fail[0] = 0; fail[1] = 0;
-  for (k = 0; ; ++k) {
-    /* the full state at the step's start: one Newton step from the last step's converged joints */
-    arg[0] = z; arg[1] = v; arg[2] = qdep; arg[3] = p;
-    out[0] = q; out[1] = qd; out[2] = qdep_new; out[3] = res; out[4] = piv; out[5] = &ok;
-    @PRE@_start_state(arg, out, iw, w, 0);
-    status = @PRE@_check_recovery(res, piv, sing_tol, &bad, &value);
-    for (i = 0; i < NQ && !status; ++i) if (!isfinite(q[i])) status = 1;
-    for (i = 0; i < NV && !status; ++i) if (!isfinite(qd[i])) status = 1;
-    if (status) { fail[0] = value; fail[1] = (casadi_real)k * dt; break; }
-    for (i = 0; i < ND; ++i) qdep[i] = qdep_new[i];
+  /* the full state at the start: one Newton step from the given joints */
+  arg[0] = z; arg[1] = v; arg[2] = qdep; arg[3] = p;
+  out[0] = q; out[1] = qd; out[2] = qdep_new; out[3] = res; out[4] = piv; out[5] = &ok;
+  @PRE@_start_state(arg, out, iw, w, 0);
+  status = @PRE@_check_recovery(res, piv, sing_tol, &bad, &value);
+  for (i = 0; i < NQ && !status; ++i) if (!isfinite(q[i])) status = 1;
+  for (i = 0; i < NV && !status; ++i) if (!isfinite(qd[i])) status = 1;
+  k = 0;
+  if (status) fail[0] = value;
+  for (i = 0; i < ND; ++i) qdep[i] = qdep_new[i];
+  for (k = 0; !status; ++k) {
+    int rec_now = k % every == 0 || k == n_steps;
     for (i = 0; i < NJ; ++i) {
       casadi_real t = tau_bias[i] + kp[i] * (q_hold[i] - q[i]) - kd[i] * qd[i];
       tau[i] = t > tau_max[i] ? tau_max[i] : (t < -tau_max[i] ? -tau_max[i] : t);
     }
-    if (k % every == 0 || k == n_steps) {
+    if (k == n_steps) {  /* the last sample: no step after it */
       arg[0] = q; arg[1] = qd; arg[2] = tau; arg[3] = w_ext; arg[4] = p;
       out[0] = rec_qdd + r * NV; out[1] = rec_f + r * NF; out[2] = rec_int + r * NL; out[3] = rec_res + r;
       out[4] = rec_energy + r; out[5] = rec_power + r; out[6] = rec_gap + r * NA;
       @PRE@_outputs(arg, out, iw, w, 0);
+    } else {  /* the step, with the record of its start (scratch rows when not recorded) */
+      casadi_real* row = rec_now ? 0 : scratch;  /* 0: write into the record */
+      arg[0] = z; arg[1] = v; arg[2] = qdep; arg[3] = tau; arg[4] = w_ext; arg[5] = p; arg[6] = &dt_v;
+      out[0] = z_new; out[1] = v_new; out[2] = qdep_new; out[3] = res; out[4] = piv; out[5] = &ok;
+      out[6] = q_new; out[7] = qd_new;
+      out[8] = row ? row : rec_qdd + r * NV; out[9] = row ? row + NV : rec_f + r * NF;
+      out[10] = row ? row + NV + NF : rec_int + r * NL; out[11] = row ? row + NV + NF + NL : rec_res + r;
+      out[12] = row ? row + NV + NF + NL + 1 : rec_energy + r; out[13] = row ? row + NV + NF + NL + 2 : rec_power + r;
+      out[14] = row ? row + NV + NF + NL + 3 : rec_gap + r * NA;
+      @PRE@_advance(arg, out, iw, w, 0);
+    }
+    if (rec_now) {
       memcpy(rec_q + r * NQ, q, sizeof q);
       memcpy(rec_qd + r * NV, qd, sizeof qd);
       rec_t[r] = (casadi_real)k * dt;
@@ -83,16 +99,17 @@ CASADI_SYMBOL_EXPORT int @PRE@_simulate(
       ++r;
     }
     if (k == n_steps) break;
-    arg[0] = z; arg[1] = v; arg[2] = qdep; arg[3] = tau; arg[4] = w_ext; arg[5] = p; arg[6] = &dt_v;
-    out[0] = z_new; out[1] = v_new; out[2] = qdep_new; out[3] = res; out[4] = piv; out[5] = &ok;
-    @PRE@_step(arg, out, iw, w, 0);
     status = @PRE@_check_recovery(res, piv, sing_tol, &bad, &value);
     for (i = 0; i < NZ && !status; ++i) if (!isfinite(z_new[i])) status = 1;
     for (i = 0; i < NVZ && !status; ++i) if (!isfinite(v_new[i])) status = 1;
+    for (i = 0; i < NQ && !status; ++i) if (!isfinite(q_new[i])) status = 1;
+    for (i = 0; i < NV && !status; ++i) if (!isfinite(qd_new[i])) status = 1;
     if (status) { fail[0] = value; fail[1] = (casadi_real)k * dt; break; }
     for (i = 0; i < NZ; ++i) z[i] = z_new[i];
     for (i = 0; i < NVZ; ++i) v[i] = v_new[i];
     for (i = 0; i < ND; ++i) qdep[i] = qdep_new[i];
+    memcpy(q, q_new, sizeof q);
+    memcpy(qd, qd_new, sizeof qd);
   }
   for (i = 0; i < NZ; ++i) y_final[i] = z[i];
   for (i = 0; i < NVZ; ++i) y_final[NZ + i] = v[i];

@@ -37,6 +37,7 @@ WRENCH = ("fx", "fy", "fz", "mx", "my", "mz")
 _POSITIVE = re.compile(r"^(m_obj|I_obj\.(xx|yy|zz))$")
 _NONNEG = re.compile(r"^(k|d|k_rot|d_rot|joint_damping\[\d+\]|rotor_inertia\[\d+\])$")
 QUAT_TOL = 1e-9        # |quaternion| - 1 accepted in a state
+PD_OMEGA, PD_ZETA = 30.0, 1.0   # rad/s and 1: `SpatialSystem.default_pd_gains`
 RECOVER_CALLS = 6      # calls of the recover kernel (each K_recover Newton steps) before giving up
 # What a spatial loop's nonzero status means (coopdyn.simulate stops and says so).
 STATUS = {1: "the state became NaN or Inf (the integration diverged)",
@@ -314,6 +315,35 @@ class SpatialSystem(System):
         """
         return self.consistent_state(self.spec.initial_pose())
 
+    def default_pd_gains(self, omega: float = PD_OMEGA, zeta: float = PD_ZETA) -> tuple[np.ndarray, np.ndarray]:
+        """Joint PD gains scaled by each joint's own inertia: kp_j = omega^2 H_jj, kd_j = 2 zeta
+        omega H_jj, H_jj the diagonal of the arms' mass matrix (rotor inertias included) at the
+        initial state; `coopdyn.simulate`'s default on spatial systems.
+
+        One pair of gains for every joint (the planar 400 N m/rad, 40 N m s/rad) would be unstable
+        on the light wrist joints of real arms at dt = 1 ms: the held damper overshoots once
+        kd dt / H_jj > 2 (a Panda's joint 7: H_77 = 0.0067 kg m^2, 40 x 1e-3 / 0.0067 = 6). Scaled
+        this way kd dt / H_jj = 2 zeta omega dt (0.06 at dt = 1 ms), and the closed chain's
+        larger effective inertia only damps more.
+
+        Parameters
+        ----------
+        omega : float
+            Natural frequency of each joint on its own inertia [rad/s].
+        zeta : float
+            Damping ratio on that inertia.
+
+        Returns
+        -------
+        kp : ndarray, shape (n_joints,)
+            [N m/rad or N/m].
+        kd : ndarray, shape (n_joints,)
+            [N m s/rad or N s/m].
+        """
+        q0, _ = self.initial_state()
+        h = np.diag(self.mass_matrix(q0)[0])[:self.nj]
+        return omega ** 2 * h, 2.0 * zeta * omega * h
+
     def _check_state(self, q, qd, mode, tol):
         q = _vec(q, self.nq, "q")
         qn = float(np.linalg.norm(q[self.nj + 3:]))
@@ -403,10 +433,10 @@ class SpatialSystem(System):
         nz, tol = info["nz"], self.manifest["newton"]["tol"]
         y = self.to_minimal(q0, qd0, mode)
         z, v, qdep = y[:nz].copy(), y[nz:].copy(), np.asarray(q0, float)[info["dep_index"]].copy()
-        start, step, outk = ks["start_state"].fixed(), ks["step"].fixed(), ks["outputs"].fixed()
+        start, adv, outk = ks["start_state"].fixed(), ks["advance"].fixed(), ks["outputs"].fixed()
         lim = self.torque_limits
-        rows = {k: [] for k in ("t", "q", "qd", "qdd", "tau", "f_grasp", "internal", "constraint_residual",
-                                "energy", "power", "grasp_gap")}
+        keys = ("qdd", "f_grasp", "internal", "constraint_residual", "energy", "power", "grasp_gap")
+        rows = {k: [] for k in ("t", "q", "qd", "tau") + keys}
         status, arm, cause, fail, k = 0, -1, None, None, 0
 
         def check(res, piv):
@@ -418,18 +448,18 @@ class SpatialSystem(System):
                     return 3, i, res[j]
             return 0, -1, None
 
-        for k in range(n_steps + 1):
+        for x, val_ in zip(start.ins, (z, v, qdep, self._p)):
+            x[:] = val_
+        start.call()
+        q, qd, qdep_new, res, piv, _ = (o.copy() for o in start.outs)
+        status, arm, val = check(res, piv)
+        if not status and not (np.all(np.isfinite(q)) and np.all(np.isfinite(qd))):
+            status = 1
+        if status:
+            fail = (val, 0.0) if val is not None else None
+        qdep = qdep_new
+        for k in range(n_steps + 1 if not status else 0):
             t = k * dt
-            start.ins[0][:], start.ins[1][:], start.ins[2][:], start.ins[3][:] = z, v, qdep, self._p
-            start.call()
-            q, qd, qdep_new, res, piv, _ = start.outs
-            status, arm, val = check(res, piv)
-            if not status and not (np.all(np.isfinite(q)) and np.all(np.isfinite(qd))):
-                status = 1
-            if status:
-                fail = (val, t) if val is not None else None
-                break
-            qdep = qdep_new.copy()
             try:
                 tau = np.asarray(torques(t, q.copy(), qd.copy()), dtype=float).reshape(-1)
             except Exception as e:  # the user's code: keep what was computed, report where it failed
@@ -441,28 +471,31 @@ class SpatialSystem(System):
                 break
             if clip:
                 tau = np.clip(tau, -lim, lim)
-            if k % every == 0 or k == n_steps:
+            if k == n_steps:
                 for x, val_ in zip(outk.ins, (q, qd, tau, w, self._p)):
                     x[:] = val_
                 outk.call()
-                qdd, f, tt, r_, E, P, gap = (o.copy() for o in outk.outs)
-                for key, val_ in (("t", t), ("q", q.copy()), ("qd", qd.copy()), ("qdd", qdd), ("tau", tau),
-                                  ("f_grasp", f), ("internal", tt), ("constraint_residual", r_[0]),
-                                  ("energy", E[0]), ("power", P[0]), ("grasp_gap", gap)):
+                rec = [o.copy() for o in outk.outs]
+            else:
+                for x, val_ in zip(adv.ins, (z, v, qdep, tau, w, self._p, [dt])):
+                    x[:] = val_
+                adv.call()
+                z_new, v_new, qdep_new, res, piv, _, q_new, qd_new = (o.copy() for o in adv.outs[:8])
+                rec = [o.copy() for o in adv.outs[8:]]
+            if k % every == 0 or k == n_steps:
+                for key, val_ in (("t", t), ("q", q), ("qd", qd), ("tau", tau)):
+                    rows[key].append(val_)
+                for key, val_ in zip(keys, rec):
                     rows[key].append(val_)
             if k == n_steps:
                 break
-            for x, val_ in zip(step.ins, (z, v, qdep, tau, w, self._p, [dt])):
-                x[:] = val_
-            step.call()
-            z_new, v_new, qdep_new, res, piv, _ = step.outs
             status, arm, val = check(res, piv)
-            if not status and not (np.all(np.isfinite(z_new)) and np.all(np.isfinite(v_new))):
+            if not status and not all(np.all(np.isfinite(a_)) for a_ in (z_new, v_new, q_new, qd_new)):
                 status = 1
             if status:
                 fail = (val, t) if val is not None else None
                 break
-            z, v, qdep = z_new.copy(), v_new.copy(), qdep_new.copy()
+            z, v, qdep, q, qd = z_new, v_new, qdep_new, q_new, qd_new
         n = len(rows["t"])
         shapes = {"q": self.nq, "qd": self.nv, "qdd": self.nv, "tau": self.nj, "f_grasp": self.nw,
                   "internal": self.layout.n_internal, "grasp_gap": self.n_arms}
