@@ -40,6 +40,7 @@ ARM_OF = {"panda.urdf": "panda", "ur5_robot.urdf": "ur5"}
 CASES = [("two_panda_box", "RR"), ("two_panda_box", "FF"), ("three_ur5_plate", "RRR"),
          ("three_ur5_plate", "FFF"), ("three_ur5_plate", "RFR")]
 RTOL = 1e-9
+SNAP_RTOL = 1e-12  # against the reference with the URDFs' quarter turns snapped as the derivation's
 
 
 def _load(name):
@@ -56,14 +57,36 @@ def systems():
 _PIN = {}
 
 
-def ref_arms(system, mode):
-    """The reference's arms: the bundled URDF read by Pinocchio (fingers locked), one per arm."""
+def snapped(model, tol=1e-9):
+    """A copy of a Pinocchio model with the rotation entries of its joint and frame placements
+    within `tol` of 0 or +-1 set to them: the URDF's 1.57079632679 quarter turns made exact, as the
+    derivation's ``snap`` does (derive/spatial/dynamics.py)."""
+    def snap(M):
+        R = np.array(M.rotation)
+        R[np.abs(R) < tol] = 0.0
+        one = np.abs(np.abs(R) - 1.0) < tol
+        R[one] = np.sign(R[one])
+        return pin.SE3(R, np.array(M.translation))
+    model = pin.Model(model)
+    for i in range(len(model.jointPlacements)):
+        model.jointPlacements[i] = snap(model.jointPlacements[i])
+    for i in range(model.nframes):
+        frame = model.frames[i]
+        frame.placement = snap(frame.placement)
+        model.frames[i] = frame
+    return model
+
+
+def ref_arms(system, mode, snap=False):
+    """The reference's arms: the bundled URDF read by Pinocchio (fingers locked), one per arm;
+    `snap`: with its quarter turns made exact (`snapped`)."""
     out = []
     for a, m in zip(system.spec.arms, mode):
         arm = ARM_OF[a.urdf.rsplit("/", 1)[-1]]
-        if arm not in _PIN:
-            _PIN[arm] = sr.arm_model(arm)
-        model, base, tip, _ = _PIN[arm]
+        if (arm, snap) not in _PIN:
+            model, base, tip, _ = sr.arm_model(arm)
+            _PIN[arm, snap] = (snapped(model) if snap else model), base, tip
+        model, base, tip = _PIN[arm, snap]
         assert (base, tip) == (a.base_link, a.tip_link)
         out.append(ref.RefArm(model, base, tip, a.grasp.kind, m))
     return out
@@ -144,19 +167,20 @@ def perturbed(system, rng):
 @pytest.mark.parametrize("params", ["file", "perturbed"])
 @pytest.mark.parametrize("name,mode", CASES)
 def test_dynamics_match_the_reference(systems, name, mode, params):
-    """Measured (3 states each, file / perturbed parameters): largest relative errors of qdd,
-    grasp wrenches, energy, power: RR 9e-16, 4e-15, 0, 2e-16; FF 1.5e-14, 1e-14, 9e-16, 1e-16;
-    RRR 1e-12, 1.5e-11, 9e-13, 2e-16; FFF 5e-11, 1.2e-10, 1.4e-11, 1e-12; RFR 2.8e-10, 1.6e-10,
-    4e-12, 4e-12 (file's). The UR5's larger ones come through its stiff grasp springs from the
-    derivation's snapping of the URDF's 1.57079632679 quarter turns (test_spatial_closed_chain's
-    test_unsnapped_matches_reference_to_rounding)."""
+    """Measured (3 states each; the larger of the file's and the perturbed parameters): relative
+    errors of qdd, grasp wrenches, energy, power: RR 1.5e-15, 3.5e-15, 3e-16, 1.5e-14; FF 5.4e-14,
+    2.3e-14, 1.6e-15, 4.7e-16; RRR 2.0e-12, 1.5e-11, 9.5e-13, 8.9e-14; FFF 2.3e-10, 1.8e-10,
+    3.0e-11, 5.3e-12; RFR 3.0e-10, 2.8e-10, 8.6e-12, 5.5e-12. The UR5's larger ones are the
+    derivation's snapping of the URDF's 1.57079632679 quarter turns (a model change below 5e-12):
+    against the reference with them snapped too (`snapped`) every error is below SNAP_RTOL
+    (measured at most 5.3e-14)."""
     system = systems[name]
     seed = 10 * CASES.index((name, mode)) + (params == "perturbed")
     rng = np.random.default_rng(seed)
     if params == "perturbed":
         system = perturbed(system, rng)
     arms, P = ref_arms(system, mode), ref_params(system)
-    errs = []
+    errs, snap_errs = [], []
     for _ in range(3):
         q, qd = random_state(system, mode, rng)
         tau, wrench = rng.normal(0, 5, system.nj), rng.normal(0, 3, 6)
@@ -170,6 +194,12 @@ def test_dynamics_match_the_reference(systems, name, mode, params):
              "power": rel_err(system.power(q, qd, tau, wrench, grasps=mode), want["power"])}
         errs.append(e)
         assert max(e.values()) < RTOL, e
+        exact = ref.reference(ref_arms(system, mode, snap=True), q, qd, tau, wrench, P)
+        e_snap = {"qdd": rel_err(d.qdd, exact["qdd"]),
+                  "grasp_wrenches": rel_err(system.stack_wrenches(d.wrench), exact["grasp_wrenches"]),
+                  "energy": rel_err(d.energy, exact["energy"]), "power": rel_err(d.power, exact["power"])}
+        snap_errs.append(max(e_snap.values()))
+        assert snap_errs[-1] < SNAP_RTOL, e_snap
         # a real test: the grasps carry forces (the flexible springs stretched), the state moves
         assert np.abs(want["grasp_wrenches"]).max() > 5.0 and abs(want["power"]) > 1e-3
         # a point grasp's moment row is 0
@@ -177,7 +207,8 @@ def test_dynamics_match_the_reference(systems, name, mode, params):
         for i, a in enumerate(system.spec.arms):
             if a.grasp.kind == "point":
                 assert np.all(W[i, 3:] == 0.0)
-    print(name, mode, params, {k: f"{max(e[k] for e in errs):.1e}" for k in errs[0]})
+    print(name, mode, params, {k: f"{max(e[k] for e in errs):.1e}" for k in errs[0]},
+          f"snapped reference {max(snap_errs):.1e}")
 
 
 def test_reference_sees_a_changed_parameter(systems):
@@ -253,7 +284,8 @@ def test_internal_forces(systems, name, mode):
 @pytest.mark.parametrize("name,mode", [("two_panda_box", "RR"), ("three_ur5_plate", "RRR"),
                                        ("three_ur5_plate", "RFR")])
 def test_consistent_state_closes_the_grasps(systems, name, mode):
-    """Measured: position residuals up to 3e-16 (m, rad), velocity residuals up to 4e-16."""
+    """Measured: position residuals up to 4.6e-16 (m, rad), velocity residuals up to 7.8e-16
+    (m/s, rad/s)."""
     system = systems[name]
     rng = np.random.default_rng(4)
     worst = [0.0, 0.0]
@@ -316,8 +348,9 @@ def slow_state(system, mode, seed):
 @pytest.mark.parametrize("name,mode", CASES)
 def test_energy_kept_without_torques_gravity_and_damping(systems, name, mode):
     """2 s at dt = 1 ms, torque-free (kp = kd = 0), gravity-free, every damper 0. Measured relative
-    drift max |E - E0| / E0: RR 8e-15, RRR 4e-15 (rigid: tolerance 1e-10); FF 6.3e-4, FFF 1.6e-3,
-    RFR 1.5e-3, at dt = 0.5 ms 2.0e-5, 5.1e-5, 4.6e-5: RK4's dissipation of the spring modes,
+    drift max |E - E0| / E0: RR 3.7e-15, RRR 3.6e-15 (rigid: tolerance 1e-10; the files' joint
+    dampers alone, 0.003 N m s/rad on the Pandas, 0.1 on the UR5s, take 3.6 % and 35 % of it); FF 7.4e-4, FFF 8.6e-4,
+    RFR 3.1e-4, at dt = 0.5 ms 2.3e-5, 2.7e-5, 9.7e-6: RK4's dissipation of the spring modes,
     |R(i w h)|^2 = 1 - (w h)^6 / 72 per step, O(h^5) over a fixed time (ratio 32). Flexible: the
     energy only falls, below 3e-3 and 32 +- 8 times less at half the step."""
     system = undamped(systems[name], gravity=False)
@@ -359,9 +392,12 @@ def test_energy_change_is_the_integrated_power(systems, name, mode, load):
     held torques of the light wrist joints flip sign every step at dt = 1 ms, see
     test_drift_of_a_long_pd_run). RK4's own energy error is below 1e-14 (rigid) / 1e-3 (flexible,
     undamped, see above) of E; the trapezoid's O(h^2) error dominates: measured mismatch / int |P|
-    at dt = 1 ms: dampers RR 2e-8, FF 1e-3, RRR 5e-9, FFF 2e-3, RFR 7e-4; pd RR 6e-7, FF 1e-5, RRR
-    2e-7, FFF 9e-6, RFR 4e-7; each 4.0 +- 0.3 times less at dt = 0.5 ms. Asserted: mismatch below
-    the estimate (h^2 / 12) int |P''| (times 1.5) and the ratio in [3, 5.5]."""
+    at dt = 1 ms: dampers RR 7.8e-9, FF 1.2e-3, RRR 4.4e-8, FFF 8.8e-4, RFR 1.4e-3 (the spring
+    modes' fast oscillation); pd RR 6.1e-7, FF 1.2e-5, RRR 2.3e-7, FFF 1.4e-6, RFR 1.2e-6; each
+    3.93 to 4.05 times less at dt = 0.5 ms; the estimate (h^2 / 12) int |P''| / int |P| is 1.0 to
+    4 times the mismatch for the dampers, 5 to 33 times for pd. Asserted: the mismatch below 1.5
+    times the estimate, the ratio in [3, 5.5] (a wrong term in the energy or the power leaves a
+    mismatch of the order of int |P| that does not shrink with the step)."""
     system = systems[name] if load == "pd" else systems[name].with_params(gravity_z=0.0)
     init = random_state(system, mode, np.random.default_rng(3), move=0.0, twist_sd=0.05, rate_sd=0.05)
     kw = dict(kp=100.0, kd=1.0) if load == "pd" else dict(kp=0.0, kd=0.0)
@@ -383,7 +419,8 @@ def test_stiff_flexible_welds_tend_to_the_rigid_ones(systems):
     """two_panda_box from its initial state, gravity on, joint PD kp = 100, kd = 1, 0.5 s at dt = 0.2
     ms (the fastest mode, |lambda| about 2000 1/s at 100 k, stays accurate): the object's
     trajectory under FF with k, k_rot scaled by 1, 10, 100 against RR. Measured max position
-    errors 1.4e-3, 1.5e-4, 1.5e-5 m, orientation 2.8e-3, 3.0e-4, 3.1e-5 rad: 1/k."""
+    errors 2.6e-2, 2.9e-3, 3.0e-4 m (ratios 9.1, 9.7: 1/k), orientation 2.3e-3, 1.3e-4, 8.5e-6 rad
+    (ratios 17.8, 15.4: a little faster than 1/k)."""
     box = systems["two_panda_box"]
     kw = dict(duration=0.5, dt=2e-4, kp=100.0, kd=1.0, record_every=10)
     rigid = coopdyn.simulate(box, grasps="RR", **kw)
@@ -407,8 +444,8 @@ def test_stiff_flexible_welds_tend_to_the_rigid_ones(systems):
 @pytest.mark.parametrize("name,mode", [("two_panda_box", "RR"), ("three_ur5_plate", "RRR")])
 def test_drift_of_a_long_pd_run(systems, name, mode):
     """40 s at dt = 1 ms with the default joint PD (kp = 400, kd = 40), gravity on, from a moving
-    state. Measured: constraint residual at most 2e-15 (RR), 2e-15 (RRR); |quaternion| - 1 at most
-    2e-16. The default kd makes the light wrist joints' held torques alternate in sign every step
+    state. Measured: constraint residual at most 5.6e-16 (RR), 4.4e-16 (RRR); |quaternion| - 1 at
+    most 1.1e-16. The default kd makes the light wrist joints' held torques alternate in sign every step
     (kd dt / H_jj = 40e-3 / 0.0067 for panda_joint7, 40e-3 / 0.017 for wrist_3_joint: above 2,
     the held damper overshoots) and sit at their torque limits: the run is bounded (clipping) but
     chatters."""
