@@ -349,10 +349,11 @@ def slow_state(system, mode, seed):
 def test_energy_kept_without_torques_gravity_and_damping(systems, name, mode):
     """2 s at dt = 1 ms, torque-free (kp = kd = 0), gravity-free, every damper 0. Measured relative
     drift max |E - E0| / E0: RR 3.7e-15, RRR 3.6e-15 (rigid: tolerance 1e-10; the files' joint
-    dampers alone, 0.003 N m s/rad on the Pandas, 0.1 on the UR5s, take 3.6 % and 35 % of it); FF 7.4e-4, FFF 8.6e-4,
-    RFR 3.1e-4, at dt = 0.5 ms 2.3e-5, 2.7e-5, 9.7e-6: RK4's dissipation of the spring modes,
-    |R(i w h)|^2 = 1 - (w h)^6 / 72 per step, O(h^5) over a fixed time (ratio 32). Flexible: the
-    energy only falls, below 3e-3 and 32 +- 8 times less at half the step."""
+    dampers alone, 0.003 N m s/rad on the Pandas, 0.1 on the UR5s, take 3.6 % and 35 % of E0 in
+    the same runs); FF 7.4e-4, FFF 8.6e-4, RFR 3.1e-4, at dt = 0.5 ms 2.3e-5, 2.7e-5, 9.7e-6:
+    RK4's dissipation of the spring modes, |R(i w h)|^2 = 1 - (w h)^6 / 72 per step, O(h^5) over a
+    fixed time (ratio 32). Flexible: the energy only falls, by less than 3e-3, and 32 +- 8 times
+    less at half the step (a model error would not shrink with the step)."""
     system = undamped(systems[name], gravity=False)
     init = slow_state(system, mode, 1)
     drift = {}
@@ -394,8 +395,8 @@ def test_energy_change_is_the_integrated_power(systems, name, mode, load):
     undamped, see above) of E; the trapezoid's O(h^2) error dominates: measured mismatch / int |P|
     at dt = 1 ms: dampers RR 7.8e-9, FF 1.2e-3, RRR 4.4e-8, FFF 8.8e-4, RFR 1.4e-3 (the spring
     modes' fast oscillation); pd RR 6.1e-7, FF 1.2e-5, RRR 2.3e-7, FFF 1.4e-6, RFR 1.2e-6; each
-    3.93 to 4.05 times less at dt = 0.5 ms; the estimate (h^2 / 12) int |P''| / int |P| is 1.0 to
-    4 times the mismatch for the dampers, 5 to 33 times for pd. Asserted: the mismatch below 1.5
+    3.93 to 4.05 times less at dt = 0.5 ms; the estimate (h^2 / 12) int |P''| is 1.0 to 4.2
+    times the mismatch for the dampers, 4.8 to 33 times for pd. Asserted: the mismatch below 1.5
     times the estimate, the ratio in [3, 5.5] (a wrong term in the energy or the power leaves a
     mismatch of the order of int |P| that does not shrink with the step)."""
     system = systems[name] if load == "pd" else systems[name].with_params(gravity_z=0.0)
