@@ -130,6 +130,9 @@ print([(a.name, [j + 1 for j in a.independent_joints]) for a in spec.arms], spec
 # `coopdyn generate two_ur5_bar.toml --out gen` (here through the command line tool's `main`)
 # derives the kernels of every grasp mode (RR, RF, FR, FF) into `gen/two_ur5_bar/`; `load_system`
 # finds them with `generated=`, and a grasp mode compiles on first use (cached by its hash).
+# Two UR5s with point grasps are the quickest spatial system to generate: on a 2-core machine
+# about 13 s for the four modes, then 19 s to compile RR; the whole notebook runs in under 40 s
+# from an empty cache.
 
 # %%
 t0 = time.perf_counter()
