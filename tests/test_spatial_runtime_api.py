@@ -90,3 +90,26 @@ def test_a_stopped_run_names_the_arm_its_recovered_joints_and_the_pivot_and_keep
     r = coopdyn.simulate(box, duration=0.01, dt=1e-3, torques=torques, raise_on_failure=False)
     assert not r.success and len(r.t) == 5 and "controller crashed" in r.message
     assert r.q.shape == (5, 21) and r.grasp_wrenches.shape == (5, 2, 6)
+
+
+def test_control_tools_taking_a_system_refuse_it_with_the_same_message(box):
+    with pytest.raises(KernelError, match="a control law.*spatial system"):
+        coopdyn.sensitivity("aoc_flexible", params=("m_obj",), objective={"pose_err_sq": 1.0}, system=box)
+    with pytest.raises(KernelError, match="a controlled run.*spatial system"):
+        coopdyn.linearize("aoc_flexible", system=box)
+    with pytest.raises(KernelError, match="with_contacts.*spatial system"):
+        box.with_contacts(1)
+
+
+def test_a_degenerate_grasp_layout_is_warned_about_and_named():
+    from coopdyn.model.spatial.system import GraspLayoutWarning
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        plate = coopdyn.load_system("three_ur5_plate")
+    assert plate.grasp_degeneracy is None
+    p = plate.param_dict()
+    mid = {"arm3.grasp_x": (p["arm1.grasp_x"] + p["arm2.grasp_x"]) / 2,
+           "arm3.grasp_y": (p["arm1.grasp_y"] + p["arm2.grasp_y"]) / 2}
+    with pytest.warns(GraspLayoutWarning, match="rank 5 < 6.*one line"):
+        line = plate.with_params(mid)
+    assert "cannot be held rigidly" in line.grasp_degeneracy

@@ -166,6 +166,8 @@ def load_law(law, system) -> Law:
             raise StateError(f"controller: law '{law.name}' was generated for another system structure; "
                              f"load it for '{system.name}' with coopdyn.load_law(path, system)")
         return law
+    if hasattr(system, "require_control"):
+        system.require_control("a control law (coopdyn.run, rollout, sweeps, sensitivity, tune, linearize)")
     if not system.manifest["controllers"]:
         raise StateError(f"controller: system '{system.name}' has arms that cannot hold their grasps rigidly "
                          f"(fewer joints than grasp equations), so it has no compiled control loop; "

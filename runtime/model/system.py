@@ -69,8 +69,9 @@ def load_system(system=None, *, generated=None) -> "System":
     Returns
     -------
     System
-        The immutable model: coordinates ``q`` (nq,) = (theta_11, theta_12, ..., x, y, phi)
-        [rad, m], parameters by name, kernels compiled on first use.
+        The immutable model (a `PlanarSystem` or a `SpatialSystem`, by the file's family):
+        coordinates ``q`` (nq,) = (joints, the object's pose: planar x, y, phi; spatial x, y, z,
+        qw, qx, qy, qz) [rad, m], parameters by name, kernels compiled on first use.
 
     Raises
     ------
@@ -398,6 +399,7 @@ class System:
         """
         if n_pairs == self.n_pairs:
             return self
+        self.require_control("with_contacts")
         if n_pairs is None:
             base = self._shared.get("base")
             return type(self)(self.spec, params=self._p, _shared=base) if base else type(self)(self.spec, params=self._p)
@@ -637,7 +639,7 @@ class System:
 
         Parameters
         ----------
-        q, qd : array_like, shape (nq,)
+        q, qd : array_like, shapes (nq,) and (nv,)
             Full coordinates and rates (rad, m; rad/s, m/s).
         mode : str
             Mode string, one letter per arm (``"R"`` rigid, ``"F"`` flexible); only the rigid
@@ -750,12 +752,14 @@ class System:
 
         Parameters
         ----------
-        q, qd : array_like, shape (nq,)
-            Full coordinates and rates (joints of every arm, then x, y, phi; rad, m; rad/s, m/s).
+        q, qd : array_like, shapes (nq,) and (nv,)
+            Full coordinates and rates: joints of every arm, then the object's pose (planar x, y,
+            phi; spatial x, y, z and a unit quaternion) and twist; rad, m; rad/s, m/s.
         tau : array_like, shape (n_joints,), optional
             Joint torques, N m (default zeros).
-        wrench : array_like, shape (3,)
-            External (fx, fy, mz) on the object at its centre of mass, world frame, N, N m.
+        wrench : array_like, shape (wrench_size,)
+            External wrench on the object at its centre of mass, world frame, N and N m (planar
+            (fx, fy, mz), spatial (fx, fy, fz, mx, my, mz)).
         grasps : str or sequence, optional
             ``"rigid"``/``"flexible"`` per arm or a mode string like ``"RFR"`` (default: the file's).
         constraint_tol : float or None
@@ -769,8 +773,9 @@ class System:
         Returns
         -------
         Dynamics
-            qdd (nq,), f (n_arms, 2), t (2n-3 + n_weld,), K (nz, nz), V (nz,), energy (J), power
-            (W), wrench (n_arms, 3); see ``Dynamics``.
+            qdd (nv,), f (n_arms, force_size), t (n_internal,), K (nz, nz), V (nz,), energy (J),
+            power (W), wrench (n_arms, wrench_size); see ``Dynamics`` (planar sizes: force 2,
+            wrench 3).
 
         Raises
         ------
@@ -808,12 +813,13 @@ class System:
 
         Parameters
         ----------
-        q, qd : array_like, shape (nq,)
+        q, qd : array_like, shapes (nq,) and (nv,)
             Full coordinates and rates (rad, m; rad/s, m/s).
         tau : array_like, shape (n_joints,), optional
             Joint torques, N m (default zeros).
-        wrench : array_like, shape (3,)
-            External (fx, fy, mz) on the object at its centre of mass, world frame, N, N m.
+        wrench : array_like, shape (wrench_size,)
+            External wrench on the object at its centre of mass, world frame, N and N m (planar
+            (fx, fy, mz), spatial (fx, fy, fz, mx, my, mz)).
         grasps : str or sequence, optional
             ``"rigid"``/``"flexible"`` per arm or a mode string like ``"RFR"`` (default: the file's).
         constraint_tol : float or None
@@ -827,7 +833,8 @@ class System:
         Returns
         -------
         ndarray, shape (nq,)
-            qdd, rad/s^2 for the joints and m/s^2, m/s^2, rad/s^2 for (x, y, phi); ``out`` if given.
+            qdd (qd's layout), rad/s^2 for the joints, m/s^2 and rad/s^2 for the object; ``out`` if
+            given.
 
         Raises
         ------
@@ -869,16 +876,17 @@ class System:
 
     def grasp_forces(self, q, qd, tau=None, wrench=_NO_WRENCH, grasps=None, constraint_tol=1e-6, *,
                      check: bool = True):
-        """Force of each end-effector on the object, world frame, shape (n_arms, 2), N.
+        """Force of each end-effector on the object, world frame, shape (n_arms, force_size), N.
 
         Parameters
         ----------
-        q, qd : array_like, shape (nq,)
+        q, qd : array_like, shapes (nq,) and (nv,)
             Full coordinates and rates (rad, m; rad/s, m/s).
         tau : array_like, shape (n_joints,), optional
             Joint torques, N m (default zeros).
-        wrench : array_like, shape (3,)
-            External (fx, fy, mz) on the object at its centre of mass, world frame, N, N m.
+        wrench : array_like, shape (wrench_size,)
+            External wrench on the object at its centre of mass, world frame, N and N m (planar
+            (fx, fy, mz), spatial (fx, fy, fz, mx, my, mz)).
         grasps : str or sequence, optional
             ``"rigid"``/``"flexible"`` per arm or a mode string like ``"RFR"`` (default: the file's).
         constraint_tol : float or None
@@ -888,8 +896,9 @@ class System:
 
         Returns
         -------
-        ndarray, shape (n_arms, 2)
-            (fx, fy) per arm, N (a weld's moment is left out: see ``grasp_wrenches``).
+        ndarray, shape (n_arms, force_size)
+            The force per arm, N (planar (fx, fy), spatial (fx, fy, fz); a weld's moment is left
+            out: see ``grasp_wrenches``).
 
         Raises
         ------
@@ -907,16 +916,17 @@ class System:
         return self.dynamics(q, qd, tau, wrench, grasps, constraint_tol).f
 
     def grasp_wrenches(self, q, qd, tau=None, wrench=_NO_WRENCH, grasps=None, constraint_tol=1e-6):
-        """Wrench of each end-effector on the object, shape (n_arms, 3).
+        """Wrench of each end-effector on the object, shape (n_arms, wrench_size).
 
         Parameters
         ----------
-        q, qd : array_like, shape (nq,)
+        q, qd : array_like, shapes (nq,) and (nv,)
             Full coordinates and rates (rad, m; rad/s, m/s).
         tau : array_like, shape (n_joints,), optional
             Joint torques, N m (default zeros).
-        wrench : array_like, shape (3,)
-            External (fx, fy, mz) on the object at its centre of mass, world frame, N, N m.
+        wrench : array_like, shape (wrench_size,)
+            External wrench on the object at its centre of mass, world frame, N and N m (planar
+            (fx, fy, mz), spatial (fx, fy, fz, mx, my, mz)).
         grasps : str or sequence, optional
             ``"rigid"``/``"flexible"`` per arm or a mode string like ``"RFR"`` (default: the file's).
         constraint_tol : float or None
@@ -924,8 +934,9 @@ class System:
 
         Returns
         -------
-        ndarray, shape (n_arms, 3)
-            Per arm (fx, fy) in N, world frame, and the moment in N m (0 for a point grasp).
+        ndarray, shape (n_arms, wrench_size)
+            Per arm the force in N, world frame, then the moment in N m (about the grasp point;
+            0 for a point grasp): planar (fx, fy, mz), spatial (fx, fy, fz, mx, my, mz).
 
         Raises
         ------
@@ -955,12 +966,13 @@ class System:
 
         Parameters
         ----------
-        q, qd : array_like, shape (nq,)
+        q, qd : array_like, shapes (nq,) and (nv,)
             Full coordinates and rates (rad, m; rad/s, m/s).
         tau : array_like, shape (n_joints,), optional
             Joint torques, N m (default zeros).
-        wrench : array_like, shape (3,)
-            External (fx, fy, mz) on the object at its centre of mass, world frame, N, N m.
+        wrench : array_like, shape (wrench_size,)
+            External wrench on the object at its centre of mass, world frame, N and N m (planar
+            (fx, fy, mz), spatial (fx, fy, fz, mx, my, mz)).
         grasps : str or sequence, optional
             ``"rigid"``/``"flexible"`` per arm or a mode string like ``"RFR"`` (default: the file's).
         constraint_tol : float or None
@@ -988,7 +1000,7 @@ class System:
 
         Parameters
         ----------
-        q, qd : array_like, shape (nq,)
+        q, qd : array_like, shapes (nq,) and (nv,)
             Full coordinates and rates (rad, m; rad/s, m/s); the grasp constraints are not checked.
         grasps : str or sequence, optional
             ``"rigid"``/``"flexible"`` per arm or a mode string like ``"RFR"`` (default: the file's).
@@ -1048,10 +1060,11 @@ class System:
         Parameters
         ----------
         q : array_like, shape (nq,)
-            Full coordinates (only phi is used), rad and m.
+            Full coordinates (only the object's orientation is used), rad and m.
         f : array_like
-            The grasp wrenches (n_arms, 3), the stacked wrench (nw,) (2 components per point grasp,
-            3 per weld), or, for point grasps only, the forces (n_arms, 2) / (2 n_arms,); what the
+            The grasp wrenches (n_arms, wrench_size), the stacked wrench (nw,) (``layout.grasp_rows``
+            components per arm), or, for point grasps only, the forces (n_arms, force_size) /
+            (force_size n_arms,); what the
             end-effectors exert on the object, N and N m.
         check : bool
             False with ndarrays q (nq,) and the stacked f (nw values) takes the fast path (no
@@ -1066,7 +1079,7 @@ class System:
         Raises
         ------
         StateError
-            Wrong sizes or non-finite values; forces (n_arms, 2) given for a system with weld
+            Wrong sizes or non-finite values; forces (n_arms, force_size) given for a system with weld
             grasps (checked path).
 
         Notes
@@ -1097,21 +1110,22 @@ class System:
     def constraints(self, q, qd=None):
         """Grasp constraints of every arm as if rigid.
 
-        2 rows per point grasp (tip minus grasp point, m), 3 per weld (and the angle gap, rad), in
-        arm order.
+        ``layout.grasp_rows`` rows per arm, in arm order: the tip minus the grasp point (m), and for
+        a weld the orientation gap (rad): planar 2 rows per point grasp and 3 per weld (the angle
+        gap), spatial 3 and 6 (log(R_tip R_grasp^T)).
 
         Parameters
         ----------
         q : array_like, shape (nq,)
             Full coordinates, rad and m.
-        qd : array_like, shape (nq,), optional
+        qd : array_like, shape (nv,), optional
             Full rates, rad/s and m/s (default zeros).
 
         Returns
         -------
         phi : ndarray, shape (nw,)
             Residuals, m (rad for a weld's angle gap).
-        A : ndarray, shape (nw, nq)
+        A : ndarray, shape (nw, nv)
             Constraint Jacobian: A qd is the velocity residual.
         Adot_qd : ndarray, shape (nw,)
             Adot qd.
@@ -1133,14 +1147,14 @@ class System:
         ----------
         q : array_like, shape (nq,)
             Full coordinates, rad and m.
-        qd : array_like, shape (nq,), optional
+        qd : array_like, shape (nv,), optional
             Full rates, rad/s and m/s (default zeros).
 
         Returns
         -------
-        M : ndarray, shape (nq, nq)
+        M : ndarray, shape (nv, nv)
             Mass matrix of the free arms and the free object.
-        c : ndarray, shape (nq,)
+        c : ndarray, shape (nv,)
             Velocity, gravity and damping terms.
 
         Raises
@@ -1183,7 +1197,7 @@ class System:
 
         Parameters
         ----------
-        q, qd : array_like, shape (nq,)
+        q, qd : array_like, shapes (nq,) and (nv,)
             Full coordinates and rates (rad, m; rad/s, m/s); not checked.
         mode : str
             Mode string, one letter per arm (``"R"`` rigid, ``"F"`` flexible).

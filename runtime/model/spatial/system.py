@@ -23,6 +23,7 @@ equations in the generated C, to 1e-12 (m, rad). A flexible arm keeps every join
 from __future__ import annotations
 
 import re
+import warnings
 
 import numpy as np
 
@@ -44,6 +45,11 @@ STATUS = {1: "the state became NaN or Inf (the integration diverged)",
           2: "a rigid arm's dependent Jacobian lost rank: its smallest QR pivot fell below sing_tol (the "
              "independent joints no longer determine the others; choose other independent_joints)",
           3: "Newton's method did not bring a rigid arm's loop-closure residual below 1e-12 (m, rad)"}
+
+
+class GraspLayoutWarning(UserWarning):
+    """A grasp layout that cannot resist every wrench on the object or whose internal forces are
+    not unique (`SpatialSystem.grasp_degeneracy` says which)."""
 
 
 def n_internal(kinds) -> int:
@@ -110,6 +116,32 @@ class SpatialSystem(System):
         super().__init__(spec, generated=generated, params=params, _shared=_shared, _n_pairs=_n_pairs)
         self.links = tuple(tuple(x) for x in self.manifest["links"])
         self.internal_names = tuple(self.manifest["internal_names"])
+        self.grasp_degeneracy = self._degeneracy()
+        if self.grasp_degeneracy:
+            warnings.warn(GraspLayoutWarning(f"{spec.source}: {self.grasp_degeneracy}"), stacklevel=3)
+
+    def _degeneracy(self) -> str | None:
+        """Why the grasp layout (at the initial pose, with these parameters) cannot resist every
+        wrench on the object or give unique internal forces, or None."""
+        m = self.grasp_map(self.spec.initial_pose())
+        sv = np.linalg.svd(m["G"], compute_uv=False)
+        kinds = [a.grasp.kind for a in self.spec.arms]
+        if sv[-1] <= 1e-9 * sv[0]:
+            why = (f"the grasp map G has rank {int(np.sum(sv > 1e-9 * sv[0]))} < 6: the grasps cannot resist "
+                   f"every wrench on the object")
+            if kinds == ["point", "point"]:
+                why += (" (two point grasps cannot resist a moment about the line through them: the object spins "
+                        "freely about it)")
+            else:
+                why += " (the grasp points lie on one line)"
+            return why + "; its orientation cannot be held rigidly and the internal forces are not unique"
+        W = m["W"]
+        if W.shape[0] == W.shape[1]:
+            sw = np.linalg.svd(W, compute_uv=False)
+            if sw[-1] <= 1e-9 * sw[0]:
+                return ("W = [G; E_bar] is singular: the virtual linkage's internal forces are not unique for this "
+                        "grasp layout (coinciding grasp points, or a fourth grasp in the plane of the first three)")
+        return None
 
     def _grasp_map_input(self, q):
         return q[self.nj:self.nj + 7]
