@@ -80,9 +80,11 @@ def simulate(system, duration: float = 10.0, dt: float = 1e-3, *, torques=None, 
     Returns
     -------
     SimulationResult
-        Signals time first: ``t`` (T,) [s], ``q`` (T, nq), ``f_grasp`` (T, n, 2) [N],
-        ``grasp_wrenches`` (T, n, 3) [N, N m], ``internal`` (T, 2n-3 + n_weld) [N, N m],
-        ``energy`` (T,) [J], ...
+        Signals time first: ``t`` (T,) [s], ``q`` (T, nq), ``qd`` and ``qdd`` (T, nv), ``tau``
+        (T, n_joints), ``f_grasp`` (T, n, force_size) [N], ``grasp_wrenches`` (T, n, wrench_size)
+        [N, N m], ``internal`` (T, n_internal) [N, N m], ``energy`` (T,) [J], ``power`` (T,)
+        [W], ``constraint_residual`` (T,) [m or rad: the rigid grasps' largest], ``grasp_gap``
+        (T, n) [m] (planar: force 2, wrench 3; spatial: 3 and 6).
 
     Raises
     ------
