@@ -212,7 +212,8 @@ def test_coopdyn_simulate(benchmark, request, system, variant):
     if variant == "pd":
         assert abs(drop) < 0.05  # held: the PD (no gravity feed-forward) lets the box sag 11 mm in 0.5 s
     else:
-        assert drop > 0.5 * 9.81 * seconds ** 2 * 0.05  # falling, slowed by the arms it drags
+        # falling: the collapsing arms pull it down at about g (0.21 m in 0.2 s; free fall 0.196 m)
+        assert drop > 0.25 * 9.81 * seconds ** 2
     if (med := _median_us(benchmark, n)) is not None:
         benchmark.extra_info["us_per_step"] = med
         _MEDIANS[f"simulate {variant}"] = med
