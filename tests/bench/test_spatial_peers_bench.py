@@ -124,8 +124,10 @@ class _PrintOpenings:
             terminalreporter.write_line(line)
 
 
-def test_weld_openings(request):
-    r = sp.weld_openings()
+def test_weld_openings(benchmark, request):
+    """The weld openings (not timed: the benchmark fixture, one round, only makes --benchmark-only,
+    as `make bench` runs, keep this test)."""
+    r = benchmark.pedantic(sp.weld_openings, rounds=1, iterations=1)
     for name, v in r.items():
         assert np.isfinite(v["position"]) and v["position"] > 0, name
         assert np.isfinite(v["angle"]) and v["angle"] > 0, name
@@ -236,12 +238,14 @@ def test_coopdyn_forward_dynamics(benchmark, request, system):
         _register_ratios(request.config)
 
 
-def test_coopdyn_weld_residual(request, system):
+def test_coopdyn_weld_residual(benchmark, request, system):
     """Torque-free fall (kp = kd = 0, gravity on) for up to `sp.FALL_SECONDS`: coopdyn's
     constraint_residual, the welds' opening in Pinocchio's kinematics of coopdyn's q, and MuJoCo's
-    opening over the same time (the run stops early, see `COOPDYN_FREE_SECONDS`)."""
-    r = coopdyn.simulate(system, duration=sp.FALL_SECONDS, dt=sp.DT, record_every=1, kp=0.0, kd=0.0,
-                         raise_on_failure=False)
+    and Pinocchio's (semi-implicit Euler) openings over the same time (the run stops early, see `COOPDYN_FREE_SECONDS`). Not timed: the
+    benchmark fixture (one round) only keeps the test under --benchmark-only."""
+    r = benchmark.pedantic(coopdyn.simulate, args=(system,), rounds=1, iterations=1,
+                           kwargs={"duration": sp.FALL_SECONDS, "dt": sp.DT, "record_every": 1, "kp": 0.0,
+                                   "kd": 0.0, "raise_on_failure": False})
     t_end = float(r.t[-1])
     assert t_end >= COOPDYN_FREE_SECONDS  # the timed free fall stays inside the run
     res = float(r.constraint_residual.max())
@@ -261,6 +265,8 @@ def test_coopdyn_weld_residual(request, system):
             lines.append(f"mujoco_{integ.lower()} over the same {t_end:g} s: {mj['position']:.3g} m, {mj['angle']:.3g} rad "
                          f"(first joint limit {lim}; before it {mj['position_before_limit']:.3g} m, "
                          f"{mj['angle_before_limit']:.3g} rad)")
+        p_pin, a_pin = S.fall(t_end)
+        lines.append(f"pinocchio_semi_implicit_euler over the same {t_end:g} s: {p_pin:.3g} m, {a_pin:.3g} rad")
         request.config.pluginmanager.register(
             _PrintLines("coopdyn's weld residual in the torque-free fall (not timed)", lambda: lines),
             "spatial_coopdyn_residual")
