@@ -241,8 +241,9 @@ def test_coopdyn_forward_dynamics(benchmark, request, system):
 def test_coopdyn_weld_residual(benchmark, request, system):
     """Torque-free fall (kp = kd = 0, gravity on) for up to `sp.FALL_SECONDS`: coopdyn's
     constraint_residual, the welds' opening in Pinocchio's kinematics of coopdyn's q, and MuJoCo's
-    and Pinocchio's (semi-implicit Euler) openings over the same time (the run stops early, see `COOPDYN_FREE_SECONDS`). Not timed: the
-    benchmark fixture (one round) only keeps the test under --benchmark-only."""
+    and Pinocchio's (semi-implicit Euler) openings over the same time (the run stops early, see
+    `COOPDYN_FREE_SECONDS`). Not timed: the benchmark fixture (one round) only keeps the test under
+    --benchmark-only."""
     r = benchmark.pedantic(coopdyn.simulate, args=(system,), rounds=1, iterations=1,
                            kwargs={"duration": sp.FALL_SECONDS, "dt": sp.DT, "record_every": 1, "kp": 0.0,
                                    "kd": 0.0, "raise_on_failure": False})
@@ -256,15 +257,16 @@ def test_coopdyn_weld_residual(benchmark, request, system):
     assert pos < 1e-9 and ang < 1e-9
     if _timing_enabled(request.config):
         steps = int(round(t_end / sp.DT))
-        lines = [f"coopdyn RK4, RR: {'the whole ' + format(sp.FALL_SECONDS, 'g') + ' s' if r.success else r.message}",
+        ran = f"the whole {sp.FALL_SECONDS:g} s" if r.success else r.message
+        lines = [f"coopdyn RK4, RR: {ran}",
                  f"coopdyn RK4, RR, over {t_end:g} s ({steps} steps): constraint_residual max {res:.3g} (m or rad); "
                  f"welds in Pinocchio's kinematics {pos:.3g} m, {ang:.3g} rad"]
         for integ in ("Euler", "RK4"):
             mj = sp.mujoco_fall(integ, t_end)
             lim = "none" if mj["first_limit"] is None else f"{mj['first_limit']:.3f} s"
-            lines.append(f"mujoco_{integ.lower()} over the same {t_end:g} s: {mj['position']:.3g} m, {mj['angle']:.3g} rad "
-                         f"(first joint limit {lim}; before it {mj['position_before_limit']:.3g} m, "
-                         f"{mj['angle_before_limit']:.3g} rad)")
+            lines.append(f"mujoco_{integ.lower()} over the same {t_end:g} s: {mj['position']:.3g} m, "
+                         f"{mj['angle']:.3g} rad (first joint limit {lim}; before it "
+                         f"{mj['position_before_limit']:.3g} m, {mj['angle_before_limit']:.3g} rad)")
         p_pin, a_pin = S.fall(t_end)
         lines.append(f"pinocchio_semi_implicit_euler over the same {t_end:g} s: {p_pin:.3g} m, {a_pin:.3g} rad")
         request.config.pluginmanager.register(
