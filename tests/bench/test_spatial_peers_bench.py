@@ -45,8 +45,8 @@ ROLLOUT = (64, 2000)        # trajectories, steps
 ROLLOUT_THREADS = 2
 COOPDYN_SECONDS = 0.5       # the simulate call timed with the default joint PD
 # The torque-free fall in RR: arm l's six recovered joints (all but panda_joint5) lose rank at
-# 0.274 s (smallest QR pivot 1.5e-4 < sing_tol 1e-3; with sing_tol 0 Newton's method fails one step
-# later), so the timed free fall is 0.2 s and the weld residual is taken until the run stops.
+# 0.274 s (smallest QR pivot 1.4e-4 < sing_tol 1e-3; with a smaller sing_tol Newton's method fails in
+# the same step), so the timed free fall is 0.2 s and the weld residual is taken until the run stops.
 COOPDYN_FREE_SECONDS = 0.2
 # coopdyn's medians in us by name, and the peers', for the ratios printed after the tables.
 _MEDIANS = {}
