@@ -212,7 +212,7 @@ def test_coopdyn_simulate(benchmark, request, system, variant):
     assert np.all(np.isfinite(r.q)) and r.constraint_residual.max() < 1e-9
     drop = sp.BOX_CENTRE[2] - r.q[-1, 16]
     if variant == "pd":
-        assert abs(drop) < 0.05  # held: the PD (no gravity feed-forward) lets the box sag 11 mm in 0.5 s
+        assert abs(drop) < 0.05  # held: the PD (no gravity feed-forward) lets the box sag about 1 cm in 0.5 s
     else:
         # falling: the collapsing arms pull it down at about g (0.21 m in 0.2 s; free fall 0.196 m)
         assert drop > 0.25 * 9.81 * seconds ** 2
