@@ -113,9 +113,21 @@ DERIVE_PROBE = textwrap.dedent('''
     pairs = coopdyn.load_system("three_arm").with_contacts(1)
     sens = coopdyn.sensitivity("mic_flexible", params=["Kp"], objective={"pose_err_sq": 1.0},
                                overrides={"duration": 0.2})
+    from importlib import resources
+    urdf = Path(str(resources.files("coopdyn.systems") / "urdf" / "ur5_robot.urdf"))
+    Path("my_ur5s.toml").write_text(SPATIAL_FILE.replace("@URDF@", urdf.as_posix()))
+    assert cli.main(["generate", "my_ur5s.toml", "--out", "gen"]) == 0
+    sp = coopdyn.load_system("my_ur5s.toml", generated="gen")
+    rs = coopdyn.simulate(sp, 0.02)
     print(json.dumps({"own": s.name, "own_kernels": str(Path(s._shared["folder"]).resolve()),
-                      "own_ok": bool(r.success), "pairs": pairs.n_pairs, "gradient": [float(g) for g in sens.gradient]}))
+                      "own_ok": bool(r.success), "pairs": pairs.n_pairs, "gradient": [float(g) for g in sens.gradient],
+                      "spatial": type(sp).__name__, "spatial_kernels": str(Path(sp._shared["folder"]).resolve()),
+                      "spatial_ok": bool(rs.success), "spatial_residual": float(rs.constraint_residual.max())}))
 ''')
+# a spatial system file of one's own around the installed package's UR5 URDF (the probe fills in its path)
+SPATIAL_FILE = (ROOT / "tests" / "data" / "spatial" / "two_ur5_bar.toml").read_text().replace(
+    "../../../runtime/systems/urdf/ur5_robot.urdf", "@URDF@")
+DERIVE_PROBE = DERIVE_PROBE.replace("import coopdyn\n", "import coopdyn\nSPATIAL_FILE = " + repr(SPATIAL_FILE) + "\n", 1)
 
 
 def _bare_env(tmp: Path, artifact: Path, extra: str = "", probe: str = PROBE) -> tuple[dict, Path]:
@@ -190,6 +202,8 @@ def test_installed_generator_works_outside_the_checkout(dists, tmp_path):
     assert Path(out["own_kernels"]).resolve().is_relative_to(tmp_path.resolve())
     assert out["pairs"] == 1
     assert len(out["gradient"]) == 1 and np.isfinite(out["gradient"][0]) and out["gradient"][0] != 0.0
+    assert out["spatial"] == "SpatialSystem" and out["spatial_ok"] and out["spatial_residual"] < 1e-12
+    assert Path(out["spatial_kernels"]).resolve().is_relative_to(tmp_path.resolve())
 
 
 def test_sdist_carries_what_a_rebuild_needs(dists):
@@ -201,7 +215,7 @@ def test_sdist_carries_what_a_rebuild_needs(dists):
         names = {n.split("/", 1)[1] for n in t.getnames() if "/" in n}
     for rel in ("pyproject.toml", "README.md", "CHANGELOG.md"):
         assert rel in names, rel
-    for sub in ("generated", "derive/codegen/templates", "runtime/systems", "runtime/scenarios", "runtime/sweeps",
+    for sub in ("generated", "derive/codegen/templates", "derive/spatial/templates", "runtime/systems", "runtime/scenarios", "runtime/sweeps",
                 "runtime/tunes", "runtime/laws", "examples/laws"):
         for p in (ROOT / sub).rglob("*"):
             if p.is_file() and "__pycache__" not in p.parts:
