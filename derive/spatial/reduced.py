@@ -461,7 +461,6 @@ def reduced(chains, grasps, modes, independent, K: int = 8, K_stage: int = 4, to
     else:
         d1, r1, pv1, _ = m.recover(z1, dq, F, K_stage)
     ress.append(r1)
-    ress.append(r1)
     pivs.append(pv1)
     if L.D:
         res_all = _rowwise(ress, ca.fmax)
