@@ -196,7 +196,7 @@ inertia_j = np.diag(system.mass_matrix(q0)[0])[:system.nj]
 kp, kd = inertia_j * 20.0**2, 2.0 * inertia_j * 20.0
 
 moving = system.consistent_state(q0[-7:], twist=(0.1, 0.0, 0.0, 0.0, 0.0, 0.2))
-r_fall = coopdyn.simulate(system, duration=2.0, dt=1e-3, initial=moving, kp=0.0, kd=0.0,
+r_fall = coopdyn.simulate(system, duration=2.0, dt=1e-3, initial=moving, kp=0.0, kd=0.0, tau_bias=0.0,
                           raise_on_failure=False)
 print(r_fall.message)
 r_hold = coopdyn.simulate(system, duration=2.0, dt=1e-3, initial=moving, kp=kp, kd=kd, tau_bias=tau_hold)

@@ -113,3 +113,15 @@ def test_a_degenerate_grasp_layout_is_warned_about_and_named():
     with pytest.warns(GraspLayoutWarning, match="rank 5 < 6.*one line"):
         line = plate.with_params(mid)
     assert "cannot be held rigidly" in line.grasp_degeneracy
+
+
+def test_the_default_hold_keeps_the_start_at_rest_at_several_steps(box):
+    q, qd = box.initial_state()
+    tau = box.holding_torques()
+    assert np.abs(box.forward_dynamics(q, qd, tau=tau)).max() < 1e-9   # it holds the closed chain
+    assert np.abs(box.forward_dynamics(q, qd)).max() > 1.0             # without it the box falls
+    for dt in (1e-3, 1e-2):
+        kp, kd = box.default_pd_gains(dt)
+        assert np.all(kp > 0) and np.all(kd > 0)
+        r = coopdyn.simulate(box, duration=0.5, dt=dt)
+        assert r.success and np.abs(r.qd).max() < 1e-6 and r.attrs["controller"]["tau_bias"] == pytest.approx(tau)

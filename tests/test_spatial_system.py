@@ -389,9 +389,9 @@ def energy_balance(r, dt):
 @pytest.mark.parametrize("load", ["dampers", "pd"])
 def test_energy_change_is_the_integrated_power(systems, name, mode, load):
     """2 s, record_every = 1: dampers = the file's joint (and grasp) dampers, torque- and
-    gravity-free; pd = gravity and a joint PD kp = 100, kd = 1 (the default kd = 40 makes the
-    held torques of the light wrist joints flip sign every step at dt = 1 ms, see
-    test_drift_of_a_long_pd_run). RK4's own energy error is below 1e-14 (rigid) / 1e-3 (flexible,
+    gravity-free; pd = gravity and a joint PD kp = 100, kd = 1 on every joint, no bias (a planar
+    kd = 40 would make the held torques of the light wrist joints flip sign every step at
+    dt = 1 ms). RK4's own energy error is below 1e-14 (rigid) / 1e-3 (flexible,
     undamped, see above) of E; the trapezoid's O(h^2) error dominates: measured mismatch / int |P|
     at dt = 1 ms: dampers RR 7.8e-9, FF 1.2e-3, RRR 4.4e-8, FFF 8.8e-4, RFR 1.4e-3 (the spring
     modes' fast oscillation); pd RR 6.1e-7, FF 1.2e-5, RRR 2.3e-7, FFF 1.4e-6, RFR 1.2e-6; each
@@ -401,7 +401,7 @@ def test_energy_change_is_the_integrated_power(systems, name, mode, load):
     mismatch of the order of int |P| that does not shrink with the step)."""
     system = systems[name] if load == "pd" else systems[name].with_params(gravity_z=0.0)
     init = random_state(system, mode, np.random.default_rng(3), move=0.0, twist_sd=0.05, rate_sd=0.05)
-    kw = dict(kp=100.0, kd=1.0) if load == "pd" else dict(kp=0.0, kd=0.0)
+    kw = dict(kp=100.0, kd=1.0, tau_bias=0.0) if load == "pd" else dict(kp=0.0, kd=0.0)
     out = []
     for dt in (1e-3, 5e-4):
         r = coopdyn.simulate(system, 2.0, dt, grasps=mode, initial=init, record_every=1, **kw)
@@ -423,7 +423,7 @@ def test_stiff_flexible_welds_tend_to_the_rigid_ones(systems):
     errors 2.6e-2, 2.9e-3, 3.0e-4 m (ratios 9.1, 9.7: 1/k), orientation 2.3e-3, 1.3e-4, 8.5e-6 rad
     (ratios 17.8, 15.4: a little faster than 1/k)."""
     box = systems["two_panda_box"]
-    kw = dict(duration=0.5, dt=2e-4, kp=100.0, kd=1.0, record_every=10)
+    kw = dict(duration=0.5, dt=2e-4, kp=100.0, kd=1.0, tau_bias=0.0, record_every=10)
     rigid = coopdyn.simulate(box, grasps="RR", **kw)
     errs = []
     d = box.param_dict()
@@ -444,12 +444,11 @@ def test_stiff_flexible_welds_tend_to_the_rigid_ones(systems):
 
 @pytest.mark.parametrize("name,mode", [("two_panda_box", "RR"), ("three_ur5_plate", "RRR")])
 def test_drift_of_a_long_pd_run(systems, name, mode):
-    """40 s at dt = 1 ms with the default joint PD (kp = 400, kd = 40), gravity on, from a moving
-    state. Measured: constraint residual at most 5.6e-16 (RR), 4.4e-16 (RRR); |quaternion| - 1 at
-    most 1.1e-16. The default kd makes the light wrist joints' held torques alternate in sign every step
-    (kd dt / H_jj = 40e-3 / 0.0067 for panda_joint7, 40e-3 / 0.017 for wrist_3_joint: above 2,
-    the held damper overshoots) and sit at their torque limits: the run is bounded (clipping) but
-    chatters."""
+    """40 s at dt = 1 ms with the default joint PD (holding torques as the bias, gains scaled by
+    each joint's inertia: SpatialSystem.default_pd_gains), gravity on, from a moving state.
+    Measured: constraint residual at most 5.6e-16 (RR), 4.4e-16 (RRR); |quaternion| - 1 at most
+    1.1e-16. No joint's torque reaches its limit (a planar 400/40 pair kept the light wrist joints
+    at their limits, chattering: kd dt / H_jj = 40e-3 / 0.0067 for panda_joint7)."""
     system = systems[name]
     init = random_state(system, mode, np.random.default_rng(6), move=0.0, twist_sd=0.05, rate_sd=0.05)
     r = coopdyn.simulate(system, 40.0, 1e-3, grasps=mode, initial=init)
@@ -460,6 +459,7 @@ def test_drift_of_a_long_pd_run(systems, name, mode):
           f"fraction of steps at the torque limit per joint {np.round(at_limit, 2).tolist()}")
     assert r.constraint_residual.max() < 1e-10
     assert np.abs(nq - 1.0).max() < 1e-14
+    assert at_limit.max() == 0.0   # the default gains do not chatter
     # the residual signal is the grasps' own: recompute it at the last sample
     phi, A, _ = system.constraints(r.q[-1], r.qd[-1])
     assert max(np.abs(phi).max(), np.abs(A @ r.qd[-1]).max()) < 1e-10
@@ -476,7 +476,7 @@ def test_callback_equals_compiled_loop_bit_for_bit(systems, name, mode):
 
     def pd(t, q, qd):
         return 0.0 + kp * (q_hold - q[:nj]) - kd * qd[:nj]
-    a = coopdyn.simulate(system, 0.3, 1e-3, grasps=mode, initial=init, kp=kp, kd=kd)
+    a = coopdyn.simulate(system, 0.3, 1e-3, grasps=mode, initial=init, kp=kp, kd=kd, tau_bias=0.0)
     b = coopdyn.simulate(system, 0.3, 1e-3, grasps=mode, initial=init, torques=pd)
     for key in ("t", "q", "qd", "qdd", "tau", "f_grasp", "grasp_wrenches", "internal", "constraint_residual",
                 "energy", "power", "grasp_gap"):

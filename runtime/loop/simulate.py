@@ -33,7 +33,7 @@ def _arr(x, n, name):
 
 
 def simulate(system, duration: float = 10.0, dt: float = 1e-3, *, torques=None, grasps=None,
-             initial=None, wrench=None, kp=None, kd=None, tau_bias=0.0,
+             initial=None, wrench=None, kp=None, kd=None, tau_bias=None,
              q_hold=None, record_every: int = 1, sing_tol: float = SINGULAR_SIN, clip_torques: bool = True,
              raise_on_failure: bool = True) -> SimulationResult:
     """Simulate a system for `duration` s with RK4 steps of `dt` s (no task controller).
@@ -59,10 +59,12 @@ def simulate(system, duration: float = 10.0, dt: float = 1e-3, *, torques=None, 
         zeros): planar (fx [N], fy [N], mz [N m]), spatial (fx, fy, fz [N], mx, my, mz [N m]).
     kp, kd : float or ndarray of shape (n_joints,), optional
         Joint PD stiffness [N m/rad] and damping [N m s/rad]. Default: planar systems 400 and
-        40 on every joint; spatial systems each joint's own, scaled by its inertia
-        (`SpatialSystem.default_pd_gains`).
-    tau_bias : float or ndarray of shape (n_joints,)
-        Constant torque added to the PD's [N m].
+        40 on every joint; spatial systems each joint's own, scaled by its inertia and by dt
+        (`SpatialSystem.default_pd_gains(dt)`).
+    tau_bias : float or ndarray of shape (n_joints,), optional
+        Constant torque added to the PD's [N m]. Default: planar 0; spatial the holding torques
+        at the initial state (`SpatialSystem.holding_torques`: gravity compensation), so the PD
+        holds the start instead of sagging under the load.
     q_hold : ndarray of shape (n_joints,), optional
         Joint angles the PD holds [rad]; default the initial ones.
     record_every : int
@@ -123,7 +125,8 @@ def simulate(system, duration: float = 10.0, dt: float = 1e-3, *, torques=None, 
     w = _arr(np.zeros(ws) if wrench is None else wrench, ws, "wrench")
     attrs = {
         "system": system.name, "grasps": mode, "dt": dt, "duration": duration,
-        "record_every": record_every, "integrator": "RK4, torques held over each step",
+        "record_every": record_every, "integrator": ("RKMK4 (RK4 with the orientation on SO(3))" if system.layout.family == "spatial" else "RK4")
+                      + ", torques held over each step",
         "params": system.param_dict(), "inputs_hash": system.inputs_hash,
         "spec_hash": system.spec.content_hash(),
         "coordinate_names": list(system.coordinate_names),
@@ -134,9 +137,11 @@ def simulate(system, duration: float = 10.0, dt: float = 1e-3, *, torques=None, 
     }
     if torques is None:
         if kp is None or kd is None:
-            kp0, kd0 = system.default_pd_gains() if hasattr(system, "default_pd_gains") else (DEFAULT_KP, DEFAULT_KD)
+            kp0, kd0 = system.default_pd_gains(dt) if hasattr(system, "default_pd_gains") else (DEFAULT_KP, DEFAULT_KD)
             kp, kd = kp0 if kp is None else kp, kd0 if kd is None else kd
         kp_, kd_ = _arr(kp, nj, "kp"), _arr(kd, nj, "kd")
+        if tau_bias is None:  # spatial: gravity compensation at the start; planar: none
+            tau_bias = system.holding_torques(q0) if hasattr(system, "holding_torques") else 0.0
         tb = _arr(tau_bias, nj, "tau_bias")
         qh = _arr(q0[:nj] if q_hold is None else q_hold, nj, "q_hold")
         attrs["controller"] = {"type": "joint PD", "kp": kp_.tolist(), "kd": kd_.tolist(),

@@ -693,12 +693,13 @@ class System:
         Parameters
         ----------
         f : array_like, shape (..., nw)
-            The stacked wrench: 2 components (fx, fy) per point grasp, 3 (fx, fy, mz) per weld, in
-            arm order; N and N m. Leading dimensions (e.g. time) are kept.
+            The stacked wrench: ``layout.grasp_rows`` components per arm in arm order (planar 2
+            per point grasp, 3 per weld; spatial 3 and 6); N and N m. Leading dimensions (e.g.
+            time) are kept.
 
         Returns
         -------
-        ndarray, shape (..., n_arms, 3)
+        ndarray, shape (..., n_arms, wrench_size)
             Force (N) and moment (N m) per arm, moment 0 for a point grasp.
         """
         f = np.asarray(f, dtype=float)
@@ -708,7 +709,7 @@ class System:
         return out
 
     def stack_wrenches(self, w) -> np.ndarray:
-        """The inverse of `wrench_rows`: (..., n_arms, 3) -> the stacked (..., nw)."""
+        """The inverse of `wrench_rows`: (..., n_arms, wrench_size) -> the stacked (..., nw)."""
         rows, cols, _ = self._wrench_map
         return np.asarray(w, dtype=float)[..., rows, cols]
 
@@ -1052,7 +1053,7 @@ class System:
         return self.dynamics(q, qd, tau, wrench, grasps, None).power
 
     def internal_forces(self, q, f, *, check: bool = True) -> np.ndarray:
-        """Internal forces t = E_bar w, shape (2n-3 + n_weld,).
+        """Internal forces t = E_bar w, shape (n_internal,) (planar 2n-3 + n_weld).
 
         The virtual-link tensions (N, positive pulling apart, in the order of ``links``), then one
         internal moment per weld (N m).

@@ -202,7 +202,7 @@ def test_coopdyn_simulate(benchmark, request, system, variant):
     and the outputs kernel at every step, and the call's set-up: initial state, checks, result).
     "pd": the default joint PD holding the assembly for 0.5 s; "free": kp = kd = 0, 0.2 s of the fall."""
     seconds = COOPDYN_SECONDS if variant == "pd" else COOPDYN_FREE_SECONDS
-    gains = {} if variant == "pd" else {"kp": 0.0, "kd": 0.0}
+    gains = {} if variant == "pd" else {"kp": 0.0, "kd": 0.0, "tau_bias": 0.0}
     n = int(round(seconds / sp.DT))
 
     def run():
@@ -212,7 +212,7 @@ def test_coopdyn_simulate(benchmark, request, system, variant):
     assert np.all(np.isfinite(r.q)) and r.constraint_residual.max() < 1e-9
     drop = sp.BOX_CENTRE[2] - r.q[-1, 16]
     if variant == "pd":
-        assert abs(drop) < 0.05  # held: the PD (no gravity feed-forward) lets the box sag about 1 cm in 0.5 s
+        assert abs(drop) < 0.05  # held: the default PD on top of the holding torques
     else:
         # falling: the collapsing arms pull it down at about g (0.21 m in 0.2 s; free fall 0.196 m)
         assert drop > 0.25 * 9.81 * seconds ** 2
@@ -245,7 +245,7 @@ def test_coopdyn_weld_residual(benchmark, request, system):
     `COOPDYN_FREE_SECONDS`). Not timed: the benchmark fixture (one round) only keeps the test under
     --benchmark-only."""
     r = benchmark.pedantic(coopdyn.simulate, args=(system,), rounds=1, iterations=1,
-                           kwargs={"duration": sp.FALL_SECONDS, "dt": sp.DT, "record_every": 1, "kp": 0.0,
+                           kwargs={"duration": sp.FALL_SECONDS, "dt": sp.DT, "record_every": 1, "kp": 0.0, "tau_bias": 0.0,
                                    "kd": 0.0, "raise_on_failure": False})
     t_end = float(r.t[-1])
     assert t_end >= COOPDYN_FREE_SECONDS  # the timed free fall stays inside the run

@@ -38,13 +38,15 @@ WRENCH = ("fx", "fy", "fz", "mx", "my", "mz")
 _POSITIVE = re.compile(r"^(m_obj|I_obj\.(xx|yy|zz))$")
 _NONNEG = re.compile(r"^(k|d|k_rot|d_rot|joint_damping\[\d+\]|rotor_inertia\[\d+\])$")
 QUAT_TOL = 1e-9        # |quaternion| - 1 accepted in a state
-PD_OMEGA, PD_ZETA = 30.0, 1.0   # rad/s and 1: `SpatialSystem.default_pd_gains`
+PD_OMEGA, PD_ZETA, PD_OMEGA_DT = 30.0, 1.0, 0.03   # rad/s, 1, and the cap of omega dt: `default_pd_gains`
 RECOVER_CALLS = 6      # calls of the recover kernel (each K_recover Newton steps) before giving up
 # What a spatial loop's nonzero status means (coopdyn.simulate stops and says so).
 STATUS = {1: "the state became NaN or Inf (the integration diverged)",
           2: "a rigid arm's dependent Jacobian lost rank: its smallest QR pivot fell below sing_tol (the "
              "independent joints no longer determine the others; choose other independent_joints)",
-          3: "Newton's method did not bring a rigid arm's loop-closure residual below 1e-12 (m, rad)"}
+          3: "Newton's method did not bring a rigid arm's loop-closure residual below 1e-12 (m, rad) in its fixed "
+             "number of steps (the motion over one step was too large for them: a smaller dt helps; or the arm "
+             "neared a singularity)"}
 
 
 class GraspLayoutWarning(UserWarning):
@@ -347,21 +349,27 @@ class SpatialSystem(System):
         """
         return self.consistent_state(self.spec.initial_pose())
 
-    def default_pd_gains(self, omega: float = PD_OMEGA, zeta: float = PD_ZETA) -> tuple[np.ndarray, np.ndarray]:
-        """Joint PD gains scaled by each joint's own inertia: kp_j = omega^2 H_jj, kd_j = 2 zeta
-        omega H_jj, H_jj the diagonal of the arms' mass matrix (rotor inertias included) at the
-        initial state; `coopdyn.simulate`'s default on spatial systems.
+    def default_pd_gains(self, dt: float = 1e-3, omega: float = PD_OMEGA,
+                         zeta: float = PD_ZETA) -> tuple[np.ndarray, np.ndarray]:
+        """Joint PD gains scaled by each joint's own inertia; `coopdyn.simulate`'s default on
+        spatial systems (with `holding_torques` as the bias, so the PD only corrects).
 
-        One pair of gains for every joint (the planar 400 N m/rad, 40 N m s/rad) would be unstable
-        on the light wrist joints of real arms at dt = 1 ms: the held damper overshoots once
-        kd dt / H_jj > 2 (a Panda's joint 7: H_77 = 0.0067 kg m^2, 40 x 1e-3 / 0.0067 = 6). Scaled
-        this way kd dt / H_jj = 2 zeta omega dt (0.06 at dt = 1 ms), and the closed chain's
-        larger effective inertia only damps more.
+        kp_j = w^2 H_jj and kd_j = 2 zeta w H_jj, H_jj the diagonal of the arms' mass matrix
+        (rotor inertias included) at the initial state, w = min(omega, PD_OMEGA_DT / dt): the
+        torques are held over each step, and a held damper overshoots once its rate times dt
+        nears 1. One pair of gains for every joint (the planar 400 N m/rad, 40 N m s/rad)
+        chatters on the light wrist joints of real arms at dt = 1 ms (a Panda's joint 7:
+        kd dt / H_77 = 40 x 1e-3 / 0.0067 = 6). w dt is capped at 0.03 because the joints'
+        coupling (a Panda's joints 1 and 3 nearly in line turn against each other almost freely)
+        makes some motions much faster than H_jj alone says: with w = 30 rad/s the PD is stable
+        at 1 ms and chatters at 5 ms on two_panda_box.
 
         Parameters
         ----------
+        dt : float
+            The step the torques are held over [s].
         omega : float
-            Natural frequency of each joint on its own inertia [rad/s].
+            Natural frequency of each joint on its own inertia, at most [rad/s].
         zeta : float
             Damping ratio on that inertia.
 
@@ -374,7 +382,38 @@ class SpatialSystem(System):
         """
         q0, _ = self.initial_state()
         h = np.diag(self.mass_matrix(q0)[0])[:self.nj]
-        return omega ** 2 * h, 2.0 * zeta * omega * h
+        w = min(omega, PD_OMEGA_DT / dt)
+        return w ** 2 * h, 2.0 * zeta * w * h
+
+    def holding_torques(self, q=None, grasps=None) -> np.ndarray:
+        """The smallest joint torques that hold the system at rest at q (gravity compensation):
+        minimum-norm tau with qdd(q, 0, tau) = 0; `coopdyn.simulate`'s default ``tau_bias`` on
+        spatial systems.
+
+        Parameters
+        ----------
+        q : array_like, shape (nq,), optional
+            The configuration (default the initial one); off the rigid grasps (a flexible
+            start) the balance is that of the rigid grasps at q, an approximation.
+        grasps : str or sequence, optional
+            The grasp mode the balance is taken in (default every arm that can be rigid held
+            rigidly, so the same torques serve every mode: with flexible grasps the springs then
+            stretch until they carry the load).
+
+        Returns
+        -------
+        ndarray, shape (n_joints,)
+            [N m or N]; the rigid grasps take the rest of the load (the closed chain has fewer
+            degrees of freedom than joints, so many torques hold it: the least-squares one).
+        """
+        q = self.initial_state()[0] if q is None else _vec(q, self.nq, "q")
+        qd = np.zeros(self.nv)
+        grasps = self._rigid_mode() if grasps is None else grasps
+        # not refused off the grasps (a flexible start): the rigid balance at q is then approximate
+        b = self.forward_dynamics(q, qd, grasps=grasps, constraint_tol=None)
+        A = np.column_stack([self.forward_dynamics(q, qd, tau=e, grasps=grasps, constraint_tol=None) - b
+                             for e in np.eye(self.nj)])
+        return np.linalg.lstsq(A, -b, rcond=1e-10)[0]
 
     def _check_state(self, q, qd, mode, tol):
         q = _vec(q, self.nq, "q")
