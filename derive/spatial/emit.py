@@ -197,7 +197,7 @@ def mode_kernels(name: str, pl: _Plant, mode: str) -> tuple[list[Kernel], rd.Lay
     pre = f"{name}_{mode}"
     independent = [a.independent_joints if m == "R" else None for a, m in zip(spec.arms, mode)]
     red = {K: rd.reduced(pl.chains, pl.kinds, mode, independent, K=K, K_stage=K_STAGE, tol=NEWTON_TOL,
-                         snap=SNAP, prefix=f"{pre}_r{K}", predict=True)
+                         snap=SNAP, prefix=f"{pre}_r{K}", predict=True, with_step=K == K_START)
            for K in (K_RECOVER, K_START)}
     L = red[K_RECOVER]["layout"]
     fd = cc.closed_chain(pl.chains, pl.kinds, mode, name=f"{pre}_cc", snap=SNAP)

@@ -337,7 +337,8 @@ def _check_args(K, tol, sv_tol, name="K"):
 
 
 def reduced(chains, grasps, modes, independent, K: int = 8, K_stage: int = 4, tol: float = 1e-12,
-            sv_tol: float = 1e-6, snap: float = 1e-9, prefix: str = "reduced", predict: bool = False) -> dict:
+            sv_tol: float = 1e-6, snap: float = 1e-9, prefix: str = "reduced", predict: bool = False,
+            with_step: bool = True) -> dict:
     """The reduced closed chain's CasADi Functions (conventions in the module docstring).
 
     Parameters
@@ -369,6 +370,9 @@ def reduced(chains, grasps, modes, independent, K: int = 8, K_stage: int = 4, to
         O(h^2) error, so K_stage = 2 Newton steps reach rounding), and the end of the step from
         qdep_warm + h/6 (qd_dep1 + 2 qd_dep2 + 2 qd_dep3 + qd_dep4), the RK4 combination of the
         stages' dependent rates (O(h^5)), followed by one Newton step.
+    with_step : bool
+        False leaves out ``vdot``, ``step`` and ``advance`` (a caller that needs only the
+        recoveries of this K, and builds the step from another call).
 
     Returns
     -------
@@ -409,6 +413,8 @@ def reduced(chains, grasps, modes, independent, K: int = 8, K_stage: int = 4, to
     out["full_state"] = _function(f"{prefix}_full_state", [z, v, qdep, P], ["z", "v", "qdep_warm", "params"],
                                   [q, qd, d, res, piv, _ok(res, piv, tol, sv_tol)],
                                   ["q", "qd", "qdep", "residual", "pivot", "ok"])
+    if not with_step:
+        return out
     cfn = cc.closed_chain(m.chains, m.grasps, modes, name=f"{prefix}_cc", snap=snap)
 
     def vdot_of(z_, v_, qdep_, K_=K, rates=False):

@@ -301,10 +301,8 @@ class SpatialSystem(System):
                 qj[ix] = val
             if rate is not None:
                 qdj[ix] = rate
-        info = self._mode_info(mode) if mode in self.manifest["modes"] else None
-        if info is None:
-            self._mode_kernels(mode)
-        kept, dep = info["kept_index"], info["dep_index"]
+        self._mode_kernels(mode)  # a clear error for a mode that was not generated
+        kept, dep = self._mode_info(mode)["kept_index"], self._mode_info(mode)["dep_index"]
         z = np.r_[pose, qj[kept]]
         v = np.r_[twist, qdj[kept]]
         return self._recover(mode, z, qj[dep], v)
