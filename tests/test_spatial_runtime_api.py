@@ -2,6 +2,7 @@
 its runs report a stop (the physics is checked in test_spatial_system.py)."""
 from __future__ import annotations
 
+import re
 import warnings
 
 import numpy as np
@@ -78,7 +79,8 @@ def test_a_stopped_run_names_the_arm_its_recovered_joints_and_the_pivot_and_keep
     with pytest.raises(SimulationError) as e:
         coopdyn.simulate(box, duration=0.01, dt=1e-3, sing_tol=10.0)
     msg = str(e.value)
-    assert "arm 1" in msg and "recovered joints theta_1" in msg and "pivot" in msg and "lost rank" in msg
+    assert "arm 1" in msg and "recovered joints theta_1" in msg and "lost rank" in msg
+    assert re.search(r"\(pivot \d\.\d{3}e[+-]\d\d\)", msg), msg   # the value that stopped it
     assert "stopped at t = 0 s" in msg
     r = coopdyn.simulate(box, duration=0.01, dt=1e-3, sing_tol=10.0, raise_on_failure=False)
     assert not r.success and r.attrs["failed_arm"] == 1
